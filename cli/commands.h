@@ -1,0 +1,9 @@
+#pragma once
+// Entry points of the `classmate` subcommands. argv[0] is the command name.
+// Each returns the process exit code: 0 success, 1 failure, 2 bad usage.
+
+namespace classmate::cli {
+
+int RunWorld(int argc, char** argv);
+
+}  // namespace classmate::cli

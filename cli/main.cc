@@ -1,0 +1,42 @@
+// classmate: command-line tools of the Classmate engine.
+//   classmate <command> [options]; `classmate help` lists the commands.
+
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include "cli/commands.h"
+
+namespace {
+
+struct Command {
+  const char* name;
+  const char* summary;
+  int (*run)(int argc, char** argv);  // argv[0] is the command name
+};
+
+// Each command lives in its own file under cli/ and is declared in commands.h.
+const Command kCommands[] = {
+    {"world", "check a world file and print a summary", classmate::cli::RunWorld},
+};
+
+void PrintUsage(std::ostream& out) {
+  out << "usage: classmate <command> [options]\n\ncommands:\n";
+  for (const Command& c : kCommands) out << "  " << c.name << "\t" << c.summary << "\n";
+  out << "\n`classmate <command> --help` describes a command.\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "help") == 0 || std::strcmp(argv[1], "--help") == 0) {
+    PrintUsage(argc < 2 ? std::cerr : std::cout);
+    return argc < 2 ? 2 : 0;
+  }
+  for (const Command& c : kCommands) {
+    if (argv[1] == std::string(c.name)) return c.run(argc - 1, argv + 1);
+  }
+  std::cerr << "classmate: unknown command '" << argv[1] << "'\n";
+  PrintUsage(std::cerr);
+  return 2;
+}

@@ -1,0 +1,3 @@
+# The engine: plain C++ in, plain C++ out. No Qt, no VTK, no sockets here.
+add_subdirectory(common)
+add_subdirectory(world)

@@ -1,0 +1,4 @@
+classmate_library(classmate_common
+  SOURCES
+    rigid2.cc
+  PUBLIC_DEPS Eigen3::Eigen)

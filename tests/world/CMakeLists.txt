@@ -1,0 +1,6 @@
+classmate_test(world_test
+  SOURCES
+    rigid2_test.cc
+    world_loader_test.cc
+    floor_plan_test.cc
+  DEPS classmate_world)
