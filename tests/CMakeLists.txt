@@ -17,3 +17,6 @@ function(classmate_test name)
 endfunction()
 
 add_subdirectory(world)
+if(CLASSMATE_BUILD_GUI)
+  add_subdirectory(gui)
+endif()

@@ -1,0 +1,17 @@
+# GUI tests need a display: CTest runs them under xvfb-run (Mesa llvmpipe).
+# Screenshots are kept in ${PROJECT_BINARY_DIR}/tests/gui/screenshots.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_executable(gui_test
+  console_screenshot_test.cc
+  screenshot_checks.cc)
+classmate_target_defaults(gui_test)
+target_include_directories(gui_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gui_test PRIVATE classmate_gui GTest::gtest)
+target_compile_definitions(gui_test PRIVATE
+  CLASSMATE_RESOURCES_DIR="${CLASSMATE_RESOURCES_DIR}"
+  CLASSMATE_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  CLASSMATE_CONSOLE_BINARY="$<TARGET_FILE:classmate-console>")
+add_dependencies(gui_test classmate-console)
+add_test(NAME gui_screenshots
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_test>)
+set_tests_properties(gui_screenshots PROPERTIES TIMEOUT 300 LABELS gui)
