@@ -33,6 +33,7 @@ set(CLASSMATE_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
 set(CLASSMATE_RESOURCES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
 
 add_subdirectory(engine)
+add_subdirectory(net)
 add_subdirectory(cli)
 if(CLASSMATE_BUILD_GUI)
   add_subdirectory(gui)

@@ -1,0 +1,50 @@
+# The robot link: wire protocol, security, robot daemon, console client,
+# recording/replay (docs/protocol.md). Only this folder sees Boost.Asio.
+find_package(Protobuf REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS system)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+
+option(CLASSMATE_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+
+# Generated code is compiled without our warning set.
+# protoc runs from the repository root, so the generated header is included as
+# "net/proto/classmate.pb.h".
+set(CLASSMATE_PROTO_OUT ${PROJECT_BINARY_DIR}/net/proto)
+add_custom_command(
+  OUTPUT ${CLASSMATE_PROTO_OUT}/classmate.pb.cc ${CLASSMATE_PROTO_OUT}/classmate.pb.h
+  COMMAND protobuf::protoc -I ${PROJECT_SOURCE_DIR} --cpp_out=${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR}/net/proto/classmate.proto
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/proto/classmate.proto protobuf::protoc
+  COMMENT "protoc net/proto/classmate.proto")
+add_library(classmate_net_proto STATIC ${CLASSMATE_PROTO_OUT}/classmate.pb.cc)
+target_compile_features(classmate_net_proto PUBLIC cxx_std_17)
+target_include_directories(classmate_net_proto SYSTEM PUBLIC ${PROJECT_BINARY_DIR})
+target_link_libraries(classmate_net_proto PUBLIC protobuf::libprotobuf)
+set_target_properties(classmate_net_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Framing, cryptography and the handshake: no sockets, fuzzable.
+classmate_library(classmate_net_core
+  SOURCES frame.cc crypto.cc handshake.cc
+  PUBLIC_DEPS classmate_net_proto
+  PRIVATE_DEPS OpenSSL::Crypto)
+
+# The robot's safety layer: plain C++, no sockets, no protobuf.
+classmate_library(classmate_safety
+  SOURCES safety.cc
+  PUBLIC_DEPS classmate_common)
+
+if(CLASSMATE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CLASSMATE_BUILD_FUZZERS needs clang (CXX=clang++)")
+  endif()
+  add_executable(classmate_frame_fuzzer fuzz/frame_fuzzer.cc)
+  classmate_target_defaults(classmate_frame_fuzzer)
+  target_link_libraries(classmate_frame_fuzzer PRIVATE classmate_net_core)
+  target_link_options(classmate_frame_fuzzer PRIVATE -fsanitize=fuzzer)
+endif()
+
+# Regenerates net/fuzz/corpus (committed): classmate_fuzz_corpus net/fuzz/corpus
+add_executable(classmate_fuzz_corpus fuzz/make_corpus.cc)
+classmate_target_defaults(classmate_fuzz_corpus)
+target_link_libraries(classmate_fuzz_corpus PRIVATE classmate_net_core)

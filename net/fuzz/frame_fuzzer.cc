@@ -1,0 +1,85 @@
+// libFuzzer target: the frame decoder, both handshake state machines and the
+// sealed record layer, fed with arbitrary bytes (scripts/fuzz.sh runs it).
+//
+// Input layout: byte 0 selects the mode, byte 1 the chunk size in which the
+// remaining bytes reach the decoder (as a socket would split them).
+//   mode % 4 == 0: bytes from a console to a robot, before authentication;
+//   mode % 4 == 1: bytes from a robot to a console, before authentication;
+//   mode % 4 == 2: after a real handshake, each decoded frame is a sealed
+//                  record for the robot (almost always rejected by AES-GCM);
+//   mode % 4 == 3: after a real handshake, each decoded frame is plaintext the
+//                  console seals correctly, so ConsoleMessage parsing is reached.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "net/crypto.h"
+#include "net/frame.h"
+#include "net/handshake.h"
+#include "net/proto/classmate.pb.h"
+
+namespace {
+
+using classmate::net::ClientHandshake;
+using classmate::net::FrameDecoder;
+using classmate::net::HandshakeStep;
+using classmate::net::RecordCipher;
+using classmate::net::ServerHandshake;
+
+const std::string kKey = "fuzzing pairing key 0123456789";
+const std::string kClientNonce(32, 'c');
+const std::string kServerNonce(32, 's');
+
+// Runs a correct handshake in memory; returns the server side.
+ServerHandshake Authenticated(ClientHandshake* client) {
+  ServerHandshake server(kKey, "robot", 7, kServerNonce);
+  HandshakeStep s = server.OnFrame(client->Start());
+  HandshakeStep c = client->OnFrame(s.replies.at(0));
+  s = server.OnFrame(c.replies.at(0));
+  client->OnFrame(s.replies.at(0));
+  if (!server.done() || !client->done()) __builtin_trap();
+  return server;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size < 2) return 0;
+  const int mode = data[0] % 4;
+  const std::size_t chunk = 1 + data[1];
+  data += 2;
+  size -= 2;
+
+  ClientHandshake client(kKey, "console", kClientNonce);
+  ServerHandshake server(kKey, "robot", 7, kServerNonce);
+  if (mode == 1) client.Start();
+  if (mode >= 2) server = Authenticated(&client);
+  RecordCipher rx(mode >= 2 ? server.keys().client_to_server : std::string(32, 'k'),
+                  RecordCipher::kClientToServer);
+  RecordCipher tx(mode >= 2 ? client.keys().client_to_server : std::string(32, 'k'),
+                  RecordCipher::kClientToServer);
+
+  FrameDecoder decoder(mode >= 2 ? 64 * 1024 : classmate::net::kMaxHandshakeFrame);
+  std::string payload;
+  for (std::size_t off = 0; off < size; off += chunk) {
+    const std::size_t n = std::min(chunk, size - off);
+    if (decoder.Feed(data + off, n) != FrameDecoder::Status::kOk) return 0;
+    while (decoder.Next(&payload)) {
+      if (mode == 0) {
+        if (server.OnFrame(payload).state != HandshakeStep::State::kContinue) return 0;
+      } else if (mode == 1) {
+        if (client.OnFrame(payload).state != HandshakeStep::State::kContinue) return 0;
+      } else {
+        const std::string record = mode == 2 ? payload : tx.Seal(payload);
+        const auto plain = rx.Open(record);
+        if (mode == 3 && !plain) __builtin_trap();  // a correctly sealed record must open
+        if (!plain) return 0;
+        classmate::v1::ConsoleMessage msg;
+        if (!msg.ParseFromString(*plain)) return 0;
+        std::string again;
+        msg.SerializeToString(&again);
+      }
+    }
+  }
+  return 0;
+}

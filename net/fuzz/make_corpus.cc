@@ -1,0 +1,65 @@
+// Writes the seed corpus of frame_fuzzer into the folder given as argv[1]:
+// each seed is a mode byte, a chunk byte and a byte stream (see frame_fuzzer.cc).
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "net/frame.h"
+#include "net/handshake.h"
+#include "net/proto/classmate.pb.h"
+
+using namespace classmate::net;
+
+namespace {
+
+void Write(const std::string& dir, const std::string& name, char mode, char chunk,
+           const std::string& bytes) {
+  std::ofstream out(dir + "/" + name, std::ios::binary);
+  out << mode << chunk << bytes;
+}
+
+std::string Console(const classmate::v1::ConsoleMessage& m) { return EncodeFrame(m.SerializeAsString()); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::cerr << "usage: make_corpus DIR\n";
+    return 2;
+  }
+  const std::string dir = argv[1];
+  const std::string key = "fuzzing pairing key 0123456789";
+  ClientHandshake client(key, "console", std::string(32, 'c'));
+  ServerHandshake server(key, "robot", 7, std::string(32, 's'));
+  const std::string hello = client.Start();
+  const HandshakeStep challenge = server.OnFrame(hello);
+  const HandshakeStep proof = client.OnFrame(challenge.replies[0]);
+  const HandshakeStep ok = server.OnFrame(proof.replies[0]);
+
+  Write(dir, "hello", 0, 63, EncodeFrame(hello));
+  Write(dir, "hello_proof", 0, 0, EncodeFrame(hello) + EncodeFrame(proof.replies[0]));
+  ClientHandshake old(key, "console", std::string(32, 'c'));
+  old.min_version = old.max_version = 0;
+  Write(dir, "old_version", 0, 127, EncodeFrame(old.Start()));
+  Write(dir, "challenge_ok", 1, 17, EncodeFrame(challenge.replies[0]) + EncodeFrame(ok.replies[0]));
+  Write(dir, "oversized", 0, 3, std::string("\xff\xff\xff\xf0", 4) + "xyz");
+  Write(dir, "half_frame", 0, 1, EncodeFrame(hello).substr(0, 20));
+  Write(dir, "garbage", 0, 5, "GET / HTTP/1.1\r\nHost: robot\r\n\r\n");
+
+  classmate::v1::ConsoleMessage v;
+  v.mutable_velocity()->set_seq(1);
+  v.mutable_velocity()->set_linear(0.2);
+  v.mutable_velocity()->set_angular(-0.1);
+  v.mutable_velocity()->set_ttl_ms(150);
+  classmate::v1::ConsoleMessage hb;
+  hb.mutable_heartbeat()->set_seq(3);
+  hb.mutable_heartbeat()->set_console_time_us(123456789);
+  classmate::v1::ConsoleMessage cfg;
+  cfg.mutable_sensor_config()->set_rgbd(true);
+  cfg.mutable_sensor_config()->set_max_rgbd_rate_hz(5);
+  classmate::v1::ConsoleMessage es;
+  es.mutable_estop()->set_reason("button");
+  Write(dir, "console_messages", 3, 127, Console(v) + Console(hb) + Console(cfg) + Console(es));
+  Write(dir, "sealed_garbage", 2, 40, EncodeFrame(std::string(40, '\x5a')));
+  return 0;
+}
