@@ -70,10 +70,15 @@ FloorPlan RasterizeFloorPlan(const World& world, double resolution, double z_min
     r0 = std::max(r0, 0);
     c1 = std::min(c1, plan.width - 1);
     r1 = std::min(r1, plan.height - 1);
+    // A solid thinner than a cell (a chair leg) still marks the cell holding its centre.
+    int centre_c, centre_r;
+    plan.CellOf(box.center(), &centre_c, &centre_r);
     for (int r = r0; r <= r1; ++r) {
       for (int c = c0; c <= c1; ++c) {
         const std::size_t i = static_cast<std::size_t>(r) * plan.width + c;
-        if (ZMax(s) > top[i] && FootprintContains(s, plan.CellCenter(c, r))) {
+        const bool covered = FootprintContains(s, plan.CellCenter(c, r)) ||
+                             (c == centre_c && r == centre_r);
+        if (ZMax(s) > top[i] && covered) {
           top[i] = ZMax(s);
           plan.cells[i] = s.object_id;
         }

@@ -37,6 +37,17 @@ TEST(FloorPlan, MarksWallsFurnitureAndFreeFloor) {
   EXPECT_EQ(plan.at(c, r), FloorPlan::kFree);
 }
 
+TEST(FloorPlan, LegThinnerThanACellStillShows) {
+  std::string text = kRoom;
+  text.replace(text.find("robot:"), 0,
+               "  - {type: cylinder, class: other, pose: [3.01, 0.99], radius: 0.01, height: 0.4}\n");
+  const World w = ParseWorld(text, "room.yaml");
+  const FloorPlan plan = RasterizeFloorPlan(w, 0.05);
+  int c, r;
+  ASSERT_TRUE(plan.CellOf({3.01, 0.99}, &c, &r));
+  EXPECT_EQ(w.objects[plan.at(c, r)].cls, ObjectClass::kOther);
+}
+
 TEST(FloorPlan, HeightBandExcludesLowObstacles) {
   const World w = ParseWorld(kRoom, "room.yaml");
   const FloorPlan laser_band = RasterizeFloorPlan(w, 0.05, 0.19, 0.21);
