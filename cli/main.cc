@@ -18,6 +18,9 @@ struct Command {
 // Each command lives in its own file under cli/ and is declared in commands.h.
 const Command kCommands[] = {
     {"world", "check a world file and print a summary", classmate::cli::RunWorld},
+    {"sim", "simulate the classroom robot and write a session (or --bench)", classmate::cli::RunSim},
+    {"slam", "2D LiDAR graph SLAM on a CARMEN log or ROS1 bag", classmate::cli::RunSlam},
+    {"eval", "evaluate a trajectory (eval relations: Kuemmerle et al. 2009 metric)", classmate::cli::RunEval},
 };
 
 void PrintUsage(std::ostream& out) {

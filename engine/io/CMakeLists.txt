@@ -1,0 +1,12 @@
+find_package(ZLIB REQUIRED)
+find_package(BZip2 REQUIRED)
+classmate_library(classmate_io
+  SOURCES
+    log_data.cc
+    carmen_reader.cc
+    rosbag_reader.cc
+    trajectory_io.cc
+    relations.cc
+    map_writer.cc
+  PUBLIC_DEPS classmate_common
+  PRIVATE_DEPS ZLIB::ZLIB BZip2::BZip2)

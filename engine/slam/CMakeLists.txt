@@ -1,0 +1,13 @@
+find_package(Ceres REQUIRED)
+classmate_library(classmate_slam
+  SOURCES
+    probability_grid.cc
+    submap.cc
+    scan_matcher.cc
+    fast_correlative_matcher.cc
+    odometry_model.cc
+    pose_graph.cc
+    occupancy_map.cc
+    slam_2d.cc
+  PUBLIC_DEPS classmate_common Eigen3::Eigen
+  PRIVATE_DEPS Ceres::ceres)

@@ -1,0 +1,53 @@
+#pragma once
+// A sparse 2D pose graph optimised with Ceres (seed 001, Algorithm 1 step 12).
+// Vertices are poses in the global frame (graph nodes of scans, submap
+// origins, and later RGB-D keyframes); constraints are measured relative
+// poses between two vertices, weighted by their standard deviations, with an
+// optional Huber loss so that a false loop closure cannot wreck the map.
+// Ceres stays out of this header.
+
+#include <memory>
+#include <string>
+
+#include "engine/common/rigid2.h"
+
+namespace classmate::slam {
+
+struct PoseConstraint {
+  int from = 0;             ///< vertex id
+  int to = 0;               ///< vertex id
+  Rigid2 from_from_to;      ///< measured pose of `to` in the frame of `from`
+  double translation_sigma = 0.05;  ///< metres
+  double rotation_sigma = 0.01;     ///< radians
+  double huber_scale = 0.0;         ///< > 0: Huber loss, in standard deviations
+  std::string kind;                 ///< "local", "odometry", "loop", "visual", ...
+};
+
+class PoseGraph {
+ public:
+  PoseGraph();
+  ~PoseGraph();
+  PoseGraph(const PoseGraph&) = delete;
+  PoseGraph& operator=(const PoseGraph&) = delete;
+
+  /// Adds a vertex at `global_pose`; returns its id (0, 1, 2, ...). The first
+  /// vertex is held fixed (it anchors the gauge freedom).
+  int AddVertex(const Rigid2& global_pose);
+  int num_vertices() const;
+
+  /// Adds a constraint between existing vertices.
+  void AddConstraint(const PoseConstraint& constraint);
+  int num_constraints() const;
+
+  /// Runs sparse Levenberg-Marquardt (SPARSE_NORMAL_CHOLESKY) for at most
+  /// `max_iterations`. Returns the final cost.
+  double Optimize(int max_iterations);
+
+  Rigid2 pose(int vertex) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace classmate::slam

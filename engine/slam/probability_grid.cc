@@ -1,0 +1,106 @@
+#include "engine/slam/probability_grid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace classmate::slam {
+
+ProbabilityGrid::ProbabilityGrid(double resolution) : resolution_(resolution) {}
+
+Eigen::Array2i ProbabilityGrid::CellOf(const Eigen::Vector2d& p) const {
+  return {static_cast<int>(std::floor((p.x() - origin_.x()) / resolution_)),
+          static_cast<int>(std::floor((p.y() - origin_.y()) / resolution_))};
+}
+
+Eigen::Vector2d ProbabilityGrid::CenterOf(const Eigen::Array2i& cell) const {
+  return origin_ + resolution_ * Eigen::Vector2d(cell.x() + 0.5, cell.y() + 0.5);
+}
+
+void ProbabilityGrid::SetProbability(const Eigen::Array2i& cell, float p) {
+  if (!Contains(cell)) GrowToInclude(CenterOf(cell), CenterOf(cell));
+  cells_[Index(cell)] = std::clamp(p, kMinProbability, kMaxProbability);
+}
+
+void ProbabilityGrid::GrowToInclude(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  constexpr int kMargin = 32;  // cells added beyond what is needed, to grow rarely
+  if (empty()) {
+    origin_ = Eigen::Vector2d(std::floor(lo.x() / resolution_) - kMargin, std::floor(lo.y() / resolution_) - kMargin) *
+              resolution_;
+    width_ = static_cast<int>(std::ceil((hi.x() - origin_.x()) / resolution_)) + kMargin;
+    height_ = static_cast<int>(std::ceil((hi.y() - origin_.y()) / resolution_)) + kMargin;
+    cells_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_), 0.0f);
+    stamps_.assign(cells_.size(), 0);
+    return;
+  }
+  const Eigen::Array2i a = CellOf(lo), b = CellOf(hi);
+  if (Contains(a) && Contains(b)) return;
+  const int grow_left = a.x() < 0 ? -a.x() + kMargin : 0;
+  const int grow_down = a.y() < 0 ? -a.y() + kMargin : 0;
+  const int grow_right = b.x() >= width_ ? b.x() - width_ + 1 + kMargin : 0;
+  const int grow_up = b.y() >= height_ ? b.y() - height_ + 1 + kMargin : 0;
+  const int new_width = width_ + grow_left + grow_right;
+  const int new_height = height_ + grow_down + grow_up;
+  std::vector<float> cells(static_cast<std::size_t>(new_width) * static_cast<std::size_t>(new_height), 0.0f);
+  std::vector<std::uint32_t> stamps(stamps_.empty() ? 0 : cells.size(), 0);
+  for (int y = 0; y < height_; ++y) {
+    const std::size_t src = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_);
+    const std::size_t dst = static_cast<std::size_t>(y + grow_down) * static_cast<std::size_t>(new_width) +
+                            static_cast<std::size_t>(grow_left);
+    std::copy_n(cells_.begin() + static_cast<std::ptrdiff_t>(src), width_, cells.begin() + static_cast<std::ptrdiff_t>(dst));
+    if (!stamps.empty()) {
+      std::copy_n(stamps_.begin() + static_cast<std::ptrdiff_t>(src), width_,
+                  stamps.begin() + static_cast<std::ptrdiff_t>(dst));
+    }
+  }
+  cells_.swap(cells);
+  stamps_.swap(stamps);
+  origin_ -= resolution_ * Eigen::Vector2d(grow_left, grow_down);
+  width_ = new_width;
+  height_ = new_height;
+}
+
+void ProbabilityGrid::Update(const Eigen::Array2i& cell, float observation_probability, std::uint32_t update_stamp) {
+  if (!Contains(cell)) return;
+  const std::size_t i = Index(cell);
+  if (!stamps_.empty()) {
+    if (stamps_[i] == update_stamp) return;
+    stamps_[i] = update_stamp;
+  }
+  const float p = cells_[i];
+  if (p == 0.0f) {
+    cells_[i] = observation_probability;
+    return;
+  }
+  const float odds = p / (1.0f - p) * (observation_probability / (1.0f - observation_probability));
+  cells_[i] = std::clamp(odds / (1.0f + odds), kMinProbability, kMaxProbability);
+}
+
+double ProbabilityGrid::Interpolate(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const {
+  // Continuous cell coordinates with cell centres at integers.
+  const double u = (p.x() - origin_.x()) / resolution_ - 0.5;
+  const double v = (p.y() - origin_.y()) / resolution_ - 0.5;
+  const double x0 = std::floor(u), y0 = std::floor(v);
+  const int i = static_cast<int>(x0), j = static_cast<int>(y0);
+  // The four closest cell centres R00, R10, R01, R11 (first index x, second y).
+  const double m00 = Probability({i, j});
+  const double m10 = Probability({i + 1, j});
+  const double m01 = Probability({i, j + 1});
+  const double m11 = Probability({i + 1, j + 1});
+  const double fx = u - x0, fy = v - y0;  // (x - x0)/(x1 - x0), (y - y0)/(y1 - y0)
+  // Seed 001, Algorithm 1 step 6:
+  //   M(R) ~ fy (fx M11 + (1-fx) M01) + (1-fy) (fx M10 + (1-fx) M00)
+  //   dM/dx ~ fy (M11 - M01) + (1-fy) (M10 - M00)
+  //   dM/dy ~ fx (M11 - M10) + (1-fx) (M01 - M00)
+  if (gradient != nullptr) {
+    gradient->x() = (fy * (m11 - m01) + (1.0 - fy) * (m10 - m00)) / resolution_;
+    gradient->y() = (fx * (m11 - m10) + (1.0 - fx) * (m01 - m00)) / resolution_;
+  }
+  return fy * (fx * m11 + (1.0 - fx) * m01) + (1.0 - fy) * (fx * m10 + (1.0 - fx) * m00);
+}
+
+void ProbabilityGrid::FreezeUpdates() {
+  stamps_.clear();
+  stamps_.shrink_to_fit();
+}
+
+}  // namespace classmate::slam

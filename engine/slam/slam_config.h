@@ -1,0 +1,70 @@
+#pragma once
+// Every tunable of the 2D LiDAR SLAM engine, with the defaults used for all
+// benchmark logs. The engine never parses files: the CLI reads `--config`
+// YAML into this struct (keys are the field names).
+
+namespace classmate::slam {
+
+struct SlamConfig {
+  // Scan preprocessing.
+  double min_range = 0.1;   ///< metres; shorter returns are dropped
+  double max_range = 30.0;  ///< metres; longer returns are dropped
+  double voxel_size = 0.03; ///< matching points are thinned to one per cell of this size
+
+  // Grids and submaps (seed 001, Algorithm 1 steps 1-2).
+  double resolution = 0.05;           ///< finest grid, metres per cell
+  int grid_levels = 2;                ///< multi-resolution grids: resolution * 2^k, k < levels
+  int scans_per_submap = 90;          ///< insertions before a new submap starts (each gets 2x)
+  double hit_probability = 0.55;
+  double miss_probability = 0.49;
+
+  // Motion filter: a scan becomes a graph node when the robot moved this much.
+  double node_min_distance = 0.2;   ///< metres
+  double node_min_angle_deg = 1.0;  ///< degrees
+  double node_max_time = 5.0;       ///< seconds
+
+  // Gauss-Newton / Levenberg-Marquardt scan matcher (seed 001 steps 14-20).
+  int matcher_iterations = 20;
+  double matcher_translation_weight = 1.0;  ///< prior pulling towards the odometry prediction
+  double matcher_rotation_weight = 1.0;
+
+  // Real-time correlative search, run when the match is poor or the motion large.
+  double correlative_min_score = 0.40;      ///< mean hit probability below which we search
+  double match_min_accept_score = 0.38;     ///< below this after the search, odometry is used
+  double correlative_large_motion = 0.3;    ///< metres between scans counted as large
+  double correlative_large_rotation_deg = 10.0;
+  double correlative_linear_window = 0.4;   ///< +- metres
+  double correlative_angular_window_deg = 15.0;
+  double correlative_angular_step_deg = 0.5;
+  double correlative_translation_cost_weight = 0.1;  ///< see SearchWindow
+  double correlative_rotation_cost_weight = 0.1;
+
+  // Loop closure (branch-and-bound correlative matcher, Hess et al. 2016).
+  double loop_max_distance = 12.0;          ///< submaps whose origin is nearer to the node are tried
+  double loop_linear_window = 4.0;          ///< +- metres
+  double loop_angular_window_deg = 25.0;
+  double loop_angular_step_range = 10.0;    ///< angular step = resolution / this range
+  int loop_branch_depth = 6;
+  double loop_min_score = 0.60;             ///< mean hit probability of the verified match
+  int loop_every_n_nodes = 3;               ///< try closures for every n-th node
+  int loop_max_candidates = 3;              ///< nearest finished submaps tried per node
+
+  // Pose graph (seed 001 step 12), residuals in units of one standard deviation.
+  double local_translation_sigma = 0.02;    ///< metres, node-in-submap from local SLAM
+  double local_rotation_sigma = 0.005;      ///< radians
+  double odometry_translation_sigma = 0.1;  ///< metres per consecutive node pair
+  double odometry_rotation_sigma = 0.05;
+  double loop_translation_sigma = 0.03;
+  double loop_rotation_sigma = 0.008;
+  double loop_huber_scale = 1.0;            ///< in standard deviations
+  int optimize_every_n_nodes = 80;
+  int optimize_iterations = 10;
+  int final_optimize_iterations = 50;
+
+  // Final map (log-odds occupancy grid).
+  double map_resolution = 0.05;
+  double map_log_odds_hit = 0.85;
+  double map_log_odds_miss = -0.4;
+};
+
+}  // namespace classmate::slam

@@ -1,0 +1,100 @@
+#include "engine/slam/submap.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace classmate::slam {
+
+PrecomputationStack::PrecomputationStack(const ProbabilityGrid& grid, int depth) {
+  Level base;
+  base.width = grid.width();
+  base.height = grid.height();
+  base.cells.resize(static_cast<std::size_t>(base.width) * static_cast<std::size_t>(base.height));
+  for (int y = 0; y < base.height; ++y) {
+    for (int x = 0; x < base.width; ++x) {
+      base.cells[static_cast<std::size_t>(y) * static_cast<std::size_t>(base.width) + static_cast<std::size_t>(x)] =
+          static_cast<std::uint8_t>(std::lround(255.0f * grid.Probability({x, y})));
+    }
+  }
+  levels_.push_back(std::move(base));
+  for (int d = 1; d <= depth; ++d) {
+    // Level d covers 2^d cells: the maximum of four level d-1 windows.
+    const Level& prev = levels_.back();
+    const int half = 1 << (d - 1);
+    Level next;
+    next.offset = (1 << d) - 1;
+    next.width = grid.width() + next.offset;
+    next.height = grid.height() + next.offset;
+    next.cells.assign(static_cast<std::size_t>(next.width) * static_cast<std::size_t>(next.height), 0);
+    auto prev_at = [&prev](int x, int y) -> std::uint8_t {
+      const int u = x + prev.offset, v = y + prev.offset;
+      if (u < 0 || v < 0 || u >= prev.width || v >= prev.height) return 0;
+      return prev.cells[static_cast<std::size_t>(v) * static_cast<std::size_t>(prev.width) + static_cast<std::size_t>(u)];
+    };
+    for (int v = 0; v < next.height; ++v) {
+      const int y = v - next.offset;
+      for (int u = 0; u < next.width; ++u) {
+        const int x = u - next.offset;
+        next.cells[static_cast<std::size_t>(v) * static_cast<std::size_t>(next.width) + static_cast<std::size_t>(u)] =
+            std::max({prev_at(x, y), prev_at(x + half, y), prev_at(x, y + half), prev_at(x + half, y + half)});
+      }
+    }
+    levels_.push_back(std::move(next));
+  }
+}
+
+Submap::Submap(const Rigid2& local_from_submap, const std::vector<double>& resolutions, float hit_probability,
+               float miss_probability)
+    : local_from_submap_(local_from_submap), hit_probability_(hit_probability), miss_probability_(miss_probability) {
+  for (double r : resolutions) grids_.emplace_back(r);
+}
+
+void Submap::Insert(const RangeData& range_data) {
+  if (finished_) return;
+  ++num_insertions_;
+  const auto stamp = static_cast<std::uint32_t>(num_insertions_);
+  Eigen::Vector2d lo = range_data.origin, hi = range_data.origin;
+  for (const Eigen::Vector2d& p : range_data.returns) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  for (ProbabilityGrid& grid : grids_) {
+    grid.GrowToInclude(lo, hi);
+    // Hits first, so that a cell hit by one beam is not cleared by another.
+    for (const Eigen::Vector2d& p : range_data.returns) grid.Update(grid.CellOf(p), hit_probability_, stamp);
+    const double r = grid.resolution();
+    const Eigen::Vector2d o = (range_data.origin - grid.origin()) / r;
+    for (const Eigen::Vector2d& p : range_data.returns) {
+      // Walk the cells crossed by the beam (Amanatides-Woo traversal).
+      const Eigen::Vector2d e = (p - grid.origin()) / r;
+      const Eigen::Vector2d d = e - o;
+      Eigen::Array2i cell(static_cast<int>(std::floor(o.x())), static_cast<int>(std::floor(o.y())));
+      const Eigen::Array2i end(static_cast<int>(std::floor(e.x())), static_cast<int>(std::floor(e.y())));
+      const int sx = d.x() > 0 ? 1 : -1, sy = d.y() > 0 ? 1 : -1;
+      const double inf = std::numeric_limits<double>::infinity();
+      const double dtx = d.x() != 0 ? std::abs(1.0 / d.x()) : inf;
+      const double dty = d.y() != 0 ? std::abs(1.0 / d.y()) : inf;
+      double tx = d.x() != 0 ? (sx > 0 ? (cell.x() + 1 - o.x()) : (o.x() - cell.x())) * dtx : inf;
+      double ty = d.y() != 0 ? (sy > 0 ? (cell.y() + 1 - o.y()) : (o.y() - cell.y())) * dty : inf;
+      const int steps = std::abs(end.x() - cell.x()) + std::abs(end.y() - cell.y());
+      for (int k = 0; k < steps; ++k) {
+        grid.Update(cell, miss_probability_, stamp);
+        if (tx < ty) {
+          cell.x() += sx;
+          tx += dtx;
+        } else {
+          cell.y() += sy;
+          ty += dty;
+        }
+      }
+    }
+  }
+}
+
+void Submap::Finish(int bnb_depth) {
+  if (finished_) return;
+  finished_ = true;
+  grids_.erase(grids_.begin() + 1, grids_.end());
+  grids_.front().FreezeUpdates();
+  precomputation_ = std::make_unique<PrecomputationStack>(grids_.front(), bnb_depth);
+}
+
+}  // namespace classmate::slam
