@@ -1,0 +1,269 @@
+// classmate sim: runs the simulated classroom robot and writes a session
+// file (docs/sessions.md), or measures the simulator's speed (--bench).
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "engine/sim/route_driver.h"
+#include "engine/sim/session_writer.h"
+#include "engine/sim/simulator.h"
+#include "engine/world/world_loader.h"
+
+namespace classmate::cli {
+namespace {
+
+const char kUsage[] =
+    "usage: classmate sim --world W.yaml [options]\n"
+    "  --duration S         simulated seconds (default 60)\n"
+    "  --seed N             random seed (default 1); equal seeds give equal sessions\n"
+    "  --out FILE           write a session file (docs/sessions.md)\n"
+    "  --route P1,P2,...    drive to these named places in turn (default: random walk)\n"
+    "  --lidar NAME         rplidar_a1 (default) or vlp16_ring\n"
+    "  --lidar-rate HZ      scan rate (default: the profile's)\n"
+    "  --lidar-height M     mounting height (default 0.2)\n"
+    "  --resolution WxH     RGB-D resolution (default 320x240)\n"
+    "  --camera-rate HZ     RGB-D rate, 15..30 (default 15)\n"
+    "  --no-camera          LiDAR and odometry only\n"
+    "  --children N         exactly N children (extra ones walk at random)\n"
+    "  --wheel-errors L,R,B true/nominal - 1 of left radius, right radius, wheelbase\n"
+    "  --odometry-noise K   wheel travel noise per sqrt(metre) (default 0.01)\n"
+    "  --compression L      zlib level 0..9 for scans and frames (default 1)\n"
+    "  --bench              time the default profile (6 children, no file) and print JSON\n"
+    "  --bench-time S       simulated seconds for --bench (default 60)\n";
+
+class CountingSink : public sim::SensorSink {
+ public:
+  explicit CountingSink(sim::SensorSink* next) : next_(next) {}
+  void OnState(const sim::WorldState& s) override { if (next_) next_->OnState(s); }
+  void OnOdometry(const OdometryReading& o) override {
+    ++odometry;
+    if (next_) next_->OnOdometry(o);
+  }
+  void OnScan(const LaserScan& s, const sim::ScanTruth& t) override {
+    ++scans;
+    if (next_) next_->OnScan(s, t);
+  }
+  void OnRgbd(const RgbdFrame& f, const sim::FrameTruth& t) override {
+    ++frames;
+    if (next_) next_->OnRgbd(f, t);
+  }
+  std::uint64_t odometry = 0, scans = 0, frames = 0;
+
+ private:
+  sim::SensorSink* next_;
+};
+
+bool ParseNumber(const std::string& s, double* out) {
+  std::istringstream in(s);
+  in >> *out;
+  return in && in.peek() == std::char_traits<char>::eof();
+}
+
+std::vector<std::string> Split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(s);
+  while (std::getline(in, item, sep)) out.push_back(item);
+  return out;
+}
+
+struct Options {
+  std::string world, out, route, lidar = "rplidar_a1";
+  double duration = 60.0, lidar_rate = 0.0, lidar_height = 0.2, camera_rate = 15.0;
+  double odometry_noise = 0.01, bench_time = 60.0;
+  double wheel_errors[3] = {0.0, 0.0, 0.0};
+  int width = 320, height = 240, children = -1, compression = 1;
+  std::uint64_t seed = 1;
+  bool camera = true, bench = false;
+};
+
+// Returns 0 on success, else prints the problem and returns 2.
+int Parse(int argc, char** argv, Options* o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](std::string* v) {
+      if (i + 1 >= argc) return false;
+      *v = argv[++i];
+      return true;
+    };
+    auto number = [&](double* v) {
+      std::string s;
+      return value(&s) && ParseNumber(s, v);
+    };
+    double d = 0.0;
+    std::string s;
+    bool ok = true;
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return -1;
+    } else if (a == "--world") ok = value(&o->world);
+    else if (a == "--out") ok = value(&o->out);
+    else if (a == "--route") ok = value(&o->route);
+    else if (a == "--lidar") ok = value(&o->lidar);
+    else if (a == "--duration") ok = number(&o->duration) && o->duration > 0;
+    else if (a == "--bench-time") ok = number(&o->bench_time) && o->bench_time > 0;
+    else if (a == "--lidar-rate") ok = number(&o->lidar_rate) && o->lidar_rate > 0;
+    else if (a == "--lidar-height") ok = number(&o->lidar_height) && o->lidar_height > 0;
+    else if (a == "--camera-rate") ok = number(&o->camera_rate) && o->camera_rate > 0;
+    else if (a == "--odometry-noise") ok = number(&o->odometry_noise) && o->odometry_noise >= 0;
+    else if (a == "--seed") ok = number(&d) && d >= 0 && d < 9e15 && (o->seed = static_cast<std::uint64_t>(d), true);
+    else if (a == "--children") ok = number(&d) && d >= 0 && d <= 50 && (o->children = static_cast<int>(d), true);
+    else if (a == "--compression") ok = number(&d) && d >= 0 && d <= 9 && (o->compression = static_cast<int>(d), true);
+    else if (a == "--no-camera") o->camera = false;
+    else if (a == "--bench") o->bench = true;
+    else if (a == "--resolution") {
+      ok = value(&s);
+      const auto wh = Split(s, 'x');
+      double w = 0, h = 0;
+      ok = ok && wh.size() == 2 && ParseNumber(wh[0], &w) && ParseNumber(wh[1], &h) && w >= 8 &&
+           h >= 8 && w <= 4096 && h <= 4096;
+      o->width = static_cast<int>(w);
+      o->height = static_cast<int>(h);
+    } else if (a == "--wheel-errors") {
+      ok = value(&s);
+      const auto v = Split(s, ',');
+      ok = ok && v.size() == 3;
+      for (std::size_t k = 0; ok && k < 3; ++k) ok = ParseNumber(v[k], &o->wheel_errors[k]) && o->wheel_errors[k] > -0.5 && o->wheel_errors[k] < 0.5;
+    } else {
+      std::cerr << "classmate sim: unknown option '" << a << "'\n" << kUsage;
+      return 2;
+    }
+    if (!ok) {
+      std::cerr << "classmate sim: bad or missing value for " << a << "\n" << kUsage;
+      return 2;
+    }
+  }
+  if (o->world.empty()) {
+    std::cerr << "classmate sim: --world is required\n" << kUsage;
+    return 2;
+  }
+  if (!o->bench && o->out.empty()) {
+    std::cerr << "classmate sim: give --out FILE (or --bench)\n" << kUsage;
+    return 2;
+  }
+  return 0;
+}
+
+// Drives the robot with the route driver at 10 Hz; records commands if a writer is given.
+void Drive(sim::Simulator* simulator, sim::RouteDriver* driver, double duration,
+           sim::SensorSink* sink, sim::SessionWriter* writer) {
+  const double control_period = 0.1;
+  double t = 0.0;
+  while (t < duration - 1e-9) {
+    const sim::WorldState state = simulator->State();
+    std::vector<Eigen::Vector2d> kids;
+    for (const auto& a : state.agents) kids.push_back(a.map_from_agent.translation());
+    const sim::DriveCommand cmd = driver->Update(simulator->now(), state.map_from_base, kids);
+    simulator->SetVelocityCommand(cmd.linear, cmd.angular);
+    if (writer) writer->WriteCommand({simulator->now(), cmd.linear, cmd.angular});
+    t = std::min(duration, t + control_period);
+    simulator->AdvanceTo(t, sink);
+  }
+}
+
+}  // namespace
+
+int RunSim(int argc, char** argv) {
+  Options o;
+  const int parsed = Parse(argc, argv, &o);
+  if (parsed != 0) return parsed < 0 ? 0 : parsed;
+
+  world::World w;
+  try {
+    w = world::LoadWorldFile(o.world);
+  } catch (const world::WorldFormatError& e) {
+    std::cerr << "classmate sim: " << e.what() << "\n";
+    return 1;
+  }
+
+  sim::SimConfig config;
+  config.seed = o.seed;
+  if (!sim::LidarProfile::ByName(o.lidar, &config.lidar)) {
+    std::cerr << "classmate sim: unknown LiDAR profile '" << o.lidar << "' (rplidar_a1, vlp16_ring)\n";
+    return 2;
+  }
+  if (o.lidar_rate > 0) config.lidar.rate_hz = o.lidar_rate;
+  config.lidar_height = o.lidar_height;
+  config.camera = sim::CameraProfile::RealsenseD455(o.width, o.height, o.camera_rate);
+  config.camera_enabled = o.camera;
+  config.base.left_wheel_radius_error = o.wheel_errors[0];
+  config.base.right_wheel_radius_error = o.wheel_errors[1];
+  config.base.wheelbase_error = o.wheel_errors[2];
+  config.odometry.wheel_travel_noise = o.odometry_noise;
+  const double duration = o.bench ? o.bench_time : o.duration;
+  const int children = o.bench && o.children < 0 ? 6 : o.children;
+
+  try {
+    if (children >= 0) {
+      const sim::ClearanceMap clearance(w, 0.05, 0.04, config.base.body_height);
+      sim::SetChildCount(&w, clearance, children, o.seed);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    sim::Simulator simulator(w, config);
+    sim::RouteDriver driver(simulator.clearance(), config.base.footprint_radius, 0.45,
+                            sim::Random(o.seed).Fork(99));
+    if (!o.route.empty()) {
+      std::vector<Eigen::Vector2d> goals;
+      for (const std::string& name : Split(o.route, ',')) {
+        bool found = false;
+        for (const auto& p : w.places) {
+          if (p.name == name) {
+            goals.push_back(p.map_from_place.translation());
+            found = true;
+          }
+        }
+        if (!found) {
+          std::cerr << "classmate sim: " << o.world << ": no place named '" << name << "'\n";
+          return 2;
+        }
+      }
+      driver.SetRoute(goals);
+    }
+
+    if (o.bench) {
+      CountingSink counter(nullptr);
+      Drive(&simulator, &driver, duration, &counter, nullptr);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      char line[1024];
+      std::snprintf(line, sizeof(line),
+                    "{\"world\": \"%s\", \"sim_time_s\": %.1f, \"wall_time_s\": %.3f, "
+                    "\"lidar\": \"%s\", \"beams\": %d, \"lidar_rate_hz\": %.1f, "
+                    "\"rgbd\": \"%dx%d\", \"rgbd_rate_hz\": %.1f, \"children\": %zu, "
+                    "\"scans\": %llu, \"rgbd_frames\": %llu, \"scans_per_s\": %.1f, "
+                    "\"rgbd_frames_per_s\": %.1f, \"realtime_factor\": %.2f, \"goals_reached\": %d}",
+                    w.name.c_str(), duration, wall, config.lidar.name.c_str(), config.lidar.beams,
+                    config.lidar.rate_hz, config.camera.width, config.camera.height,
+                    config.camera_enabled ? config.camera.rate_hz : 0.0, w.children.size(),
+                    static_cast<unsigned long long>(counter.scans),
+                    static_cast<unsigned long long>(counter.frames), counter.scans / wall,
+                    counter.frames / wall, duration / wall, driver.goals_reached());
+      std::cout << line << std::endl;
+      return 0;
+    }
+
+    sim::SessionWriter writer(o.out, sim::SessionMetaJson(w, config), o.compression);
+    CountingSink counter(&writer);
+    Drive(&simulator, &driver, duration, &counter, &writer);
+    writer.Finish();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << o.out << ": " << duration << " s of " << w.name << ", " << counter.scans << " scans, "
+              << counter.frames << " RGB-D frames, " << counter.odometry << " odometry readings, "
+              << driver.goals_reached() << " goals reached, " << writer.bytes_written() << " bytes, "
+              << wall << " s wall\n";
+    return 0;
+  } catch (const sim::SessionError& e) {
+    std::cerr << "classmate sim: " << e.what() << "\n";
+    return 1;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "classmate sim: bad configuration: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace classmate::cli

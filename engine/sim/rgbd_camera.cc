@@ -1,0 +1,208 @@
+#include "engine/sim/rgbd_camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/sim/texture.h"
+
+namespace classmate::sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr float kNear = 0.02f;
+
+world::Rgb Scale(world::Rgb c, float k) {
+  auto ch = [k](std::uint8_t v) {
+    const float x = static_cast<float>(v) * k;
+    return static_cast<std::uint8_t>(x > 255.0f ? 255.0f : x);
+  };
+  return {ch(c.r), ch(c.g), ch(c.b)};
+}
+
+}  // namespace
+
+CameraProfile CameraProfile::RealsenseD455(int width, int height, double rate_hz) {
+  CameraProfile p;
+  p.width = width;
+  p.height = height;
+  p.rate_hz = rate_hz;
+  return p;
+}
+
+CameraIntrinsics CameraProfile::Intrinsics() const {
+  CameraIntrinsics k;
+  k.width = width;
+  k.height = height;
+  k.fx = 0.5 * width / std::tan(0.5 * hfov_deg * kDeg);
+  k.fy = 0.5 * height / std::tan(0.5 * vfov_deg * kDeg);
+  k.cx = 0.5 * (width - 1);
+  k.cy = 0.5 * (height - 1);
+  return k;
+}
+
+Eigen::Matrix3d CameraMount::Delta() const {
+  const Eigen::Matrix3d body =
+      (Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ()) *
+       Eigen::AngleAxisd(pitch_deg * kDeg, Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(roll_deg * kDeg, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
+  Eigen::Matrix3d body_from_optical;
+  body_from_optical << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  return body * body_from_optical;
+}
+
+Eigen::Isometry3d CameraMount::LidarFromCamera() const {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Delta();
+  t.translation() = epsilon;
+  return t;
+}
+
+RgbdCamera::RgbdCamera(const world::World& world, const CameraProfile& profile, const Random& rng)
+    : world_(world), profile_(profile), k_(profile.Intrinsics()), rng_(rng),
+      static_mesh_(BuildStaticMesh(world)) {
+  // Side planes x <= a z etc., through the outermost pixel edges.
+  const double right = (k_.width - 0.5 - k_.cx) / k_.fx, left = (-0.5 - k_.cx) / k_.fx;
+  const double bottom = (k_.height - 0.5 - k_.cy) / k_.fy, top = (-0.5 - k_.cy) / k_.fy;
+  auto plane = [](double nx, double ny, double nz) {
+    const Eigen::Vector3d n = Eigen::Vector3d(nx, ny, nz).normalized();
+    return Eigen::Vector4f(static_cast<float>(n.x()), static_cast<float>(n.y()),
+                           static_cast<float>(n.z()), 0.0f);
+  };
+  side_planes_[0] = plane(1, 0, -right);   // outside when > 0
+  side_planes_[1] = plane(-1, 0, left);
+  side_planes_[2] = plane(0, 1, -bottom);
+  side_planes_[3] = plane(0, -1, top);
+}
+
+void RgbdCamera::DrawMesh(const Mesh& mesh, std::int32_t surface_offset, const Eigen::Matrix3f& R,
+                          const Eigen::Vector3f& t) {
+  cam_vertices_.resize(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) cam_vertices_[i] = R * mesh.vertices[i] + t;
+  for (const MeshPart& part : mesh.parts) {
+    // Frustum culling of the part's bounding sphere.
+    const Eigen::Vector3f c = R * part.center + t;
+    if (c.z() < kNear - part.radius) continue;
+    bool outside = false;
+    for (const auto& pl : side_planes_) {
+      if (pl.head<3>().dot(c) > part.radius) {
+        outside = true;
+        break;
+      }
+    }
+    if (outside) continue;
+    for (std::uint32_t k = part.first_triangle; k < part.first_triangle + part.triangle_count; ++k) {
+      const Triangle& tri = mesh.triangles[k];
+      const Eigen::Vector3f& a = cam_vertices_[tri.a];
+      const Surface& f = mesh.surfaces[tri.surface];
+      // Back faces look away from the camera.
+      if ((R * f.normal).dot(a) >= 0.0f) continue;
+      const auto id = surface_offset + static_cast<std::int32_t>(tri.surface);
+      if (f.kind == Surface::Kind::kPoster) {
+        // Posters hang flush on walls: pull them 2 mm towards the camera so
+        // that they win the depth test against the coplanar wall face.
+        auto pull = [](const Eigen::Vector3f& p) { return p * (1.0f - 0.002f / p.norm()); };
+        raster_.Draw(pull(a), pull(cam_vertices_[tri.b]), pull(cam_vertices_[tri.c]), id);
+      } else {
+        raster_.Draw(a, cam_vertices_[tri.b], cam_vertices_[tri.c], id);
+      }
+    }
+  }
+}
+
+void RgbdCamera::Render(double stamp, const Eigen::Isometry3d& map_from_camera,
+                        const std::vector<ChildBody>& children, RgbdFrame* frame,
+                        FrameTruth* truth) {
+  // Rasterize the static world, then the children, into one z-buffer.
+  const Eigen::Isometry3d camera_from_map = map_from_camera.inverse();
+  const Eigen::Matrix3f R = camera_from_map.linear().cast<float>();
+  const Eigen::Vector3f t = camera_from_map.translation().cast<float>();
+  raster_.Reset(k_, kNear);
+  DrawMesh(static_mesh_, 0, R, t);
+  dynamic_mesh_.Clear();
+  for (const ChildBody& c : children) {
+    dynamic_mesh_.AddChild(c.center, c.radius, c.height, c.color, c.object_id, 16);
+  }
+  DrawMesh(dynamic_mesh_, static_cast<std::int32_t>(static_mesh_.surfaces.size()), R, t);
+
+  frame->stamp = stamp;
+  frame->intrinsics = k_;
+  frame->depth_scale = 1000.0;
+  truth->map_from_camera = map_from_camera;
+  Shade(map_from_camera, frame, truth);
+}
+
+void RgbdCamera::Shade(const Eigen::Isometry3d& map_from_camera, RgbdFrame* frame,
+                       FrameTruth* truth) {
+  const int W = k_.width, H = k_.height;
+  const auto n = static_cast<std::size_t>(W) * static_cast<std::size_t>(H);
+  frame->rgb.resize(3 * n);
+  frame->depth.resize(n);
+  truth->object_ids.resize(n);
+  truth->classes.resize(n);
+
+  const Eigen::Matrix3f Rmc = map_from_camera.linear().cast<float>();
+  const Eigen::Vector3f cam = map_from_camera.translation().cast<float>();
+  // Map-frame ray (z_cam = 1) of pixel (u, v) is r00 + u * du + v * dv.
+  const Eigen::Vector3f du = Rmc.col(0) / static_cast<float>(k_.fx);
+  const Eigen::Vector3f dv = Rmc.col(1) / static_cast<float>(k_.fy);
+  const Eigen::Vector3f r00 = Rmc.col(2) - static_cast<float>(k_.cx) * du - static_cast<float>(k_.cy) * dv;
+  const Eigen::Vector3f light = Eigen::Vector3f(0.35f, 0.25f, 0.9f).normalized();
+  const auto zmin = static_cast<float>(profile_.depth_min), zmax = static_cast<float>(profile_.depth_max);
+  const auto noise_k = static_cast<float>(profile_.depth_noise_coefficient);
+  const std::size_t n_static = static_mesh_.surfaces.size();
+  const auto& inv_z = raster_.inverse_depth();
+  const auto& surf = raster_.surfaces();
+
+  for (int v = 0; v < H; ++v) {
+    const Eigen::Vector3f row = r00 + static_cast<float>(v) * dv;
+    for (int u = 0; u < W; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(W) + static_cast<std::size_t>(u);
+      std::uint8_t* px = &frame->rgb[3 * i];
+      const std::int32_t s = surf[i];
+      if (s < 0) {  // above the walls: a pale ceiling
+        px[0] = 236; px[1] = 238; px[2] = 242;
+        frame->depth[i] = 0;
+        truth->object_ids[i] = FrameTruth::kNoObject;
+        truth->classes[i] = static_cast<std::uint8_t>(world::ObjectClass::kNone);
+        continue;
+      }
+      const auto su = static_cast<std::size_t>(s);
+      const Surface& f = su < n_static ? static_mesh_.surfaces[su] : dynamic_mesh_.surfaces[su - n_static];
+      const float z = 1.0f / inv_z[i];
+      const Eigen::Vector3f p = cam + z * (row + static_cast<float>(u) * du);
+
+      world::Rgb base = f.color;
+      switch (f.kind) {
+        case Surface::Kind::kFloor: base = FloorColor(f.color, p.x(), p.y()); break;
+        case Surface::Kind::kPoster:
+          base = PosterColor(f.texture_seed, (p - f.origin).dot(f.u_axis), (p - f.origin).dot(f.v_axis));
+          break;
+        case Surface::Kind::kChild:
+          if (f.z_split < -1e8f) base = {70, 50, 35};                 // hair
+          else if (p.z() > f.z_split) base = {235, 196, 160};         // face
+          else if (std::fmod(p.z(), 0.12f) < 0.04f) base = Scale(f.color, 0.6f);  // stripes
+          break;
+        case Surface::Kind::kPlain: break;
+      }
+      const float diffuse = std::max(0.0f, f.normal.dot(light));
+      base = Scale(base, 0.55f + 0.5f * diffuse);
+
+      std::uint16_t depth = 0;
+      if (f.material == world::Material::kGlass) {
+        base = {static_cast<std::uint8_t>((base.r + 2 * 190) / 3), static_cast<std::uint8_t>((base.g + 2 * 220) / 3),
+                static_cast<std::uint8_t>((base.b + 2 * 235) / 3)};
+      } else if (f.material == world::Material::kOpaque && z >= zmin && z <= zmax) {
+        const float noisy = z + noise_k * z * z * rng_.FastGaussian();
+        const float mm = noisy * 1000.0f + 0.5f;
+        depth = mm <= 0.0f ? 0 : mm >= 65535.0f ? 65535 : static_cast<std::uint16_t>(mm);
+      }
+      px[0] = base.r; px[1] = base.g; px[2] = base.b;
+      frame->depth[i] = depth;
+      truth->object_ids[i] = static_cast<std::uint16_t>(f.object_id);
+      truth->classes[i] = static_cast<std::uint8_t>(world_.objects[static_cast<std::size_t>(f.object_id)].cls);
+    }
+  }
+}
+
+}  // namespace classmate::sim

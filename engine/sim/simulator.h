@@ -1,0 +1,122 @@
+#pragma once
+// The simulated robot in its world: the base, the wheel odometry, the LiDAR,
+// the RGB-D camera and the children, stepped deterministically in simulated
+// time. Physics runs at a fixed rate; each sensor fires at its own rate and
+// samples the state at its exact stamp. Every reading comes with ground
+// truth, and a WorldState (robot and agents) is reported at every sensor
+// stamp before the readings of that stamp.
+//
+// Use in-process (classmate sim, tests) or from a daemon in real time:
+//   Simulator sim(world, config);
+//   sim.SetVelocityCommand(0.3, 0.0);     // any time
+//   sim.AdvanceTo(wall_clock_now, &sink); // sink receives the readings
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "engine/common/sensor_data.h"
+#include "engine/sim/children.h"
+#include "engine/sim/clearance_map.h"
+#include "engine/sim/diff_drive.h"
+#include "engine/sim/lidar.h"
+#include "engine/sim/odometry_model.h"
+#include "engine/sim/rgbd_camera.h"
+#include "engine/world/world.h"
+
+namespace classmate::sim {
+
+struct SimConfig {
+  std::uint64_t seed = 1;
+  double physics_rate_hz = 200.0;
+  DiffDriveParams base;
+  OdometryNoise odometry;
+  double odometry_rate_hz = 50.0;
+  LidarProfile lidar = LidarProfile::RplidarA1();
+  bool lidar_enabled = true;
+  Rigid2 base_from_laser;          ///< laser position on the base (plane)
+  double lidar_height = 0.2;       ///< m above the floor
+  CameraProfile camera = CameraProfile::RealsenseD455();
+  bool camera_enabled = true;
+  CameraMount camera_mount;        ///< lidar_from_camera (seed 001: delta, epsilon)
+};
+
+struct AgentTruth {
+  int object_id = 0;
+  Rigid2 map_from_agent;       ///< position and heading
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+  double radius = 0.2, height = 1.0;
+};
+
+/// Ground truth of the whole scene at one stamp.
+struct WorldState {
+  double stamp = 0.0;
+  Rigid2 map_from_base;
+  double linear_velocity = 0.0, angular_velocity = 0.0;
+  bool bumped = false;
+  std::vector<AgentTruth> agents;
+};
+
+/// Receives the simulator's output. Calls come in stamp order; for one stamp
+/// OnState comes first.
+class SensorSink {
+ public:
+  virtual ~SensorSink() = default;
+  virtual void OnState(const WorldState& state) { (void)state; }
+  virtual void OnOdometry(const OdometryReading& odom) { (void)odom; }
+  virtual void OnScan(const LaserScan& scan, const ScanTruth& truth) { (void)scan; (void)truth; }
+  virtual void OnRgbd(const RgbdFrame& frame, const FrameTruth& truth) { (void)frame; (void)truth; }
+};
+
+class Simulator {
+ public:
+  /// The world is copied. Throws std::invalid_argument on a bad configuration.
+  Simulator(const world::World& world, const SimConfig& config);
+  ~Simulator();
+
+  /// Velocity command (base_link, m/s and rad/s) issued now; it takes effect
+  /// after the base's command latency.
+  void SetVelocityCommand(double linear, double angular);
+  /// Runs physics and sensors up to time t (seconds since start).
+  void AdvanceTo(double t, SensorSink* sink);
+  void Advance(double dt, SensorSink* sink) { AdvanceTo(now() + dt, sink); }
+
+  double now() const { return static_cast<double>(now_ns_) * 1e-9; }
+  /// Ground truth at the current time.
+  WorldState State() const;
+  const world::World& world() const { return world_; }
+  const SimConfig& config() const { return config_; }
+  const ClearanceMap& clearance() const { return *clearance_; }
+  const DiffDrive& base() const { return *base_; }
+  const Children& children() const { return *children_; }
+  /// lidar_from_camera, as configured.
+  Eigen::Isometry3d LidarFromCamera() const { return config_.camera_mount.LidarFromCamera(); }
+
+ private:
+  void PhysicsStep();
+  WorldState StateAt(std::int64_t t_ns) const;
+  void EmitSensors(std::int64_t t_ns, SensorSink* sink);
+
+  world::World world_;
+  SimConfig config_;
+  std::unique_ptr<ClearanceMap> clearance_;
+  std::unique_ptr<DiffDrive> base_;
+  std::unique_ptr<WheelOdometry> odometry_;
+  std::unique_ptr<Children> children_;
+  std::unique_ptr<Lidar> lidar_;
+  std::unique_ptr<RgbdCamera> camera_;
+
+  std::int64_t now_ns_ = 0;        // time of the last emitted event / AdvanceTo
+  std::int64_t physics_ns_ = 0;    // time the physics state describes
+  std::int64_t physics_period_ns_;
+  std::int64_t odom_period_ns_, scan_period_ns_, frame_period_ns_;
+  std::int64_t next_odom_ns_ = 0, next_scan_ns_ = 0, next_frame_ns_ = 0;
+
+  // Scratch buffers reused between readings.
+  LaserScan scan_;
+  ScanTruth scan_truth_;
+  RgbdFrame frame_;
+  FrameTruth frame_truth_;
+};
+
+}  // namespace classmate::sim
