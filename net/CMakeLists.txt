@@ -4,6 +4,7 @@ find_package(Protobuf REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS system)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+find_package(CLI11 REQUIRED)
 
 option(CLASSMATE_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
@@ -33,6 +34,31 @@ classmate_library(classmate_net_core
 classmate_library(classmate_safety
   SOURCES safety.cc
   PUBLIC_DEPS classmate_common)
+
+classmate_library(classmate_net
+  SOURCES
+    convert.cc
+    recording.cc
+    limits.cc
+    lease.cc
+    connection.cc
+    server.cc
+    client.cc
+    replay_backend.cc
+  PUBLIC_DEPS classmate_net_core classmate_safety classmate_common Boost::system Threads::Threads
+  PRIVATE_DEPS opencv_core opencv_imgcodecs)
+target_include_directories(classmate_net SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# GCC 12 reports -Wnull-dereference inside Boost.Asio's inlined scheduler
+# (boost/asio/detail/impl/scheduler.ipp), not in our code.
+set(CLASSMATE_ASIO_WARNING_FIX -Wno-null-dereference)
+target_compile_options(classmate_net PRIVATE ${CLASSMATE_ASIO_WARNING_FIX})
+
+add_executable(classmate-robot robot_main.cc)
+classmate_target_defaults(classmate-robot)
+target_link_libraries(classmate-robot PRIVATE classmate_net CLI11::CLI11)
+target_compile_options(classmate-robot PRIVATE ${CLASSMATE_ASIO_WARNING_FIX})
+
+
 
 if(CLASSMATE_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -53,6 +53,7 @@ CommandVerdict SafetyLayer::OnCommand(double now, std::uint64_t seq, double line
     // Turning on the spot stays allowed: it is how the robot gets out.
     target_ = {0.0, w};
     command_expiry_ = now + std::min(ttl_s, config_.max_command_ttl);
+    refused_for_obstacle_until_ = command_expiry_;
     return CommandVerdict::kRejectedObstacle;
   }
   target_ = {v, w};
@@ -63,6 +64,8 @@ CommandVerdict SafetyLayer::OnCommand(double now, std::uint64_t seq, double line
 void SafetyLayer::OnHeartbeat(double now) { last_feed_ = std::max(last_feed_, now); }
 
 void SafetyLayer::OnControllerLost() {
+  have_seq_ = false;
+  last_seq_ = 0;
   target_ = {};
   command_expiry_ = -1e9;
   last_feed_ = -1e9;
@@ -153,6 +156,10 @@ Twist SafetyLayer::Update(double now, double dt) {
     protective_ = true;
     goal.linear = 0.0;
     target_.linear = 0.0;
+    cause = StopCause::kProtective;
+  }
+  if (!estop_ && now <= refused_for_obstacle_until_) {
+    protective_ = true;  // the console keeps asking to drive into the obstacle
     cause = StopCause::kProtective;
   }
   if (cause == StopCause::kNone && goal.linear == 0.0 && goal.angular == 0.0 &&

@@ -99,6 +99,7 @@ class SafetyLayer {
   Twist target_, output_;
   double last_feed_ = -1e9;
   double command_expiry_ = -1e9;
+  double refused_for_obstacle_until_ = -1e9;
   std::uint64_t last_seq_ = 0;
   bool have_seq_ = false;
   bool estop_ = false;

@@ -1,0 +1,15 @@
+#include "net/limits.h"
+
+#include <algorithm>
+
+namespace classmate::net {
+
+bool TokenBucket::Take(double now) {
+  if (last_ >= 0.0 && now > last_) tokens_ = std::min(burst_, tokens_ + (now - last_) * rate_);
+  last_ = std::max(last_, now);
+  if (tokens_ < 1.0) return false;
+  tokens_ -= 1.0;
+  return true;
+}
+
+}  // namespace classmate::net

@@ -1,0 +1,57 @@
+#include "net/replay_backend.h"
+
+#include <sstream>
+
+namespace classmate::net {
+
+ReplayBackend::ReplayBackend(const std::string& path, double speed, std::size_t burst_bytes)
+    : path_(path), reader_(path), speed_(speed), burst_bytes_(burst_bytes) {
+  if (reader_.error().empty()) Fetch();
+  finished_ = !next_;
+}
+
+std::string ReplayBackend::Describe() const {
+  std::ostringstream s;
+  s << "replay of " << path_ << " at " << (speed_ > 0 ? std::to_string(speed_) + "x" : "full speed");
+  return s.str();
+}
+
+void ReplayBackend::Fetch() { next_ = reader_.Next(); }
+
+void ReplayBackend::Advance(double dt, const Twist& /*wheels: a replay cannot move*/,
+                            std::vector<v1::RobotMessage>* out) {
+  if (finished_) return;
+  clock_ += dt * speed_;
+  std::size_t bytes = 0;
+  while (next_ && (speed_ <= 0.0 ? bytes < burst_bytes_ : next_->time_ns * 1e-9 <= clock_)) {
+    v1::RobotMessage m;
+    bytes += next_->payload.size();
+    if (!m.ParseFromString(next_->payload)) {
+      ++skipped_;
+    } else {
+      switch (m.msg_case()) {
+        case v1::RobotMessage::kOdometry:
+        case v1::RobotMessage::kScan:
+        case v1::RobotMessage::kRgbd:
+        case v1::RobotMessage::kEvent:
+          m.clear_seq();
+          m.clear_sent_unix_us();
+          out->push_back(std::move(m));
+          ++served_;
+          break;
+        case v1::RobotMessage::kStatus:
+          // The daemon reports its own status; keep what was measured.
+          state_.battery_fraction = m.status().battery_fraction();
+          state_.linear_velocity = m.status().measured_linear_velocity();
+          state_.angular_velocity = m.status().measured_angular_velocity();
+          break;
+        default:  // session-specific replies (acks, errors, lease) are not replayed
+          ++skipped_;
+      }
+    }
+    Fetch();
+  }
+  if (!next_) finished_ = true;
+}
+
+}  // namespace classmate::net

@@ -1,0 +1,595 @@
+#include "net/server.h"
+
+#include <boost/asio/post.hpp>
+
+#include <cmath>
+#include <ctime>
+#include <iostream>
+#include <utility>
+#include <vector>
+
+#include "net/connection.h"
+#include "net/handshake.h"
+
+namespace classmate::net {
+
+namespace asio = boost::asio;
+using asio::ip::tcp;
+using boost::system::error_code;
+
+namespace {
+
+std::uint64_t UnixMicros() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
+}
+
+void DefaultLog(const std::string& line) {
+  const std::time_t t = std::time(nullptr);
+  char stamp[32];
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  std::strftime(stamp, sizeof(stamp), "%Y-%m-%dT%H:%M:%SZ", &tm);
+  std::cerr << stamp << " classmate-robot: " << line << std::endl;
+}
+
+v1::SensorConfig DefaultSensorConfig() {
+  v1::SensorConfig c;
+  c.set_odometry(true);
+  c.set_scans(true);
+  c.set_rgbd(true);
+  return c;
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------ session
+
+class RobotServer::Session : public std::enable_shared_from_this<Session> {
+ public:
+  Session(RobotServer& server, tcp::socket socket, std::uint32_t id)
+      : server_(server),
+        conn_(std::make_shared<Connection>(
+            std::move(socket),
+            Connection::Limits{server.config_.limits.max_handshake_frame,
+                               server.config_.limits.soft_pending_bytes,
+                               server.config_.limits.hard_pending_bytes})),
+        handshake_(server.config_.pairing_key, server.config_.robot_name, id),
+        handshake_timer_(server.io_),
+        bucket_(server.config_.limits.max_messages_per_second, server.config_.limits.message_burst),
+        id_(id),
+        sensors_(DefaultSensorConfig()) {
+    handshake_.max_console_frame = static_cast<std::uint32_t>(server.config_.limits.max_console_frame);
+    handshake_.max_messages_per_second =
+        static_cast<std::uint32_t>(server.config_.limits.max_messages_per_second);
+  }
+
+  void Start() {
+    auto self = shared_from_this();
+    conn_->Start({[self](std::string&& payload) { self->OnPayload(std::move(payload)); },
+                  [self](const std::string& reason) {
+                    self->handshake_timer_.cancel();
+                    self->NotifyClosed(reason);
+                  },
+                  [self](std::size_t length) {
+                    self->server_.counters_.rejected_connections++;
+                    const std::string why = "frame of " + std::to_string(length) + " bytes above the limit";
+                    if (self->authenticated_) {
+                      self->SendError(v1::FRAME_TOO_LARGE, why, true);
+                    } else {
+                      self->FailHandshake(v1::FRAME_TOO_LARGE, why);
+                    }
+                  }});
+    handshake_timer_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(server_.config_.limits.handshake_timeout)));
+    handshake_timer_.async_wait([self](const error_code& ec) {
+      if (ec || self->authenticated_ || !self->conn_->open()) return;
+      self->server_.counters_.rejected_connections++;
+      self->FailHandshake(v1::HANDSHAKE_TIMEOUT, "handshake not completed in time");
+    });
+  }
+
+  /// Refuses a connection before the handshake (limits): error, then close.
+  void Reject(v1::ErrorCode code, const std::string& message) {
+    auto self = shared_from_this();
+    conn_->Start({[](std::string&&) {},
+                  [self](const std::string& reason) { self->NotifyClosed(reason); },
+                  nullptr});
+    FailHandshake(code, message);
+  }
+
+  /// Tells the server, later: a close may happen while the server iterates its sessions.
+  void NotifyClosed(const std::string& reason) {
+    std::weak_ptr<int> alive = server_.alive_;
+    asio::post(server_.io_, [self = shared_from_this(), alive, reason] {
+      if (alive.lock()) self->server_.OnSessionClosed(self.get(), reason);
+    });
+  }
+
+  void FailHandshake(v1::ErrorCode code, const std::string& message) {
+    server_.Log("closing " + conn_->peer() + " during handshake: " + message);
+    conn_->SendPlain(HandshakeErrorPayload(code, message));
+    conn_->CloseAfterFlush(message);
+  }
+
+  /// Sends an error; `fatal` closes after it went out.
+  void SendError(v1::ErrorCode code, const std::string& message, bool fatal, std::uint64_t ref_seq = 0) {
+    v1::RobotMessage m;
+    auto* e = m.mutable_error();
+    e->set_code(code);
+    e->set_message(message);
+    e->set_fatal(fatal);
+    e->set_ref_seq(ref_seq);
+    Send(m, false);
+    if (fatal) {
+      server_.Log("closing session " + std::to_string(id_) + " ('" + name_ + "'): " + message);
+      conn_->CloseAfterFlush(message);
+    }
+  }
+
+  /// Stamps and sends; seq counts dropped messages too, so the console sees gaps.
+  bool Send(v1::RobotMessage& m, bool droppable) {
+    m.set_seq(++seq_);
+    m.set_sent_unix_us(UnixMicros());
+    std::string bytes;
+    m.SerializeToString(&bytes);
+    const bool sent = conn_->Send(bytes, droppable);
+    if (!sent && droppable && conn_->open()) server_.counters_.dropped_messages++;
+    return sent;
+  }
+
+  /// Sends a sensor message if this console subscribed to it (and the rate allows).
+  void SendSensor(v1::RobotMessage& m, double now) {
+    switch (m.msg_case()) {
+      case v1::RobotMessage::kOdometry:
+        if (sensors_.odometry()) Send(m, false);
+        return;
+      case v1::RobotMessage::kScan:
+        if (!sensors_.scans() || !RateAllows(sensors_.max_scan_rate_hz(), now, &last_scan_)) return;
+        Send(m, true);
+        return;
+      case v1::RobotMessage::kRgbd:
+        if (!sensors_.rgbd() || !RateAllows(sensors_.max_rgbd_rate_hz(), now, &last_rgbd_)) return;
+        Send(m, true);
+        return;
+      default:
+        Send(m, false);
+    }
+  }
+
+  static bool RateAllows(float max_hz, double now, double* last) {
+    if (max_hz > 0.0f && now - *last < 0.95 / max_hz) return false;
+    *last = now;
+    return true;
+  }
+
+  void OnPayload(std::string&& payload) {
+    if (!authenticated_) {
+      const HandshakeStep step = handshake_.OnFrame(payload);
+      for (const auto& reply : step.replies) conn_->SendPlain(reply);
+      if (step.state == HandshakeStep::State::kFailed) {
+        if (step.error_code == v1::AUTH_FAILED) {
+          server_.counters_.auth_failures++;
+        } else {
+          server_.counters_.rejected_connections++;
+        }
+        server_.Log("handshake with " + conn_->peer() + " failed: " + step.error);
+        conn_->CloseAfterFlush(step.error);
+      } else if (step.state == HandshakeStep::State::kDone) {
+        authenticated_ = true;
+        name_ = handshake_.client_name();
+        handshake_timer_.cancel();
+        const SessionKeys& keys = handshake_.keys();
+        conn_->EnableSealing(keys.server_to_client, RecordCipher::kServerToClient, keys.client_to_server,
+                             RecordCipher::kClientToServer, server_.config_.limits.max_console_frame);
+        server_.OnAuthenticated(shared_from_this());
+      }
+      return;
+    }
+    if (!bucket_.Take(server_.Now())) {
+      server_.counters_.rejected_connections++;
+      SendError(v1::RATE_LIMITED, "more than " + std::to_string(server_.config_.limits.max_messages_per_second) +
+                                      " messages per second", true);
+      return;
+    }
+    v1::ConsoleMessage message;
+    if (!message.ParseFromString(payload) || message.msg_case() == v1::ConsoleMessage::MSG_NOT_SET) {
+      server_.counters_.rejected_connections++;
+      SendError(v1::PROTOCOL_VIOLATION, "unparsable or empty ConsoleMessage", true);
+      return;
+    }
+    server_.OnConsoleMessage(*this, message);
+  }
+
+  RobotServer& server_;
+  std::shared_ptr<Connection> conn_;
+  ServerHandshake handshake_;
+  asio::steady_timer handshake_timer_;
+  TokenBucket bucket_;
+  std::uint32_t id_;
+  bool authenticated_ = false;
+  std::string name_;
+  v1::SensorConfig sensors_;
+  double last_scan_ = -1e9, last_rgbd_ = -1e9;
+  std::uint64_t seq_ = 0;
+};
+
+// ------------------------------------------------------------------ server
+
+RobotServer::RobotServer(asio::io_context& io, ServerConfig config, RobotBackend& backend)
+    : io_(io),
+      config_(std::move(config)),
+      backend_(backend),
+      acceptor_(io),
+      tick_timer_(io),
+      safety_(config_.safety) {
+  if (!config_.log) config_.log = DefaultLog;
+}
+
+RobotServer::~RobotServer() = default;
+
+double RobotServer::Now() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void RobotServer::Log(const std::string& line) const { config_.log(line); }
+
+void RobotServer::Start() {
+  start_ = std::chrono::steady_clock::now();
+  const tcp::endpoint endpoint(asio::ip::make_address(config_.bind_address), config_.port);
+  acceptor_.open(endpoint.protocol());
+  acceptor_.set_option(tcp::acceptor::reuse_address(true));
+  acceptor_.bind(endpoint);
+  acceptor_.listen();
+  port_ = acceptor_.local_endpoint().port();
+  running_ = true;
+  Log("serving " + backend_.Describe() + " on " + config_.bind_address + ":" + std::to_string(port_));
+  Accept();
+  last_tick_ = Now();
+  tick_timer_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(config_.control_period)));
+  tick_timer_.async_wait([this](const error_code& ec) {
+    if (!ec) Tick();
+  });
+  UpdateSnapshot();
+}
+
+void RobotServer::Stop() {
+  if (!running_) return;
+  running_ = false;
+  error_code ec;
+  acceptor_.close(ec);
+  tick_timer_.cancel();
+  auto connections = connections_;
+  for (auto& [ptr, session] : connections) session->conn_->Close("robot shutting down");
+  connections_.clear();
+  UpdateSnapshot();
+}
+
+void RobotServer::Accept() {
+  acceptor_.async_accept([this](const error_code& ec, tcp::socket socket) {
+    if (!running_) return;
+    if (ec) {
+      if (ec != asio::error::operation_aborted) {
+        Log("accept failed: " + ec.message());
+        Accept();
+      }
+      return;
+    }
+    const std::uint32_t id = next_session_id_++;
+    auto session = std::make_shared<Session>(*this, std::move(socket), id);
+    // Too many connections still in the handshake: the oldest goes, so that
+    // half-open connections cannot lock a console out.
+    int unauthenticated = 0;
+    Session* oldest = nullptr;
+    for (const auto& [ptr, s] : connections_) {
+      if (s->authenticated_ || !s->conn_->open()) continue;
+      ++unauthenticated;
+      if (!oldest || s->id_ < oldest->id_) oldest = s.get();
+    }
+    if (oldest && unauthenticated >= config_.limits.max_unauthenticated) {
+      counters_.rejected_connections++;
+      oldest->FailHandshake(v1::OVERLOADED, "too many connections in the handshake");
+    }
+    int open = 0;
+    for (const auto& [ptr, s] : connections_) open += s->conn_->open() ? 1 : 0;
+    connections_[session.get()] = session;
+    if (open >= config_.limits.max_connections) {
+      counters_.rejected_connections++;
+      session->Reject(v1::OVERLOADED, "too many connections");
+    } else {
+      session->Start();
+    }
+    Accept();
+  });
+}
+
+void RobotServer::OnAuthenticated(const std::shared_ptr<Session>& session) {
+  Log("session " + std::to_string(session->id_) + " authenticated: '" + session->name_ + "' from " +
+      session->conn_->peer());
+  v1::RobotMessage lease;
+  lease.mutable_lease()->set_held(lease_.held());
+  lease.mutable_lease()->set_holder_name(lease_.holder_name());
+  session->Send(lease, false);
+  UpdateSnapshot();
+}
+
+void RobotServer::OnSessionClosed(Session* session, const std::string& reason) {
+  auto it = connections_.find(session);
+  if (it == connections_.end()) return;
+  auto keep = it->second;
+  connections_.erase(it);
+  if (session->authenticated_) {
+    Log("session " + std::to_string(session->id_) + " ('" + session->name_ + "') closed: " + reason);
+  }
+  if (lease_.Release(session->id_)) {
+    // A lost link stops the robot: the controller is gone, so is its command.
+    safety_.OnControllerLost();
+    Log("control lease released: its console disconnected; stopping");
+    SendEvent(v1::Event::WARNING, "controller_lost", "the console holding the lease disconnected: " + reason);
+    BroadcastLease();
+  }
+  UpdateSnapshot();
+}
+
+void RobotServer::OnConsoleMessage(Session& session, const v1::ConsoleMessage& message) {
+  const double now = Now();
+  switch (message.msg_case()) {
+    case v1::ConsoleMessage::kVelocity:
+      OnVelocity(session, message.velocity());
+      break;
+    case v1::ConsoleMessage::kHeartbeat: {
+      if (lease_.HeldBy(session.id_)) {
+        safety_.OnHeartbeat(now);
+        last_controller_input_ = now;
+      }
+      v1::RobotMessage ack;
+      ack.mutable_heartbeat_ack()->set_seq(message.heartbeat().seq());
+      ack.mutable_heartbeat_ack()->set_console_time_us(message.heartbeat().console_time_us());
+      ack.mutable_heartbeat_ack()->set_robot_stamp(now);
+      session.Send(ack, false);
+      break;
+    }
+    case v1::ConsoleMessage::kEstop: {
+      const std::string reason = "e-stop by '" + session.name_ + "'" +
+                                 (message.estop().reason().empty() ? "" : ": " + message.estop().reason().substr(0, 200));
+      const bool was = safety_.estop_latched();
+      safety_.EngageEstop(reason);
+      safety_.Update(now, 0.0);
+      Log(reason);
+      if (!was) SendEvent(v1::Event::CRITICAL, "estop", reason);
+      SendStatus();
+      break;
+    }
+    case v1::ConsoleMessage::kReleaseEstop:
+      if (!lease_.HeldBy(session.id_)) {
+        RefuseCommand(session, v1::NOT_LEASE_HOLDER, "only the lease holder may release the e-stop", 0);
+      } else if (safety_.estop_latched()) {
+        safety_.ReleaseEstop();
+        Log("e-stop released by '" + session.name_ + "'");
+        SendEvent(v1::Event::INFO, "estop_released", "e-stop released by '" + session.name_ + "'");
+        SendStatus();
+      }
+      break;
+    case v1::ConsoleMessage::kSensorConfig:
+      session.sensors_ = message.sensor_config();
+      break;
+    case v1::ConsoleMessage::kLease:
+      if (message.lease().acquire()) {
+        const bool had = lease_.HeldBy(session.id_);
+        if (lease_.Acquire(session.id_, session.name_)) {
+          if (!had) {
+            safety_.OnControllerLost();  // a new controller starts from standstill and seq 1
+            Log("control lease granted to '" + session.name_ + "' (session " + std::to_string(session.id_) + ")");
+            BroadcastLease();
+          }
+        } else {
+          RefuseCommand(session, v1::LEASE_HELD, "the control lease is held by '" + lease_.holder_name() + "'", 0);
+          v1::RobotMessage m;
+          m.mutable_lease()->set_held(true);
+          m.mutable_lease()->set_holder_name(lease_.holder_name());
+          session.Send(m, false);
+        }
+      } else if (lease_.Release(session.id_)) {
+        safety_.OnControllerLost();
+        Log("control lease released by '" + session.name_ + "'");
+        BroadcastLease();
+      }
+      break;
+    case v1::ConsoleMessage::MSG_NOT_SET:
+      break;
+  }
+  UpdateSnapshot();
+}
+
+void RobotServer::OnVelocity(Session& session, const v1::VelocityCommand& command) {
+  const std::uint64_t seq = command.seq();
+  if (!lease_.HeldBy(session.id_)) {
+    RefuseCommand(session, v1::NOT_LEASE_HOLDER, "this console does not hold the control lease", seq);
+    return;
+  }
+  if (!backend_.CanMove()) {
+    RefuseCommand(session, v1::NOT_SUPPORTED, "this robot serves a recording and cannot move", seq);
+    return;
+  }
+  const double now = Now();
+  const double max_ttl = config_.safety.max_command_ttl;
+  const double ttl = command.ttl_ms() == 0 ? max_ttl : std::min(max_ttl, command.ttl_ms() / 1000.0);
+  const CommandVerdict verdict = safety_.OnCommand(now, seq, command.linear(), command.angular(), ttl);
+  switch (verdict) {
+    case CommandVerdict::kAccepted:
+    case CommandVerdict::kClamped:
+      counters_.accepted_commands++;
+      last_controller_input_ = now;
+      return;
+    case CommandVerdict::kRejectedStale:
+      RefuseCommand(session, v1::COMMAND_STALE, ToString(verdict), seq);
+      return;
+    case CommandVerdict::kRejectedInvalid:
+      RefuseCommand(session, v1::COMMAND_INVALID, ToString(verdict), seq);
+      return;
+    case CommandVerdict::kRejectedEstop:
+      RefuseCommand(session, v1::ESTOP_LATCHED, ToString(verdict), seq);
+      return;
+    case CommandVerdict::kRejectedObstacle:
+      last_controller_input_ = now;
+      RefuseCommand(session, v1::PROTECTIVE_STOP, ToString(verdict), seq);
+      return;
+  }
+}
+
+void RobotServer::RefuseCommand(Session& session, v1::ErrorCode code, const std::string& why,
+                                std::uint64_t seq) {
+  counters_.refused_commands++;
+  Log("refused command" + (seq ? " seq=" + std::to_string(seq) : std::string()) + " from '" + session.name_ +
+      "' (session " + std::to_string(session.id_) + ", " + session.conn_->peer() + "): " + why);
+  session.SendError(code, why, false, seq);
+}
+
+void RobotServer::Broadcast(v1::RobotMessage& message) {
+  const double now = Now();
+  for (auto& [ptr, session] : connections_) {
+    if (session->authenticated_ && session->conn_->open()) session->SendSensor(message, now);
+  }
+}
+
+void RobotServer::SendEvent(v1::Event::Severity severity, const std::string& code, const std::string& text) {
+  v1::RobotMessage m;
+  auto* e = m.mutable_event();
+  e->set_stamp(Now());
+  e->set_severity(severity);
+  e->set_code(code);
+  e->set_text(text);
+  for (auto& [ptr, session] : connections_) {
+    if (session->authenticated_ && session->conn_->open()) session->Send(m, false);
+  }
+}
+
+void RobotServer::BroadcastLease() {
+  for (auto& [ptr, session] : connections_) {
+    if (!session->authenticated_ || !session->conn_->open()) continue;
+    v1::RobotMessage m;
+    m.mutable_lease()->set_held_by_you(lease_.HeldBy(session->id_));
+    m.mutable_lease()->set_held(lease_.held());
+    m.mutable_lease()->set_holder_name(lease_.holder_name());
+    session->Send(m, false);
+  }
+}
+
+void RobotServer::SendStatus() {
+  const BackendState state = backend_.State();
+  v1::RobotMessage m;
+  auto* s = m.mutable_status();
+  s->set_stamp(Now());
+  s->set_battery_fraction(state.battery_fraction);
+  s->set_estop_latched(safety_.estop_latched());
+  s->set_estop_reason(safety_.estop_reason());
+  s->set_measured_linear_velocity(state.linear_velocity);
+  s->set_measured_angular_velocity(state.angular_velocity);
+  s->set_lease_held(lease_.held());
+  s->set_last_command_seq(safety_.last_seq());
+  const Twist& out = safety_.output();
+  if (safety_.estop_latched()) {
+    s->set_mode(v1::MODE_ESTOP);
+  } else if (!backend_.CanMove()) {
+    s->set_mode(v1::MODE_REPLAY);
+  } else if (safety_.protective_stop()) {
+    s->set_mode(v1::MODE_PROTECTIVE_STOP);
+  } else if (out.linear != 0.0 || out.angular != 0.0) {
+    s->set_mode(v1::MODE_DRIVING);
+  } else {
+    s->set_mode(v1::MODE_IDLE);
+  }
+  for (auto& [ptr, session] : connections_) {
+    if (!session->authenticated_ || !session->conn_->open()) continue;
+    s->set_lease_held_by_you(lease_.HeldBy(session->id_));
+    session->Send(m, false);
+  }
+}
+
+void RobotServer::Tick() {
+  if (!running_) return;
+  const double now = Now();
+  const double dt = std::min(std::max(now - last_tick_, 0.0), 0.1);
+  last_tick_ = now;
+
+  // Safety layer first: it decides what the wheels get this cycle.
+  const Twist wheels = safety_.Update(now, dt);
+  if (wheels.linear == 0.0 && wheels.angular == 0.0) {
+    if (stopped_since_ < 0.0) stopped_since_ = now;
+  } else {
+    stopped_since_ = -1.0;
+  }
+  const StopCause cause = safety_.stop_cause();
+  if (cause != last_cause_) {
+    if (cause == StopCause::kWatchdog) {
+      Log("watchdog: no valid command or heartbeat in time; stopping");
+      SendEvent(v1::Event::WARNING, "watchdog_stop", "no valid command or heartbeat in time; stopping");
+    } else if (cause == StopCause::kProtective) {
+      Log("protective stop: obstacle inside the stopping distance");
+      SendEvent(v1::Event::WARNING, "protective_stop", "obstacle inside the stopping distance");
+    }
+    last_cause_ = cause;
+  }
+
+  // Then the robot: drive, collect sensors, stream them.
+  if (!backend_started_ && (!config_.hold_backend_until_client || !connections_.empty())) {
+    for (const auto& [ptr, s] : connections_) backend_started_ |= s->authenticated_;
+    backend_started_ |= !config_.hold_backend_until_client;
+  }
+  if (backend_started_) {
+    std::vector<v1::RobotMessage> out;
+    backend_.Advance(dt, wheels, &out);
+    for (auto& m : out) {
+      if (m.has_scan()) {
+        if (auto scan = FromProto(m.scan())) safety_.OnScan(now, *scan, FromProto(m.scan().base_from_laser()));
+      }
+      Broadcast(m);
+    }
+    if (backend_.Finished() && !counters_.backend_finished) {
+      counters_.backend_finished = true;
+      Log("backend finished: " + backend_.Describe());
+      SendEvent(v1::Event::INFO, "replay_finished", "the recording has been served completely");
+    }
+  }
+  if (now >= next_status_) {
+    SendStatus();
+    next_status_ = now + config_.status_period;
+  }
+  UpdateSnapshot();
+
+  // Drift-free schedule; if the loop fell behind, run again at once.
+  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(config_.control_period));
+  auto next = tick_timer_.expiry() + period;
+  if (next < std::chrono::steady_clock::now()) next = std::chrono::steady_clock::now();
+  tick_timer_.expires_at(next);
+  tick_timer_.async_wait([this](const error_code& ec) {
+    if (!ec) Tick();
+  });
+}
+
+void RobotServer::UpdateSnapshot() {
+  ServerSnapshot s = counters_;
+  s.now = Now();
+  s.wheels = safety_.output();
+  s.estop_latched = safety_.estop_latched();
+  s.protective_stop = safety_.protective_stop();
+  s.lease_held = lease_.held();
+  s.lease_holder = lease_.holder_name();
+  s.connections = static_cast<int>(connections_.size());
+  s.sessions = 0;
+  for (const auto& [ptr, session] : connections_) s.sessions += session->authenticated_ ? 1 : 0;
+  s.last_controller_input = last_controller_input_;
+  s.stopped_since = stopped_since_;
+  std::lock_guard<std::mutex> lock(snapshot_mutex_);
+  snapshot_ = s;
+}
+
+ServerSnapshot RobotServer::Snapshot() const {
+  std::lock_guard<std::mutex> lock(snapshot_mutex_);
+  return snapshot_;
+}
+
+}  // namespace classmate::net

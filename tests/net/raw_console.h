@@ -1,0 +1,58 @@
+#pragma once
+// A hand-driven console over a plain POSIX socket, for tests that need to do
+// what RobotClient never does: stop mid-frame, send garbage, flood, go silent
+// without closing. Every wait has a timeout.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "net/crypto.h"
+#include "net/frame.h"
+#include "net/proto/classmate.pb.h"
+
+namespace classmate::net::testing {
+
+class RawConsole {
+ public:
+  explicit RawConsole(std::uint16_t port);  ///< connects to 127.0.0.1:port
+  ~RawConsole();
+  bool connected() const { return fd_ >= 0; }
+
+  bool SendBytes(std::string_view bytes);
+  /// Full handshake; true on AuthOk. On failure, *error gets the robot's reason.
+  bool Handshake(const std::string& key, const std::string& name = "raw console", std::string* error = nullptr,
+                 std::uint32_t min_version = 1, std::uint32_t max_version = 1);
+  /// Sends a sealed ConsoleMessage (after Handshake()).
+  bool Send(const v1::ConsoleMessage& message);
+  /// Next frame payload (opened after Handshake()), or nullopt on timeout/close.
+  std::optional<std::string> ReceivePayload(double timeout_s);
+  std::optional<v1::RobotMessage> Receive(double timeout_s);
+  /// Receives until a message matching `pred` arrives.
+  template <typename Pred>
+  std::optional<v1::RobotMessage> ReceiveUntil(double timeout_s, Pred pred);
+  /// True once the robot closed the connection (within timeout_s).
+  bool WaitClosed(double timeout_s);
+  void Close();
+
+ private:
+  int fd_ = -1;
+  FrameDecoder decoder_{16 * 1024 * 1024};
+  std::optional<RecordCipher> tx_, rx_;
+  bool peer_closed_ = false;
+};
+
+template <typename Pred>
+std::optional<v1::RobotMessage> RawConsole::ReceiveUntil(double timeout_s, Pred pred) {
+  const double step = 0.05;
+  for (double waited = 0.0; waited < timeout_s; waited += step) {
+    while (auto m = Receive(step)) {
+      if (pred(*m)) return m;
+    }
+    if (peer_closed_) return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+}  // namespace classmate::net::testing
