@@ -53,12 +53,22 @@ target_include_directories(classmate_net SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 set(CLASSMATE_ASIO_WARNING_FIX -Wno-null-dereference)
 target_compile_options(classmate_net PRIVATE ${CLASSMATE_ASIO_WARNING_FIX})
 
+# The simulator as a backend of the daemon (kept apart: classmate_net does not need the simulator).
+classmate_library(classmate_net_sim
+  SOURCES sim_backend.cc
+  PUBLIC_DEPS classmate_net classmate_sim)
+
 add_executable(classmate-robot robot_main.cc)
 classmate_target_defaults(classmate-robot)
-target_link_libraries(classmate-robot PRIVATE classmate_net CLI11::CLI11)
+target_link_libraries(classmate-robot PRIVATE classmate_net classmate_net_sim classmate_world CLI11::CLI11)
 target_compile_options(classmate-robot PRIVATE ${CLASSMATE_ASIO_WARNING_FIX})
 
 
+
+add_executable(classmate_link_bench bench/link_bench.cc)
+classmate_target_defaults(classmate_link_bench)
+target_link_libraries(classmate_link_bench PRIVATE classmate_net CLI11::CLI11)
+target_compile_options(classmate_link_bench PRIVATE ${CLASSMATE_ASIO_WARNING_FIX})
 
 if(CLASSMATE_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

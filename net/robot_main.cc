@@ -12,17 +12,24 @@
 #include "net/handshake.h"
 #include "net/replay_backend.h"
 #include "net/server.h"
+#include "net/sim_backend.h"
+#include "engine/world/world_loader.h"
+
+#include <google/protobuf/stubs/logging.h>
 
 namespace {
 
-std::unique_ptr<classmate::net::RobotBackend> MakeWorldBackend(const std::string& world, std::uint64_t seed,
+std::unique_ptr<classmate::net::RobotBackend> MakeWorldBackend(const std::string& path, std::uint64_t seed,
                                                                std::string* error) {
-  (void)world;
-  (void)seed;
-  *error =
-      "--world needs the simulator (engine/sim/simulator.h), which this build does not include yet; "
-      "serve a recording with --replay FILE instead";
-  return nullptr;
+  try {
+    const classmate::world::World world = classmate::world::LoadWorldFile(path);
+    classmate::sim::SimConfig config;
+    config.seed = seed;
+    return std::make_unique<classmate::net::SimBackend>(world, config);
+  } catch (const std::exception& e) {  // WorldFormatError, or a bad simulator configuration
+    *error = e.what();
+    return nullptr;
+  }
 }
 
 }  // namespace
@@ -32,7 +39,7 @@ int main(int argc, char** argv) {
   CLI::App app{"classmate-robot: a Classmate robot over the network (docs/protocol.md)"};
   std::string world, replay, key, bind = "0.0.0.0", name = "classmate-robot";
   int port = 7447;
-  std::uint64_t seed = 0;
+  std::uint64_t seed = 1;
   double replay_speed = 1.0;
   auto* world_opt = app.add_option("--world", world, "world file to simulate (resources/worlds/*.yaml)");
   auto* replay_opt = app.add_option("--replay", replay, "serve this recording instead of a simulated robot");
@@ -46,24 +53,15 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "simulator random seed");
   app.add_option("--name", name, "robot name shown to consoles");
   CLI11_PARSE(app, argc, argv);
+  // Malformed input from the network is handled (and logged once per
+  // connection) by the daemon; protobuf's own parse complaints would let any
+  // peer write to our log at line rate.
+  google::protobuf::SetLogHandler(nullptr);
 
   if (world.empty() && replay.empty()) {
     std::cerr << "classmate-robot: give --world WORLD or --replay FILE\n";
     return 2;
   }
-  if (key.empty()) {
-    if (const char* env = std::getenv("CLASSMATE_PAIRING_KEY")) key = env;
-  }
-  if (key.empty()) {
-    key = ToHex(RandomBytes(16));
-    std::cout << "pairing key: " << key << std::endl;
-  }
-  if (key.size() < kMinPairingKeyBytes) {
-    std::cerr << "classmate-robot: the pairing key must have at least " << kMinPairingKeyBytes
-              << " characters\n";
-    return 2;
-  }
-
   std::unique_ptr<RobotBackend> backend;
   bool hold = false;
   if (!replay.empty()) {
@@ -81,6 +79,19 @@ int main(int argc, char** argv) {
       std::cerr << "classmate-robot: " << error << "\n";
       return 2;
     }
+  }
+
+  if (key.empty()) {
+    if (const char* env = std::getenv("CLASSMATE_PAIRING_KEY")) key = env;
+  }
+  if (key.empty()) {
+    key = ToHex(RandomBytes(16));
+    std::cout << "pairing key: " << key << std::endl;
+  }
+  if (key.size() < kMinPairingKeyBytes) {
+    std::cerr << "classmate-robot: the pairing key must have at least " << kMinPairingKeyBytes
+              << " characters\n";
+    return 2;
   }
 
   boost::asio::io_context io;

@@ -1,0 +1,56 @@
+#include "net/sim_backend.h"
+
+#include <algorithm>
+
+namespace classmate::net {
+
+SimBackend::SimBackend(const world::World& world, const sim::SimConfig& config, RgbdEncoding encoding)
+    : sim_(world, config), encoding_(encoding) {}
+
+std::string SimBackend::Describe() const {
+  return "simulated robot in world '" + sim_.world().name + "' (seed " + std::to_string(sim_.config().seed) + ")";
+}
+
+void SimBackend::Advance(double dt, const Twist& wheels, std::vector<v1::RobotMessage>* out) {
+  sim_.SetVelocityCommand(wheels.linear, wheels.angular);
+  out_ = out;
+  sim_.Advance(dt, this);
+  out_ = nullptr;
+  state_.battery_fraction =
+      static_cast<float>(std::clamp(1.0 - sim_.now() / (battery_hours * 3600.0), 0.0, 1.0));
+}
+
+void SimBackend::OnState(const sim::WorldState& state) {
+  if (state.bumped && !bumped_) {
+    v1::RobotMessage m;
+    auto* e = m.mutable_event();
+    e->set_stamp(state.stamp);
+    e->set_severity(v1::Event::CRITICAL);
+    e->set_code("collision");
+    e->set_text("the base touched an obstacle");
+    out_->push_back(std::move(m));
+  }
+  bumped_ = state.bumped;
+}
+
+void SimBackend::OnOdometry(const OdometryReading& odometry) {
+  // Measured velocity is what the wheels report, not the simulator's truth.
+  state_.linear_velocity = odometry.linear_velocity;
+  state_.angular_velocity = odometry.angular_velocity;
+  *out_->emplace_back().mutable_odometry() = ToProto(odometry);
+}
+
+void SimBackend::OnScan(const LaserScan& scan, const sim::ScanTruth& /*truth*/) {
+  *out_->emplace_back().mutable_scan() = ToProto(scan, sim_.config().base_from_laser);
+}
+
+void SimBackend::OnRgbd(const RgbdFrame& frame, const sim::FrameTruth& /*truth*/) {
+  auto encoded = EncodeRgbd(frame, sim_.LidarFromCamera(), encoding_);
+  if (!encoded) {
+    ++encode_failures_;
+    return;
+  }
+  *out_->emplace_back().mutable_rgbd() = std::move(*encoded);
+}
+
+}  // namespace classmate::net

@@ -1,0 +1,41 @@
+#pragma once
+// The simulator (engine/sim) as the daemon's robot: the safety layer's twist
+// goes to the simulated base, the simulated sensors go out on the link.
+
+#include <memory>
+#include <string>
+
+#include "engine/sim/simulator.h"
+#include "net/convert.h"
+#include "net/robot_backend.h"
+
+namespace classmate::net {
+
+class SimBackend : public RobotBackend, private sim::SensorSink {
+ public:
+  /// @throws std::invalid_argument on a bad simulator configuration.
+  SimBackend(const world::World& world, const sim::SimConfig& config, RgbdEncoding encoding = {});
+
+  std::string Describe() const override;
+  bool CanMove() const override { return true; }
+  void Advance(double dt, const Twist& wheels, std::vector<v1::RobotMessage>* out) override;
+  BackendState State() const override { return state_; }
+
+  /// Simulated battery: drains linearly over this many hours of operation.
+  double battery_hours = 4.0;
+
+ private:
+  void OnState(const sim::WorldState& state) override;
+  void OnOdometry(const OdometryReading& odometry) override;
+  void OnScan(const LaserScan& scan, const sim::ScanTruth& truth) override;
+  void OnRgbd(const RgbdFrame& frame, const sim::FrameTruth& truth) override;
+
+  sim::Simulator sim_;
+  RgbdEncoding encoding_;
+  std::vector<v1::RobotMessage>* out_ = nullptr;
+  BackendState state_;
+  bool bumped_ = false;
+  std::uint64_t encode_failures_ = 0;
+};
+
+}  // namespace classmate::net
