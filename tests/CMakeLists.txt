@@ -17,6 +17,7 @@ function(classmate_test name)
 endfunction()
 
 add_subdirectory(world)
+add_subdirectory(sim)
 add_subdirectory(net)
 if(CLASSMATE_BUILD_GUI)
   add_subdirectory(gui)

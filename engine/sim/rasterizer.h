@@ -5,6 +5,7 @@
 //   u = fx * x / z + cx,  v = fy * y / z + cy.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <vector>
 
@@ -26,7 +27,10 @@ class Rasterizer {
   const std::vector<std::int32_t>& surfaces() const { return surface_; }
 
  private:
-  void DrawProjected(const Eigen::Vector3f* v, std::int32_t surface);
+  struct Plane {
+    float dwdx, dwdy, wc;  // 1/z = dwdx * u + dwdy * v + wc
+  };
+  void DrawProjected(const Eigen::Vector3f* v, const Plane& plane, std::int32_t surface);
   CameraIntrinsics k_;
   float near_ = 0.05f;
   std::vector<float> inv_z_;

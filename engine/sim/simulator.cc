@@ -23,9 +23,12 @@ enum Stream : std::uint64_t { kOdometry = 1, kLidar = 2, kCamera = 3, kChildren 
 Simulator::Simulator(const world::World& world, const SimConfig& config)
     : world_(world), config_(config) {
   physics_period_ns_ = PeriodNs(config.physics_rate_hz, "physics");
-  odom_period_ns_ = PeriodNs(config.odometry_rate_hz, "odometry");
-  scan_period_ns_ = PeriodNs(config.lidar.rate_hz, "lidar");
-  frame_period_ns_ = PeriodNs(config.camera.rate_hz, "camera");
+  PeriodNs(config.odometry_rate_hz, "odometry");  // validates the rates
+  PeriodNs(config.lidar.rate_hz, "lidar");
+  PeriodNs(config.camera.rate_hz, "camera");
+  odom_schedule_.rate_hz = config.odometry_rate_hz;
+  scan_schedule_.rate_hz = config.lidar.rate_hz;
+  frame_schedule_.rate_hz = config.camera.rate_hz;
   if (config.lidar.beams < 3 || config.lidar.beams > 100000) throw std::invalid_argument("lidar beams out of range");
   if (!(config.lidar.range_min > 0.0) || !(config.lidar.range_max > config.lidar.range_min)) {
     throw std::invalid_argument("lidar range_min must be positive and below range_max");
@@ -107,9 +110,9 @@ WorldState Simulator::StateAt(std::int64_t t_ns) const {
 }
 
 void Simulator::EmitSensors(std::int64_t t_ns, SensorSink* sink) {
-  const bool odom = t_ns == next_odom_ns_;
-  const bool scan = lidar_ && t_ns == next_scan_ns_;
-  const bool frame = camera_ && t_ns == next_frame_ns_;
+  const bool odom = t_ns == odom_schedule_.next_ns;
+  const bool scan = lidar_ && t_ns == scan_schedule_.next_ns;
+  const bool frame = camera_ && t_ns == frame_schedule_.next_ns;
   if (!odom && !scan && !frame) return;
   const WorldState state = StateAt(t_ns);
   if (sink) sink->OnState(state);
@@ -117,7 +120,7 @@ void Simulator::EmitSensors(std::int64_t t_ns, SensorSink* sink) {
   const double dt = static_cast<double>(t_ns - physics_ns_) * 1e-9;
 
   if (odom) {
-    next_odom_ns_ += odom_period_ns_;
+    odom_schedule_.Advance();
     const BaseState& b = base_->state();
     // Encoders between physics ticks: the wheels keep their current speeds.
     const OdometryReading reading =
@@ -134,13 +137,13 @@ void Simulator::EmitSensors(std::int64_t t_ns, SensorSink* sink) {
   }
   const Rigid2 map_from_laser = state.map_from_base * config_.base_from_laser;
   if (scan) {
-    next_scan_ns_ += scan_period_ns_;
+    scan_schedule_.Advance();
     lidar_->Scan(stamp, map_from_laser, discs, &scan_, &scan_truth_);
     scan_truth_.map_from_base = state.map_from_base;
     if (sink) sink->OnScan(scan_, scan_truth_);
   }
   if (frame) {
-    next_frame_ns_ += frame_period_ns_;
+    frame_schedule_.Advance();
     Eigen::Isometry3d map_from_laser3 = Eigen::Isometry3d::Identity();
     map_from_laser3.linear() = Eigen::AngleAxisd(map_from_laser.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     map_from_laser3.translation() = Eigen::Vector3d(map_from_laser.x, map_from_laser.y, config_.lidar_height);
@@ -153,9 +156,9 @@ void Simulator::EmitSensors(std::int64_t t_ns, SensorSink* sink) {
 void Simulator::AdvanceTo(double t, SensorSink* sink) {
   const auto end_ns = static_cast<std::int64_t>(std::llround(t * 1e9));
   while (true) {
-    std::int64_t next_sensor = next_odom_ns_;
-    if (lidar_) next_sensor = std::min(next_sensor, next_scan_ns_);
-    if (camera_) next_sensor = std::min(next_sensor, next_frame_ns_);
+    std::int64_t next_sensor = odom_schedule_.next_ns;
+    if (lidar_) next_sensor = std::min(next_sensor, scan_schedule_.next_ns);
+    if (camera_) next_sensor = std::min(next_sensor, frame_schedule_.next_ns);
     // Physics first up to the next sensor stamp (or the end), then the sensors.
     const std::int64_t until = std::min(next_sensor, end_ns);
     while (physics_ns_ + physics_period_ns_ <= until) PhysicsStep();

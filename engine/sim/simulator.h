@@ -11,6 +11,7 @@
 //   sim.SetVelocityCommand(0.3, 0.0);     // any time
 //   sim.AdvanceTo(wall_clock_now, &sink); // sink receives the readings
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -109,8 +110,14 @@ class Simulator {
   std::int64_t now_ns_ = 0;        // time of the last emitted event / AdvanceTo
   std::int64_t physics_ns_ = 0;    // time the physics state describes
   std::int64_t physics_period_ns_;
-  std::int64_t odom_period_ns_, scan_period_ns_, frame_period_ns_;
-  std::int64_t next_odom_ns_ = 0, next_scan_ns_ = 0, next_frame_ns_ = 0;
+  // Sensor k fires at round(k * 1e9 / rate) ns: no drift from rounded periods.
+  struct Schedule {
+    double rate_hz = 1.0;
+    std::int64_t count = 0;  // readings emitted so far
+    std::int64_t next_ns = 0;
+    void Advance() { next_ns = static_cast<std::int64_t>(std::llround(static_cast<double>(++count) * 1e9 / rate_hz)); }
+  };
+  Schedule odom_schedule_, scan_schedule_, frame_schedule_;
 
   // Scratch buffers reused between readings.
   LaserScan scan_;

@@ -43,7 +43,7 @@ objects:
   - {type: box, class: toy, name: A blocks, pose: [4.2, 3.8, 0], size: [0.25, 0.25, 0.12]}
   # Corridor: a bench and a low toy box against the wall
   - {type: box, class: other, name: corridor bench, pose: [7.5, 3.0, 0], size: [1.2, 0.3, 0.4]}
-  - {type: box, class: toy, name: corridor toy car, pose: [9.6, 2.4, 30], size: [0.25, 0.12, 0.1]}
+  - {type: box, class: toy, name: corridor toy car, pose: [9.6, 2.0, 30], size: [0.25, 0.12, 0.1]}
   # Room B: play area
   - {type: table, name: B table, pose: [15.0, 2.5, 90], size: [1.2, 0.7], height: 0.5}
   - {type: chair, pose: [14.4, 2.5, 0]}

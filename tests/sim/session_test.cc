@@ -1,0 +1,245 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/sim/route_driver.h"
+#include "engine/sim/session_reader.h"
+#include "engine/sim/session_writer.h"
+#include "tests/sim/sim_test_util.h"
+
+namespace classmate::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string TempPath(const std::string& name) {
+  return (fs::temp_directory_path() / ("classmate_sim_test_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+
+std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return {};
+  std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return bytes;
+}
+
+void WriteBytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+world::World Classroom() {
+  return world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml");
+}
+
+// A short driven session, as `classmate sim` writes it.
+void WriteSession(const std::string& path, std::uint64_t seed, double seconds) {
+  const world::World w = Classroom();
+  SimConfig c;
+  c.seed = seed;
+  Simulator sim(w, c);
+  RouteDriver driver(sim.clearance(), c.base.footprint_radius, 0.45, Random(seed).Fork(99));
+  SessionWriter writer(path, SessionMetaJson(w, c));
+  for (double t = 0.0; t < seconds - 1e-9; t += 0.1) {
+    const WorldState s = sim.State();
+    std::vector<Eigen::Vector2d> kids;
+    for (const auto& a : s.agents) kids.push_back(a.map_from_agent.translation());
+    const DriveCommand cmd = driver.Update(sim.now(), s.map_from_base, kids);
+    sim.SetVelocityCommand(cmd.linear, cmd.angular);
+    writer.WriteCommand({sim.now(), cmd.linear, cmd.angular});
+    sim.AdvanceTo(t + 0.1, &writer);
+  }
+  writer.Finish();
+}
+
+class SessionFile : public ::testing::Test {
+ protected:
+  void TearDown() override {
+    for (const auto& p : paths_) std::remove(p.c_str());
+  }
+  std::string Path(const std::string& name) {
+    paths_.push_back(TempPath(name));
+    return paths_.back();
+  }
+  std::vector<std::string> paths_;
+};
+
+TEST_F(SessionFile, RoundTripKeepsEveryStreamAndTheGroundTruth) {
+  const std::string path = Path("roundtrip.cms");
+  WriteSession(path, 3, 2.0);
+  // What the simulator produced, captured directly with the same seed.
+  const world::World w = Classroom();
+  SessionReader reader(path);
+  EXPECT_EQ(reader.version(), kSessionVersion);
+  ASSERT_EQ(reader.objects().size(), w.objects.size());
+  EXPECT_EQ(reader.objects()[0].cls, world::ObjectClass::kFloor);
+  EXPECT_NE(reader.meta_json().find("\"rplidar_a1\""), std::string::npos);
+  SessionRecord r;
+  int states = 0, odom = 0, scans = 0, frames = 0, commands = 0;
+  double last_stamp = -1.0;
+  while (reader.Next(&r)) {
+    switch (r.type) {
+      case ChunkType::kState:
+        ++states;
+        EXPECT_GE(r.state.stamp, last_stamp);
+        last_stamp = r.state.stamp;
+        EXPECT_EQ(r.state.agents.size(), w.children.size());
+        break;
+      case ChunkType::kOdom: ++odom; break;
+      case ChunkType::kScan:
+        ++scans;
+        ASSERT_TRUE(r.has_truth);
+        EXPECT_EQ(r.scan.ranges.size(), 360u);
+        EXPECT_EQ(r.scan_truth.classes.size(), 360u);
+        EXPECT_DOUBLE_EQ(r.scan.stamp, last_stamp);  // truth precedes the reading
+        break;
+      case ChunkType::kRgbd:
+        ++frames;
+        ASSERT_TRUE(r.has_truth);
+        EXPECT_EQ(r.frame.intrinsics.width, 320);
+        EXPECT_EQ(r.frame.depth.size(), 320u * 240u);
+        EXPECT_EQ(r.frame_truth.object_ids.size(), 320u * 240u);
+        break;
+      case ChunkType::kCommand: ++commands; break;
+      default: ADD_FAILURE() << "unexpected chunk";
+    }
+  }
+  // 2 s at 50 / 10 / 15 Hz, first readings at t = 0 and the last at t = 2.
+  EXPECT_EQ(odom, 101);
+  EXPECT_EQ(scans, 21);
+  EXPECT_EQ(frames, 31);
+  EXPECT_EQ(commands, 20);
+  // One state per distinct stamp: the 101 odometry stamps (every scan is on
+  // one of them) and the 20 camera stamps that are not (k/15 s, k not a multiple of 3).
+  EXPECT_EQ(states, 121);
+  EXPECT_FALSE(reader.Next(&r));
+}
+
+TEST_F(SessionFile, SameSeedGivesTheSameBytes) {
+  const std::string a = Path("a.cms"), b = Path("b.cms"), c = Path("c.cms");
+  WriteSession(a, 11, 3.0);
+  WriteSession(b, 11, 3.0);
+  WriteSession(c, 12, 3.0);
+  const std::string bytes_a = ReadBytes(a);
+  ASSERT_GT(bytes_a.size(), 100000u);
+  EXPECT_TRUE(bytes_a == ReadBytes(b));
+  EXPECT_FALSE(bytes_a == ReadBytes(c));
+}
+
+TEST_F(SessionFile, TruncatedFileIsReportedAfterItsCompleteChunks) {
+  const std::string path = Path("full.cms"), cut = Path("cut.cms");
+  WriteSession(path, 2, 1.0);
+  const std::string bytes = ReadBytes(path);
+  WriteBytes(cut, bytes.substr(0, bytes.size() / 2));
+  SessionReader reader(cut);
+  SessionRecord r;
+  int delivered = 0;
+  try {
+    while (reader.Next(&r)) ++delivered;
+    FAIL() << "a truncated file must not read cleanly";
+  } catch (const SessionError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(cut), std::string::npos) << msg;
+    EXPECT_NE(msg.find("truncated"), std::string::npos) << msg;
+  }
+  EXPECT_GT(delivered, 10);
+  // Cut exactly at a chunk boundary: the missing END chunk is reported.
+  SessionReader whole(path);
+  std::uint64_t boundary = 0;
+  for (int i = 0; i < 5 && whole.Next(&r); ++i) boundary = r.offset;
+  WriteBytes(cut, bytes.substr(0, boundary));
+  SessionReader at_boundary(cut);
+  try {
+    while (at_boundary.Next(&r)) {
+    }
+    FAIL();
+  } catch (const SessionError& e) {
+    EXPECT_NE(std::string(e.what()).find("END chunk is missing"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(SessionFile, CorruptBytesAreDetected) {
+  const std::string path = Path("good.cms"), bad = Path("bad.cms");
+  WriteSession(path, 2, 1.0);
+  std::string bytes = ReadBytes(path);
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x5A);
+  WriteBytes(bad, bytes);
+  SessionReader reader(bad);
+  SessionRecord r;
+  try {
+    while (reader.Next(&r)) {
+    }
+    FAIL();
+  } catch (const SessionError& e) {
+    EXPECT_NE(std::string(e.what()).find("corrupt"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(SessionFile, OtherFilesAreRejectedClearly) {
+  const std::string junk = Path("junk.cms"), short_file = Path("short.cms"), future = Path("v9.cms");
+  WriteBytes(junk, "this is not a session file at all, just some text");
+  WriteBytes(short_file, "CLMT");
+  std::string header(kSessionMagic, 8);
+  header += std::string("\x09\0\0\0\0\0\0\0", 8);
+  WriteBytes(future, header);
+  for (const auto& [path, expect] : {std::pair<std::string, std::string>{junk, "not a Classmate session"},
+                                     {short_file, "truncated"},
+                                     {future, "unsupported session format version 9"},
+                                     {Path("missing.cms"), "cannot open"}}) {
+    try {
+      SessionReader reader(path);
+      FAIL() << path;
+    } catch (const SessionError& e) {
+      EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST_F(SessionFile, UnfinishedWriterLeavesNoFile) {
+  const std::string path = Path("unfinished.cms");
+  {
+    const world::World w = testing::FlatWorld("");
+    SessionWriter writer(path, SessionMetaJson(w, SimConfig()));
+    writer.WriteCommand({0.0, 0.1, 0.0});
+    EXPECT_FALSE(fs::exists(path));  // only the temporary file exists while writing
+  }
+  EXPECT_FALSE(fs::exists(path));
+  for (const auto& entry : fs::directory_iterator(fs::path(path).parent_path())) {
+    EXPECT_EQ(entry.path().string().find(path + ".tmp"), std::string::npos) << entry.path();
+  }
+}
+
+TEST_F(SessionFile, LiveDataWithoutTruthRoundTrips) {
+  const std::string path = Path("live.cms");
+  LaserScan scan;
+  scan.stamp = 1.5;
+  scan.angle_min = -1.0f;
+  scan.angle_increment = 0.5f;
+  scan.range_min = 0.1f;
+  scan.range_max = 8.0f;
+  scan.ranges = {1.0f, LaserScan::kNoReturn, 2.5f, 3.0f, 0.5f};
+  {
+    const world::World w = testing::FlatWorld("");
+    SessionWriter writer(path, SessionMetaJson(w, SimConfig(), "robot"));
+    writer.WriteScan(scan);
+    writer.Finish();
+  }
+  SessionReader reader(path);
+  EXPECT_NE(reader.meta_json().find("\"robot\""), std::string::npos);
+  SessionRecord r;
+  ASSERT_TRUE(reader.Next(&r));
+  EXPECT_EQ(r.type, ChunkType::kScan);
+  EXPECT_FALSE(r.has_truth);
+  EXPECT_EQ(r.scan.ranges.size(), 5u);
+  EXPECT_TRUE(std::isinf(r.scan.ranges[1]));
+  EXPECT_FLOAT_EQ(r.scan.ranges[2], 2.5f);
+  EXPECT_DOUBLE_EQ(r.scan.stamp, 1.5);
+  EXPECT_FALSE(reader.Next(&r));
+}
+
+}  // namespace
+}  // namespace classmate::sim

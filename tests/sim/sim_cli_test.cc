@@ -1,0 +1,95 @@
+// Runs the `classmate sim` executable as a user would.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return {};
+  std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return bytes;
+}
+
+Result RunSim(const std::string& args) {
+  const std::string base = (fs::temp_directory_path() / ("classmate_cli_" + std::to_string(::getpid()))).string();
+  const std::string cmd = std::string(CLASSMATE_BINARY_DIR) + "/cli/classmate sim " + args + " >" + base +
+                          ".out 2>" + base + ".err";
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = Slurp(base + ".out");
+  r.err = Slurp(base + ".err");
+  std::remove((base + ".out").c_str());
+  std::remove((base + ".err").c_str());
+  return r;
+}
+
+std::string World(const std::string& name) {
+  return std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/" + name + ".yaml";
+}
+
+TEST(SimCommand, MalformedWorldNamesFileFieldAndLine) {
+  const std::string path = (fs::temp_directory_path() / "classmate_bad_world.yaml").string();
+  std::ofstream(path) << "version: 1\nname: bad\nfloor: [[0, 0], [4, 0], [4, 3]]\n"
+                         "walls:\n  - points: [[0, 0], [4, 0]]\n    material: chrome\n"
+                         "robot: {start: [1, 1]}\n";
+  const Result r = RunSim("--world " + path + " --duration 1 --out /tmp/never.cms");
+  std::remove(path.c_str());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(path + ":6: walls[0].material"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("chrome"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists("/tmp/never.cms"));
+}
+
+TEST(SimCommand, BadUsageExitsWithTwo) {
+  EXPECT_EQ(RunSim("--world " + World("classroom")).exit_code, 2);  // no --out, no --bench
+  EXPECT_EQ(RunSim("--world " + World("classroom") + " --bench --lidar hokuyo").exit_code, 2);
+  EXPECT_EQ(RunSim("--world " + World("classroom") + " --bench --resolution 12").exit_code, 2);
+  EXPECT_EQ(RunSim("--world " + World("classroom") + " --out x.cms --route nowhere").exit_code, 2);
+}
+
+TEST(SimCommand, SameSeedWritesTheSameSessionByteForByte) {
+  const std::string a = (fs::temp_directory_path() / "classmate_cli_a.cms").string();
+  const std::string b = (fs::temp_directory_path() / "classmate_cli_b.cms").string();
+  const std::string args = "--world " + World("playroom") + " --duration 2 --seed 42 --out ";
+  ASSERT_EQ(RunSim(args + a).exit_code, 0);
+  ASSERT_EQ(RunSim(args + b).exit_code, 0);
+  const std::string bytes = Slurp(a);
+  EXPECT_GT(bytes.size(), 50000u);
+  EXPECT_TRUE(bytes == Slurp(b));
+  std::remove(a.c_str());
+  std::remove(b.c_str());
+}
+
+TEST(SimCommand, BenchPrintsJsonAsItsLastLine) {
+  const Result r = RunSim("--world " + World("classroom") + " --bench --bench-time 3");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string last = r.out.substr(0, r.out.find_last_not_of('\n') + 1);
+  last = last.substr(last.find_last_of('\n') + 1);
+  const auto j = nlohmann::json::parse(last);
+  EXPECT_GT(j.at("scans_per_s").get<double>(), 0.0);
+  EXPECT_GT(j.at("rgbd_frames_per_s").get<double>(), 0.0);
+  EXPECT_GT(j.at("realtime_factor").get<double>(), 0.0);
+  EXPECT_EQ(j.at("scans").get<int>(), 31);
+  EXPECT_EQ(j.at("rgbd_frames").get<int>(), 46);
+  EXPECT_EQ(j.at("children").get<int>(), 6);
+}
+
+}  // namespace
