@@ -76,7 +76,7 @@ if(CLASSMATE_BUILD_FUZZERS)
   endif()
   add_executable(classmate_frame_fuzzer fuzz/frame_fuzzer.cc)
   classmate_target_defaults(classmate_frame_fuzzer)
-  target_link_libraries(classmate_frame_fuzzer PRIVATE classmate_net_core)
+  target_link_libraries(classmate_frame_fuzzer PRIVATE classmate_net)
   target_link_options(classmate_frame_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()
 

@@ -8,14 +8,19 @@
 //   mode % 4 == 2: after a real handshake, each decoded frame is a sealed
 //                  record for the robot (almost always rejected by AES-GCM);
 //   mode % 4 == 3: after a real handshake, each decoded frame is plaintext the
-//                  console seals correctly, so ConsoleMessage parsing is reached.
+//                  console seals correctly, so ConsoleMessage parsing is reached;
+//                  velocity commands go through the robot's safety layer, and the
+//                  same bytes read as a RobotMessage feed its scans to it.
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
+#include "net/convert.h"
 #include "net/crypto.h"
 #include "net/frame.h"
 #include "net/handshake.h"
+#include "net/safety.h"
 #include "net/proto/classmate.pb.h"
 
 namespace {
@@ -59,6 +64,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   RecordCipher tx(mode >= 2 ? client.keys().client_to_server : std::string(32, 'k'),
                   RecordCipher::kClientToServer);
 
+  classmate::net::SafetyLayer safety;
+  double now = 0.0;
+  classmate::net::Twist previous;
   FrameDecoder decoder(mode >= 2 ? 64 * 1024 : classmate::net::kMaxHandshakeFrame);
   std::string payload;
   for (std::size_t off = 0; off < size; off += chunk) {
@@ -74,10 +82,37 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const auto plain = rx.Open(record);
         if (mode == 3 && !plain) __builtin_trap();  // a correctly sealed record must open
         if (!plain) return 0;
+        classmate::v1::RobotMessage robot;
+        if (robot.ParseFromString(*plain) && robot.has_scan()) {
+          if (auto scan = classmate::net::FromProto(robot.scan())) {
+            safety.OnScan(now, *scan, classmate::net::FromProto(robot.scan().base_from_laser()));
+          }
+        }
         classmate::v1::ConsoleMessage msg;
         if (!msg.ParseFromString(*plain)) return 0;
         std::string again;
         msg.SerializeToString(&again);
+        now += 0.01;
+        if (msg.has_velocity()) {
+          const auto& v = msg.velocity();
+          safety.OnCommand(now, v.seq(), v.linear(), v.angular(), v.ttl_ms() / 1000.0);
+        } else if (msg.has_heartbeat()) {
+          safety.OnHeartbeat(now);
+        } else if (msg.has_estop()) {
+          safety.EngageEstop(msg.estop().reason());
+        } else if (msg.has_release_estop()) {
+          safety.ReleaseEstop();
+        }
+        const classmate::net::Twist out = safety.Update(now, 0.01);
+        const auto& c = safety.config();
+        if (!(std::abs(out.linear) <= c.max_linear) || !(std::abs(out.angular) <= c.max_angular)) {
+          __builtin_trap();  // the safety layer must never let through more than its limits
+        }
+        if (safety.estop_latched() && (std::abs(out.linear) > std::abs(previous.linear) ||
+                                       std::abs(out.angular) > std::abs(previous.angular))) {
+          __builtin_trap();  // a latched e-stop only ever slows the robot down
+        }
+        previous = out;
       }
     }
   }

@@ -8,6 +8,7 @@
 #include "net/handshake.h"
 #include "net/proto/classmate.pb.h"
 
+
 using namespace classmate::net;
 
 namespace {
@@ -60,6 +61,18 @@ int main(int argc, char** argv) {
   classmate::v1::ConsoleMessage es;
   es.mutable_estop()->set_reason("button");
   Write(dir, "console_messages", 3, 127, Console(v) + Console(hb) + Console(cfg) + Console(es));
+  classmate::v1::RobotMessage scan;
+  auto* sc = scan.mutable_scan();
+  sc->set_angle_min(-3.14159f);
+  sc->set_angle_increment(0.0174533f);
+  sc->set_range_min(0.1f);
+  sc->set_range_max(12.0f);
+  for (int i = 0; i < 16; ++i) sc->add_ranges(0.3f + 0.1f * i);
+  sc->mutable_base_from_laser()->set_x(0.05);
+  classmate::v1::ConsoleMessage release;
+  release.mutable_release_estop();
+  Write(dir, "scan_then_drive", 3, 127,
+        EncodeFrame(scan.SerializeAsString()) + Console(v) + Console(es) + Console(v) + Console(release));
   Write(dir, "sealed_garbage", 2, 40, EncodeFrame(std::string(40, '\x5a')));
   return 0;
 }

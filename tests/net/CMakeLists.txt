@@ -5,3 +5,7 @@ classmate_test(net_link_test
   SOURCES link_test.cc attack_test.cc replay_test.cc test_backend.cc raw_console.cc
   DEPS classmate_net)
 target_compile_options(net_link_test PRIVATE -Wno-null-dereference)  # Boost.Asio, see net/CMakeLists.txt
+classmate_test(net_sim_link_test
+  SOURCES sim_link_test.cc test_backend.cc
+  DEPS classmate_net_sim classmate_world)
+target_compile_options(net_sim_link_test PRIVATE -Wno-null-dereference)

@@ -1,0 +1,57 @@
+// classmate-robot --world: the simulator behind the link.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "engine/world/world_loader.h"
+#include "net/convert.h"
+#include "net/sim_backend.h"
+#include "test_backend.h"
+
+namespace classmate::net::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(SimulatedRobotLink, StreamsSimulatedSensorsAndDrives) {
+  const world::World world = world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml");
+  sim::SimConfig config;
+  config.seed = 3;
+  SimBackend backend(world, config);
+  TestRobot robot(backend);
+  RobotClient client(TestClientConfig(robot.port(), "teacher", true));
+  std::mutex mutex;
+  std::vector<v1::Odometry> odometry;
+  int scans = 0, frames = 0, decoded = 0;
+  client.SetMessageHandler([&](const v1::RobotMessage& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (m.has_odometry()) odometry.push_back(m.odometry());
+    if (m.has_scan()) {
+      scans++;
+      EXPECT_TRUE(FromProto(m.scan()).has_value());
+    }
+    if (m.has_rgbd()) {
+      frames++;
+      decoded += DecodeRgbd(m.rgbd()).has_value();
+    }
+  });
+  client.Start();
+  ASSERT_TRUE(WaitFor([&] { return robot.Snapshot().lease_held; }, 5.0));
+  for (int i = 0; i < 30; ++i) {  // 1.5 s; slowly, turning, to stay clear of furniture
+    client.SendVelocity(0.1, 0.3);
+    std::this_thread::sleep_for(50ms);
+  }
+  std::this_thread::sleep_for(400ms);
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_GT(odometry.size(), 40u);
+  EXPECT_GT(scans, 8);
+  EXPECT_GT(frames, 5);
+  EXPECT_EQ(decoded, frames);
+  // The wheels turned: odometry shows rotation and some travel.
+  const auto& last = odometry.back().odom_from_base();
+  EXPECT_GT(std::abs(last.theta()) + std::hypot(last.x(), last.y()), 0.1);
+  EXPECT_EQ(robot.Snapshot().wheels.linear, 0.0);  // and stopped once commands ceased
+}
+
+}  // namespace
+}  // namespace classmate::net::testing
