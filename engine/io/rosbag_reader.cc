@@ -209,9 +209,12 @@ class BagParser {
 }  // namespace
 
 LogData ReadRosBag(const std::string& path, const ReadOptions& options) {
-  std::ifstream file(path, std::ios::binary);
+  std::ifstream file(path, std::ios::binary | std::ios::ate);
   if (!file) throw LogReadError(path + ": cannot open file");
-  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(std::max<std::streamoff>(0, file.tellg())));
+  file.seekg(0);
+  file.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  if (!file) throw LogReadError(path + ": cannot read file");
   const std::size_t magic = sizeof(kMagic) - 1;
   if (bytes.size() < magic || std::memcmp(bytes.data(), kMagic, magic) != 0) {
     throw LogReadError(path + ": not a ROS bag 2.0 file");
@@ -276,8 +279,7 @@ std::string Message(std::uint32_t id, double stamp, const std::string& data) {
 }  // namespace
 
 void WriteRosBag(const LogData& data, const std::string& path) {
-  std::string chunk = Connection(0, "/scan", "sensor_msgs/LaserScan") +
-                      Connection(1, "/odom", "nav_msgs/Odometry");
+  std::vector<std::string> messages;
   for (const LaserScan& s : data.scans) {
     std::string m;
     PutU32(&m, 0);
@@ -292,7 +294,7 @@ void WriteRosBag(const LogData& data, const std::string& path) {
     for (float r : s.ranges) Put(&m, r);
     PutU32(&m, static_cast<std::uint32_t>(s.intensities.size()));
     for (float r : s.intensities) Put(&m, r);
-    chunk += Message(0, s.stamp, m);
+    messages.push_back(Message(0, s.stamp, m));
   }
   for (const OdometryReading& o : data.odometry) {
     std::string m;
@@ -309,7 +311,7 @@ void WriteRosBag(const LogData& data, const std::string& path) {
     m.append(36 * 8, '\0');
     for (double v : {o.linear_velocity, 0.0, 0.0, 0.0, 0.0, o.angular_velocity}) Put(&m, v);
     m.append(36 * 8, '\0');
-    chunk += Message(1, o.stamp, m);
+    messages.push_back(Message(1, o.stamp, m));
   }
   std::string out = kMagic;
   std::string header;
@@ -318,11 +320,18 @@ void WriteRosBag(const LogData& data, const std::string& path) {
   PutField(&header, "conn_count", Bytes(std::uint32_t{2}));
   PutField(&header, "chunk_count", Bytes(std::uint32_t{1}));
   PutRecord(&out, header, std::string(16, ' '));
-  std::string chunk_header;
-  PutField(&chunk_header, "op", Bytes(kOpChunk));
-  PutField(&chunk_header, "compression", "none");
-  PutField(&chunk_header, "size", Bytes(static_cast<std::uint32_t>(chunk.size())));
-  PutRecord(&out, chunk_header, chunk);
+  // Small uncompressed chunks of four messages, the connections in the first.
+  for (std::size_t first = 0; first < messages.size(); first += 4) {
+    std::string chunk = first == 0 ? Connection(0, "/scan", "sensor_msgs/LaserScan") +
+                                         Connection(1, "/odom", "nav_msgs/Odometry")
+                                   : std::string();
+    for (std::size_t k = first; k < messages.size() && k < first + 4; ++k) chunk += messages[k];
+    std::string chunk_header;
+    PutField(&chunk_header, "op", Bytes(kOpChunk));
+    PutField(&chunk_header, "compression", "none");
+    PutField(&chunk_header, "size", Bytes(static_cast<std::uint32_t>(chunk.size())));
+    PutRecord(&out, chunk_header, chunk);
+  }
   std::ofstream file(path, std::ios::binary);
   file.write(out.data(), static_cast<std::streamsize>(out.size()));
   if (!file) throw LogReadError(path + ": cannot write bag");

@@ -152,4 +152,22 @@ MatchResult CorrelativeSearch(const Submap& submap, const PointCloud& points, co
   return result;
 }
 
+MatchResult MatchWithRecovery(const Submap& submap, const PointCloud& points, const std::vector<Rigid2>& seeds,
+                              const MatchOptions& options, const SearchWindow& window, double min_score,
+                              bool force_search, bool* searched) {
+  MatchOptions o = options;
+  o.prior = seeds.front();
+  MatchResult result = MatchMultiResolution(submap, points, seeds.front(), o);
+  const bool search = result.score < min_score || force_search;
+  if (searched != nullptr) *searched = search;
+  if (!search) return result;
+  for (const Rigid2& seed : seeds) {
+    o.prior = seed;
+    const MatchResult coarse = CorrelativeSearch(submap, points, seed, window);
+    const MatchResult refined = MatchMultiResolution(submap, points, coarse.pose, o);
+    if (refined.score > result.score) result = refined;
+  }
+  return result;
+}
+
 }  // namespace classmate::slam

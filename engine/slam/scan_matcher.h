@@ -54,4 +54,12 @@ struct SearchWindow {
 MatchResult CorrelativeSearch(const Submap& submap, const PointCloud& points, const Rigid2& center,
                               const SearchWindow& window);
 
+/// Local matching with recovery: Gauss-Newton from `seeds[0]` (prior at the
+/// seed); when its score is below `min_score` or `force_search`, a
+/// correlative search around every seed, each refined by Gauss-Newton (prior
+/// at that seed). Returns the best-scoring result.
+MatchResult MatchWithRecovery(const Submap& submap, const PointCloud& points, const std::vector<Rigid2>& seeds,
+                              const MatchOptions& options, const SearchWindow& window, double min_score,
+                              bool force_search, bool* searched = nullptr);
+
 }  // namespace classmate::slam

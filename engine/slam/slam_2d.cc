@@ -53,6 +53,7 @@ struct Slam2D::Impl {
     int vertex = -1;
     PointCloud returns;   // sensor frame, all valid returns (for the map)
     PointCloud filtered;  // sensor frame, voxel-filtered (for matching)
+    PointCloud sparse;    // sensor frame, coarser voxel filter (for loop-closure search)
   };
   struct SubmapEntry {
     std::unique_ptr<Submap> submap;
@@ -89,33 +90,27 @@ struct Slam2D::Impl {
   // Algorithm 1 steps 3-7 and 14-20).
   Rigid2 MatchLocal(const PointCloud& filtered, const Rigid2& predicted) {
     const Submap& submap = *submaps[static_cast<std::size_t>(active.front())].submap;
-    MatchResult result = MatchMultiResolution(submap, filtered, predicted, LocalMatchOptions(predicted));
     const Rigid2 motion = Between(last_local, predicted);
     const bool large_motion = motion.translation().norm() > config.correlative_large_motion ||
                               std::abs(motion.theta) > config.correlative_large_rotation_deg * kDegree;
-    if (result.score < config.correlative_min_score || large_motion) {
-      // Recovery: correlative search around three motion hypotheses — the
-      // odometry prediction, constant velocity (wheels slip, odometry
-      // stalls or jumps on real robots) and no motion — each refined by
-      // Gauss-Newton; the best-scoring match wins.
-      ++stats.correlative_searches;
-      SearchWindow window;
-      window.linear = config.correlative_linear_window;
-      window.angular = config.correlative_angular_window_deg * kDegree;
-      window.angular_step = config.correlative_angular_step_deg * kDegree;
-      window.translation_cost_weight = config.correlative_translation_cost_weight;
-      window.rotation_cost_weight = config.correlative_rotation_cost_weight;
-      for (const Rigid2& seed : {predicted, last_local * last_motion, last_local}) {
-        const MatchResult coarse = CorrelativeSearch(submap, filtered, seed, window);
-        const MatchResult refined = MatchMultiResolution(submap, filtered, coarse.pose, LocalMatchOptions(seed));
-        if (refined.score > result.score) result = refined;
-      }
-      // No hypothesis explains the scan (garbled or stale data, a view into
-      // unmapped space): trust the odometry rather than a meaningless match.
-      if (result.score < config.match_min_accept_score) {
-        ++stats.rejected_matches;
-        return predicted;
-      }
+    SearchWindow window;
+    window.linear = config.correlative_linear_window;
+    window.angular = config.correlative_angular_window_deg * kDegree;
+    window.angular_step = config.correlative_angular_step_deg * kDegree;
+    window.translation_cost_weight = config.correlative_translation_cost_weight;
+    window.rotation_cost_weight = config.correlative_rotation_cost_weight;
+    // Recovery seeds: the odometry prediction, constant velocity (wheels
+    // slip, odometry stalls or jumps on real robots) and no motion.
+    bool searched = false;
+    const MatchResult result =
+        MatchWithRecovery(submap, filtered, {predicted, last_local * last_motion, last_local},
+                          LocalMatchOptions(predicted), window, config.correlative_min_score, large_motion, &searched);
+    if (searched) ++stats.correlative_searches;
+    // No hypothesis explains the scan (garbled or stale data, a view into
+    // unmapped space): trust the odometry rather than a meaningless match.
+    if (result.score < config.match_min_accept_score) {
+      ++stats.rejected_matches;
+      return predicted;
     }
     return result.pose;
   }
@@ -148,6 +143,7 @@ struct Slam2D::Impl {
     node.odom = odom;
     node.vertex = graph.AddVertex(global_from_local * local);
     node.returns = std::move(returns);
+    node.sparse = VoxelFilter(node.returns, config.loop_voxel_size);
     node.filtered = std::move(filtered);
     const int id = static_cast<int>(nodes.size());
 
@@ -232,7 +228,7 @@ struct Slam2D::Impl {
       window.angular = config.loop_angular_window_deg * kDegree;
       window.angular_step_range = config.loop_angular_step_range;
       ++stats.loop_searches;
-      const auto found = MatchBranchAndBound(submap, node.filtered, initial, window, config.loop_min_score);
+      const auto found = MatchBranchAndBound(submap, node.sparse, initial, window, config.loop_min_score);
       if (!found) continue;
       MatchOptions refine;
       refine.max_iterations = config.matcher_iterations;
@@ -289,13 +285,14 @@ Rigid2 Slam2D::AddScan(const LaserScan& scan) {
   // Odometry pose at the scan's stamp (arc model, seed 000); without
   // odometry the prediction is "no motion".
   const Rigid2 odom = m.odometry.PoseAt(scan.stamp).value_or(m.last_odom);
+  const Rigid2 odom_motion = Between(m.last_odom, odom);
   PointCloud returns = ToPoints(scan, m.config.min_range, m.config.max_range);
   PointCloud filtered = VoxelFilter(returns, m.config.voxel_size);
   Rigid2 local;
   if (m.scans.empty()) {
     local = Rigid2();
   } else {
-    const Rigid2 predicted = m.last_local * Between(m.last_odom, odom);
+    const Rigid2 predicted = m.last_local * odom_motion;
     local = (m.active.empty() || filtered.size() < 5) ? predicted : m.MatchLocal(filtered, predicted);
   }
   if (!returns.empty() && m.MotionFilterPasses(scan.stamp, local)) {

@@ -25,8 +25,8 @@ struct SlamConfig {
 
   // Gauss-Newton / Levenberg-Marquardt scan matcher (seed 001 steps 14-20).
   int matcher_iterations = 20;
-  double matcher_translation_weight = 1.0;  ///< prior pulling towards the odometry prediction
-  double matcher_rotation_weight = 1.0;
+  double matcher_translation_weight = 0.5;  ///< prior pulling towards the odometry prediction
+  double matcher_rotation_weight = 0.3;
 
   // Real-time correlative search, run when the match is poor or the motion large.
   double correlative_min_score = 0.40;      ///< mean hit probability below which we search
@@ -45,6 +45,7 @@ struct SlamConfig {
   double loop_angular_window_deg = 25.0;
   double loop_angular_step_range = 10.0;    ///< angular step = resolution / this range
   int loop_branch_depth = 6;
+  double loop_voxel_size = 0.1;             ///< points for the search are thinned to this
   double loop_min_score = 0.60;             ///< mean hit probability of the verified match
   int loop_every_n_nodes = 3;               ///< try closures for every n-th node
   int loop_max_candidates = 3;              ///< nearest finished submaps tried per node
