@@ -1,7 +1,9 @@
 // classmate sim: runs the simulated classroom robot and writes a session
 // file (docs/sessions.md), or measures the simulator's speed (--bench).
 
+#include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
@@ -205,6 +207,7 @@ int RunSim(int argc, char** argv) {
       sim::SetChildCount(&w, clearance, children, o.seed);
     }
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t cpu0 = std::clock();
     sim::Simulator simulator(w, config);
     sim::RouteDriver driver(simulator.clearance(), config.base.footprint_radius, 0.45,
                             sim::Random(o.seed).Fork(99));
@@ -230,19 +233,24 @@ int RunSim(int argc, char** argv) {
       CountingSink counter(nullptr);
       Drive(&simulator, &driver, duration, &counter, nullptr);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      // CPU time of this (single-threaded) process: the speed on one
+      // uncontended core, whatever else the machine is doing.
+      const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
       char line[1024];
       std::snprintf(line, sizeof(line),
                     "{\"world\": \"%s\", \"sim_time_s\": %.1f, \"wall_time_s\": %.3f, "
                     "\"lidar\": \"%s\", \"beams\": %d, \"lidar_rate_hz\": %.1f, "
                     "\"rgbd\": \"%dx%d\", \"rgbd_rate_hz\": %.1f, \"children\": %zu, "
                     "\"scans\": %llu, \"rgbd_frames\": %llu, \"scans_per_s\": %.1f, "
-                    "\"rgbd_frames_per_s\": %.1f, \"realtime_factor\": %.2f, \"goals_reached\": %d}",
+                    "\"rgbd_frames_per_s\": %.1f, \"realtime_factor\": %.2f, \"cpu_time_s\": %.3f, "
+                    "\"realtime_factor_cpu\": %.2f, \"goals_reached\": %d}",
                     w.name.c_str(), duration, wall, config.lidar.name.c_str(), config.lidar.beams,
                     config.lidar.rate_hz, config.camera.width, config.camera.height,
                     config.camera_enabled ? config.camera.rate_hz : 0.0, w.children.size(),
                     static_cast<unsigned long long>(counter.scans),
                     static_cast<unsigned long long>(counter.frames), counter.scans / wall,
-                    counter.frames / wall, duration / wall, driver.goals_reached());
+                    counter.frames / wall, duration / wall, cpu, duration / std::max(cpu, 1e-6),
+                    driver.goals_reached());
       std::cout << line << std::endl;
       return 0;
     }

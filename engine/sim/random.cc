@@ -1,5 +1,6 @@
 #include "engine/sim/random.h"
 
+#include <algorithm>
 #include <array>
 
 namespace classmate::sim {
@@ -37,15 +38,16 @@ double InverseNormalCdf(double p) {
          (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
 }
 
-constexpr int kTableBits = 16;
+// 4096 quantiles (16 KB, stays in L1) with linear interpolation between them.
+constexpr int kTableBits = 12;
 constexpr int kTableSize = 1 << kTableBits;
 
 struct QuantileTable {
-  std::array<float, kTableSize> v;
+  std::array<float, kTableSize + 1> v;
   QuantileTable() {
-    for (int i = 0; i < kTableSize; ++i) {
-      v[static_cast<std::size_t>(i)] =
-          static_cast<float>(InverseNormalCdf((i + 0.5) / kTableSize));
+    for (int i = 0; i <= kTableSize; ++i) {
+      const double p = std::clamp(static_cast<double>(i) / kTableSize, 0.25 / kTableSize, 1.0 - 0.25 / kTableSize);
+      v[static_cast<std::size_t>(i)] = static_cast<float>(InverseNormalCdf(p));
     }
   }
 };
@@ -77,7 +79,11 @@ double Random::Gaussian() {
 }
 
 float Random::FastGaussian() {
-  return Table().v[static_cast<std::size_t>(Next() >> (64 - kTableBits))];
+  const std::uint64_t r = Next();
+  const auto i = static_cast<std::size_t>(r >> (64 - kTableBits));
+  const float frac = static_cast<float>((r >> (64 - kTableBits - 20)) & 0xFFFFFu) * (1.0f / 1048576.0f);
+  const auto& v = Table().v;
+  return v[i] + frac * (v[i + 1] - v[i]);
 }
 
 }  // namespace classmate::sim

@@ -39,8 +39,8 @@ class Random {
   double Exponential(double lambda) { return -std::log1p(-Uniform()) / lambda; }
   /// Standard normal (Box-Muller, one value per call so streams stay simple).
   double Gaussian();
-  /// Standard normal from a quantile table: a few nanoseconds, tails cut at
-  /// about 4.5 sigma. Used per depth pixel.
+  /// Standard normal from an interpolated quantile table: a few nanoseconds,
+  /// tails cut at about 3.9 sigma (variance 0.999). Used per depth pixel.
   float FastGaussian();
 
  private:

@@ -73,6 +73,8 @@ RgbdCamera::RgbdCamera(const world::World& world, const CameraProfile& profile, 
   side_planes_[1] = plane(-1, 0, left);
   side_planes_[2] = plane(0, 1, -bottom);
   side_planes_[3] = plane(0, -1, top);
+  BuildShading(static_mesh_, &shading_);
+  n_static_shading_ = shading_.size();
 }
 
 void RgbdCamera::DrawMesh(const Mesh& mesh, std::int32_t surface_offset, const Eigen::Matrix3f& R,
@@ -132,6 +134,26 @@ void RgbdCamera::Render(double stamp, const Eigen::Isometry3d& map_from_camera,
   Shade(map_from_camera, frame, truth);
 }
 
+void RgbdCamera::BuildShading(const Mesh& mesh, std::vector<ShadeInfo>* out) const {
+  const Eigen::Vector3f light = Eigen::Vector3f(0.35f, 0.25f, 0.9f).normalized();
+  for (const Surface& f : mesh.surfaces) {
+    ShadeInfo si;
+    si.kind = f.kind;
+    si.object_id = static_cast<std::uint16_t>(f.object_id);
+    si.cls = static_cast<std::uint8_t>(world_.objects[static_cast<std::size_t>(f.object_id)].cls);
+    si.brightness = 0.55f + 0.5f * std::max(0.0f, f.normal.dot(light));
+    si.has_depth = f.material == world::Material::kOpaque;
+    world::Rgb c = Scale(f.color, si.brightness);
+    if (f.material == world::Material::kGlass) {  // a pale blue sheen, no see-through
+      c = {static_cast<std::uint8_t>((c.r + 2 * 190) / 3), static_cast<std::uint8_t>((c.g + 2 * 220) / 3),
+           static_cast<std::uint8_t>((c.b + 2 * 235) / 3)};
+    }
+    si.shaded = c;
+    si.surface = &f;
+    out->push_back(si);
+  }
+}
+
 void RgbdCamera::Shade(const Eigen::Isometry3d& map_from_camera, RgbdFrame* frame,
                        FrameTruth* truth) {
   const int W = k_.width, H = k_.height;
@@ -140,6 +162,8 @@ void RgbdCamera::Shade(const Eigen::Isometry3d& map_from_camera, RgbdFrame* fram
   frame->depth.resize(n);
   truth->object_ids.resize(n);
   truth->classes.resize(n);
+  shading_.resize(n_static_shading_);
+  BuildShading(dynamic_mesh_, &shading_);
 
   const Eigen::Matrix3f Rmc = map_from_camera.linear().cast<float>();
   const Eigen::Vector3f cam = map_from_camera.translation().cast<float>();
@@ -147,60 +171,62 @@ void RgbdCamera::Shade(const Eigen::Isometry3d& map_from_camera, RgbdFrame* fram
   const Eigen::Vector3f du = Rmc.col(0) / static_cast<float>(k_.fx);
   const Eigen::Vector3f dv = Rmc.col(1) / static_cast<float>(k_.fy);
   const Eigen::Vector3f r00 = Rmc.col(2) - static_cast<float>(k_.cx) * du - static_cast<float>(k_.cy) * dv;
-  const Eigen::Vector3f light = Eigen::Vector3f(0.35f, 0.25f, 0.9f).normalized();
   const auto zmin = static_cast<float>(profile_.depth_min), zmax = static_cast<float>(profile_.depth_max);
   const auto noise_k = static_cast<float>(profile_.depth_noise_coefficient);
-  const std::size_t n_static = static_mesh_.surfaces.size();
-  const auto& inv_z = raster_.inverse_depth();
-  const auto& surf = raster_.surfaces();
+  const float* inv_z = raster_.inverse_depth().data();
+  const std::int32_t* surf = raster_.surfaces().data();
+  std::uint8_t* rgb = frame->rgb.data();
+  std::uint16_t* depth = frame->depth.data();
+  std::uint16_t* ids = truth->object_ids.data();
+  std::uint8_t* classes = truth->classes.data();
 
   for (int v = 0; v < H; ++v) {
     const Eigen::Vector3f row = r00 + static_cast<float>(v) * dv;
     for (int u = 0; u < W; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(W) + static_cast<std::size_t>(u);
-      std::uint8_t* px = &frame->rgb[3 * i];
+      std::uint8_t* px = rgb + 3 * i;
       const std::int32_t s = surf[i];
       if (s < 0) {  // above the walls: a pale ceiling
         px[0] = 236; px[1] = 238; px[2] = 242;
-        frame->depth[i] = 0;
-        truth->object_ids[i] = FrameTruth::kNoObject;
-        truth->classes[i] = static_cast<std::uint8_t>(world::ObjectClass::kNone);
+        depth[i] = 0;
+        ids[i] = FrameTruth::kNoObject;
+        classes[i] = static_cast<std::uint8_t>(world::ObjectClass::kNone);
         continue;
       }
-      const auto su = static_cast<std::size_t>(s);
-      const Surface& f = su < n_static ? static_mesh_.surfaces[su] : dynamic_mesh_.surfaces[su - n_static];
+      const ShadeInfo& si = shading_[static_cast<std::size_t>(s)];
       const float z = 1.0f / inv_z[i];
-      const Eigen::Vector3f p = cam + z * (row + static_cast<float>(u) * du);
-
-      world::Rgb base = f.color;
-      switch (f.kind) {
-        case Surface::Kind::kFloor: base = FloorColor(f.color, p.x(), p.y()); break;
-        case Surface::Kind::kPoster:
-          base = PosterColor(f.texture_seed, (p - f.origin).dot(f.u_axis), (p - f.origin).dot(f.v_axis));
-          break;
-        case Surface::Kind::kChild:
-          if (f.z_split < -1e8f) base = {70, 50, 35};                 // hair
-          else if (p.z() > f.z_split) base = {235, 196, 160};         // face
-          else if (std::fmod(p.z(), 0.12f) < 0.04f) base = Scale(f.color, 0.6f);  // stripes
-          break;
-        case Surface::Kind::kPlain: break;
+      world::Rgb c = si.shaded;
+      if (si.kind != Surface::Kind::kPlain) {
+        const Surface& f = *si.surface;
+        const Eigen::Vector3f p = cam + z * (row + static_cast<float>(u) * du);
+        switch (f.kind) {
+          case Surface::Kind::kFloor: c = FloorColor(si.shaded, p.x(), p.y()); break;
+          case Surface::Kind::kPoster:
+            c = Scale(PosterColor(f.texture_seed, (p - f.origin).dot(f.u_axis), (p - f.origin).dot(f.v_axis)),
+                      si.brightness);
+            break;
+          case Surface::Kind::kChild:
+            if (f.z_split < -1e8f) {
+              c = Scale({70, 50, 35}, si.brightness);  // hair
+            } else if (p.z() > f.z_split) {
+              c = Scale({235, 196, 160}, si.brightness);  // face
+            } else if (static_cast<int>(p.z() * (1.0f / 0.12f) + 0.5f) % 3 == 0) {
+              c = Scale(si.shaded, 0.6f);  // stripes on the shirt
+            }
+            break;
+          case Surface::Kind::kPlain: break;
+        }
       }
-      const float diffuse = std::max(0.0f, f.normal.dot(light));
-      base = Scale(base, 0.55f + 0.5f * diffuse);
-
-      std::uint16_t depth = 0;
-      if (f.material == world::Material::kGlass) {
-        base = {static_cast<std::uint8_t>((base.r + 2 * 190) / 3), static_cast<std::uint8_t>((base.g + 2 * 220) / 3),
-                static_cast<std::uint8_t>((base.b + 2 * 235) / 3)};
-      } else if (f.material == world::Material::kOpaque && z >= zmin && z <= zmax) {
-        const float noisy = z + noise_k * z * z * rng_.FastGaussian();
+      std::uint16_t d = 0;
+      if (si.has_depth && z >= zmin && z <= zmax) {
+        const float noisy = noise_k > 0.0f ? z + noise_k * z * z * rng_.FastGaussian() : z;
         const float mm = noisy * 1000.0f + 0.5f;
-        depth = mm <= 0.0f ? 0 : mm >= 65535.0f ? 65535 : static_cast<std::uint16_t>(mm);
+        d = mm <= 0.0f ? 0 : mm >= 65535.0f ? 65535 : static_cast<std::uint16_t>(mm);
       }
-      px[0] = base.r; px[1] = base.g; px[2] = base.b;
-      frame->depth[i] = depth;
-      truth->object_ids[i] = static_cast<std::uint16_t>(f.object_id);
-      truth->classes[i] = static_cast<std::uint8_t>(world_.objects[static_cast<std::size_t>(f.object_id)].cls);
+      px[0] = c.r; px[1] = c.g; px[2] = c.b;
+      depth[i] = d;
+      ids[i] = si.object_id;
+      classes[i] = si.cls;
     }
   }
 }

@@ -76,6 +76,17 @@ class RgbdCamera {
   void DrawMesh(const Mesh& mesh, std::int32_t surface_offset, const Eigen::Matrix3f& R,
                 const Eigen::Vector3f& t);
   void Shade(const Eigen::Isometry3d& map_from_camera, RgbdFrame* frame, FrameTruth* truth);
+  // What the shading pass needs of a surface, precomputed once per surface.
+  struct ShadeInfo {
+    Surface::Kind kind = Surface::Kind::kPlain;
+    std::uint8_t cls = 0;
+    std::uint16_t object_id = 0;
+    bool has_depth = true;
+    float brightness = 1.0f;
+    world::Rgb shaded;  // colour with lighting (and glass tint) applied
+    const Surface* surface = nullptr;
+  };
+  void BuildShading(const Mesh& mesh, std::vector<ShadeInfo>* out) const;
 
   const world::World& world_;
   CameraProfile profile_;
@@ -85,6 +96,8 @@ class RgbdCamera {
   Mesh dynamic_mesh_;
   Rasterizer raster_;
   std::vector<Eigen::Vector3f> cam_vertices_;
+  std::vector<ShadeInfo> shading_;  // static surfaces, then this frame's children
+  std::size_t n_static_shading_ = 0;
   Eigen::Vector4f side_planes_[4];  // frustum sides in the camera frame (n, 0)
 };
 

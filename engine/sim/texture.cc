@@ -50,15 +50,4 @@ world::Rgb PosterColor(std::uint32_t seed, float s, float t) {
   return outer;
 }
 
-world::Rgb FloorColor(world::Rgb base, float x, float y) {
-  // 0.4 m tiles in a checker of two tones, each tile slightly tinted.
-  const float tile = 0.4f;
-  const std::uint32_t i = Cell(x, tile), j = Cell(y, tile);
-  const std::uint32_t h = Hash3(7u, i, j);
-  const int checker = ((i + j) & 1u) ? 28 : -18;
-  const int tint = static_cast<int>(h % 21) - 10;
-  auto clamp = [](int c) { return static_cast<std::uint8_t>(c < 0 ? 0 : c > 255 ? 255 : c); };
-  return {clamp(base.r + checker + tint), clamp(base.g + checker + tint), clamp(base.b + checker)};
-}
-
 }  // namespace classmate::sim

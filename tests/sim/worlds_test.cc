@@ -3,12 +3,34 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "engine/sim/route_driver.h"
 #include "tests/sim/sim_test_util.h"
 
 namespace classmate::sim {
 namespace {
+
+TEST(ShippedWorlds, TheExampleInTheDocsLoadsAndSimulates) {
+  std::ifstream in(std::string(CLASSMATE_RESOURCES_DIR) + "/../docs/worlds.md");
+  ASSERT_TRUE(in) << "docs/worlds.md";
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string doc = text.str();
+  const std::size_t begin = doc.find("```yaml\n");
+  ASSERT_NE(begin, std::string::npos);
+  const std::size_t end = doc.find("```", begin + 8);
+  ASSERT_NE(end, std::string::npos);
+  const world::World w = world::ParseWorld(doc.substr(begin + 8, end - begin - 8), "docs/worlds.md");
+  EXPECT_EQ(w.children.size(), 2u);
+  EXPECT_EQ(w.places.size(), 2u);
+  Simulator sim(w, SimConfig());
+  testing::Capture cap;
+  sim.AdvanceTo(1.0, &cap);
+  EXPECT_EQ(cap.scans.size(), 11u);
+  EXPECT_EQ(cap.frames.size(), 16u);
+}
 
 TEST(ShippedWorlds, EveryPlaceIsReachableFromTheStart) {
   int worlds = 0;
