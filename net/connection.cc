@@ -120,6 +120,7 @@ void Connection::Write() {
   asio::async_write(socket_, asio::buffer(queue_.front()),
                     [self = shared_from_this()](const error_code& ec, std::size_t n) {
                       self->writing_ = false;
+                      if (self->finished_) return;  // closed meanwhile: the queue is gone
                       if (ec) {
                         self->Finish("write error: " + ec.message());
                         return;

@@ -223,6 +223,7 @@ RobotServer::RobotServer(asio::io_context& io, ServerConfig config, RobotBackend
       backend_(backend),
       acceptor_(io),
       tick_timer_(io),
+      accept_retry_timer_(io),
       safety_(config_.safety) {
   if (!config_.log) config_.log = DefaultLog;
 }
@@ -261,6 +262,7 @@ void RobotServer::Stop() {
   error_code ec;
   acceptor_.close(ec);
   tick_timer_.cancel();
+  accept_retry_timer_.cancel();
   auto connections = connections_;
   for (auto& [ptr, session] : connections) session->conn_->Close("robot shutting down");
   connections_.clear();
@@ -272,8 +274,12 @@ void RobotServer::Accept() {
     if (!running_) return;
     if (ec) {
       if (ec != asio::error::operation_aborted) {
+        // E.g. out of file descriptors: retry later instead of spinning.
         Log("accept failed: " + ec.message());
-        Accept();
+        accept_retry_timer_.expires_after(std::chrono::milliseconds(100));
+        accept_retry_timer_.async_wait([this](const error_code& wait_ec) {
+          if (!wait_ec && running_) Accept();
+        });
       }
       return;
     }

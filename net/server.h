@@ -97,7 +97,7 @@ class RobotServer {
   ServerConfig config_;
   RobotBackend& backend_;
   boost::asio::ip::tcp::acceptor acceptor_;
-  boost::asio::steady_timer tick_timer_;
+  boost::asio::steady_timer tick_timer_, accept_retry_timer_;
   std::chrono::steady_clock::time_point start_;
   std::uint16_t port_ = 0;
   SafetyLayer safety_;

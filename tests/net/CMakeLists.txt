@@ -9,3 +9,8 @@ classmate_test(net_sim_link_test
   SOURCES sim_link_test.cc test_backend.cc
   DEPS classmate_net_sim classmate_world)
 target_compile_options(net_sim_link_test PRIVATE -Wno-null-dereference)
+classmate_test(net_daemon_test
+  SOURCES daemon_test.cc test_backend.cc
+  DEPS classmate_net)
+target_compile_options(net_daemon_test PRIVATE -Wno-null-dereference)
+add_dependencies(net_daemon_test classmate-robot)

@@ -1,0 +1,107 @@
+// classmate-robot as a process: command line, --world, restart.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <thread>
+
+#include "test_backend.h"
+
+namespace classmate::net::testing {
+namespace {
+
+const std::string kDaemon = std::string(CLASSMATE_BINARY_DIR) + "/net/classmate-robot";
+const std::string kWorld = std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml";
+
+/// Runs the daemon; reads its stdout until "listening on HOST:PORT".
+class Daemon {
+ public:
+  explicit Daemon(std::vector<std::string> args) {
+    int out[2];
+    if (pipe(out) != 0) return;
+    pid_ = fork();
+    if (pid_ == 0) {
+      dup2(out[1], STDOUT_FILENO);
+      close(out[0]);
+      std::vector<char*> argv{const_cast<char*>(kDaemon.c_str())};
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(kDaemon.c_str(), argv.data());
+      _exit(127);
+    }
+    close(out[1]);
+    out_ = fdopen(out[0], "r");
+    char line[512];
+    while (out_ && std::fgets(line, sizeof(line), out_)) {
+      const std::string s(line);
+      output_ += s;
+      const auto at = s.find("listening on ");
+      if (at != std::string::npos) {
+        port_ = static_cast<std::uint16_t>(std::stoi(s.substr(s.rfind(':') + 1)));
+        break;
+      }
+    }
+  }
+  ~Daemon() {
+    if (pid_ > 0 && !stopped_) Stop();
+    if (out_) fclose(out_);
+  }
+  /// SIGTERM, then the exit status (or -1).
+  int Stop() {
+    stopped_ = true;
+    kill(pid_, SIGTERM);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  /// Waits for the exit of a daemon that should not start.
+  int Wait() {
+    stopped_ = true;
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  std::uint16_t port() const { return port_; }
+  const std::string& output() const { return output_; }
+
+ private:
+  pid_t pid_ = -1;
+  FILE* out_ = nullptr;
+  std::uint16_t port_ = 0;
+  std::string output_;
+  bool stopped_ = false;
+};
+
+TEST(RobotDaemon, ServesTheSimulatorAndTheClientReconnectsAfterARestart) {
+  auto daemon = std::make_unique<Daemon>(std::vector<std::string>{
+      "--world", kWorld, "--bind", "127.0.0.1", "--port", "0", "--pairing-key", kTestKey, "--seed", "2"});
+  const std::uint16_t port = daemon->port();
+  ASSERT_NE(port, 0) << daemon->output();
+  RobotClient client(TestClientConfig(port, "teacher", true));
+  Inbox inbox;
+  inbox.Attach(client);
+  client.Start();
+  ASSERT_TRUE(WaitFor([&] { return inbox.Count(v1::RobotMessage::kScan) >= 3; }, 10.0));
+  EXPECT_EQ(daemon->Stop(), 0);
+  ASSERT_TRUE(WaitFor([&] { return client.state() != LinkState::kConnected; }, 3.0));
+
+  daemon = std::make_unique<Daemon>(std::vector<std::string>{
+      "--world", kWorld, "--bind", "127.0.0.1", "--port", std::to_string(port), "--pairing-key", kTestKey});
+  ASSERT_EQ(daemon->port(), port) << daemon->output();
+  ASSERT_TRUE(WaitFor([&] { return client.state() == LinkState::kConnected && client.Stats().connects == 2; }, 10.0));
+  ASSERT_TRUE(WaitFor([&] { auto l = inbox.LastLease(); return l && l->held_by_you(); }, 5.0));
+}
+
+TEST(RobotDaemon, ExplainsABadWorldAndAShortKey) {
+  Daemon missing({"--world", "/nonexistent/world.yaml", "--port", "0", "--pairing-key", kTestKey});
+  EXPECT_NE(missing.Wait(), 0);
+  Daemon short_key({"--world", kWorld, "--port", "0", "--pairing-key", "short"});
+  EXPECT_EQ(short_key.Wait(), 2);
+  Daemon nothing({"--port", "0"});
+  EXPECT_EQ(nothing.Wait(), 2);
+}
+
+}  // namespace
+}  // namespace classmate::net::testing
