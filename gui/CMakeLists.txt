@@ -15,11 +15,23 @@ classmate_library(classmate_gui
     scene_view_3d.cc
     screenshot.cc
     main_window.cc
+    camera_view.cc
+    robot_link.cc
+    live_session.cc
+    teleop.cc
+    builtin_robot.cc
     # Headers with Q_OBJECT, for automoc:
     map_view_2d.h
     scene_view_3d.h
     main_window.h
-  PUBLIC_DEPS classmate_world Qt5::Widgets ${VTK_LIBRARIES})
+    camera_view.h
+    robot_link.h
+    live_session.h
+    teleop.h
+  PUBLIC_DEPS classmate_world classmate_net Qt5::Widgets ${VTK_LIBRARIES}
+  PRIVATE_DEPS classmate_net_sim)
+# Boost.Asio's inlined scheduler trips GCC 12's -Wnull-dereference (see net/).
+target_compile_options(classmate_gui PRIVATE -Wno-null-dereference)
 vtk_module_autoinit(TARGETS classmate_gui MODULES ${VTK_LIBRARIES})
 
 add_executable(classmate-console main.cc)

@@ -1,5 +1,9 @@
 // classmate-console: the teacher's and engineer's console.
-//   classmate-console [--world FILE] [--screenshot OUT.png [--after SECONDS]]
+//   classmate-console [--world FILE] [--robot HOST:PORT] [--no-robot]
+//                     [--screenshot OUT.png [--after SECONDS]]
+// By default it starts the built-in simulated robot in the world and connects
+// to it over the robot protocol; --robot connects to another robot instead
+// (pairing key from --pairing-key or $CLASSMATE_PAIRING_KEY).
 // With no display, run it under `xvfb-run -a`.
 
 #include <QApplication>
@@ -10,6 +14,10 @@
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <cstdio>
+#include <memory>
+
+#include "engine/world/world.h"
+#include "gui/robot_link.h"
 
 #include "gui/main_window.h"
 #include "gui/screenshot.h"
@@ -47,7 +55,14 @@ int main(int argc, char** argv) {
   QCommandLineOption after_opt("after", "Seconds to wait before the screenshot (default 1).",
                                "SECONDS", "1");
   QCommandLineOption size_opt("size", "Window size (default 1400x800).", "WxH", "1400x800");
-  parser.addOptions({world_opt, shot_opt, after_opt, size_opt});
+  QCommandLineOption robot_opt("robot", "Connect to the robot at HOST:PORT instead of the built-in one.",
+                               "HOST:PORT");
+  QCommandLineOption key_opt("pairing-key", "Pairing key of --robot (default: $CLASSMATE_PAIRING_KEY).",
+                             "KEY");
+  QCommandLineOption no_robot_opt("no-robot", "Show the world only; start no robot.");
+  QCommandLineOption seed_opt("seed", "Random seed of the built-in robot's simulator.", "N", "1");
+  parser.addOptions({world_opt, shot_opt, after_opt, size_opt, robot_opt, key_opt, no_robot_opt,
+                     seed_opt});
   parser.process(app);
 
   classmate::gui::MainWindow window(worlds_dir);
@@ -60,6 +75,29 @@ int main(int argc, char** argv) {
   window.show();
   const bool loaded = window.OpenWorld(parser.value(world_opt));
   if (!loaded) std::fprintf(stderr, "classmate-console: %s\n", qPrintable(window.lastError()));
+
+  // The robot: another one on the network, or the built-in simulated one.
+  if (parser.isSet(robot_opt)) {
+    const QStringList hp = parser.value(robot_opt).split(':');
+    bool port_ok = false;
+    const int port = hp.size() == 2 ? hp[1].toInt(&port_ok) : 0;
+    if (!port_ok || port <= 0 || port > 65535) {
+      std::fprintf(stderr, "classmate-console: --robot expects HOST:PORT\n");
+      return 2;
+    }
+    classmate::net::ClientConfig link;
+    link.name = "classmate-console";
+    link.host = hp[0].toStdString();
+    link.port = static_cast<std::uint16_t>(port);
+    link.pairing_key = parser.isSet(key_opt)
+                           ? parser.value(key_opt).toStdString()
+                           : qEnvironmentVariable("CLASSMATE_PAIRING_KEY").toStdString();
+    const classmate::Rigid2 map_from_odom =
+        window.currentWorld() ? window.currentWorld()->robot_start : classmate::Rigid2();
+    window.AttachRobot(std::make_unique<classmate::gui::RobotLink>(link), map_from_odom);
+  } else if (!parser.isSet(no_robot_opt) && loaded) {
+    window.StartBuiltinRobot(parser.value(seed_opt).toULongLong());
+  }
 
   if (parser.isSet(shot_opt)) {
     bool ok = false;
@@ -80,5 +118,7 @@ int main(int argc, char** argv) {
       QApplication::exit(exit_code);
     });
   }
-  return app.exec();
+  const int code = app.exec();
+  window.DetachRobot();  // stop the link before the robot it talks to
+  return code;
 }

@@ -56,13 +56,12 @@ class MapInteractorStyle : public vtkInteractorStyleImage {
 };
 vtkStandardNewMacro(MapInteractorStyle)
 
-// A triangle marking the robot's start pose, 0.35 m long.
-vtkSmartPointer<vtkPolyData> RobotMarker(const Rigid2& map_from_base) {
+// A triangle marking the robot in base_link, 0.37 m long; the actor places it.
+vtkSmartPointer<vtkPolyData> RobotMarker() {
   vtkNew<vtkPoints> points;
-  const Eigen::Vector2d tip = map_from_base * Eigen::Vector2d(0.25, 0.0);
-  const Eigen::Vector2d left = map_from_base * Eigen::Vector2d(-0.12, 0.13);
-  const Eigen::Vector2d right = map_from_base * Eigen::Vector2d(-0.12, -0.13);
-  for (const auto& p : {tip, left, right}) points->InsertNextPoint(p.x(), p.y(), 0.01);
+  points->InsertNextPoint(0.25, 0.0, 0.0);
+  points->InsertNextPoint(-0.12, 0.13, 0.0);
+  points->InsertNextPoint(-0.12, -0.13, 0.0);
   vtkNew<vtkCellArray> cells;
   const vtkIdType ids[3] = {0, 1, 2};
   cells->InsertNextCell(3, ids);
@@ -92,8 +91,12 @@ struct MapView2D::Impl {
   std::unique_ptr<ScaleBar> scale;
   vtkNew<vtkActor> robot_actor;
   vtkNew<vtkPolyDataMapper> robot_mapper;
+  vtkNew<vtkPolyData> scan_points;
+  vtkNew<vtkActor> scan_actor;
   Eigen::AlignedBox2d bounds{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)};
   std::vector<vtkSmartPointer<vtkProp>> markers;  // places and children, rebuilt per world
+  std::vector<vtkSmartPointer<vtkProp>> child_markers;  // subset of markers
+  bool children_visible = true;
   bool user_navigated = false;  // once the user pans or zooms, resizing keeps their view
 };
 
@@ -112,11 +115,18 @@ MapView2D::MapView2D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   d.image_actor->GetMapper()->SetInputData(d.image);
   d.renderer->AddActor(d.image_actor);
 
-  d.robot_mapper->SetInputData(RobotMarker(Rigid2()));
+  d.robot_mapper->SetInputData(RobotMarker());
   d.robot_actor->SetMapper(d.robot_mapper);
   d.robot_actor->GetProperty()->SetColor(0.10, 0.55, 0.25);
   d.robot_actor->VisibilityOff();
   d.renderer->AddActor(d.robot_actor);
+
+  vtkNew<vtkPolyDataMapper> scan_mapper;
+  scan_mapper->SetInputData(d.scan_points);
+  d.scan_actor->SetMapper(scan_mapper);
+  d.scan_actor->GetProperty()->SetColor(0.85, 0.1, 0.1);
+  d.scan_actor->GetProperty()->SetPointSize(3.0);
+  d.renderer->AddActor(d.scan_actor);
 
   d.scale = std::make_unique<ScaleBar>(d.renderer);
 
@@ -151,6 +161,7 @@ void MapView2D::SetWorld(const world::World& world) {
 
   for (auto& m : d.markers) d.renderer->RemoveViewProp(m);
   d.markers.clear();
+  d.child_markers.clear();
   // Named places: a dot and the name.
   for (const auto& place : world.places) {
     vtkNew<vtkRegularPolygonSource> dot;
@@ -175,11 +186,13 @@ void MapView2D::SetWorld(const world::World& world) {
     disc->SetNumberOfSides(24);
     d.markers.push_back(MakeMarker(disc, {palette::kChild.r / 255.0, palette::kChild.g / 255.0,
                                           palette::kChild.b / 255.0}));
+    d.markers.back()->SetVisibility(d.children_visible);
+    d.child_markers.push_back(d.markers.back());
   }
   for (auto& m : d.markers) d.renderer->AddViewProp(m);
 
-  d.robot_mapper->SetInputData(RobotMarker(world.robot_start));
-  d.robot_actor->VisibilityOn();
+  SetRobotPose(world.robot_start);
+  SetScanPoints({});
   d.bounds = world.Bounds();
   ResetView();
 }
@@ -211,6 +224,34 @@ void MapView2D::ResetView() {
   camera->SetParallelScale(0.5 * 1.15 * std::max(size.y(), size.x() / aspect) + 0.3);
   d.window->Render();
   d.widget->update();
+}
+
+void MapView2D::SetStartingChildrenVisible(bool visible) {
+  impl_->children_visible = visible;
+  for (auto& m : impl_->child_markers) m->SetVisibility(visible);
+  impl_->widget->renderWindow()->Render();
+}
+
+void MapView2D::SetRobotPose(const Rigid2& map_from_base) {
+  Impl& d = *impl_;
+  d.robot_actor->SetPosition(map_from_base.x, map_from_base.y, 0.04);
+  d.robot_actor->SetOrientation(0.0, 0.0, map_from_base.theta * 180.0 / M_PI);
+  d.robot_actor->VisibilityOn();
+  d.widget->renderWindow()->Render();
+}
+
+void MapView2D::SetScanPoints(const std::vector<Eigen::Vector2d>& map_points) {
+  Impl& d = *impl_;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> vertices;
+  for (const auto& p : map_points) {
+    const vtkIdType id = points->InsertNextPoint(p.x(), p.y(), 0.03);
+    vertices->InsertNextCell(1, &id);
+  }
+  d.scan_points->SetPoints(points);
+  d.scan_points->SetVerts(vertices);
+  d.scan_points->Modified();
+  d.widget->renderWindow()->Render();
 }
 
 QPointF MapView2D::MapToWidget(const Eigen::Vector2d& p) const {

@@ -7,6 +7,9 @@
 #include <memory>
 
 #include <Eigen/Core>
+#include <vector>
+
+#include "engine/common/rigid2.h"
 
 namespace classmate::world {
 struct World;
@@ -28,6 +31,13 @@ class MapView2D : public QWidget {
   void SetFloorPlanVisible(bool visible);
   /// Fits the whole map into the view.
   void ResetView();
+  /// Shows or hides the children at their start positions (hidden while a
+  /// robot streams: its scans show where the children really are).
+  void SetStartingChildrenVisible(bool visible);
+  /// Moves the robot marker (live or replayed pose).
+  void SetRobotPose(const Rigid2& map_from_base);
+  /// Draws the latest laser scan's end points, in the map frame.
+  void SetScanPoints(const std::vector<Eigen::Vector2d>& map_points);
   /// Position in this widget's pixels (origin top-left) of a point in the map frame.
   QPointF MapToWidget(const Eigen::Vector2d& map_point) const;
   /// The VTK widget that renders the view.

@@ -103,6 +103,14 @@ vtkSmartPointer<vtkActor> MakeActor(vtkAppendPolyData* append, double opacity) {
   return actor;
 }
 
+// The robot in base_link: a 0.35 m body with a white nose showing its heading.
+vtkSmartPointer<vtkActor> RobotActor() {
+  vtkNew<vtkAppendPolyData> parts;
+  parts->AddInputData(CylinderGeometry({{0.0, 0.0}, 0.17, 0.05, 0.45}, {40, 150, 80}));
+  parts->AddInputData(BoxGeometry({{0.15, 0.0}, 0.0, {0.06, 0.04}, 0.45, 0.52}, {250, 250, 250}));
+  return MakeActor(parts, 1.0);
+}
+
 }  // namespace
 
 struct SceneView3D::Impl {
@@ -110,6 +118,9 @@ struct SceneView3D::Impl {
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   vtkNew<vtkRenderer> renderer;
   std::vector<vtkSmartPointer<vtkActor>> actors;
+  vtkSmartPointer<vtkActor> robot = RobotActor();
+  vtkSmartPointer<vtkActor> children;  // also in actors
+  bool children_visible = true;
   double extent = 10.0;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
 };
@@ -125,6 +136,7 @@ SceneView3D::SceneView3D(QWidget* parent) : QWidget(parent), impl_(std::make_uni
   impl_->renderer->SetBackground2(0.55, 0.60, 0.68);
   impl_->renderer->GradientBackgroundOn();
   impl_->window->AddRenderer(impl_->renderer);
+  impl_->renderer->AddActor(impl_->robot);
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   impl_->window->GetInteractor()->SetInteractorStyle(style);
 }
@@ -146,26 +158,39 @@ void SceneView3D::SetWorld(const world::World& w) {
                                                         : CylinderGeometry(s.cylinder, s.color);
     (s.material == world::Material::kGlass ? glass.Get() : opaque.Get())->AddInputData(geometry);
   }
-  // Children stand at their first waypoint until the simulator moves them.
+  // Children at their first waypoint, shown while no robot streams.
+  vtkNew<vtkAppendPolyData> children;
   for (const auto& child : w.children) {
     world::Cylinder body{child.waypoints.front(), child.radius, 0.0, child.height};
-    opaque->AddInputData(CylinderGeometry(body, child.color));
+    children->AddInputData(CylinderGeometry(body, child.color));
   }
-  // The robot: a 0.35 m body with a nose showing its heading.
-  const Rigid2& start = w.robot_start;
-  opaque->AddInputData(CylinderGeometry({start.translation(), 0.17, 0.05, 0.45}, {40, 150, 80}));
-  opaque->AddInputData(BoxGeometry({start * Eigen::Vector2d(0.15, 0.0), start.theta, {0.06, 0.04},
-                                    0.45, 0.52},
-                                   {250, 250, 250}));
-
   d.actors.push_back(MakeActor(opaque, 1.0));
   if (glass->GetNumberOfInputConnections(0) > 0) d.actors.push_back(MakeActor(glass, 0.35));
+  d.children = nullptr;
+  if (children->GetNumberOfInputConnections(0) > 0) {
+    d.children = MakeActor(children, 1.0);
+    d.children->SetVisibility(d.children_visible);
+    d.actors.push_back(d.children);
+  }
   for (auto& a : d.actors) d.renderer->AddActor(a);
+  SetRobotPose(w.robot_start);
 
   const Eigen::AlignedBox2d b = w.Bounds();
   d.centre = b.center();
   d.extent = b.sizes().maxCoeff();
   ResetView();
+}
+
+void SceneView3D::SetStartingChildrenVisible(bool visible) {
+  impl_->children_visible = visible;
+  if (impl_->children) impl_->children->SetVisibility(visible);
+  impl_->widget->renderWindow()->Render();
+}
+
+void SceneView3D::SetRobotPose(const Rigid2& map_from_base) {
+  impl_->robot->SetPosition(map_from_base.x, map_from_base.y, 0.0);
+  impl_->robot->SetOrientation(0.0, 0.0, map_from_base.theta * 180.0 / M_PI);
+  impl_->widget->renderWindow()->Render();
 }
 
 void SceneView3D::ResetView() {

@@ -6,6 +6,8 @@
 #include <QWidget>
 #include <memory>
 
+#include "engine/common/rigid2.h"
+
 namespace classmate::world {
 struct World;
 }
@@ -22,6 +24,10 @@ class SceneView3D : public QWidget {
 
   void SetWorld(const world::World& world);
   void ResetView();
+  /// Shows or hides the children at their start positions.
+  void SetStartingChildrenVisible(bool visible);
+  /// Moves the robot (live or replayed pose).
+  void SetRobotPose(const Rigid2& map_from_base);
   QVTKOpenGLNativeWidget* vtkWidget() const;
 
  private:

@@ -3,10 +3,12 @@
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_executable(gui_test
   console_screenshot_test.cc
+  live_console_test.cc
   screenshot_checks.cc)
 classmate_target_defaults(gui_test)
 target_include_directories(gui_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gui_test PRIVATE classmate_gui GTest::gtest)
+target_compile_options(gui_test PRIVATE -Wno-null-dereference)  # Boost.Asio, see net/
 target_compile_definitions(gui_test PRIVATE
   CLASSMATE_RESOURCES_DIR="${CLASSMATE_RESOURCES_DIR}"
   CLASSMATE_BINARY_DIR="${PROJECT_BINARY_DIR}"

@@ -73,9 +73,12 @@ void SamplePoints(MainWindow* w, std::vector<QPoint>* walls, std::vector<QPoint>
       const Eigen::Vector2d p = plan.CellCenter(c, r);
       for (const auto& child : world.children)
         clear = clear && (p - child.waypoints.front()).norm() > child.radius + 0.2;
-      for (const auto& place : world.places)
-        clear = clear && (p - place.map_from_place.translation()).norm() > 0.5 &&
-                std::abs(p.y() - place.map_from_place.y) > 0.3;
+      const QPoint px = ToWindow(w, p);
+      for (const auto& place : world.places) {
+        // The dot and the name written to its right.
+        const QPoint at = ToWindow(w, place.map_from_place.translation());
+        clear = clear && !QRect(at.x() - 12, at.y() - 30, 230, 45).contains(px);
+      }
       clear = clear && (p - world.robot_start.translation()).norm() > 0.5;
       if (clear) free->push_back(ToWindow(w, p));
     }

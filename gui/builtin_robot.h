@@ -1,0 +1,33 @@
+#pragma once
+// The built-in simulated classroom robot: the robot daemon's server and the
+// simulator backend on a thread of their own, listening on loopback with a
+// fresh pairing key. The console talks to it over the same protocol as to a
+// real robot.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace classmate::world {
+struct World;
+}
+
+namespace classmate::gui {
+
+class BuiltinRobot {
+ public:
+  /// Starts serving at once. @throws std::exception when it cannot.
+  BuiltinRobot(const world::World& world, std::uint64_t seed);
+  ~BuiltinRobot();  ///< stops the server and joins its thread
+  BuiltinRobot(const BuiltinRobot&) = delete;
+  BuiltinRobot& operator=(const BuiltinRobot&) = delete;
+
+  std::uint16_t port() const;
+  const std::string& pairing_key() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace classmate::gui

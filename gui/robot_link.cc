@@ -1,0 +1,102 @@
+#include "gui/robot_link.h"
+
+#include "net/convert.h"
+
+namespace classmate::gui {
+
+namespace {
+
+QString ModeName(v1::RobotMode mode) {
+  switch (mode) {
+    case v1::MODE_IDLE: return QObject::tr("idle");
+    case v1::MODE_DRIVING: return QObject::tr("driving");
+    case v1::MODE_PROTECTIVE_STOP: return QObject::tr("protective stop");
+    case v1::MODE_ESTOP: return QObject::tr("e-stop");
+    case v1::MODE_REPLAY: return QObject::tr("replay");
+    default: return QObject::tr("unknown");
+  }
+}
+
+void RegisterMetaTypes() {
+  static const bool done = [] {
+    qRegisterMetaType<classmate::OdometryReading>();
+    qRegisterMetaType<std::shared_ptr<const classmate::gui::LiveScan>>();
+    qRegisterMetaType<std::shared_ptr<const classmate::RgbdFrame>>();
+    qRegisterMetaType<classmate::gui::LiveStatus>();
+    return true;
+  }();
+  (void)done;
+}
+
+}  // namespace
+
+RobotLink::RobotLink(net::ClientConfig config, QObject* parent)
+    : QObject(parent),
+      client_(config),
+      endpoint_(QString::fromStdString(config.host) + ":" + QString::number(config.port)) {
+  RegisterMetaTypes();
+  // Both handlers run on the client's io thread; emitting from there queues
+  // the signal to receivers on the GUI thread.
+  client_.SetMessageHandler([this](const v1::RobotMessage& m) { OnMessage(m); });
+  client_.SetStateHandler([this](net::LinkState state, const std::string& reason) {
+    emit linkStateChanged(QString::fromLatin1(net::ToString(state)), QString::fromStdString(reason));
+  });
+}
+
+RobotLink::~RobotLink() { client_.Stop(); }
+
+void RobotLink::Start() { client_.Start(); }
+void RobotLink::Stop() { client_.Stop(); }
+
+void RobotLink::OnMessage(const v1::RobotMessage& m) {
+  using M = v1::RobotMessage;
+  switch (m.msg_case()) {
+    case M::kOdometry:
+      emit odometryReceived(net::FromProto(m.odometry()));
+      break;
+    case M::kScan: {
+      auto scan = net::FromProto(m.scan());
+      if (!scan) break;  // inconsistent message: the client counts it, we skip it
+      auto live = std::make_shared<LiveScan>();
+      live->scan = std::move(*scan);
+      live->base_from_laser = net::FromProto(m.scan().base_from_laser());
+      emit scanReceived(std::move(live));
+      break;
+    }
+    case M::kRgbd: {
+      auto frame = net::DecodeRgbd(m.rgbd());
+      if (frame) emit rgbdReceived(std::make_shared<const RgbdFrame>(std::move(*frame)));
+      break;
+    }
+    case M::kStatus: {
+      const auto& s = m.status();
+      LiveStatus status;
+      status.mode = ModeName(s.mode());
+      status.estop_latched = s.estop_latched();
+      status.estop_reason = QString::fromStdString(s.estop_reason());
+      status.linear_velocity = s.measured_linear_velocity();
+      status.angular_velocity = s.measured_angular_velocity();
+      status.battery_fraction = s.battery_fraction();
+      status.lease_held_by_me = s.lease_held_by_you();
+      status.lease_held = s.lease_held();
+      emit statusReceived(status);
+      break;
+    }
+    case M::kEvent: {
+      static const char* kSeverity[] = {"info", "warning", "critical"};
+      const int sev = m.event().severity();
+      emit eventReceived(QString::fromLatin1(kSeverity[sev >= 0 && sev <= 2 ? sev : 0]),
+                         QString::fromStdString(m.event().code()),
+                         QString::fromStdString(m.event().text()));
+      break;
+    }
+    case M::kError:
+      emit eventReceived(QStringLiteral("warning"), QStringLiteral("refused"),
+                         QString::fromStdString(m.error().message()));
+      break;
+    default:
+      break;
+  }
+}
+
+}  // namespace classmate::gui

@@ -1,0 +1,67 @@
+#pragma once
+// The bridge between the robot link and the GUI thread (RTAB-Map's pattern):
+// the client's io thread decodes each message into an immutable value and
+// emits a signal; Qt queues it to the widgets, which live on the GUI thread
+// alone. Commands go the other way through client(), which is thread-safe.
+
+#include <QObject>
+#include <QString>
+#include <memory>
+
+#include "engine/common/rigid2.h"
+#include "engine/common/sensor_data.h"
+#include "net/client.h"
+
+namespace classmate::gui {
+
+/// One scan with the LiDAR's mounting on the base.
+struct LiveScan {
+  LaserScan scan;
+  Rigid2 base_from_laser;
+};
+
+/// What the status bar and the safety buttons show.
+struct LiveStatus {
+  QString mode;  ///< "idle", "driving", "protective stop", "e-stop", "replay"
+  bool estop_latched = false;
+  QString estop_reason;
+  double linear_velocity = 0.0;
+  double angular_velocity = 0.0;
+  float battery_fraction = 1.0f;
+  bool lease_held_by_me = false;
+  bool lease_held = false;
+};
+
+class RobotLink : public QObject {
+  Q_OBJECT
+ public:
+  explicit RobotLink(net::ClientConfig config, QObject* parent = nullptr);
+  ~RobotLink() override;  ///< stops the client first, so no signal outlives the link
+
+  void Start();
+  void Stop();
+  /// Thread-safe commands (velocity, e-stop, lease) and link statistics.
+  net::RobotClient& client() { return client_; }
+  QString endpoint() const { return endpoint_; }
+
+ signals:
+  void odometryReceived(classmate::OdometryReading odometry);
+  void scanReceived(std::shared_ptr<const classmate::gui::LiveScan> scan);
+  void rgbdReceived(std::shared_ptr<const classmate::RgbdFrame> frame);
+  void statusReceived(classmate::gui::LiveStatus status);
+  void eventReceived(QString severity, QString code, QString text);
+  void linkStateChanged(QString state, QString reason);
+
+ private:
+  void OnMessage(const v1::RobotMessage& message);
+
+  net::RobotClient client_;
+  QString endpoint_;
+};
+
+}  // namespace classmate::gui
+
+Q_DECLARE_METATYPE(classmate::OdometryReading)
+Q_DECLARE_METATYPE(std::shared_ptr<const classmate::gui::LiveScan>)
+Q_DECLARE_METATYPE(std::shared_ptr<const classmate::RgbdFrame>)
+Q_DECLARE_METATYPE(classmate::gui::LiveStatus)
