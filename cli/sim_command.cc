@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <cstdint>
 #include <cstdio>
@@ -35,6 +36,11 @@ const char kUsage[] =
     "  --children N         exactly N children (extra ones walk at random)\n"
     "  --wheel-errors L,R,B true/nominal - 1 of left radius, right radius, wheelbase\n"
     "  --odometry-noise K   wheel travel noise per sqrt(metre) (default 0.01)\n"
+    "  --camera-mount X,Y,Z,ROLL,PITCH,YAW  camera in the LiDAR frame (seed 001's epsilon\n"
+    "                       and delta; m and degrees, positive pitch looks down;\n"
+    "                       default 0.05,0,0.45,0,5,0)\n"
+    "  --depth-noise C      depth sigma = C * z^2 (default 0.005)\n"
+    "  --range-noise S      LiDAR Gaussian range sigma in m (default: the profile's)\n"
     "  --compression L      zlib level 0..9 for scans and frames (default 1)\n"
     "  --bench              time the default profile (6 children, no file) and print JSON\n"
     "  --bench-time S       simulated seconds for --bench (default 60)\n";
@@ -80,6 +86,8 @@ struct Options {
   double duration = 60.0, lidar_rate = 0.0, lidar_height = 0.2, camera_rate = 15.0;
   double odometry_noise = 0.01, bench_time = 60.0;
   double wheel_errors[3] = {0.0, 0.0, 0.0};
+  double camera_mount[6] = {0.05, 0.0, 0.45, 0.0, 5.0, 0.0};
+  double depth_noise = 0.005, range_noise = -1.0;
   int width = 320, height = 240, children = -1, compression = 1;
   std::uint64_t seed = 1;
   bool camera = true, bench = false;
@@ -114,6 +122,8 @@ int Parse(int argc, char** argv, Options* o) {
     else if (a == "--lidar-height") ok = number(&o->lidar_height) && o->lidar_height > 0;
     else if (a == "--camera-rate") ok = number(&o->camera_rate) && o->camera_rate > 0;
     else if (a == "--odometry-noise") ok = number(&o->odometry_noise) && o->odometry_noise >= 0;
+    else if (a == "--depth-noise") ok = number(&o->depth_noise) && o->depth_noise >= 0 && o->depth_noise < 1;
+    else if (a == "--range-noise") ok = number(&o->range_noise) && o->range_noise >= 0 && o->range_noise < 1;
     else if (a == "--seed") ok = number(&d) && d >= 0 && d < 9e15 && (o->seed = static_cast<std::uint64_t>(d), true);
     else if (a == "--children") ok = number(&d) && d >= 0 && d <= 50 && (o->children = static_cast<int>(d), true);
     else if (a == "--compression") ok = number(&d) && d >= 0 && d <= 9 && (o->compression = static_cast<int>(d), true);
@@ -132,6 +142,13 @@ int Parse(int argc, char** argv, Options* o) {
       const auto v = Split(s, ',');
       ok = ok && v.size() == 3;
       for (std::size_t k = 0; ok && k < 3; ++k) ok = ParseNumber(v[k], &o->wheel_errors[k]) && o->wheel_errors[k] > -0.5 && o->wheel_errors[k] < 0.5;
+    } else if (a == "--camera-mount") {
+      ok = value(&s);
+      const auto v = Split(s, ',');
+      ok = ok && v.size() == 6;
+      for (std::size_t k = 0; ok && k < 6; ++k) {
+        ok = ParseNumber(v[k], &o->camera_mount[k]) && std::abs(o->camera_mount[k]) <= (k < 3 ? 2.0 : 180.0);
+      }
     } else {
       std::cerr << "classmate sim: unknown option '" << a << "'\n" << kUsage;
       return 2;
@@ -198,6 +215,15 @@ int RunSim(int argc, char** argv) {
   config.base.right_wheel_radius_error = o.wheel_errors[1];
   config.base.wheelbase_error = o.wheel_errors[2];
   config.odometry.wheel_travel_noise = o.odometry_noise;
+  config.camera.depth_noise_coefficient = o.depth_noise;
+  if (o.range_noise >= 0) {
+    config.lidar.range_noise_stddev = o.range_noise;
+    config.lidar.range_noise_proportional = 0.0;
+  }
+  config.camera_mount.epsilon = Eigen::Vector3d(o.camera_mount[0], o.camera_mount[1], o.camera_mount[2]);
+  config.camera_mount.roll_deg = o.camera_mount[3];
+  config.camera_mount.pitch_deg = o.camera_mount[4];
+  config.camera_mount.yaw_deg = o.camera_mount[5];
   const double duration = o.bench ? o.bench_time : o.duration;
   const int children = o.bench && o.children < 0 ? 6 : o.children;
 

@@ -68,8 +68,12 @@ void Simulator::PhysicsStep() {
   const double radius = config_.base.footprint_radius;
   const auto& agents = children_->agents();
   const auto& specs = children_->specs();
+  const double clearance_here = clearance_->Clearance(base_->state().map_from_base.translation());
   base_->Step(t, dt, [&](const Rigid2& pose) {
-    if (clearance_->Clearance(pose.translation()) < radius) return true;
+    // Touching an obstacle blocks the move, unless it leads away from it (a
+    // robot placed too close to a wall can still drive off).
+    const double clearance_next = clearance_->Clearance(pose.translation());
+    if (clearance_next < radius && clearance_next < clearance_here) return true;
     for (std::size_t i = 0; i < agents.size(); ++i) {
       const double d = (agents[i].position - pose.translation()).norm();
       // Only a move that brings the robot closer to an overlapping child is blocked.

@@ -94,6 +94,21 @@ TEST(DiffDrive, BumperStopsTheRobotAtAWall) {
   EXPECT_TRUE(s.bumped);
 }
 
+TEST(DiffDrive, ARobotPlacedAgainstAWallCanBackAway) {
+  world::World w = testing::FlatWorld(testing::WallAt(1.0));
+  w.robot_start = Rigid2(0.88, 0.0, 0.0);  // footprint radius 0.2: touching the wall
+  Simulator forward(w, testing::NoiselessConfig()), backward(w, testing::NoiselessConfig());
+  for (int i = 0; i < 20; ++i) {
+    forward.SetVelocityCommand(0.3, 0.0);
+    backward.SetVelocityCommand(-0.3, 0.0);
+    forward.Advance(0.1, nullptr);
+    backward.Advance(0.1, nullptr);
+  }
+  // It cannot push further into the wall (the clearance map has 5 cm cells).
+  EXPECT_LT(forward.State().map_from_base.x, 0.88 + 0.05);
+  EXPECT_LT(backward.State().map_from_base.x, 0.5);
+}
+
 TEST(WheelOdometry, ExactWheelsFollowTheTruth) {
   const auto [truth, odom] = Drive(Params(), Exact(), 0.3, 0.4, 10.0);
   // The arc model lags the truth by about half an encoder period of motion.
