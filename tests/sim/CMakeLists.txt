@@ -7,6 +7,7 @@ classmate_test(sim_test
     children_test.cc
     session_test.cc
     worlds_test.cc
+    simulator_test.cc
     sim_cli_test.cc
   DEPS classmate_sim ${OpenCV_LIBS})
 target_include_directories(sim_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
