@@ -37,6 +37,9 @@ Simulator::Simulator(const world::World& world, const SimConfig& config)
       config.camera.height > 4096) {
     throw std::invalid_argument("camera resolution out of range");
   }
+  if (world.objects.size() >= 0xFFFF) {
+    throw std::invalid_argument("too many objects for 16-bit ground-truth ids");
+  }
   if (!(config.base.wheel_radius > 0.0) || !(config.base.wheelbase > 0.0)) {
     throw std::invalid_argument("wheel radius and wheelbase must be positive");
   }

@@ -6,6 +6,7 @@
 // truth, and a WorldState (robot and agents) is reported at every sensor
 // stamp before the readings of that stamp.
 //
+// A Simulator is not thread-safe: drive it from one thread.
 // Use in-process (classmate sim, tests) or from a daemon in real time:
 //   Simulator sim(world, config);
 //   sim.SetVelocityCommand(0.3, 0.0);     // any time
