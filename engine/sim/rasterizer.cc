@@ -86,25 +86,36 @@ void Rasterizer::DrawProjected(const Eigen::Vector3f* v, const Plane& plane, std
     C[i] = x[j] * y[k] - x[k] * y[j];
   }
   const float dwdx = plane.dwdx, dwdy = plane.dwdy, wc = plane.wc;
-  const float eps = -1e-4f * area;  // closes hairline cracks between shared edges
+  // Pixels within 1e-3 px outside an edge count as inside, so that shared
+  // edges never leave cracks.
+  float eps[3];
+  for (int i = 0; i < 3; ++i) eps[i] = -1e-3f * std::sqrt(A[i] * A[i] + B[i] * B[i]);
+  const auto lo_limit = static_cast<float>(x0), hi_limit = static_cast<float>(x1);
   for (int py = y0; py <= y1; ++py) {
     const auto fy = static_cast<float>(py);
-    float e0 = A[0] * x0 + B[0] * fy + C[0];
-    float e1 = A[1] * x0 + B[1] * fy + C[1];
-    float e2 = A[2] * x0 + B[2] * fy + C[2];
-    float wz = dwdx * x0 + dwdy * fy + wc;
-    const std::size_t row = static_cast<std::size_t>(py) * static_cast<std::size_t>(W);
-    for (int px = x0; px <= x1; ++px) {
-      if (e0 >= eps && e1 >= eps && e2 >= eps) {
-        const std::size_t i = row + static_cast<std::size_t>(px);
-        if (wz > inv_z_[i]) {
-          inv_z_[i] = wz;
-          surface_[i] = surface;
-        }
+    // The row's span: E_i(x) = A_i x + (B_i y + C_i) >= eps_i for all three edges.
+    float lo = lo_limit, hi = hi_limit;
+    bool empty = false;
+    for (int i = 0; i < 3; ++i) {
+      const float r = B[i] * fy + C[i];
+      if (A[i] > 0.0f) {
+        lo = std::max(lo, (eps[i] - r) / A[i]);
+      } else if (A[i] < 0.0f) {
+        hi = std::min(hi, (eps[i] - r) / A[i]);
+      } else if (r < eps[i]) {
+        empty = true;
       }
-      e0 += A[0];
-      e1 += A[1];
-      e2 += A[2];
+    }
+    if (empty || lo > hi) continue;
+    const int xa = static_cast<int>(std::ceil(lo)), xb = static_cast<int>(std::floor(hi));
+    float wz = dwdx * static_cast<float>(xa) + dwdy * fy + wc;
+    float* depth = inv_z_.data() + static_cast<std::size_t>(py) * static_cast<std::size_t>(W);
+    std::int32_t* ids = surface_.data() + static_cast<std::size_t>(py) * static_cast<std::size_t>(W);
+    for (int px = xa; px <= xb; ++px) {
+      if (wz > depth[px]) {
+        depth[px] = wz;
+        ids[px] = surface;
+      }
       wz += dwdx;
     }
   }

@@ -152,6 +152,29 @@ TEST(RgbdCamera, DepthNoiseGrowsWithDistanceSquared) {
   }
 }
 
+TEST(RgbdCamera, NoCracksBetweenTriangles) {
+  // In a closed room seen with a level camera, every pixel below the horizon
+  // shows some surface; a crack between triangles would show "nothing".
+  const world::World w = world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml");
+  SimConfig c;
+  c.camera_mount.pitch_deg = 0.0;
+  Simulator sim(w, c);
+  testing::Capture cap;
+  for (int k = 0; k < 40; ++k) {
+    sim.SetVelocityCommand(0.2, 0.6);
+    sim.Advance(0.1, &cap);
+  }
+  ASSERT_GT(cap.frames.size(), 50u);
+  for (std::size_t f = 0; f < cap.frames.size(); ++f) {
+    const CameraIntrinsics& k = cap.frames[f].intrinsics;
+    int holes = 0;
+    for (int v = static_cast<int>(k.cy) + 1; v < k.height; ++v)
+      for (int u = 0; u < k.width; ++u)
+        holes += cap.frame_truths[f].object_ids[static_cast<std::size_t>(v * k.width + u)] == FrameTruth::kNoObject;
+    EXPECT_EQ(holes, 0) << "frame " << f;
+  }
+}
+
 TEST(RgbdCamera, PostersGiveOrbFeatures) {
   auto orb_count = [](const std::string& extra) {
     const world::World w = FlatWorld(WallAt(2.0) + extra);
