@@ -2,6 +2,7 @@
 
 #include <boost/asio/post.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <iostream>
@@ -222,13 +223,16 @@ RobotServer::RobotServer(asio::io_context& io, ServerConfig config, RobotBackend
       config_(std::move(config)),
       backend_(backend),
       acceptor_(io),
-      tick_timer_(io),
       accept_retry_timer_(io),
       safety_(config_.safety) {
   if (!config_.log) config_.log = DefaultLog;
 }
 
-RobotServer::~RobotServer() = default;
+RobotServer::~RobotServer() {
+  // Stop() should have run on the io thread; never leave the control thread behind.
+  control_running_ = false;
+  if (control_thread_.joinable()) control_thread_.join();
+}
 
 double RobotServer::Now() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -247,12 +251,8 @@ void RobotServer::Start() {
   running_ = true;
   Log("serving " + backend_.Describe() + " on " + config_.bind_address + ":" + std::to_string(port_));
   Accept();
-  last_tick_ = Now();
-  tick_timer_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(config_.control_period)));
-  tick_timer_.async_wait([this](const error_code& ec) {
-    if (!ec) Tick();
-  });
+  control_running_ = true;
+  control_thread_ = std::thread([this] { ControlLoop(); });
   UpdateSnapshot();
 }
 
@@ -261,8 +261,9 @@ void RobotServer::Stop() {
   running_ = false;
   error_code ec;
   acceptor_.close(ec);
-  tick_timer_.cancel();
   accept_retry_timer_.cancel();
+  control_running_ = false;
+  if (control_thread_.joinable()) control_thread_.join();
   auto connections = connections_;
   for (auto& [ptr, session] : connections) session->conn_->Close("robot shutting down");
   connections_.clear();
@@ -312,6 +313,7 @@ void RobotServer::Accept() {
 }
 
 void RobotServer::OnAuthenticated(const std::shared_ptr<Session>& session) {
+  console_authenticated_ = true;
   Log("session " + std::to_string(session->id_) + " authenticated: '" + session->name_ + "' from " +
       session->conn_->peer());
   v1::RobotMessage lease;
@@ -322,6 +324,7 @@ void RobotServer::OnAuthenticated(const std::shared_ptr<Session>& session) {
 }
 
 void RobotServer::OnSessionClosed(Session* session, const std::string& reason) {
+  std::lock_guard<std::recursive_mutex> control_lock(control_mutex_);
   auto it = connections_.find(session);
   if (it == connections_.end()) return;
   auto keep = it->second;
@@ -340,6 +343,7 @@ void RobotServer::OnSessionClosed(Session* session, const std::string& reason) {
 }
 
 void RobotServer::OnConsoleMessage(Session& session, const v1::ConsoleMessage& message) {
+  std::lock_guard<std::recursive_mutex> control_lock(control_mutex_);
   const double now = Now();
   switch (message.msg_case()) {
     case v1::ConsoleMessage::kVelocity:
@@ -410,6 +414,7 @@ void RobotServer::OnConsoleMessage(Session& session, const v1::ConsoleMessage& m
 }
 
 void RobotServer::OnVelocity(Session& session, const v1::VelocityCommand& command) {
+  std::lock_guard<std::recursive_mutex> control_lock(control_mutex_);
   const std::uint64_t seq = command.seq();
   if (!lease_.HeldBy(session.id_)) {
     RefuseCommand(session, v1::NOT_LEASE_HOLDER, "this console does not hold the control lease", seq);
@@ -484,7 +489,8 @@ void RobotServer::BroadcastLease() {
 }
 
 void RobotServer::SendStatus() {
-  const BackendState state = backend_.State();
+  std::lock_guard<std::recursive_mutex> control_lock(control_mutex_);
+  const BackendState state = backend_state_;
   v1::RobotMessage m;
   auto* s = m.mutable_status();
   s->set_stamp(Now());
@@ -514,20 +520,74 @@ void RobotServer::SendStatus() {
   }
 }
 
-void RobotServer::Tick() {
-  if (!running_) return;
-  const double now = Now();
-  const double dt = std::min(std::max(now - last_tick_, 0.0), 0.1);
-  last_tick_ = now;
+void RobotServer::ControlLoop() {
+  // The control loop runs on its own thread so that neither socket I/O nor a
+  // slow console can delay the safety layer, and neither rendering nor image
+  // encoding in the backend can delay the I/O.
+  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(config_.control_period));
+  auto next = std::chrono::steady_clock::now();
+  double last = Now();
+  bool started = !config_.hold_backend_until_client;
+  bool finished_reported = false;
+  while (control_running_) {
+    next += period;
+    const auto wake = std::chrono::steady_clock::now();
+    if (next < wake) next = wake;  // fell behind: run again at once, do not catch up
+    std::this_thread::sleep_until(next);
+    const double now = Now();
+    const double dt = std::min(std::max(now - last, 0.0), 0.1);
+    last = now;
 
-  // Safety layer first: it decides what the wheels get this cycle.
-  const Twist wheels = safety_.Update(now, dt);
-  if (wheels.linear == 0.0 && wheels.angular == 0.0) {
-    if (stopped_since_ < 0.0) stopped_since_ = now;
-  } else {
-    stopped_since_ = -1.0;
+    // Safety layer first: it decides what the wheels get this cycle.
+    Twist wheels;
+    StopCause cause;
+    {
+      std::lock_guard<std::recursive_mutex> lock(control_mutex_);
+      wheels = safety_.Update(now, dt);
+      if (wheels.linear == 0.0 && wheels.angular == 0.0) {
+        if (stopped_since_ < 0.0) stopped_since_ = now;
+      } else {
+        stopped_since_ = -1.0;
+      }
+      cause = safety_.stop_cause();
+    }
+
+    // Then the robot: drive and collect its sensors.
+    std::vector<v1::RobotMessage> out;
+    started = started || console_authenticated_;
+    bool finished = false;
+    if (started) {
+      backend_.Advance(dt, wheels, &out);
+      const BackendState state = backend_.State();
+      std::lock_guard<std::recursive_mutex> lock(control_mutex_);
+      backend_state_ = state;
+      for (const auto& m : out) {
+        if (!m.has_scan()) continue;
+        if (auto scan = FromProto(m.scan())) safety_.OnScan(now, *scan, FromProto(m.scan().base_from_laser()));
+      }
+      finished = backend_.Finished() && !finished_reported;
+      finished_reported = finished_reported || finished;
+    }
+
+    // Hand the output to the I/O thread. If it is behind, sensor data goes
+    // first: bounded memory, and odometry/events still get through.
+    if (batches_in_flight_ > 8) {
+      const auto before = out.size();
+      out.erase(std::remove_if(out.begin(), out.end(),
+                               [](const v1::RobotMessage& m) { return m.has_rgbd() || m.has_scan(); }),
+                out.end());
+      control_dropped_ += before - out.size();
+    }
+    ++batches_in_flight_;
+    asio::post(io_, [this, out = std::move(out), cause, finished, now]() mutable {
+      --batches_in_flight_;
+      if (running_) OnControlCycle(out, cause, finished, now);
+    });
   }
-  const StopCause cause = safety_.stop_cause();
+}
+
+void RobotServer::OnControlCycle(std::vector<v1::RobotMessage>& out, StopCause cause, bool finished, double now) {
   if (cause != last_cause_) {
     if (cause == StopCause::kWatchdog) {
       Log("watchdog: no valid command or heartbeat in time; stopping");
@@ -538,46 +598,23 @@ void RobotServer::Tick() {
     }
     last_cause_ = cause;
   }
-
-  // Then the robot: drive, collect sensors, stream them.
-  if (!backend_started_ && (!config_.hold_backend_until_client || !connections_.empty())) {
-    for (const auto& [ptr, s] : connections_) backend_started_ |= s->authenticated_;
-    backend_started_ |= !config_.hold_backend_until_client;
-  }
-  if (backend_started_) {
-    std::vector<v1::RobotMessage> out;
-    backend_.Advance(dt, wheels, &out);
-    for (auto& m : out) {
-      if (m.has_scan()) {
-        if (auto scan = FromProto(m.scan())) safety_.OnScan(now, *scan, FromProto(m.scan().base_from_laser()));
-      }
-      Broadcast(m);
-    }
-    if (backend_.Finished() && !counters_.backend_finished) {
-      counters_.backend_finished = true;
-      Log("backend finished: " + backend_.Describe());
-      SendEvent(v1::Event::INFO, "replay_finished", "the recording has been served completely");
-    }
+  for (auto& m : out) Broadcast(m);
+  if (finished) {
+    counters_.backend_finished = true;
+    Log("backend finished: " + backend_.Describe());
+    SendEvent(v1::Event::INFO, "replay_finished", "the recording has been served completely");
   }
   if (now >= next_status_) {
     SendStatus();
     next_status_ = now + config_.status_period;
   }
   UpdateSnapshot();
-
-  // Drift-free schedule; if the loop fell behind, run again at once.
-  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(config_.control_period));
-  auto next = tick_timer_.expiry() + period;
-  if (next < std::chrono::steady_clock::now()) next = std::chrono::steady_clock::now();
-  tick_timer_.expires_at(next);
-  tick_timer_.async_wait([this](const error_code& ec) {
-    if (!ec) Tick();
-  });
 }
 
 void RobotServer::UpdateSnapshot() {
+  std::lock_guard<std::recursive_mutex> control_lock(control_mutex_);
   ServerSnapshot s = counters_;
+  s.dropped_messages += control_dropped_;
   s.now = Now();
   s.wheels = safety_.output();
   s.estop_latched = safety_.estop_latched();

@@ -1,8 +1,9 @@
 #pragma once
 // The robot side of the link: accepts consoles, authenticates them, runs the
-// control loop (backend + safety layer) and streams sensors. Single-threaded:
-// everything runs on the io_context's thread; Snapshot() may be called from
-// any thread.
+// control loop (backend + safety layer) and streams sensors. Two threads: the
+// io_context's thread runs every connection; a control thread of its own runs
+// the loop every control_period. Start() and Stop() run on the io thread;
+// Snapshot() may be called from any thread.
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -13,7 +14,10 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <atomic>
 #include <mutex>
+#include <thread>
+#include <vector>
 #include <string>
 
 #include "net/convert.h"
@@ -80,7 +84,8 @@ class RobotServer {
 
   double Now() const;
   void Accept();
-  void Tick();
+  void ControlLoop();
+  void OnControlCycle(std::vector<v1::RobotMessage>& out, StopCause cause, bool finished, double now);
   void OnAuthenticated(const std::shared_ptr<Session>& session);
   void OnSessionClosed(Session* session, const std::string& reason);
   void OnConsoleMessage(Session& session, const v1::ConsoleMessage& message);
@@ -97,18 +102,26 @@ class RobotServer {
   ServerConfig config_;
   RobotBackend& backend_;
   boost::asio::ip::tcp::acceptor acceptor_;
-  boost::asio::steady_timer tick_timer_, accept_retry_timer_;
+  boost::asio::steady_timer accept_retry_timer_;
   std::chrono::steady_clock::time_point start_;
   std::uint16_t port_ = 0;
-  SafetyLayer safety_;
+  // The control thread and the io thread share these, under control_mutex_.
+  std::recursive_mutex control_mutex_;
+  SafetyLayer safety_;                 // guarded by control_mutex_
+  BackendState backend_state_;         // guarded by control_mutex_
+  double last_controller_input_ = -1.0, stopped_since_ = 0.0;  // guarded by control_mutex_
+  std::thread control_thread_;
+  std::atomic<bool> control_running_{false}, console_authenticated_{false};
+  std::atomic<int> batches_in_flight_{0};
+  std::atomic<std::uint64_t> control_dropped_{0};
+
+  // The rest belongs to the io thread.
   LeaseManager lease_;
   std::map<Session*, std::shared_ptr<Session>> connections_;
   std::uint32_t next_session_id_ = 1;
-  double last_tick_ = 0.0, next_status_ = 0.0;
-  bool running_ = false, backend_started_ = false;
-  bool was_protective_ = false;
+  double next_status_ = 0.0;
+  std::atomic<bool> running_{false};
   StopCause last_cause_ = StopCause::kIdle;
-  double last_controller_input_ = -1.0, stopped_since_ = 0.0;
   ServerSnapshot counters_;  // the counter fields, updated in place
 
   std::shared_ptr<int> alive_ = std::make_shared<int>(0);  // expires with the server

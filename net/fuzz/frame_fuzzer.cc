@@ -23,6 +23,8 @@
 #include "net/safety.h"
 #include "net/proto/classmate.pb.h"
 
+#include <google/protobuf/stubs/logging.h>
+
 namespace {
 
 using classmate::net::ClientHandshake;
@@ -47,6 +49,11 @@ ServerHandshake Authenticated(ClientHandshake* client) {
 }
 
 }  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  google::protobuf::SetLogHandler(nullptr);  // invalid UTF-8 complaints would dominate the run time
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 2) return 0;
