@@ -8,12 +8,14 @@
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli/commands.h"
 #include "engine/sim/route_driver.h"
+#include "engine/sim/session_reader.h"
 #include "engine/sim/session_writer.h"
 #include "engine/sim/simulator.h"
 #include "engine/world/world_loader.h"
@@ -23,6 +25,7 @@ namespace {
 
 const char kUsage[] =
     "usage: classmate sim --world W.yaml [options]\n"
+    "       classmate sim --check FILE.cms   (verify a session file and summarise it)\n"
     "  --duration S         simulated seconds (default 60)\n"
     "  --seed N             random seed (default 1); equal seeds give equal sessions\n"
     "  --out FILE           write a session file (docs/sessions.md)\n"
@@ -82,7 +85,7 @@ std::vector<std::string> Split(const std::string& s, char sep) {
 }
 
 struct Options {
-  std::string world, out, route, lidar = "rplidar_a1";
+  std::string world, out, route, lidar = "rplidar_a1", check;
   double duration = 60.0, lidar_rate = 0.0, lidar_height = 0.2, camera_rate = 15.0;
   double odometry_noise = 0.01, bench_time = 60.0;
   double wheel_errors[3] = {0.0, 0.0, 0.0};
@@ -113,6 +116,7 @@ int Parse(int argc, char** argv, Options* o) {
       std::cout << kUsage;
       return -1;
     } else if (a == "--world") ok = value(&o->world);
+    else if (a == "--check") ok = value(&o->check);
     else if (a == "--out") ok = value(&o->out);
     else if (a == "--route") ok = value(&o->route);
     else if (a == "--lidar") ok = value(&o->lidar);
@@ -158,6 +162,7 @@ int Parse(int argc, char** argv, Options* o) {
       return 2;
     }
   }
+  if (!o->check.empty()) return 0;
   if (o->world.empty()) {
     std::cerr << "classmate sim: --world is required\n" << kUsage;
     return 2;
@@ -186,12 +191,46 @@ void Drive(sim::Simulator* simulator, sim::RouteDriver* driver, double duration,
   }
 }
 
+// Reads a whole session, checking every chunk; prints what it holds.
+int CheckSession(const std::string& path) {
+  try {
+    sim::SessionReader reader(path);
+    sim::SessionRecord r;
+    std::map<std::string, std::uint64_t> counts;
+    double first = -1.0, last = -1.0;
+    std::uint64_t truth = 0;
+    auto stamp = [&](double t) {
+      if (first < 0) first = t;
+      last = std::max(last, t);
+    };
+    while (reader.Next(&r)) {
+      ++counts[sim::ChunkName(static_cast<std::uint32_t>(r.type))];
+      switch (r.type) {
+        case sim::ChunkType::kState: stamp(r.state.stamp); break;
+        case sim::ChunkType::kOdom: stamp(r.odometry.stamp); break;
+        case sim::ChunkType::kScan: stamp(r.scan.stamp); truth += r.has_truth; break;
+        case sim::ChunkType::kRgbd: stamp(r.frame.stamp); truth += r.has_truth; break;
+        default: break;
+      }
+    }
+    std::cout << path << ": session format " << reader.version() << ", " << reader.objects().size()
+              << " objects, " << (last >= first && first >= 0 ? last - first : 0.0) << " s of readings, "
+              << truth << " readings with ground truth\n";
+    for (const auto& [name, n] : counts) std::cout << "  " << name << ": " << n << "\n";
+    return 0;
+  } catch (const sim::SessionError& e) {
+    std::cerr << "classmate sim: " << e.what() << "\n";
+    return 1;
+  }
+}
+
 }  // namespace
 
 int RunSim(int argc, char** argv) {
   Options o;
   const int parsed = Parse(argc, argv, &o);
   if (parsed != 0) return parsed < 0 ? 0 : parsed;
+  if (!o.check.empty()) return CheckSession(o.check);
 
   world::World w;
   try {

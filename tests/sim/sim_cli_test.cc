@@ -78,6 +78,24 @@ TEST(SimCommand, SameSeedWritesTheSameSessionByteForByte) {
   std::remove(b.c_str());
 }
 
+TEST(SimCommand, CheckVerifiesASessionAndReportsTruncation) {
+  const std::string path = (fs::temp_directory_path() / "classmate_cli_check.cms").string();
+  const std::string cut = path + ".cut";
+  ASSERT_EQ(RunSim("--world " + World("maze") + " --duration 1 --out " + path).exit_code, 0);
+  const Result ok = RunSim("--check " + path);
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("SCAN: 11"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("RGBD: 16"), std::string::npos) << ok.out;
+  const std::string bytes = Slurp(path);
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() - 1000);
+  const Result bad = RunSim("--check " + cut);
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find(cut + ": byte "), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("truncated"), std::string::npos) << bad.err;
+  std::remove(path.c_str());
+  std::remove(cut.c_str());
+}
+
 TEST(SimCommand, BenchPrintsJsonAsItsLastLine) {
   const Result r = RunSim("--world " + World("classroom") + " --bench --bench-time 3");
   ASSERT_EQ(r.exit_code, 0) << r.err;
