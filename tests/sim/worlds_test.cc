@@ -79,3 +79,61 @@ TEST(ShippedWorlds, TheRobotDrivesAroundWithoutBumping) {
 
 }  // namespace
 }  // namespace classmate::sim
+
+namespace classmate::sim {
+namespace {
+
+// Odd but valid worlds (clockwise floor, overlapping furniture, children
+// starting inside furniture, the robot touching a wall) must simulate
+// without crashing and give well-formed readings.
+TEST(OddWorlds, SimulateWithoutCrashing) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE(seed);
+    Random rng(seed);
+    std::ostringstream y;
+    y << "version: 1\nname: odd " << seed << "\n"
+      << "floor: [[0, 0], [0, 5], [3, 5], [3, 2.5], [6, 2.5], [6, 0]]\n"  // clockwise, concave
+      << "walls:\n  - {points: [[0, 0], [0, 5], [3, 5], [3, 2.5], [6, 2.5], [6, 0], [0, 0]]}\n"
+      << "objects:\n";
+    for (int i = 0; i < 12; ++i) {
+      const double x = rng.Uniform(0.3, 5.7), yy = rng.Uniform(0.3, 2.2);
+      switch (i % 4) {
+        case 0: y << "  - {type: table, pose: [" << x << ", " << yy << ", " << rng.Uniform(-180, 180) << "], size: [0.8, 0.5]}\n"; break;
+        case 1: y << "  - {type: chair, pose: [" << x << ", " << yy << ", 30]}\n"; break;
+        case 2: y << "  - {type: box, class: toy, pose: [" << x << ", " << yy << "], size: [0.2, 0.3, " << rng.Uniform(0.02, 0.5) << "]}\n"; break;
+        default: y << "  - {type: cylinder, class: other, pose: [" << x << ", " << yy << "], radius: 0.1, height: 1.0, material: " << (rng.Bernoulli(0.5) ? "dark" : "glass") << "}\n";
+      }
+    }
+    y << "children:\n";
+    for (int i = 0; i < 4; ++i) {
+      y << "  - {waypoints: [[" << rng.Uniform(0.2, 5.8) << ", " << rng.Uniform(0.2, 2.3) << "], [1, 4]], behaviour: "
+        << (i % 2 ? "waypoints" : "random") << ", cross_robot_path: 0.8}\n";
+    }
+    y << "robot: {start: [0.12, 0.12, 45]}\n";
+    const world::World w = world::ParseWorld(y.str(), "odd.yaml");
+    SimConfig c;
+    c.seed = seed;
+    Simulator sim(w, c);
+    RouteDriver driver(sim.clearance(), c.base.footprint_radius, 0.45, Random(seed));
+    testing::Capture cap;
+    for (int k = 0; k < 30; ++k) {
+      const WorldState s = sim.State();
+      std::vector<Eigen::Vector2d> kids;
+      for (const auto& a : s.agents) kids.push_back(a.map_from_agent.translation());
+      const DriveCommand cmd = driver.Update(sim.now(), s.map_from_base, kids);
+      sim.SetVelocityCommand(cmd.linear, cmd.angular);
+      sim.Advance(0.1, &cap);
+    }
+    ASSERT_EQ(cap.scans.size(), 31u);
+    for (const LaserScan& scan : cap.scans) {
+      for (const float r : scan.ranges) EXPECT_TRUE(std::isnan(r) || std::isinf(r) || (r >= scan.range_min && r <= scan.range_max));
+    }
+    for (const WorldState& s : cap.states) {
+      EXPECT_TRUE(std::isfinite(s.map_from_base.x) && std::isfinite(s.map_from_base.y));
+      for (const auto& a : s.agents) EXPECT_TRUE(std::isfinite(a.map_from_agent.x));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace classmate::sim
