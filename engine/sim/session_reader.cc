@@ -39,11 +39,19 @@ SessionReader::SessionReader(const std::string& path) : path_(path) {
     const auto j = nlohmann::json::parse(meta_json_);
     const auto format = j.find("format");
     if (format == j.end() || *format != "classmate-session") Fail(offset, "META is not a classmate-session");
-    for (const auto& o : j.at("objects")) {
+    // A live recording may have no object table.
+    const auto table = j.find("objects");
+    const auto n = table == j.end() ? 0 : table->size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& o = (*table)[i];
       world::Object obj;
       obj.id = o.at("id").get<int>();
       obj.name = o.at("name").get<std::string>();
-      obj.cls = static_cast<world::ObjectClass>(o.at("class_id").get<int>());
+      const int cls = o.at("class_id").get<int>();
+      if (cls < 0 || cls > static_cast<int>(world::ObjectClass::kOther)) {
+        Fail(offset, "corrupt META chunk: object class " + std::to_string(cls));
+      }
+      obj.cls = static_cast<world::ObjectClass>(cls);
       obj.dynamic = o.at("dynamic").get<bool>();
       objects_.push_back(obj);
     }

@@ -213,6 +213,25 @@ TEST_F(SessionFile, UnfinishedWriterLeavesNoFile) {
   }
 }
 
+TEST_F(SessionFile, MinimalMetaIsEnoughForALiveRecording) {
+  const std::string path = Path("minimal.cms");
+  {
+    SessionWriter writer(path, R"({"format": "classmate-session", "version": 1, "source": "robot"})");
+    OdometryReading odom;
+    odom.stamp = 0.5;
+    odom.odom_from_base = Rigid2(1.0, 2.0, 0.3);
+    writer.OnOdometry(odom);
+    writer.Finish();
+  }
+  SessionReader reader(path);
+  EXPECT_TRUE(reader.objects().empty());
+  SessionRecord r;
+  ASSERT_TRUE(reader.Next(&r));
+  EXPECT_EQ(r.type, ChunkType::kOdom);
+  EXPECT_DOUBLE_EQ(r.odometry.odom_from_base.y, 2.0);
+  EXPECT_FALSE(reader.Next(&r));
+}
+
 TEST_F(SessionFile, LiveDataWithoutTruthRoundTrips) {
   const std::string path = Path("live.cms");
   LaserScan scan;
