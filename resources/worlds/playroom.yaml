@@ -28,6 +28,8 @@ objects:
   - {type: chair, pose: [4.6, 1.3, 0], size: [0.28, 0.28], seat_height: 0.26, back_height: 0.5, color: [230, 90, 90]}
   - {type: box, class: cubby, name: cubby wall, pose: [3.2, 0.22, 0], size: [2.4, 0.4, 1.0]}
   - {type: box, class: shelf, name: tall shelf, pose: [6.28, 3.4, 0], size: [0.4, 1.4, 1.6], color: [150, 100, 60]}
+  # Above the laser plane: the LiDAR passes under it, the camera and the robot's body do not.
+  - {type: box, class: shelf, name: wall-mounted shelf, pose: [0.22, 2.3, 0], size: [0.34, 1.0, 0.25], z: 0.5, color: [200, 160, 110]}
   - {type: box, class: shelf, name: low shelf, pose: [1.6, 5.28, 0], size: [1.6, 0.4, 0.7], color: [120, 200, 160]}
   - {type: box, class: mat, name: puzzle mat, pose: [1.6, 1.6, 0], size: [1.8, 1.8, 0.02], color: [240, 170, 60]}
   - {type: box, class: mat, name: reading rug, pose: [4.9, 4.3, 10], size: [1.4, 1.0, 0.015], color: [90, 140, 220]}
