@@ -125,6 +125,21 @@ TEST(Lidar, ToyBelowTheLaserPlaneIsAbsent) {
   EXPECT_EQ(cap_low.scan_truths[0].classes[180], static_cast<std::uint8_t>(world::ObjectClass::kToy));
 }
 
+TEST(Lidar, ShelfAboveTheLaserPlaneIsAbsentButTheCameraSeesIt) {
+  const world::World w = FlatWorld(
+      "objects:\n  - {type: box, class: shelf, pose: [1.5, 0, 0], size: [0.3, 1.0, 0.25], z: 0.5}\n");
+  const auto cap = FirstReadings(w, NoiselessConfig());
+  for (const std::uint8_t c : cap.scan_truths[0].classes) {
+    EXPECT_NE(c, static_cast<std::uint8_t>(world::ObjectClass::kShelf));
+  }
+  int shelf_pixels = 0;
+  for (std::size_t i = 0; i < cap.frames[0].depth.size(); ++i) {
+    shelf_pixels += cap.frame_truths[0].classes[i] == static_cast<std::uint8_t>(world::ObjectClass::kShelf) &&
+                    cap.frames[0].depth[i] > 0;
+  }
+  EXPECT_GT(shelf_pixels, 1000);
+}
+
 TEST(Lidar, ChildGivesAShortReturnLabelledChild) {
   world::World w = FlatWorld(WallAt(3.0) +
                              "children:\n  - {radius: 0.2, height: 1.0, pause: [100, 100], waypoints: [[1.5, 0]]}\n");
