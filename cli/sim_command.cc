@@ -44,6 +44,9 @@ const char kUsage[] =
     "                       default 0.05,0,0.45,0,5,0)\n"
     "  --depth-noise C      depth sigma = C * z^2 (default 0.005)\n"
     "  --range-noise S      LiDAR Gaussian range sigma in m (default: the profile's)\n"
+    "  --lidar-errors S,PS,L,PG,PD,PR  seed 000's error sources: U1 sigma (m), U2 short-return\n"
+    "                       probability and rate (1/m), U3 failure probability on glass\n"
+    "                       and on dark surfaces, U4 random-return probability\n"
     "  --compression L      zlib level 0..9 for scans and frames (default 1)\n"
     "  --bench              time the default profile (6 children, no file) and print JSON\n"
     "  --bench-time S       simulated seconds for --bench (default 60)\n";
@@ -91,6 +94,7 @@ struct Options {
   double wheel_errors[3] = {0.0, 0.0, 0.0};
   double camera_mount[6] = {0.05, 0.0, 0.45, 0.0, 5.0, 0.0};
   double depth_noise = 0.005, range_noise = -1.0;
+  std::vector<double> lidar_errors;  // empty: the profile's
   int width = 320, height = 240, children = -1, compression = 1;
   std::uint64_t seed = 1;
   bool camera = true, bench = false;
@@ -146,6 +150,15 @@ int Parse(int argc, char** argv, Options* o) {
       const auto v = Split(s, ',');
       ok = ok && v.size() == 3;
       for (std::size_t k = 0; ok && k < 3; ++k) ok = ParseNumber(v[k], &o->wheel_errors[k]) && o->wheel_errors[k] > -0.5 && o->wheel_errors[k] < 0.5;
+    } else if (a == "--lidar-errors") {
+      ok = value(&s);
+      const auto v = Split(s, ',');
+      ok = ok && v.size() == 6;
+      o->lidar_errors.assign(6, 0.0);
+      for (std::size_t k = 0; ok && k < 6; ++k) {
+        ok = ParseNumber(v[k], &o->lidar_errors[k]) && o->lidar_errors[k] >= 0 &&
+             (k == 2 ? o->lidar_errors[k] > 0 && o->lidar_errors[k] < 100 : o->lidar_errors[k] <= 1);
+      }
     } else if (a == "--camera-mount") {
       ok = value(&s);
       const auto v = Split(s, ',');
@@ -258,6 +271,15 @@ int RunSim(int argc, char** argv) {
   if (o.range_noise >= 0) {
     config.lidar.range_noise_stddev = o.range_noise;
     config.lidar.range_noise_proportional = 0.0;
+  }
+  if (!o.lidar_errors.empty()) {
+    config.lidar.range_noise_stddev = o.lidar_errors[0];
+    config.lidar.range_noise_proportional = 0.0;
+    config.lidar.short_return_probability = o.lidar_errors[1];
+    config.lidar.short_return_lambda = o.lidar_errors[2];
+    config.lidar.glass_failure_probability = o.lidar_errors[3];
+    config.lidar.dark_failure_probability = o.lidar_errors[4];
+    config.lidar.random_return_probability = o.lidar_errors[5];
   }
   config.camera_mount.epsilon = Eigen::Vector3d(o.camera_mount[0], o.camera_mount[1], o.camera_mount[2]);
   config.camera_mount.roll_deg = o.camera_mount[3];

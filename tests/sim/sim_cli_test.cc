@@ -63,6 +63,9 @@ TEST(SimCommand, BadUsageExitsWithTwo) {
   EXPECT_EQ(RunSim("--world " + World("classroom") + " --bench --lidar hokuyo").exit_code, 2);
   EXPECT_EQ(RunSim("--world " + World("classroom") + " --bench --resolution 12").exit_code, 2);
   EXPECT_EQ(RunSim("--world " + World("classroom") + " --out x.cms --route nowhere").exit_code, 2);
+  EXPECT_EQ(RunSim("--world " + World("classroom") + " --bench --lidar-errors 0.01,0.1,1").exit_code, 2);
+  EXPECT_EQ(RunSim("--world " + World("classroom") + " --bench --lidar-errors 0.01,2,1,1,1,0").exit_code, 2);
+  EXPECT_EQ(RunSim("--world " + World("classroom") + " --bench --bench-time 0.5 --lidar-errors 0.01,0.1,1,1,0.5,0.01").exit_code, 0);
 }
 
 TEST(SimCommand, SameSeedWritesTheSameSessionByteForByte) {
