@@ -6,12 +6,13 @@
 #include <cmath>
 #include <ctime>
 #include <cstdint>
-#include <cstdio>
 #include <iostream>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "engine/sim/route_driver.h"
@@ -323,22 +324,26 @@ int RunSim(int argc, char** argv) {
       // CPU time of this (single-threaded) process: the speed on one
       // uncontended core, whatever else the machine is doing.
       const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
-      char line[1024];
-      std::snprintf(line, sizeof(line),
-                    "{\"world\": \"%s\", \"sim_time_s\": %.1f, \"wall_time_s\": %.3f, "
-                    "\"lidar\": \"%s\", \"beams\": %d, \"lidar_rate_hz\": %.1f, "
-                    "\"rgbd\": \"%dx%d\", \"rgbd_rate_hz\": %.1f, \"children\": %zu, "
-                    "\"scans\": %llu, \"rgbd_frames\": %llu, \"scans_per_s\": %.1f, "
-                    "\"rgbd_frames_per_s\": %.1f, \"realtime_factor\": %.2f, \"cpu_time_s\": %.3f, "
-                    "\"realtime_factor_cpu\": %.2f, \"goals_reached\": %d}",
-                    w.name.c_str(), duration, wall, config.lidar.name.c_str(), config.lidar.beams,
-                    config.lidar.rate_hz, config.camera.width, config.camera.height,
-                    config.camera_enabled ? config.camera.rate_hz : 0.0, w.children.size(),
-                    static_cast<unsigned long long>(counter.scans),
-                    static_cast<unsigned long long>(counter.frames), counter.scans / wall,
-                    counter.frames / wall, duration / wall, cpu, duration / std::max(cpu, 1e-6),
-                    driver.goals_reached());
-      std::cout << line << std::endl;
+      auto r2 = [](double v) { return std::round(v * 100.0) / 100.0; };
+      nlohmann::ordered_json j;
+      j["world"] = w.name;
+      j["sim_time_s"] = duration;
+      j["wall_time_s"] = std::round(wall * 1000.0) / 1000.0;
+      j["lidar"] = config.lidar.name;
+      j["beams"] = config.lidar.beams;
+      j["lidar_rate_hz"] = config.lidar.rate_hz;
+      j["rgbd"] = std::to_string(config.camera.width) + "x" + std::to_string(config.camera.height);
+      j["rgbd_rate_hz"] = config.camera_enabled ? config.camera.rate_hz : 0.0;
+      j["children"] = w.children.size();
+      j["scans"] = counter.scans;
+      j["rgbd_frames"] = counter.frames;
+      j["scans_per_s"] = r2(static_cast<double>(counter.scans) / wall);
+      j["rgbd_frames_per_s"] = r2(static_cast<double>(counter.frames) / wall);
+      j["realtime_factor"] = r2(duration / wall);
+      j["cpu_time_s"] = std::round(cpu * 1000.0) / 1000.0;
+      j["realtime_factor_cpu"] = r2(duration / std::max(cpu, 1e-6));
+      j["goals_reached"] = driver.goals_reached();
+      std::cout << j.dump() << std::endl;
       return 0;
     }
 
