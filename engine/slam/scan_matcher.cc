@@ -154,7 +154,7 @@ MatchResult CorrelativeSearch(const Submap& submap, const PointCloud& points, co
 
 MatchResult MatchWithRecovery(const Submap& submap, const PointCloud& points, const std::vector<Rigid2>& seeds,
                               const MatchOptions& options, const SearchWindow& window, double min_score,
-                              bool force_search, bool* searched) {
+                              bool force_search, bool* searched, const PointCloud* search_points) {
   MatchOptions o = options;
   o.prior = seeds.front();
   MatchResult result = MatchMultiResolution(submap, points, seeds.front(), o);
@@ -163,7 +163,8 @@ MatchResult MatchWithRecovery(const Submap& submap, const PointCloud& points, co
   if (!search) return result;
   for (const Rigid2& seed : seeds) {
     o.prior = seed;
-    const MatchResult coarse = CorrelativeSearch(submap, points, seed, window);
+    const MatchResult coarse =
+        CorrelativeSearch(submap, search_points != nullptr ? *search_points : points, seed, window);
     const MatchResult refined = MatchMultiResolution(submap, points, coarse.pose, o);
     if (refined.score > result.score) result = refined;
   }

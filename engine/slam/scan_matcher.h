@@ -57,9 +57,11 @@ MatchResult CorrelativeSearch(const Submap& submap, const PointCloud& points, co
 /// Local matching with recovery: Gauss-Newton from `seeds[0]` (prior at the
 /// seed); when its score is below `min_score` or `force_search`, a
 /// correlative search around every seed, each refined by Gauss-Newton (prior
-/// at that seed). Returns the best-scoring result.
+/// at that seed). Returns the best-scoring result. The exhaustive search
+/// uses `search_points` (a thinner cloud) when given.
 MatchResult MatchWithRecovery(const Submap& submap, const PointCloud& points, const std::vector<Rigid2>& seeds,
                               const MatchOptions& options, const SearchWindow& window, double min_score,
-                              bool force_search, bool* searched = nullptr);
+                              bool force_search, bool* searched = nullptr,
+                              const PointCloud* search_points = nullptr);
 
 }  // namespace classmate::slam

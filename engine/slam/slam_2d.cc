@@ -65,6 +65,8 @@ struct Slam2D::Impl {
     double stamp = 0.0;
     Rigid2 local;
     int node = -1;  // latest node at or before this scan
+    PointCloud filtered;  // for the final refinement; released after it
+    std::optional<Rigid2> refined;  // global pose after the final scan-to-map refinement
   };
 
   explicit Impl(const SlamConfig& c) : config(c) {
@@ -88,7 +90,7 @@ struct Slam2D::Impl {
 
   // Scan-to-submap matching, seeded by the odometry prediction (seed 001,
   // Algorithm 1 steps 3-7 and 14-20).
-  Rigid2 MatchLocal(const PointCloud& filtered, const Rigid2& predicted) {
+  Rigid2 MatchLocal(const PointCloud& filtered, const PointCloud& sparse, const Rigid2& predicted) {
     const Submap& submap = *submaps[static_cast<std::size_t>(active.front())].submap;
     const Rigid2 motion = Between(last_local, predicted);
     const bool large_motion = motion.translation().norm() > config.correlative_large_motion ||
@@ -104,7 +106,10 @@ struct Slam2D::Impl {
     bool searched = false;
     const MatchResult result =
         MatchWithRecovery(submap, filtered, {predicted, last_local * last_motion, last_local},
-                          LocalMatchOptions(predicted), window, config.correlative_min_score, large_motion, &searched);
+                          LocalMatchOptions(predicted), window,
+                          config.correlative_min_score,
+                          large_motion, &searched,
+                          &sparse);
     if (searched) ++stats.correlative_searches;
     // No hypothesis explains the scan (garbled or stale data, a view into
     // unmapped space): trust the odometry rather than a meaningless match.
@@ -293,12 +298,17 @@ Rigid2 Slam2D::AddScan(const LaserScan& scan) {
     local = Rigid2();
   } else {
     const Rigid2 predicted = m.last_local * odom_motion;
-    local = (m.active.empty() || filtered.size() < 5) ? predicted : m.MatchLocal(filtered, predicted);
+    local = (m.active.empty() || filtered.size() < 5)
+                ? predicted
+                : m.MatchLocal(filtered, VoxelFilter(filtered, m.config.loop_voxel_size), predicted);
   }
+  Impl::ScanRecord record{scan.stamp, local, -1, {}, std::nullopt};
+  if (m.config.final_refinement_passes > 0) record.filtered = filtered;
   if (!returns.empty() && m.MotionFilterPasses(scan.stamp, local)) {
     m.AddNode(scan.stamp, local, odom, std::move(returns), std::move(filtered));
   }
-  m.scans.push_back({scan.stamp, local, static_cast<int>(m.nodes.size()) - 1});
+  record.node = static_cast<int>(m.nodes.size()) - 1;
+  m.scans.push_back(std::move(record));
   m.last_motion = Between(m.last_local, local);
   m.last_local = local;
   m.last_odom = odom;
@@ -329,8 +339,40 @@ bool Slam2D::AddRelativeConstraint(double stamp_from, double stamp_to, const Rig
 }
 
 void Slam2D::Finish() {
-  impl_->graph.Optimize(impl_->config.final_optimize_iterations);
-  ++impl_->stats.optimizations;
+  Impl& m = *impl_;
+  m.graph.Optimize(m.config.final_optimize_iterations);
+  ++m.stats.optimizations;
+  // Seed 001, Algorithm 1 steps 14-20 after step 12: with the graph
+  // optimised, match every scan once more against the map of all nodes at
+  // their optimised poses, which is sharper than the submap it was first
+  // matched against.
+  for (int pass = 0; pass < m.config.final_refinement_passes && !m.nodes.empty(); ++pass) {
+    const std::vector<TrajectoryPose> current = Trajectory();
+    std::vector<Rigid2> node_pose(m.nodes.size());
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) node_pose[i] = m.graph.pose(m.nodes[i].vertex);
+    for (std::size_t k = 0; k < m.scans.size(); ++k) {
+      const Impl::ScanRecord& s = m.scans[k];
+      if (s.node >= 0 && m.nodes[static_cast<std::size_t>(s.node)].stamp == s.stamp) {
+        node_pose[static_cast<std::size_t>(s.node)] = current[k].global_from_base;
+      }
+    }
+    Submap global_map(Rigid2(), m.resolutions, static_cast<float>(m.config.hit_probability),
+                      static_cast<float>(m.config.miss_probability));
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+      RangeData data;
+      data.origin = node_pose[i].translation();
+      for (const Eigen::Vector2d& p : m.nodes[i].returns) data.returns.push_back(node_pose[i] * p);
+      global_map.Insert(data);
+    }
+    for (std::size_t k = 0; k < m.scans.size(); ++k) {
+      Impl::ScanRecord& s = m.scans[k];
+      if (s.filtered.size() < 5) continue;
+      const MatchResult r = MatchMultiResolution(global_map, s.filtered, current[k].global_from_base,
+                                                 m.LocalMatchOptions(current[k].global_from_base));
+      if (r.score >= m.config.match_min_accept_score) s.refined = r.pose;
+    }
+  }
+  for (Impl::ScanRecord& s : m.scans) PointCloud().swap(s.filtered);
 }
 
 std::vector<TrajectoryPose> Slam2D::Trajectory() const {
@@ -339,7 +381,9 @@ std::vector<TrajectoryPose> Slam2D::Trajectory() const {
   out.reserve(m.scans.size());
   for (const Impl::ScanRecord& s : m.scans) {
     Rigid2 global = s.local;
-    if (s.node >= 0) {
+    if (s.refined) {
+      global = *s.refined;
+    } else if (s.node >= 0) {
       // Scans skipped by the motion filter ride on the latest node before them.
       const Impl::Node& n = m.nodes[static_cast<std::size_t>(s.node)];
       global = m.graph.pose(n.vertex) * Between(n.local, s.local);
@@ -353,7 +397,15 @@ OccupancyMap Slam2D::BuildMap() const {
   const Impl& m = *impl_;
   std::vector<PlacedScan> placed;
   placed.reserve(m.nodes.size());
-  for (const Impl::Node& n : m.nodes) placed.push_back({m.graph.pose(n.vertex), &n.returns});
+  // Nodes at their final poses (refined when the refinement ran).
+  std::vector<Rigid2> pose(m.nodes.size());
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) pose[i] = m.graph.pose(m.nodes[i].vertex);
+  for (const Impl::ScanRecord& s : m.scans) {
+    if (s.refined && s.node >= 0 && m.nodes[static_cast<std::size_t>(s.node)].stamp == s.stamp) {
+      pose[static_cast<std::size_t>(s.node)] = *s.refined;
+    }
+  }
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) placed.push_back({pose[i], &m.nodes[i].returns});
   return BuildOccupancyMap(placed, m.config.map_resolution, m.config.map_log_odds_hit, m.config.map_log_odds_miss);
 }
 

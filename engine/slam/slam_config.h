@@ -29,7 +29,8 @@ struct SlamConfig {
   double matcher_rotation_weight = 0.3;
 
   // Real-time correlative search, run when the match is poor or the motion large.
-  double correlative_min_score = 0.40;      ///< mean hit probability below which we search
+  // Scores are mean interpolated hit probabilities in [0, 1].
+  double correlative_min_score = 0.40;      ///< below this score we search
   double match_min_accept_score = 0.38;     ///< below this after the search, odometry is used
   double correlative_large_motion = 0.3;    ///< metres between scans counted as large
   double correlative_large_rotation_deg = 10.0;
@@ -55,12 +56,15 @@ struct SlamConfig {
   double local_rotation_sigma = 0.005;      ///< radians
   double odometry_translation_sigma = 0.1;  ///< metres per consecutive node pair
   double odometry_rotation_sigma = 0.05;
-  double loop_translation_sigma = 0.03;
-  double loop_rotation_sigma = 0.008;
-  double loop_huber_scale = 1.0;            ///< in standard deviations
+  double loop_translation_sigma = 0.02;
+  double loop_rotation_sigma = 0.005;
+  double loop_huber_scale = 2.0;            ///< in standard deviations
   int optimize_every_n_nodes = 80;
   int optimize_iterations = 10;
   int final_optimize_iterations = 50;
+  /// Passes of the final scan-to-map refinement against the map of all nodes
+  /// at their optimised poses (seed 001 steps 14-20 after step 12); 0 = off.
+  int final_refinement_passes = 1;
 
   // Final map (log-odds occupancy grid).
   double map_resolution = 0.05;
