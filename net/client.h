@@ -79,7 +79,8 @@ class RobotClient {
 
   /// Starts the io thread; connects and keeps reconnecting until Stop().
   void Start();
-  /// Closes the link and joins the io thread. Idempotent.
+  /// Closes the link and joins the io thread. Idempotent. Not from a handler
+  /// (it runs on the io thread that Stop() joins).
   void Stop();
 
   // Commands: thread-safe, queued to the io thread; dropped while not connected

@@ -68,17 +68,17 @@ class SyntheticBackend : public RobotBackend {
 
   void Advance(double dt, const Twist&, std::vector<v1::RobotMessage>* out) override {
     t_ += dt;
-    if (t_ >= next_odom_) {
+    while (t_ >= next_odom_) {  // every reading that fell due, even after a slow cycle
       next_odom_ += 1.0 / odom_hz_;
       OdometryReading o;
-      o.stamp = t_;
+      o.stamp = next_odom_ - 1.0 / odom_hz_;
       o.odom_from_base = Rigid2(0.1 * t_, 0.0, 0.0);
       *out->emplace_back().mutable_odometry() = ToProto(o);
     }
-    if (t_ >= next_scan_) {
+    while (t_ >= next_scan_) {
       next_scan_ += 1.0 / scan_hz_;
       LaserScan s;
-      s.stamp = t_;
+      s.stamp = next_scan_ - 1.0 / scan_hz_;
       s.angle_min = static_cast<float>(-M_PI);
       s.angle_increment = static_cast<float>(M_PI / 360);
       s.angle_max = s.angle_min + 719 * s.angle_increment;
@@ -89,8 +89,10 @@ class SyntheticBackend : public RobotBackend {
     }
     if (t_ >= next_rgbd_) {
       next_rgbd_ += 1.0 / rgbd_hz_;
+      const auto r0 = std::chrono::steady_clock::now();
       Render();
       const auto t0 = std::chrono::steady_clock::now();
+      render_ms_.push_back(std::chrono::duration<double, std::milli>(t0 - r0).count());
       auto m = EncodeRgbd(frame_, Eigen::Isometry3d::Identity());
       encode_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       if (m) {
@@ -100,7 +102,7 @@ class SyntheticBackend : public RobotBackend {
     }
   }
 
-  std::vector<double> encode_ms_;
+  std::vector<double> encode_ms_, render_ms_;
   std::size_t bytes_ = 0;
 
  private:
@@ -189,10 +191,11 @@ int main(int argc, char** argv) {
       const double cpu = CpuSeconds(RUSAGE_SELF) - cpu0;
       const ServerSnapshot s = server.Snapshot();
       char line[256];
-      const int n = std::snprintf(line, sizeof(line), "%.3f %.3f %.3f %zu %llu\n", cpu / (seconds + 1.5),
+      const int n = std::snprintf(line, sizeof(line), "%.3f %.3f %.3f %zu %llu %.3f\n", cpu / (seconds + 1.5),
                                   Percentile(backend.encode_ms_, 0.5), Percentile(backend.encode_ms_, 0.99),
                                   backend.encode_ms_.empty() ? 0 : backend.bytes_ / backend.encode_ms_.size(),
-                                  static_cast<unsigned long long>(s.dropped_messages));
+                                  static_cast<unsigned long long>(s.dropped_messages),
+                                  Percentile(backend.render_ms_, 0.5) * rgbd_hz / 10.0);
       if (write(stats_pipe[1], line, static_cast<std::size_t>(n)) != n) _exit(1);
       _exit(0);
     }
@@ -321,8 +324,11 @@ int main(int argc, char** argv) {
     double robot_cpu = 0, enc50 = 0, enc99 = 0;
     std::size_t frame_bytes = 0;
     unsigned long long robot_dropped = 0;
-    if (n > 0 && std::sscanf(line, "%lf %lf %lf %zu %llu", &robot_cpu, &enc50, &enc99, &frame_bytes, &robot_dropped) == 5) {
-      std::printf("CPU robot side (render synthetic frames, encode, seal, send): %.0f %% of one core\n", 100.0 * robot_cpu);
+    double render_percent = 0;
+    if (n > 0 && std::sscanf(line, "%lf %lf %lf %zu %llu %lf", &robot_cpu, &enc50, &enc99, &frame_bytes, &robot_dropped,
+                             &render_percent) == 6) {
+      std::printf("CPU robot side (render synthetic frames, encode, seal, send): %.0f %% of one core, of which ~%.0f %% rendering\n",
+                  100.0 * robot_cpu, render_percent);
       std::printf("robot: encode JPEG+PNG p50 %.2f ms, p99 %.2f ms, %.0f kB per RGB-D frame, %llu messages dropped\n",
                   enc50, enc99, static_cast<double>(frame_bytes) / 1e3, robot_dropped);
     }

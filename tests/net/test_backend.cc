@@ -14,7 +14,7 @@ void KinematicBackend::Advance(double dt, const Twist& wheels, std::vector<v1::R
   pose_.x += wheels.linear * std::cos(pose_.theta) * dt;
   pose_.y += wheels.linear * std::sin(pose_.theta) * dt;
   pose_.theta = NormalizeAngle(pose_.theta + wheels.angular * dt);
-  if (time_ >= next_odometry_) {
+  while (time_ >= next_odometry_) {
     next_odometry_ += 1.0 / options_.odometry_rate;
     OdometryReading odometry;
     odometry.stamp = time_;
@@ -23,7 +23,7 @@ void KinematicBackend::Advance(double dt, const Twist& wheels, std::vector<v1::R
     odometry.angular_velocity = wheels.angular;
     *out->emplace_back().mutable_odometry() = ToProto(odometry);
   }
-  if (options_.wall_x && time_ >= next_scan_) {
+  while (options_.wall_x && time_ >= next_scan_) {
     next_scan_ += 1.0 / options_.scan_rate;
     LaserScan scan;
     scan.stamp = time_;
