@@ -12,7 +12,12 @@ ReplayBackend::ReplayBackend(const std::string& path, double speed, std::size_t 
 
 std::string ReplayBackend::Describe() const {
   std::ostringstream s;
-  s << "replay of " << path_ << " at " << (speed_ > 0 ? std::to_string(speed_) + "x" : "full speed");
+  s << "replay of " << path_ << " at ";
+  if (speed_ > 0) {
+    s << speed_ << "x the recorded pace";
+  } else {
+    s << "full speed";
+  }
   return s.str();
 }
 

@@ -8,6 +8,7 @@
 //   classmate_link_bench [--seconds 20] [--width 640 --height 480]
 //                        [--rgbd-rate 30] [--scan-rate 10] [--odom-rate 50]
 //   classmate_link_bench --connect HOST:PORT --key KEY [--seconds N]   (any robot)
+//   ... --record FILE   also records what it received (classmate-robot --replay FILE)
 #include <CLI/CLI.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
@@ -157,6 +158,8 @@ int main(int argc, char** argv) {
   app.add_option("--odom-rate", odom_hz);
   app.add_option("--connect", connect, "HOST:PORT of a running classmate-robot instead of the synthetic one");
   app.add_option("--key", key, "pairing key");
+  std::string record;
+  app.add_option("--record", record, "also record everything received to this file (for classmate-robot --replay)");
   CLI11_PARSE(app, argc, argv);
 
   int stats_pipe[2] = {-1, -1};
@@ -268,6 +271,10 @@ int main(int argc, char** argv) {
     std::cerr << "could not connect: " << client.Stats().last_error << "\n";
     return 1;
   }
+  if (!record.empty() && !client.StartRecording(record)) {
+    std::cerr << "cannot record to " << record << "\n";
+    return 1;
+  }
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // warm-up
   const LinkStats before = client.Stats();
   const double cpu0 = CpuSeconds(RUSAGE_SELF);
@@ -284,6 +291,7 @@ int main(int argc, char** argv) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double console_cpu = (CpuSeconds(RUSAGE_SELF) - cpu0) / elapsed;
   const LinkStats after = client.Stats();
+  if (!record.empty() && !client.StopRecording()) std::cerr << "recording to " << record << " failed\n";
   client.Stop();
   {
     std::lock_guard<std::mutex> qlock(queue_mutex);
