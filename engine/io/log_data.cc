@@ -1,5 +1,6 @@
 #include "engine/io/log_data.h"
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 
@@ -8,6 +9,33 @@
 
 namespace classmate::io {
 
+namespace {
+
+double Round(double v, double unit) { return std::round(v / unit) * unit; }
+float RoundF(float v, double unit) { return std::isfinite(v) ? static_cast<float>(Round(v, unit)) : v; }
+
+LogData Canonical(LogData data) {
+  Canonicalize(&data);
+  return data;
+}
+
+}  // namespace
+
+void Canonicalize(LogData* data) {
+  for (LaserScan& s : data->scans) {
+    s.angle_min = RoundF(s.angle_min, 1e-6);
+    s.angle_max = RoundF(s.angle_max, 1e-6);
+    s.angle_increment = RoundF(s.angle_increment, 1e-6);
+    for (float& r : s.ranges) r = RoundF(r, 1e-3);
+  }
+  for (OdometryReading& o : data->odometry) {
+    o.odom_from_base = Rigid2(Round(o.odom_from_base.x, 1e-6), Round(o.odom_from_base.y, 1e-6),
+                              Round(o.odom_from_base.theta, 1e-6));
+    o.linear_velocity = Round(o.linear_velocity, 1e-6);
+    o.angular_velocity = Round(o.angular_velocity, 1e-6);
+  }
+}
+
 LogData ReadLog(const std::string& path, const ReadOptions& options) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw LogReadError(path + ": cannot open file");
@@ -15,9 +43,9 @@ LogData ReadLog(const std::string& path, const ReadOptions& options) {
   file.read(head, sizeof(head));
   if (file.gcount() == 0) throw LogReadError(path + ": empty log");
   if (file.gcount() == sizeof(head) && std::memcmp(head, "#ROSBAG V2.0\n", sizeof(head)) == 0) {
-    return ReadRosBag(path, options);
+    return Canonical(ReadRosBag(path, options));
   }
-  return ReadCarmenLog(path, options);
+  return Canonical(ReadCarmenLog(path, options));
 }
 
 }  // namespace classmate::io

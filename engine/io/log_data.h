@@ -31,7 +31,16 @@ struct LogData {
 };
 
 /// Reads a CARMEN log (.clf/.log, gzipped or not) or a ROS1 bag (.bag),
-/// choosing by the file's first bytes. Throws LogReadError.
+/// choosing by the file's first bytes, and canonicalises it (below). Throws
+/// LogReadError.
 LogData ReadLog(const std::string& path, const ReadOptions& options = {});
+
+/// Rounds every reading to the precision of the CARMEN text format (angles
+/// and poses 1e-6, ranges 1 mm), far below sensor noise, so that the text
+/// and the bag copy of one recording give identical readings and therefore
+/// identical SLAM results. (A bag holds, e.g., angle_increment 0.017550798
+/// where its CARMEN copy says 0.017551; such differences flip discrete
+/// decisions downstream.)
+void Canonicalize(LogData* data);
 
 }  // namespace classmate::io

@@ -87,16 +87,20 @@ TEST(RosbagReader, RealBagMatchesTheCarmenLog) {
   ASSERT_EQ(bag.scans.size(), clf.scans.size());
   ASSERT_EQ(bag.odometry.size(), clf.odometry.size());
   for (std::size_t i = 0; i < bag.scans.size(); i += 37) {
-    EXPECT_NEAR(bag.scans[i].stamp, clf.scans[i].stamp, 1e-6);
+    // After canonicalisation the two copies agree exactly.
+    EXPECT_EQ(bag.scans[i].stamp, clf.scans[i].stamp);
+    EXPECT_EQ(bag.scans[i].angle_min, clf.scans[i].angle_min);
+    EXPECT_EQ(bag.scans[i].angle_increment, clf.scans[i].angle_increment);
     ASSERT_EQ(bag.scans[i].ranges.size(), clf.scans[i].ranges.size());
     for (std::size_t k = 0; k < bag.scans[i].ranges.size(); ++k) {
       EXPECT_EQ(bag.scans[i].IsValid(k), clf.scans[i].IsValid(k)) << i << " " << k;
       if (bag.scans[i].IsValid(k)) {
-        EXPECT_NEAR(bag.scans[i].ranges[k], clf.scans[i].ranges[k], 1e-3);
+        EXPECT_EQ(bag.scans[i].ranges[k], clf.scans[i].ranges[k]);
       }
     }
-    EXPECT_NEAR(bag.odometry[i].odom_from_base.x, clf.odometry[i].odom_from_base.x, 1e-5);
-    EXPECT_NEAR(bag.odometry[i].odom_from_base.theta, clf.odometry[i].odom_from_base.theta, 1e-5);
+    EXPECT_EQ(bag.odometry[i].stamp, clf.odometry[i].stamp);
+    EXPECT_EQ(bag.odometry[i].odom_from_base.x, clf.odometry[i].odom_from_base.x);
+    EXPECT_EQ(bag.odometry[i].odom_from_base.theta, clf.odometry[i].odom_from_base.theta);
   }
 }
 

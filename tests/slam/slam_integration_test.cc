@@ -45,6 +45,19 @@ TEST(Slam2D, MapsASliceOfMitCsailWithinTheBenchmarkError) {
 
 }
 
+TEST(Slam2D, BagAndCarmenCopiesOfARecordingGiveTheSameTrajectory) {
+  const io::LogData bag = io::ReadLog(testing::DataPath("mit-csail.bag"));
+  const auto from_bag = RunSlice(bag, 40.0);
+  const auto from_clf = RunSlice(testing::MitCsail(), 40.0);
+  ASSERT_EQ(from_bag.size(), from_clf.size());
+  for (std::size_t i = 0; i < from_bag.size(); ++i) {
+    EXPECT_EQ(from_bag[i].stamp, from_clf[i].stamp);
+    EXPECT_EQ(from_bag[i].pose.x, from_clf[i].pose.x);
+    EXPECT_EQ(from_bag[i].pose.y, from_clf[i].pose.y);
+    EXPECT_EQ(from_bag[i].pose.theta, from_clf[i].pose.theta);
+  }
+}
+
 TEST(Slam2D, ScansWithoutReturnsOrOdometryDoNotCrash) {
   Slam2D slam;
   LaserScan empty;
