@@ -4,6 +4,7 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -20,11 +21,13 @@
 namespace {
 
 std::unique_ptr<classmate::net::RobotBackend> MakeWorldBackend(const std::string& path, std::uint64_t seed,
+                                                               classmate::net::SafetyConfig* safety,
                                                                std::string* error) {
   try {
     const classmate::world::World world = classmate::world::LoadWorldFile(path);
     classmate::sim::SimConfig config;
     config.seed = seed;
+    *safety = classmate::net::SafetyConfigFor(config.base, *safety);
     return std::make_unique<classmate::net::SimBackend>(world, config);
   } catch (const std::exception& e) {  // WorldFormatError, or a bad simulator configuration
     *error = e.what();
@@ -63,6 +66,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::unique_ptr<RobotBackend> backend;
+  SafetyConfig safety;
   bool hold = false;
   if (!replay.empty()) {
     auto r = std::make_unique<ReplayBackend>(replay, replay_speed);
@@ -74,7 +78,7 @@ int main(int argc, char** argv) {
     hold = true;  // start the recording when the first console is there
   } else {
     std::string error;
-    backend = MakeWorldBackend(world, seed, &error);
+    backend = MakeWorldBackend(world, seed, &safety, &error);
     if (!backend) {
       std::cerr << "classmate-robot: " << error << "\n";
       return 2;
@@ -101,6 +105,7 @@ int main(int argc, char** argv) {
   config.pairing_key = key;
   config.robot_name = name;
   config.hold_backend_until_client = hold;
+  config.safety = safety;
   RobotServer server(io, config, *backend);
   try {
     server.Start();

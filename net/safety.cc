@@ -109,7 +109,8 @@ void SafetyLayer::OnScan(double now, const LaserScan& scan, const Rigid2& base_f
 
 double SafetyLayer::StoppingDistance(double v) const {
   const double s = std::abs(v);
-  return s * config_.reaction_time + s * s / (2.0 * config_.brake_deceleration) + config_.stop_margin;
+  return s * config_.reaction_time + s * s / (2.0 * std::min(config_.brake_deceleration, config_.base_deceleration)) +
+         config_.stop_margin;
 }
 
 double SafetyLayer::FreeDistance(double direction) const {

@@ -30,13 +30,17 @@ struct SafetyConfig {
   double max_angular = 1.5;              ///< rad/s
   double max_linear_acceleration = 0.8;  ///< m/s^2 for normal driving
   double max_angular_acceleration = 4.0; ///< rad/s^2
-  double brake_deceleration = 5.0;       ///< m/s^2 for stops (watchdog, e-stop, protective)
+  double brake_deceleration = 5.0;       ///< m/s^2, ramp of the commanded speed in stops (watchdog, e-stop, protective)
+  /// m/s^2 the base really achieves when commanded to stop; sets the
+  /// stopping distance of the protective stop (a base that brakes slower than
+  /// it is commanded to needs more room).
+  double base_deceleration = 5.0;
   double brake_angular_deceleration = 15.0;  ///< rad/s^2 for stops
   double robot_half_width = 0.18;        ///< m, footprint half width (y)
   double robot_front = 0.18;             ///< m, base_link to front edge (x)
   double robot_back = 0.18;              ///< m, base_link to rear edge (-x)
   double stop_margin = 0.10;             ///< m, kept free beyond the stopping distance
-  double reaction_time = 0.1;            ///< s, assumed scan age + control latency
+  double reaction_time = 0.1;            ///< s, assumed scan age + control latency + base latency
   double scan_max_age = 0.5;             ///< s; an older scan does not clear the path
 };
 

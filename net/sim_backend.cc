@@ -4,6 +4,15 @@
 
 namespace classmate::net {
 
+SafetyConfig SafetyConfigFor(const sim::DiffDriveParams& base, SafetyConfig safety) {
+  safety.max_linear = std::min(safety.max_linear, base.max_linear_speed);
+  safety.max_angular = std::min(safety.max_angular, base.max_angular_speed);
+  safety.base_deceleration = base.max_linear_accel;
+  safety.reaction_time += base.command_latency;
+  safety.robot_half_width = safety.robot_front = safety.robot_back = base.footprint_radius;
+  return safety;
+}
+
 SimBackend::SimBackend(const world::World& world, const sim::SimConfig& config, RgbdEncoding encoding)
     : sim_(world, config), encoding_(encoding) {}
 

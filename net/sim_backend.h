@@ -11,6 +11,11 @@
 
 namespace classmate::net {
 
+/// The safety layer adapted to a simulated base: its top speeds, how hard it
+/// really brakes and its command latency (for the protective stop's stopping
+/// distance), and its footprint.
+SafetyConfig SafetyConfigFor(const sim::DiffDriveParams& base, SafetyConfig safety = {});
+
 class SimBackend : public RobotBackend, private sim::SensorSink {
  public:
   /// @throws std::invalid_argument on a bad simulator configuration.

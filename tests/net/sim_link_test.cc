@@ -53,5 +53,35 @@ TEST(SimulatedRobotLink, StreamsSimulatedSensorsAndDrives) {
   EXPECT_EQ(robot.Snapshot().wheels.linear, 0.0);  // and stopped once commands ceased
 }
 
+TEST(SimulatedRobotLink, ProtectiveStopKeepsTheSimulatedBaseOffTheFurniture) {
+  const world::World world = world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml");
+  sim::SimConfig config;
+  config.seed = 3;
+  config.camera_enabled = false;
+  SimBackend backend(world, config);
+  TestRobot robot(backend, 0, [&](ServerConfig& c) { c.safety = SafetyConfigFor(config.base); });
+  RobotClient client(TestClientConfig(robot.port(), "teacher", true));
+  std::atomic<int> collisions{0};
+  client.SetMessageHandler([&](const v1::RobotMessage& m) {
+    if (m.has_event() && m.event().code() == "collision") collisions++;
+  });
+  client.Start();
+  ASSERT_TRUE(WaitFor([&] { return robot.Snapshot().lease_held; }, 5.0));
+  // Straight ahead from the charging dock (1, 1) towards the craft table.
+  bool protective = false;
+  for (int i = 0; i < 100 && !protective; ++i) {
+    client.SendVelocity(0.5, 0.0);
+    std::this_thread::sleep_for(50ms);
+    protective = robot.Snapshot().protective_stop;
+  }
+  for (int i = 0; i < 20; ++i) {  // keep pushing: the robot must not creep on
+    client.SendVelocity(0.5, 0.0);
+    std::this_thread::sleep_for(50ms);
+  }
+  EXPECT_TRUE(protective);
+  EXPECT_TRUE(robot.LogContains("protective stop"));
+  EXPECT_EQ(collisions.load(), 0);
+}
+
 }  // namespace
 }  // namespace classmate::net::testing
