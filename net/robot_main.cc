@@ -120,5 +120,10 @@ int main(int argc, char** argv) {
     io.stop();
   });
   io.run();
+  const ServerSnapshot s = server.Snapshot();
+  std::cerr << "classmate-robot: control loop ran " << s.control_cycles << " cycles, longest "
+            << s.max_control_cycle * 1000.0 << " ms, " << s.control_overruns << " longer than "
+            << config.control_period * 1000.0 << " ms; " << s.refused_commands << " commands refused, "
+            << s.auth_failures << " failed authentications\n";
   return 0;
 }

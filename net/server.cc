@@ -579,6 +579,10 @@ void RobotServer::ControlLoop() {
                 out.end());
       control_dropped_ += before - out.size();
     }
+    const double cycle = Now() - now;
+    ++control_cycles_;
+    if (cycle > config_.control_period) ++control_overruns_;
+    if (cycle > max_cycle_.load()) max_cycle_ = cycle;
     ++batches_in_flight_;
     asio::post(io_, [this, out = std::move(out), cause, finished, now]() mutable {
       --batches_in_flight_;
@@ -615,6 +619,9 @@ void RobotServer::UpdateSnapshot() {
   std::lock_guard<std::recursive_mutex> control_lock(control_mutex_);
   ServerSnapshot s = counters_;
   s.dropped_messages += control_dropped_;
+  s.control_cycles = control_cycles_;
+  s.control_overruns = control_overruns_;
+  s.max_control_cycle = max_cycle_;
   s.now = Now();
   s.wheels = safety_.output();
   s.estop_latched = safety_.estop_latched();

@@ -61,6 +61,9 @@ struct ServerSnapshot {
   std::uint64_t rejected_connections = 0;  ///< protocol errors, limits, timeouts
   std::uint64_t dropped_messages = 0;      ///< sensor messages skipped for slow consoles
   bool backend_finished = false;
+  std::uint64_t control_cycles = 0;    ///< control loop cycles run
+  std::uint64_t control_overruns = 0;  ///< cycles longer than control_period
+  double max_control_cycle = 0.0;      ///< s, longest cycle (safety + backend)
 };
 
 class RobotServer {
@@ -113,7 +116,8 @@ class RobotServer {
   std::thread control_thread_;
   std::atomic<bool> control_running_{false}, console_authenticated_{false};
   std::atomic<int> batches_in_flight_{0};
-  std::atomic<std::uint64_t> control_dropped_{0};
+  std::atomic<std::uint64_t> control_dropped_{0}, control_cycles_{0}, control_overruns_{0};
+  std::atomic<double> max_cycle_{0.0};
 
   // The rest belongs to the io thread.
   LeaseManager lease_;
