@@ -7,7 +7,7 @@ namespace classmate::net {
 SafetyConfig SafetyConfigFor(const sim::DiffDriveParams& base, SafetyConfig safety) {
   safety.max_linear = std::min(safety.max_linear, base.max_linear_speed);
   safety.max_angular = std::min(safety.max_angular, base.max_angular_speed);
-  safety.base_deceleration = base.max_linear_accel;
+  safety.base_deceleration = base.max_linear_decel;
   safety.reaction_time += base.command_latency;
   safety.robot_half_width = safety.robot_front = safety.robot_back = base.footprint_radius;
   return safety;

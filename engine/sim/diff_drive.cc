@@ -31,7 +31,11 @@ void DiffDrive::SetCommand(double stamp, double linear, double angular) {
 }
 
 namespace {
-double Approach(double current, double target, double max_step) {
+// Moves `current` towards `target` by at most `accel * dt`, or `decel * dt`
+// when that brings the speed closer to zero.
+double Approach(double current, double target, double accel, double decel, double dt) {
+  const bool slowing = std::abs(target) < std::abs(current) && target * current >= 0.0;
+  const double max_step = (slowing ? decel : accel) * dt;
   return current + std::clamp(target - current, -max_step, max_step);
 }
 }  // namespace
@@ -47,8 +51,10 @@ void DiffDrive::Step(double now, double dt, const CollisionFn& collides) {
   if (now - last_command_ > params_.command_timeout + params_.command_latency) {
     target_linear_ = target_angular_ = 0.0;
   }
-  wheel_linear_ = Approach(wheel_linear_, target_linear_, params_.max_linear_accel * dt);
-  wheel_angular_ = Approach(wheel_angular_, target_angular_, params_.max_angular_accel * dt);
+  wheel_linear_ = Approach(wheel_linear_, target_linear_, params_.max_linear_accel,
+                           params_.max_linear_decel, dt);
+  wheel_angular_ = Approach(wheel_angular_, target_angular_, params_.max_angular_accel,
+                            params_.max_angular_decel, dt);
 
   // Wheel speeds from the nominal geometry (what the motor controller does).
   const double r = params_.wheel_radius, b = params_.wheelbase;

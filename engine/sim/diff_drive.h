@@ -23,6 +23,8 @@ struct DiffDriveParams {
   double max_angular_speed = 2.0;    ///< rad/s
   double max_linear_accel = 1.0;     ///< m/s^2
   double max_angular_accel = 4.0;    ///< rad/s^2
+  double max_linear_decel = 5.0;     ///< m/s^2 when slowing down (the motors brake harder than they speed up)
+  double max_angular_decel = 15.0;   ///< rad/s^2 when slowing down
   double command_latency = 0.05;     ///< s from SetCommand to the wheels
   double command_timeout = 0.5;      ///< s without a command: stop (a watchdog)
   double footprint_radius = 0.2;     ///< m, for collisions

@@ -169,6 +169,8 @@ std::string SessionMetaJson(const world::World& world, const SimConfig& c, const
                 {"max_angular_speed", c.base.max_angular_speed},
                 {"max_linear_accel", c.base.max_linear_accel},
                 {"max_angular_accel", c.base.max_angular_accel},
+                {"max_linear_decel", c.base.max_linear_decel},
+                {"max_angular_decel", c.base.max_angular_decel},
                 {"command_latency", c.base.command_latency},
                 {"footprint_radius", c.base.footprint_radius},
                 {"start", {world.robot_start.x, world.robot_start.y, world.robot_start.theta}}};

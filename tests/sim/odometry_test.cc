@@ -72,6 +72,33 @@ TEST(DiffDrive, AccelerationAndSpeedAreLimited) {
   EXPECT_NEAR(base.state().linear_velocity, 0.4, 1e-9);
 }
 
+TEST(DiffDrive, BrakesHarderThanItAccelerates) {
+  DiffDriveParams p = Params();
+  p.command_latency = 0.0;
+  p.max_linear_accel = 0.5;
+  p.max_linear_decel = 4.0;
+  p.max_linear_speed = 0.6;
+  DiffDrive base(p, Rigid2());
+  int i = 0;
+  for (; i < 400; ++i) {  // 2 s: up to full speed
+    base.SetCommand(i * 0.005, 0.6, 0.0);
+    base.Step(i * 0.005, 0.005, nullptr);
+  }
+  ASSERT_NEAR(base.state().linear_velocity, 0.6, 1e-9);
+  for (int k = 0; k < 20; ++k, ++i) {  // 0.1 s of braking at 4 m/s^2
+    base.SetCommand(i * 0.005, 0.0, 0.0);
+    base.Step(i * 0.005, 0.005, nullptr);
+  }
+  EXPECT_NEAR(base.state().linear_velocity, 0.2, 1e-9);
+  // Reversing is braking down to zero, then accelerating.
+  for (int k = 0; k < 20; ++k, ++i) {
+    base.SetCommand(i * 0.005, -0.6, 0.0);
+    base.Step(i * 0.005, 0.005, nullptr);
+  }
+  EXPECT_LT(base.state().linear_velocity, 0.0);
+  EXPECT_GT(base.state().linear_velocity, -0.6);
+}
+
 TEST(DiffDrive, StopsWithoutCommands) {
   DiffDriveParams p = Params();
   p.command_timeout = 0.3;
