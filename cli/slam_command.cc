@@ -52,7 +52,7 @@ void LoadConfig(const std::string& path, slam::SlamConfig* c) {
     CLASSMATE_FIELD(correlative_rotation_cost_weight) CLASSMATE_FIELD(loop_max_distance)
     CLASSMATE_FIELD(loop_linear_window) CLASSMATE_FIELD(loop_angular_window_deg)
     CLASSMATE_FIELD(loop_angular_step_range) CLASSMATE_FIELD(loop_branch_depth) CLASSMATE_FIELD(loop_voxel_size) CLASSMATE_FIELD(loop_min_score)
-    CLASSMATE_FIELD(loop_every_n_nodes) CLASSMATE_FIELD(loop_max_candidates)
+    CLASSMATE_FIELD(loop_every_n_nodes) CLASSMATE_FIELD(loop_max_candidates) CLASSMATE_FIELD(loop_retry_after_failure)
     CLASSMATE_FIELD(local_translation_sigma) CLASSMATE_FIELD(local_rotation_sigma)
     CLASSMATE_FIELD(odometry_translation_sigma) CLASSMATE_FIELD(odometry_rotation_sigma)
     CLASSMATE_FIELD(loop_translation_sigma) CLASSMATE_FIELD(loop_rotation_sigma) CLASSMATE_FIELD(loop_huber_scale)

@@ -60,6 +60,7 @@ struct Slam2D::Impl {
     int vertex = -1;
     std::vector<int> nodes;  // nodes inserted into it
     Eigen::Vector2d local_center = Eigen::Vector2d::Zero();
+    int last_failed_node = -1;  // latest node whose loop-closure search here failed
   };
   struct ScanRecord {
     double stamp = 0.0;
@@ -213,6 +214,9 @@ struct Slam2D::Impl {
       const SubmapEntry& e = submaps[s];
       if (!e.submap->finished()) continue;
       if (std::find(e.nodes.begin(), e.nodes.end(), id) != e.nodes.end()) continue;
+      // A search that just failed here will most likely fail again from the
+      // next few nodes (they see the same place): back off.
+      if (e.last_failed_node >= 0 && id - e.last_failed_node < config.loop_retry_after_failure) continue;
       const Rigid2 global_from_submap_local = graph.pose(e.vertex) * e.submap->local_from_submap().inverse();
       const double d = (global_from_submap_local * e.local_center - global_node.translation()).norm();
       if (d <= config.loop_max_distance) candidates.push_back({d, static_cast<int>(s)});
@@ -223,7 +227,7 @@ struct Slam2D::Impl {
       candidates.resize(static_cast<std::size_t>(config.loop_max_candidates));
     }
     for (const Candidate& cand : candidates) {
-      const SubmapEntry& e = submaps[static_cast<std::size_t>(cand.submap)];
+      SubmapEntry& e = submaps[static_cast<std::size_t>(cand.submap)];
       const Submap& submap = *e.submap;
       // The node's pose in the submap's grid (its local frame) as the graph has it.
       const Rigid2 initial =
@@ -234,11 +238,17 @@ struct Slam2D::Impl {
       window.angular_step_range = config.loop_angular_step_range;
       ++stats.loop_searches;
       const auto found = MatchBranchAndBound(submap, node.sparse, initial, window, config.loop_min_score);
-      if (!found) continue;
+      if (!found) {
+        e.last_failed_node = id;
+        continue;
+      }
       MatchOptions refine;
       refine.max_iterations = config.matcher_iterations;
       const MatchResult refined = MatchGaussNewton(submap.grid(0), node.filtered, found->pose, refine);
-      if (refined.score < config.loop_min_score) continue;
+      if (refined.score < config.loop_min_score) {
+        e.last_failed_node = id;
+        continue;
+      }
       PoseConstraint c;
       c.from = e.vertex;
       c.to = node.vertex;

@@ -48,8 +48,9 @@ struct SlamConfig {
   int loop_branch_depth = 6;
   double loop_voxel_size = 0.1;             ///< points for the search are thinned to this
   double loop_min_score = 0.60;             ///< mean hit probability of the verified match
-  int loop_every_n_nodes = 3;               ///< try closures for every n-th node
-  int loop_max_candidates = 3;              ///< nearest finished submaps tried per node
+  int loop_every_n_nodes = 1;               ///< try closures for every n-th node
+  int loop_max_candidates = 5;              ///< nearest finished submaps tried per node
+  int loop_retry_after_failure = 8;         ///< nodes to wait before retrying a submap that failed
 
   // Pose graph (seed 001 step 12), residuals in units of one standard deviation.
   double local_translation_sigma = 0.02;    ///< metres, node-in-submap from local SLAM
