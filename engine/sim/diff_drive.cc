@@ -31,12 +31,16 @@ void DiffDrive::SetCommand(double stamp, double linear, double angular) {
 }
 
 namespace {
-// Moves `current` towards `target` by at most `accel * dt`, or `decel * dt`
-// when that brings the speed closer to zero.
+// Moves `current` towards `target`: towards zero (slowing down, or braking
+// before reversing) at `decel`, away from zero at `accel`.
 double Approach(double current, double target, double accel, double decel, double dt) {
-  const bool slowing = std::abs(target) < std::abs(current) && target * current >= 0.0;
-  const double max_step = (slowing ? decel : accel) * dt;
-  return current + std::clamp(target - current, -max_step, max_step);
+  const bool reversing = target * current < 0.0;
+  if (current != 0.0 && (reversing || std::abs(target) < std::abs(current))) {
+    const double floor = reversing ? 0.0 : target;  // brake down to this
+    const double step = decel * dt;
+    return current > 0.0 ? std::max(floor, current - step) : std::min(floor, current + step);
+  }
+  return current + std::clamp(target - current, -accel * dt, accel * dt);
 }
 }  // namespace
 
