@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "engine/io/relations.h"
 #include "engine/slam/slam_2d.h"
 #include "tests/slam/test_data.h"
@@ -43,6 +45,49 @@ TEST(Slam2D, MapsASliceOfMitCsailWithinTheBenchmarkError) {
   EXPECT_LT(e.trans_mean_m, 0.06);
   EXPECT_LT(e.rot_mean_deg, 0.6);
 
+}
+
+// Relations whose both stamps fall inside the trajectory.
+std::vector<io::Relation> RelationsInside(const std::string& file,
+                                          const std::vector<io::StampedPose>& trajectory) {
+  std::vector<io::Relation> inside;
+  for (const io::Relation& r : io::ReadRelations(testing::DataPath(file))) {
+    if (r.stamp1 <= trajectory.back().stamp && r.stamp2 <= trajectory.back().stamp) inside.push_back(r);
+  }
+  return inside;
+}
+
+// The raw odometry pose at each scan's stamp (the latest reading not after it).
+std::vector<io::StampedPose> OdometryAtScans(const io::LogData& log, double end) {
+  std::vector<io::StampedPose> out;
+  std::size_t o = 0;
+  for (const LaserScan& scan : log.scans) {
+    if (scan.stamp > end) break;
+    while (o + 1 < log.odometry.size() && log.odometry[o + 1].stamp <= scan.stamp) ++o;
+    out.push_back({scan.stamp, log.odometry[o].odom_from_base});
+  }
+  return out;
+}
+
+TEST(Slam2D, MapsTheFirstFifteenMinutesOfIntelFarBetterThanOdometry) {
+  static const io::LogData log = io::ReadLog(testing::DataPath("intel.clf.gz"));
+  const double seconds = 900.0;
+  const auto slam = RunSlice(log, seconds);
+  const auto odometry = OdometryAtScans(log, log.scans.front().stamp + seconds);
+  ASSERT_EQ(slam.size(), odometry.size());
+  const auto inside = RelationsInside("intel.relations", slam);
+  ASSERT_GT(inside.size(), 100u);
+  const io::RelationError e_slam = io::EvaluateRelations(slam, inside);
+  const io::RelationError e_odom = io::EvaluateRelations(odometry, inside);
+  std::printf("intel first %.0f s: SLAM %.4f m %.3f deg, odometry %.4f m %.3f deg, %d relations\n",
+              seconds, e_slam.trans_mean_m, e_slam.rot_mean_deg, e_odom.trans_mean_m,
+              e_odom.rot_mean_deg, e_slam.matched);
+  EXPECT_EQ(e_slam.matched, static_cast<int>(inside.size()));
+  // Measured: SLAM 0.021 m / 0.22 deg against odometry 3.7 m / 43 deg on 898 relations.
+  EXPECT_LT(e_slam.trans_mean_m, 0.035);
+  EXPECT_LT(e_slam.rot_mean_deg, 0.4);
+  EXPECT_LT(e_slam.trans_mean_m, 0.05 * e_odom.trans_mean_m);
+  EXPECT_LT(e_slam.rot_mean_deg, 0.05 * e_odom.rot_mean_deg);
 }
 
 TEST(Slam2D, BagAndCarmenCopiesOfARecordingGiveTheSameTrajectory) {
