@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Times the build from a fresh clone: cold (no ccache), warm (ccache filled,
-# new build dir), and incremental (one engine source touched).
+# Times the build from a fresh clone: cold (empty ccache), warm (the cache
+# that cold build filled, new build dir), and incremental (one engine
+# source touched).
 # Prints one JSON line. Run it on an otherwise idle machine.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -15,9 +16,7 @@ seconds() {  # prints the seconds a command took, with one decimal
 }
 configure() { cmake -S "$work/src" -B "$1" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null; }
 
-cold=$(CCACHE_DISABLE=1 seconds bash -c "$(declare -f configure); configure '$work/b1' && cmake --build '$work/b1' -j $(nproc)")
-# Fill the cache, then time a clean build that can use it.
-seconds bash -c "$(declare -f configure); configure '$work/b2' && cmake --build '$work/b2' -j $(nproc)" >/dev/null
+cold=$(seconds bash -c "$(declare -f configure); configure '$work/b1' && cmake --build '$work/b1' -j $(nproc)")
 warm=$(seconds bash -c "$(declare -f configure); configure '$work/b3' && cmake --build '$work/b3' -j $(nproc)")
 touch "$work/src/engine/world/world_loader.cc"
 incremental=$(seconds cmake --build "$work/b3" -j "$(nproc)")
