@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # Times the build from a fresh clone: cold (empty ccache), warm (the cache
 # that cold build filled, new build dir), and incremental (one engine
-# source touched).
-# Prints one JSON line. Run it on an otherwise idle machine.
+# source touched). Prints one JSON line. Run it on an otherwise idle machine.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 work="$(mktemp -d -t classmate-bench-build.XXXXXX)"
@@ -10,15 +9,21 @@ trap 'rm -rf "$work"' EXIT
 git clone -q "$root" "$work/src"
 export CCACHE_DIR="$work/ccache"
 
-seconds() {  # prints the seconds a command took, with one decimal
-  local t0 t1; t0=$(date +%s%N); "$@" >/dev/null; t1=$(date +%s%N)
-  local ds=$(( (t1 - t0) / 100000000 )); echo "$((ds / 10)).$((ds % 10))"
+build() {  # configure and build everything in build dir $1
+  cmake -S "$work/src" -B "$1" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+  cmake --build "$1" -j "$(nproc)" >/dev/null
 }
-configure() { cmake -S "$work/src" -B "$1" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null; }
+seconds() {  # runs a command, prints the seconds it took with one decimal
+  local t0 t1 ds
+  t0=$(date +%s%N)
+  "$@"
+  t1=$(date +%s%N)
+  ds=$(( (t1 - t0) / 100000000 ))
+  echo "$((ds / 10)).$((ds % 10))"
+}
 
-cold=$(seconds bash -c "$(declare -f configure); configure '$work/b1' && cmake --build '$work/b1' -j $(nproc)")
-warm=$(seconds bash -c "$(declare -f configure); configure '$work/b3' && cmake --build '$work/b3' -j $(nproc)")
+cold=$(seconds build "$work/b1")
+warm=$(seconds build "$work/b2")
 touch "$work/src/engine/world/world_loader.cc"
-incremental=$(seconds cmake --build "$work/b3" -j "$(nproc)")
-printf '{"cores": %d, "cold_s": %.0f, "warm_ccache_s": %.0f, "incremental_s": %.1f}\n' \
-  "$(nproc)" "$cold" "$warm" "$incremental"
+incremental=$(seconds build "$work/b2")
+echo "{\"cores\": $(nproc), \"cold_s\": $cold, \"warm_ccache_s\": $warm, \"incremental_s\": $incremental}"
