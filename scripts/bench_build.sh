@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Times the build from a fresh clone: cold (empty ccache), warm (the cache
-# that cold build filled, new build dir), and incremental (one engine
-# source touched). Prints one JSON line. Run it on an otherwise idle machine.
+# Times the build from a fresh clone: cold (empty ccache), warm (build dir
+# deleted and rebuilt from the cache the cold build filled), and incremental
+# (one engine source touched). Prints one JSON line. Run it on an otherwise idle machine.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 work="$(mktemp -d -t classmate-bench-build.XXXXXX)"
@@ -23,7 +23,8 @@ seconds() {  # runs a command, prints the seconds it took with one decimal
 }
 
 cold=$(seconds build "$work/b1")
-warm=$(seconds build "$work/b2")
+rm -rf "$work/b1"
+warm=$(seconds build "$work/b1")
 touch "$work/src/engine/world/world_loader.cc"
-incremental=$(seconds build "$work/b2")
+incremental=$(seconds build "$work/b1")
 echo "{\"cores\": $(nproc), \"cold_s\": $cold, \"warm_ccache_s\": $warm, \"incremental_s\": $incremental}"
