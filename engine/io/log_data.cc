@@ -1,5 +1,6 @@
 #include "engine/io/log_data.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -20,6 +21,12 @@ LogData Canonical(LogData data) {
 }
 
 }  // namespace
+
+void SortByStamp(LogData* data) {
+  auto by_stamp = [](const auto& a, const auto& b) { return a.stamp < b.stamp; };
+  std::stable_sort(data->scans.begin(), data->scans.end(), by_stamp);
+  std::stable_sort(data->odometry.begin(), data->odometry.end(), by_stamp);
+}
 
 void Canonicalize(LogData* data) {
   for (LaserScan& s : data->scans) {

@@ -35,6 +35,9 @@ struct LogData {
 /// LogReadError.
 LogData ReadLog(const std::string& path, const ReadOptions& options = {});
 
+/// Sorts scans and odometry by stamp (stable: equal stamps keep file order).
+void SortByStamp(LogData* data);
+
 /// Rounds every reading to the precision of the CARMEN text format (angles
 /// and poses 1e-6, ranges 1 mm), far below sensor noise, so that the text
 /// and the bag copy of one recording give identical readings and therefore

@@ -113,9 +113,7 @@ class BagParser {
   }
 
   LogData Take() {
-    auto by_stamp = [](const auto& a, const auto& b) { return a.stamp < b.stamp; };
-    std::stable_sort(data_.scans.begin(), data_.scans.end(), by_stamp);
-    std::stable_sort(data_.odometry.begin(), data_.odometry.end(), by_stamp);
+    SortByStamp(&data_);
     return std::move(data_);
   }
 

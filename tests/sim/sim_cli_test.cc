@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/sim/sim_test_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -18,14 +20,6 @@ struct Result {
   std::string out, err;
 };
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) return {};
-  std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');
-  in.seekg(0);
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  return bytes;
-}
 
 Result RunSim(const std::string& args) {
   const std::string base = (fs::temp_directory_path() / ("classmate_cli_" + std::to_string(::getpid()))).string();
@@ -34,8 +28,8 @@ Result RunSim(const std::string& args) {
   const int status = std::system(cmd.c_str());
   Result r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = Slurp(base + ".out");
-  r.err = Slurp(base + ".err");
+  r.out = classmate::sim::testing::ReadBytes(base + ".out");
+  r.err = classmate::sim::testing::ReadBytes(base + ".err");
   std::remove((base + ".out").c_str());
   std::remove((base + ".err").c_str());
   return r;
@@ -74,9 +68,9 @@ TEST(SimCommand, SameSeedWritesTheSameSessionByteForByte) {
   const std::string args = "--world " + World("playroom") + " --duration 2 --seed 42 --out ";
   ASSERT_EQ(RunSim(args + a).exit_code, 0);
   ASSERT_EQ(RunSim(args + b).exit_code, 0);
-  const std::string bytes = Slurp(a);
+  const std::string bytes = classmate::sim::testing::ReadBytes(a);
   EXPECT_GT(bytes.size(), 50000u);
-  EXPECT_TRUE(bytes == Slurp(b));
+  EXPECT_TRUE(bytes == classmate::sim::testing::ReadBytes(b));
   std::remove(a.c_str());
   std::remove(b.c_str());
 }
@@ -89,7 +83,7 @@ TEST(SimCommand, CheckVerifiesASessionAndReportsTruncation) {
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_NE(ok.out.find("SCAN: 11"), std::string::npos) << ok.out;
   EXPECT_NE(ok.out.find("RGBD: 16"), std::string::npos) << ok.out;
-  const std::string bytes = Slurp(path);
+  const std::string bytes = classmate::sim::testing::ReadBytes(path);
   std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() - 1000);
   const Result bad = RunSim("--check " + cut);
   EXPECT_EQ(bad.exit_code, 1);

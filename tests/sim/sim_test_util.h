@@ -1,6 +1,7 @@
 #pragma once
 // Small worlds with known geometry and a sink that keeps the readings.
 
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,16 @@
 #include "engine/world/world_loader.h"
 
 namespace classmate::sim::testing {
+
+/// A whole file's bytes; empty when it cannot be read.
+inline std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return {};
+  std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return bytes;
+}
 
 /// A 12 m x 12 m floor centred on the origin, the robot at the origin facing
 /// +x, and `extra` YAML appended (walls:, objects:, ...).
