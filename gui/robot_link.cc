@@ -43,10 +43,46 @@ RobotLink::RobotLink(net::ClientConfig config, QObject* parent)
   });
 }
 
-RobotLink::~RobotLink() { client_.Stop(); }
+RobotLink::~RobotLink() { Stop(); }
 
-void RobotLink::Start() { client_.Start(); }
-void RobotLink::Stop() { client_.Stop(); }
+void RobotLink::Start() {
+  {
+    std::lock_guard<std::mutex> lock(decode_mutex_);
+    decoder_stop_ = false;
+  }
+  if (!decoder_.joinable()) decoder_ = std::thread([this] { DecodeFrames(); });
+  client_.Start();
+}
+
+void RobotLink::Stop() {
+  client_.Stop();  // no more messages after this
+  {
+    std::lock_guard<std::mutex> lock(decode_mutex_);
+    decoder_stop_ = true;
+  }
+  decode_wake_.notify_all();
+  if (decoder_.joinable()) decoder_.join();
+}
+
+std::uint64_t RobotLink::skipped_frames() const {
+  std::lock_guard<std::mutex> lock(decode_mutex_);
+  return skipped_frames_;
+}
+
+void RobotLink::DecodeFrames() {
+  for (;;) {
+    v1::RgbdFrame message;
+    {
+      std::unique_lock<std::mutex> lock(decode_mutex_);
+      decode_wake_.wait(lock, [this] { return decoder_stop_ || pending_frame_.has_value(); });
+      if (decoder_stop_) return;
+      message = std::move(*pending_frame_);
+      pending_frame_.reset();
+    }
+    auto frame = net::DecodeRgbd(message);  // corrupt images: nullopt, skipped
+    if (frame) emit rgbdReceived(std::make_shared<const RgbdFrame>(std::move(*frame)));
+  }
+}
 
 void RobotLink::OnMessage(const v1::RobotMessage& m) {
   using M = v1::RobotMessage;
@@ -64,8 +100,12 @@ void RobotLink::OnMessage(const v1::RobotMessage& m) {
       break;
     }
     case M::kRgbd: {
-      auto frame = net::DecodeRgbd(m.rgbd());
-      if (frame) emit rgbdReceived(std::make_shared<const RgbdFrame>(std::move(*frame)));
+      {
+        std::lock_guard<std::mutex> lock(decode_mutex_);
+        if (pending_frame_) ++skipped_frames_;
+        pending_frame_ = m.rgbd();
+      }
+      decode_wake_.notify_one();
       break;
     }
     case M::kStatus: {

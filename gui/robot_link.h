@@ -1,12 +1,19 @@
 #pragma once
 // The bridge between the robot link and the GUI thread (RTAB-Map's pattern):
-// the client's io thread decodes each message into an immutable value and
+// the client's io thread turns each message into an immutable value and
 // emits a signal; Qt queues it to the widgets, which live on the GUI thread
-// alone. Commands go the other way through client(), which is thread-safe.
+// alone. RGB-D images are decoded on a thread of their own, newest frame
+// first (a frame still waiting when a newer one arrives is skipped), so a
+// camera stream cannot delay odometry and scans. Commands go the other way
+// through client(), which is thread-safe.
 
 #include <QObject>
 #include <QString>
+#include <condition_variable>
 #include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 #include "engine/common/rigid2.h"
 #include "engine/common/sensor_data.h"
@@ -39,7 +46,10 @@ class RobotLink : public QObject {
   ~RobotLink() override;  ///< stops the client first, so no signal outlives the link
 
   void Start();
+  /// Stops the client and the image decoder. Idempotent.
   void Stop();
+  /// RGB-D frames skipped because a newer one arrived before they were decoded.
+  std::uint64_t skipped_frames() const;
   /// Thread-safe commands (velocity, e-stop, lease) and link statistics.
   net::RobotClient& client() { return client_; }
   QString endpoint() const { return endpoint_; }
@@ -54,9 +64,17 @@ class RobotLink : public QObject {
 
  private:
   void OnMessage(const v1::RobotMessage& message);
+  void DecodeFrames();
 
   net::RobotClient client_;
   QString endpoint_;
+
+  mutable std::mutex decode_mutex_;
+  std::condition_variable decode_wake_;
+  std::optional<v1::RgbdFrame> pending_frame_;  // guarded by decode_mutex_
+  bool decoder_stop_ = false;                   // guarded by decode_mutex_
+  std::uint64_t skipped_frames_ = 0;            // guarded by decode_mutex_
+  std::thread decoder_;
 };
 
 }  // namespace classmate::gui
