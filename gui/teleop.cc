@@ -16,7 +16,14 @@ Teleop::Teleop(RobotLink* link, QWidget* window) : QObject(window), link_(link),
 
 bool Teleop::eventFilter(QObject* watched, QEvent* event) {
   const bool press = event->type() == QEvent::KeyPress;
-  if ((press || event->type() == QEvent::KeyRelease) && window_->isActiveWindow()) {
+  // Keys typed into an input (the world picker, a dialog) are theirs; a
+  // release always counts, so a key held while focus moves cannot stick.
+  QWidget* focus = QApplication::focusWidget();
+  const bool input_has_focus =
+      focus != nullptr && (focus->inherits("QComboBox") || focus->inherits("QLineEdit") ||
+                           focus->inherits("QAbstractSpinBox") || focus->inherits("QTextEdit"));
+  if ((press || event->type() == QEvent::KeyRelease) && window_->isActiveWindow() &&
+      !(press && input_has_focus)) {
     auto* key = static_cast<QKeyEvent*>(event);
     if (key->isAutoRepeat()) return false;
     switch (key->key()) {
