@@ -82,8 +82,8 @@ TEST(RobotLinkUnderAttack, HalfOpenHandshakesTimeOutAndCannotLockAConsoleOut) {
 TEST(RobotLinkUnderAttack, GoodConsoleKeepsItsStreamWhileOthersSendGarbageAndFlood) {
   KinematicBackend backend;
   TestRobot robot(backend, 0, [](ServerConfig& c) { c.limits.handshake_timeout = 0.5; });
+  Inbox inbox;  // outlives the client, whose io thread writes to it
   RobotClient good(TestClientConfig(robot.port(), "teacher", true));
-  Inbox inbox;
   inbox.Attach(good);
   good.Start();
   ASSERT_TRUE(WaitFor([&] { return good.state() == LinkState::kConnected && robot.Snapshot().lease_held; }, 5.0));

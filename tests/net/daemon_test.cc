@@ -79,8 +79,8 @@ TEST(RobotDaemon, ServesTheSimulatorAndTheClientReconnectsAfterARestart) {
       "--world", kWorld, "--bind", "127.0.0.1", "--port", "0", "--pairing-key", kTestKey, "--seed", "2"});
   const std::uint16_t port = daemon->port();
   ASSERT_NE(port, 0) << daemon->output();
+  Inbox inbox;  // outlives the client, whose io thread writes to it
   RobotClient client(TestClientConfig(port, "teacher", true));
-  Inbox inbox;
   inbox.Attach(client);
   client.Start();
   ASSERT_TRUE(WaitFor([&] { return inbox.Count(v1::RobotMessage::kScan) >= 3; }, 10.0));

@@ -26,8 +26,8 @@ void Drive(RobotClient& client, double v, double seconds) {
 TEST(RobotLink, GoodHandshakeStreamsOdometryAndStatus) {
   KinematicBackend backend;
   TestRobot robot(backend);
+  Inbox inbox;  // outlives the client, whose io thread writes to it
   RobotClient client(TestClientConfig(robot.port(), "teacher", false));
-  Inbox inbox;
   inbox.Attach(client);
   client.Start();
   ASSERT_TRUE(WaitFor([&] { return client.state() == LinkState::kConnected; }, 5.0));
@@ -175,8 +175,8 @@ TEST(RobotLink, EstopLatchesThroughReconnects) {
   }  // the console goes away
   ASSERT_TRUE(WaitFor([&] { return robot.Snapshot().sessions == 0; }, 2.0));
 
+  Inbox inbox;  // outlives the client, whose io thread writes to it
   RobotClient second(TestClientConfig(robot.port(), "second", true));
-  Inbox inbox;
   inbox.Attach(second);
   second.Start();
   ASSERT_TRUE(WaitFor([&] { return robot.Snapshot().lease_holder == "second"; }, 5.0));
@@ -198,8 +198,8 @@ TEST(RobotLink, ClientReconnectsAfterTheDaemonRestarts) {
   KinematicBackend backend;
   auto robot = std::make_unique<TestRobot>(backend);
   const std::uint16_t port = robot->port();
-  RobotClient client(TestClientConfig(port, "teacher", false));
   std::atomic<int> backoffs{0};
+  RobotClient client(TestClientConfig(port, "teacher", false));  // after what its handler uses
   client.SetStateHandler([&](LinkState s, const std::string&) { backoffs += s == LinkState::kBackingOff; });
   client.Start();
   ASSERT_TRUE(WaitFor([&] { return client.state() == LinkState::kConnected; }, 5.0));
@@ -218,8 +218,8 @@ TEST(RobotLink, SecondConsoleCannotStealTheLease) {
   holder.Start();
   ASSERT_TRUE(WaitFor([&] { return robot.Snapshot().lease_holder == "holder"; }, 5.0));
 
+  Inbox inbox;  // outlives the client, whose io thread writes to it
   RobotClient thief(TestClientConfig(robot.port(), "thief", true));
-  Inbox inbox;
   inbox.Attach(thief);
   thief.Start();
   ASSERT_TRUE(WaitFor([&] { return inbox.HasError(v1::LEASE_HELD); }, 5.0));
@@ -245,8 +245,8 @@ TEST(RobotLink, ProtectiveStopBeforeAWallSeenByTheRobotsLidar) {
   options.wall_x = 1.2;
   KinematicBackend backend(options);
   TestRobot robot(backend);
+  Inbox inbox;  // outlives the client, whose io thread writes to it
   RobotClient client(TestClientConfig(robot.port(), "teacher", true));
-  Inbox inbox;
   inbox.Attach(client);
   client.Start();
   ASSERT_TRUE(WaitFor([&] { return robot.Snapshot().lease_held; }, 5.0));

@@ -51,8 +51,8 @@ void ExpectReplay(const std::string& path, double speed, double min_fraction, do
   ASSERT_EQ(backend.error(), "");
   TestRobot robot(backend, 0, [](ServerConfig& c) { c.hold_backend_until_client = true; });
   std::this_thread::sleep_for(200ms);  // nothing is served before a console is there
+  Inbox inbox;  // outlives the client, whose io thread writes to it
   RobotClient client(TestClientConfig(robot.port(), "viewer", false));
-  Inbox inbox;
   inbox.Attach(client);
   client.Start();
   ASSERT_TRUE(WaitFor([&] { return client.state() == LinkState::kConnected; }, 5.0));
@@ -85,8 +85,8 @@ TEST(RecordAndReplay, AReplayedRobotRefusesToMove) {
   const std::string path = Record(0.5);
   ReplayBackend backend(path, 1.0);
   TestRobot robot(backend);
+  Inbox inbox;  // outlives the client, whose io thread writes to it
   RobotClient client(TestClientConfig(robot.port(), "driver", true));
-  Inbox inbox;
   inbox.Attach(client);
   client.Start();
   ASSERT_TRUE(WaitFor([&] { return robot.Snapshot().lease_held; }, 5.0));

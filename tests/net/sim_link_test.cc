@@ -19,10 +19,10 @@ TEST(SimulatedRobotLink, StreamsSimulatedSensorsAndDrives) {
   config.seed = 3;
   SimBackend backend(world, config);
   TestRobot robot(backend);
-  RobotClient client(TestClientConfig(robot.port(), "teacher", true));
   std::mutex mutex;
   std::vector<v1::Odometry> odometry;
   int scans = 0, frames = 0, decoded = 0;
+  RobotClient client(TestClientConfig(robot.port(), "teacher", true));  // after what its handler uses
   client.SetMessageHandler([&](const v1::RobotMessage& m) {
     std::lock_guard<std::mutex> lock(mutex);
     if (m.has_odometry()) odometry.push_back(m.odometry());
@@ -60,8 +60,8 @@ TEST(SimulatedRobotLink, ProtectiveStopKeepsTheSimulatedBaseOffTheFurniture) {
   config.camera_enabled = false;
   SimBackend backend(world, config);
   TestRobot robot(backend, 0, [&](ServerConfig& c) { c.safety = SafetyConfigFor(config.base); });
-  RobotClient client(TestClientConfig(robot.port(), "teacher", true));
   std::atomic<int> collisions{0};
+  RobotClient client(TestClientConfig(robot.port(), "teacher", true));  // after what its handler uses
   client.SetMessageHandler([&](const v1::RobotMessage& m) {
     if (m.has_event() && m.event().code() == "collision") collisions++;
   });
