@@ -8,6 +8,7 @@ classmate_library(classmate_slam
     odometry_model.cc
     pose_graph.cc
     occupancy_map.cc
+    hit_density_grid.cc
     slam_2d.cc
   PUBLIC_DEPS classmate_common Eigen3::Eigen
   PRIVATE_DEPS Ceres::ceres)

@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "engine/slam/fast_correlative_matcher.h"
+#include "engine/slam/hit_density_grid.h"
 #include "engine/slam/odometry_model.h"
 #include "engine/slam/pose_graph.h"
 #include "engine/slam/scan_matcher.h"
@@ -366,19 +367,26 @@ void Slam2D::Finish() {
         node_pose[static_cast<std::size_t>(s.node)] = current[k].global_from_base;
       }
     }
-    Submap global_map(Rigid2(), m.resolutions, static_cast<float>(m.config.hit_probability),
-                      static_cast<float>(m.config.miss_probability));
-    for (std::size_t i = 0; i < m.nodes.size(); ++i) {
-      RangeData data;
-      data.origin = node_pose[i].translation();
-      for (const Eigen::Vector2d& p : m.nodes[i].returns) data.returns.push_back(node_pose[i] * p);
-      global_map.Insert(data);
+    // The map of all nodes is a smoothed return density, not a ray-cast
+    // probability grid: thousands of insertions at poses with centimetre
+    // errors make a probability grid's walls thick saturated plateaus whose
+    // near sides the misses erode, and every scan (the LMS sees only ahead)
+    // was pulled about 2.5 cm forward (docs/slam.md, HitDensityGrid tests).
+    std::vector<PosedReturns> posed;
+    posed.reserve(m.nodes.size());
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) posed.push_back({node_pose[i], &m.nodes[i].returns});
+    std::vector<ProbabilityGrid> levels;  // finest first
+    for (double r : m.resolutions) {
+      levels.push_back(BuildHitDensityGrid(posed, r, m.config.density_sigma_cells, m.config.density_normalise_radius));
     }
     for (std::size_t k = 0; k < m.scans.size(); ++k) {
       Impl::ScanRecord& s = m.scans[k];
       if (s.filtered.size() < 5) continue;
-      const MatchResult r = MatchMultiResolution(global_map, s.filtered, current[k].global_from_base,
-                                                 m.LocalMatchOptions(current[k].global_from_base));
+      const MatchOptions options = m.LocalMatchOptions(current[k].global_from_base);
+      MatchResult r{current[k].global_from_base, 0.0};
+      for (auto level = levels.rbegin(); level != levels.rend(); ++level) {
+        r = MatchGaussNewton(*level, s.filtered, r.pose, options);
+      }
       if (r.score >= m.config.match_min_accept_score) s.refined = r.pose;
     }
   }

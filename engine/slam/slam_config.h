@@ -66,6 +66,11 @@ struct SlamConfig {
   /// Passes of the final scan-to-map refinement against the map of all nodes
   /// at their optimised poses (seed 001 steps 14-20 after step 12); 0 = off.
   int final_refinement_passes = 1;
+  /// The refinement matches against the density of all returns, blurred by a
+  /// Gaussian of this many cells and normalised to its maximum within
+  /// `density_normalise_radius` cells (BuildHitDensityGrid).
+  double density_sigma_cells = 1.0;
+  int density_normalise_radius = 2;
 
   // Final map (log-odds occupancy grid).
   double map_resolution = 0.05;

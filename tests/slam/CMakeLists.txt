@@ -1,6 +1,7 @@
 classmate_test(slam_test
   SOURCES
     probability_grid_test.cc
+    hit_density_grid_test.cc
     scan_matcher_test.cc
     pose_graph_test.cc
     slam_integration_test.cc
