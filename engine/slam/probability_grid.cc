@@ -98,6 +98,39 @@ double ProbabilityGrid::Interpolate(const Eigen::Vector2d& p, Eigen::Vector2d* g
   return fy * (fx * m11 + (1.0 - fx) * m01) + (1.0 - fy) * (fx * m10 + (1.0 - fx) * m00);
 }
 
+double ProbabilityGrid::InterpolateBicubic(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const {
+  const double u = (p.x() - origin_.x()) / resolution_ - 0.5;
+  const double v = (p.y() - origin_.y()) / resolution_ - 0.5;
+  const double x0 = std::floor(u), y0 = std::floor(v);
+  const int i = static_cast<int>(x0), j = static_cast<int>(y0);
+  // Catmull-Rom weights of the samples at -1, 0, 1, 2 and their derivatives.
+  auto weights = [](double t, double w[4], double dw[4]) {
+    const double t2 = t * t, t3 = t2 * t;
+    w[0] = 0.5 * (-t + 2 * t2 - t3);
+    w[1] = 0.5 * (2 - 5 * t2 + 3 * t3);
+    w[2] = 0.5 * (t + 4 * t2 - 3 * t3);
+    w[3] = 0.5 * (-t2 + t3);
+    dw[0] = 0.5 * (-1 + 4 * t - 3 * t2);
+    dw[1] = 0.5 * (-10 * t + 9 * t2);
+    dw[2] = 0.5 * (1 + 8 * t - 9 * t2);
+    dw[3] = 0.5 * (-2 * t + 3 * t2);
+  };
+  double wx[4], dwx[4], wy[4], dwy[4];
+  weights(u - x0, wx, dwx);
+  weights(v - y0, wy, dwy);
+  double m = 0.0, mx = 0.0, my = 0.0;
+  for (int b = 0; b < 4; ++b) {
+    for (int a = 0; a < 4; ++a) {
+      const double c = Probability({i - 1 + a, j - 1 + b});
+      m += wx[a] * wy[b] * c;
+      mx += dwx[a] * wy[b] * c;
+      my += wx[a] * dwy[b] * c;
+    }
+  }
+  if (gradient != nullptr) *gradient = Eigen::Vector2d(mx, my) / resolution_;
+  return m;
+}
+
 void ProbabilityGrid::FreezeUpdates() {
   stamps_.clear();
   stamps_.shrink_to_fit();

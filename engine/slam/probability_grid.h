@@ -52,6 +52,11 @@ class ProbabilityGrid {
   /// (dM/dx, dM/dy) in 1/metre when `gradient` is not null (seed 001 step 6).
   double Interpolate(const Eigen::Vector2d& p, Eigen::Vector2d* gradient = nullptr) const;
 
+  /// Bicubic (Catmull-Rom) interpolation over the 4 x 4 closest cell centres,
+  /// with its gradient: for smooth grids (BuildHitDensityGrid), whose peaks
+  /// it places between cell centres where bilinear interpolation cannot.
+  double InterpolateBicubic(const Eigen::Vector2d& p, Eigen::Vector2d* gradient = nullptr) const;
+
   /// Drops bookkeeping needed only while inserting (call when a submap is finished).
   void FreezeUpdates();
 

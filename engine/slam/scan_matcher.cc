@@ -24,7 +24,8 @@ Normal Linearize(const ProbabilityGrid& grid, const PointCloud& points, const Ri
   for (const Eigen::Vector2d& p : points) {
     // Equation (3): S_i(eps) = R(theta) p_i + t.
     const Eigen::Vector2d q(c * p.x() - s * p.y() + pose.x, s * p.x() + c * p.y() + pose.y);
-    const double m = grid.Interpolate(q, need_derivatives ? &grad : nullptr);
+    const double m = o.bicubic ? grid.InterpolateBicubic(q, need_derivatives ? &grad : nullptr)
+                               : grid.Interpolate(q, need_derivatives ? &grad : nullptr);
     const double r = 1.0 - m;
     n.cost += r * r * inv_n;
     if (!need_derivatives) continue;

@@ -20,6 +20,7 @@ struct MatchOptions {
   double translation_weight = 0.0;  ///< prior weight on |t - t_prior| (cost is weight^2 |.|^2)
   double rotation_weight = 0.0;
   Rigid2 prior;                     ///< pose the prior pulls towards
+  bool bicubic = false;             ///< ProbabilityGrid::InterpolateBicubic instead of bilinear
 };
 
 struct MatchResult {

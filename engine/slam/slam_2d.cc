@@ -382,7 +382,8 @@ void Slam2D::Finish() {
     for (std::size_t k = 0; k < m.scans.size(); ++k) {
       Impl::ScanRecord& s = m.scans[k];
       if (s.filtered.size() < 5) continue;
-      const MatchOptions options = m.LocalMatchOptions(current[k].global_from_base);
+      MatchOptions options = m.LocalMatchOptions(current[k].global_from_base);
+      options.bicubic = true;  // the density grid is smooth: place its peaks between cell centres
       MatchResult r{current[k].global_from_base, 0.0};
       for (auto level = levels.rbegin(); level != levels.rend(); ++level) {
         r = MatchGaussNewton(*level, s.filtered, r.pose, options);

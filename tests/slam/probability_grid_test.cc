@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace classmate::slam {
@@ -42,6 +43,51 @@ TEST(ProbabilityGrid, GradientMatchesFiniteDifferences) {
     EXPECT_NEAR(gradient.x(), dx, 1e-5);
     EXPECT_NEAR(gradient.y(), dy, 1e-5);
   }
+}
+
+TEST(ProbabilityGrid, BicubicInterpolatesCellCentresAndItsGradientMatchesFiniteDifferences) {
+  const ProbabilityGrid grid = RandomGrid();
+  for (int x = 3; x < 10; ++x) {
+    const Eigen::Array2i cell(x, 6);
+    EXPECT_NEAR(grid.InterpolateBicubic(grid.CenterOf(cell)), grid.Probability(cell), 1e-6);
+  }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double h = 1e-6;
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::Vector2d p = grid.CenterOf({3 + k % 12, 3 + (k / 12) % 12}) + 0.05 * Eigen::Vector2d(u(rng), u(rng));
+    Eigen::Vector2d gradient;
+    grid.InterpolateBicubic(p, &gradient);
+    const Eigen::Vector2d ex(h, 0), ey(0, h);
+    EXPECT_NEAR(gradient.x(), (grid.InterpolateBicubic(p + ex) - grid.InterpolateBicubic(p - ex)) / (2 * h), 1e-4);
+    EXPECT_NEAR(gradient.y(), (grid.InterpolateBicubic(p + ey) - grid.InterpolateBicubic(p - ey)) / (2 * h), 1e-4);
+  }
+}
+
+TEST(ProbabilityGrid, BicubicPlacesASmoothPeakBetweenCellCentres) {
+  // Samples of a Gaussian ridge along y centred at x = 1.012 (between the
+  // centres 0.975 and 1.025): bilinear interpolation peaks on a centre,
+  // bicubic much closer to the ridge.
+  ProbabilityGrid grid(0.05);
+  grid.GrowToInclude({0.0, 0.0}, {2.0, 0.5});
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      const double cx = grid.CenterOf({x, y}).x() - 1.012;
+      grid.SetProbability({x, y}, static_cast<float>(0.1 + 0.8 * std::exp(-0.5 * cx * cx / (0.05 * 0.05))));
+    }
+  }
+  auto peak = [&grid](bool bicubic) {
+    double best = -1.0, at = 0.0;
+    for (double x = 0.9; x <= 1.1; x += 0.0005) {
+      const Eigen::Vector2d p(x, 0.25);
+      const double m = bicubic ? grid.InterpolateBicubic(p) : grid.Interpolate(p);
+      if (m > best) best = m, at = x;
+    }
+    return at;
+  };
+  EXPECT_NEAR(peak(false), 1.025, 0.001);  // 13 mm off: the nearest centre
+  EXPECT_NEAR(peak(true), 1.012, 0.006);   // measured 5.5 mm off
+  EXPECT_LT(std::abs(peak(true) - 1.012), 0.5 * std::abs(peak(false) - 1.012));
 }
 
 TEST(ProbabilityGrid, UnknownCellsReadLowAndUpdatesFollowOdds) {
