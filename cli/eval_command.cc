@@ -31,8 +31,10 @@ int RunEval(int argc, char** argv) {
     const io::RelationError e = io::EvaluateRelations(trajectory, relations);
     std::printf(
         "{\"trans_mean_m\": %.4f, \"trans_std_m\": %.4f, \"rot_mean_deg\": %.4f, \"rot_std_deg\": %.4f, "
-        "\"matched\": %d, \"relations\": %d}\n",
-        e.trans_mean_m, e.trans_std_m, e.rot_mean_deg, e.rot_std_deg, e.matched, e.relations);
+        "\"matched\": %d, \"relations\": %d, \"fit_scale\": %.4f, \"fit_offset_x_m\": %.4f, "
+        "\"fit_offset_y_m\": %.4f}\n",
+        e.trans_mean_m, e.trans_std_m, e.rot_mean_deg, e.rot_std_deg, e.matched, e.relations, e.fit_scale,
+        e.fit_offset_x_m, e.fit_offset_y_m);
     return e.matched > 0 ? 0 : 1;
   } catch (const std::exception& ex) {
     std::cerr << "classmate eval: " << ex.what() << "\n";

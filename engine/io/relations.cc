@@ -1,5 +1,6 @@
 #include "engine/io/relations.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -59,6 +60,8 @@ RelationError EvaluateRelations(const std::vector<StampedPose>& trajectory,
   std::vector<StampedPose> sorted = trajectory;
   std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.stamp < b.stamp; });
   std::vector<double> trans, rot;
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   for (const Relation& r : relations) {
     const StampedPose* a = Find(sorted, r.stamp1, stamp_tolerance);
     const StampedPose* b = Find(sorted, r.stamp2, stamp_tolerance);
@@ -66,11 +69,23 @@ RelationError EvaluateRelations(const std::vector<StampedPose>& trajectory,
     const Rigid2 estimate = Between(a->pose, b->pose);
     trans.push_back(std::hypot(estimate.x - r.motion.x, estimate.y - r.motion.y));
     rot.push_back(std::abs(NormalizeAngle(estimate.theta - r.motion.theta)) * 180.0 / M_PI);
+    // Rows of [reference_t | R - I] (scale, offset_x, offset_y) = estimate_t.
+    const double c = std::cos(r.motion.theta) - 1.0, s = std::sin(r.motion.theta);
+    Eigen::Matrix<double, 2, 3> rows;
+    rows << r.motion.x, c, -s, r.motion.y, s, c;
+    normal += rows.transpose() * rows;
+    rhs += rows.transpose() * Eigen::Vector2d(estimate.x, estimate.y);
   }
   RelationError e;
   MeanStd(trans, &e.trans_mean_m, &e.trans_std_m);
   MeanStd(rot, &e.rot_mean_deg, &e.rot_std_deg);
   e.matched = static_cast<int>(trans.size());
+  if (std::abs(normal.determinant()) > 1e-12) {
+    const Eigen::Vector3d fit = normal.ldlt().solve(rhs);
+    e.fit_scale = fit.x();
+    e.fit_offset_x_m = fit.y();
+    e.fit_offset_y_m = fit.z();
+  }
   e.relations = static_cast<int>(relations.size());
   return e;
 }

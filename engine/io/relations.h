@@ -28,6 +28,14 @@ struct RelationError {
   double rot_std_deg = 0.0;
   int matched = 0;    ///< relations whose two stamps were both found
   int relations = 0;  ///< relations given
+  /// Systematic errors, a diagnostic beyond Kümmerle's metric: the least-
+  /// squares fit of estimated = scale * reference + (R(reference yaw) - I) *
+  /// offset over the matched relations' translations. scale < 1: motions
+  /// come out short; offset: where the estimated frame sits in the
+  /// reference's (a frame ahead of the reference's has offset_x > 0).
+  double fit_scale = 1.0;
+  double fit_offset_x_m = 0.0;
+  double fit_offset_y_m = 0.0;
 };
 
 /// Matches each stamp to the trajectory's nearest pose within

@@ -53,6 +53,30 @@ TEST(Relations, MeasuresKnownErrorsAndSkipsUnknownStamps) {
   EXPECT_NEAR(e.rot_mean_deg, 1.0, 1e-9);
 }
 
+TEST(Relations, FitRecoversAKnownScaleAndFrameOffset) {
+  // The estimate is the reference trajectory shrunk by 2 % and expressed in
+  // a frame 3 cm ahead and 1 cm left of the reference's.
+  std::vector<StampedPose> reference, estimate;
+  const Rigid2 ahead(0.03, 0.01, 0.0);
+  for (int i = 0; i < 40; ++i) {
+    const Rigid2 p(0.3 * i + 0.1 * std::sin(i), 0.2 * std::cos(0.7 * i), 0.4 * i);
+    reference.push_back({10.0 + i, p});
+    const Rigid2 shrunk(0.98 * p.x, 0.98 * p.y, p.theta);
+    estimate.push_back({10.0 + i, shrunk * ahead});
+  }
+  std::vector<Relation> relations;
+  for (int i = 0; i + 3 < 40; ++i) {
+    relations.push_back({reference[i].stamp, reference[i + 3].stamp, Between(reference[i].pose, reference[i + 3].pose)});
+  }
+  const RelationError e = EvaluateRelations(estimate, relations);
+  EXPECT_NEAR(e.fit_scale, 0.98, 0.01);
+  EXPECT_NEAR(e.fit_offset_x_m, 0.03, 0.005);
+  EXPECT_NEAR(e.fit_offset_y_m, 0.01, 0.005);
+  const RelationError perfect = EvaluateRelations(reference, relations);
+  EXPECT_NEAR(perfect.fit_scale, 1.0, 1e-9);
+  EXPECT_NEAR(perfect.fit_offset_x_m, 0.0, 1e-9);
+}
+
 TEST(Relations, StampsRoundedToTenMicrosecondsStillMatch) {
   const std::vector<StampedPose> t = {{1134864645.903214, Rigid2()}, {1134864646.324197, Rigid2(1, 0, 0)}};
   const RelationError e = EvaluateRelations(t, {{1134864645.90321, 1134864646.32420, Rigid2(1, 0, 0)}});
