@@ -58,7 +58,7 @@ void LoadConfig(const std::string& path, slam::SlamConfig* c) {
     CLASSMATE_FIELD(loop_translation_sigma) CLASSMATE_FIELD(loop_rotation_sigma) CLASSMATE_FIELD(loop_huber_scale)
     CLASSMATE_FIELD(optimize_every_n_nodes) CLASSMATE_FIELD(optimize_iterations)
     CLASSMATE_FIELD(final_optimize_iterations) CLASSMATE_FIELD(final_refinement_passes)
-    CLASSMATE_FIELD(density_sigma_cells) CLASSMATE_FIELD(density_normalise_radius) CLASSMATE_FIELD(map_resolution) CLASSMATE_FIELD(map_log_odds_hit)
+    CLASSMATE_FIELD(density_sigma_cells) CLASSMATE_FIELD(density_normalise_radius) CLASSMATE_FIELD(density_min_peak) CLASSMATE_FIELD(map_resolution) CLASSMATE_FIELD(map_log_odds_hit)
     CLASSMATE_FIELD(map_log_odds_miss)
 #undef CLASSMATE_FIELD
     if (!known) throw std::runtime_error(path + ": unknown parameter '" + key + "'");

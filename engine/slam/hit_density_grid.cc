@@ -62,7 +62,7 @@ std::vector<float> LocalMaximum(const std::vector<float>& in, int width, int hei
 }  // namespace
 
 ProbabilityGrid BuildHitDensityGrid(const std::vector<PosedReturns>& scans, double resolution, double sigma_cells,
-                                    int normalise_radius) {
+                                    int normalise_radius, double min_peak) {
   ProbabilityGrid grid(resolution);
   Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
   bool any = false;
@@ -76,21 +76,28 @@ ProbabilityGrid BuildHitDensityGrid(const std::vector<PosedReturns>& scans, doub
   }
   if (!any) return grid;
   grid.GrowToInclude(lo, hi);
+  grid.FreezeUpdates();  // filled by SetProbability only: no update stamps
   const int width = grid.width(), height = grid.height();
-  std::vector<float> counts(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0.0f);
-  for (const PosedReturns& s : scans) {
-    for (const Eigen::Vector2d& p : *s.returns) {
-      const Eigen::Array2i c = grid.CellOf(s.pose * p);
-      if (grid.Contains(c)) counts[static_cast<std::size_t>(c.y()) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c.x())] += 1.0f;
+  std::vector<float> density;
+  {
+    std::vector<float> counts(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0.0f);
+    for (const PosedReturns& s : scans) {
+      for (const Eigen::Vector2d& p : *s.returns) {
+        const Eigen::Array2i c = grid.CellOf(s.pose * p);
+        if (grid.Contains(c)) counts[static_cast<std::size_t>(c.y()) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c.x())] += 1.0f;
+      }
     }
+    density = Blur(counts, width, height, sigma_cells);
   }
-  const std::vector<float> density = Blur(counts, width, height, sigma_cells);
   const std::vector<float> peak = LocalMaximum(density, width, height, normalise_radius);
+  const float floor = static_cast<float>(min_peak);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
       if (density[i] <= 0.0f || peak[i] <= 0.0f) continue;
-      const float ratio = density[i] / peak[i];
+      // A ridge seen by few returns (a passer-by, a stray reflection) stays
+      // below one that many scans agree on.
+      const float ratio = density[i] / std::max(peak[i], floor);
       grid.SetProbability({x, y}, kMinProbability + (kMaxProbability - kMinProbability) * ratio);
     }
   }

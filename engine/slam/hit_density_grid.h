@@ -22,9 +22,10 @@ struct PosedReturns {
 
 /// Counts returns per cell, blurs the counts with a Gaussian of
 /// `sigma_cells`, divides every cell by the largest blurred count within
-/// `normalise_radius` cells and maps the ratio to [kMinProbability,
-/// kMaxProbability]. Cells no return came near stay unknown.
+/// `normalise_radius` cells, or by `min_peak` when that is larger (in
+/// returns: a ridge of fewer returns reads lower), and maps the ratio to
+/// [kMinProbability, kMaxProbability]. Cells no return came near stay unknown.
 ProbabilityGrid BuildHitDensityGrid(const std::vector<PosedReturns>& scans, double resolution, double sigma_cells,
-                                    int normalise_radius);
+                                    int normalise_radius, double min_peak = 0.0);
 
 }  // namespace classmate::slam

@@ -377,7 +377,8 @@ void Slam2D::Finish() {
     for (std::size_t i = 0; i < m.nodes.size(); ++i) posed.push_back({node_pose[i], &m.nodes[i].returns});
     std::vector<ProbabilityGrid> levels;  // finest first
     for (double r : m.resolutions) {
-      levels.push_back(BuildHitDensityGrid(posed, r, m.config.density_sigma_cells, m.config.density_normalise_radius));
+      levels.push_back(BuildHitDensityGrid(posed, r, m.config.density_sigma_cells, m.config.density_normalise_radius,
+                                        m.config.density_min_peak));
     }
     for (std::size_t k = 0; k < m.scans.size(); ++k) {
       Impl::ScanRecord& s = m.scans[k];

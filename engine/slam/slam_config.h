@@ -71,6 +71,7 @@ struct SlamConfig {
   /// `density_normalise_radius` cells (BuildHitDensityGrid).
   double density_sigma_cells = 1.0;
   int density_normalise_radius = 2;
+  double density_min_peak = 10.0;  ///< returns; a ridge of fewer (a passer-by) reads lower
 
   // Final map (log-odds occupancy grid).
   double map_resolution = 0.05;

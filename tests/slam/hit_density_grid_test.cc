@@ -110,6 +110,23 @@ TEST(HitDensityGrid, ARayCastGridOfTheSameScansPushesTheScanTowardsTheWall) {
   for (double x : MatchOneSidedScan({&submap.grid(0), &submap.grid(1)})) EXPECT_GT(x, 0.615);
 }
 
+TEST(HitDensityGrid, AFewStrayReturnsReadLowerThanAWallManyScansAgreeOn) {
+  OneSidedRun run(400);
+  // A passer-by seen by two scans at (1.025, 0.525), a cell centre.
+  PointCloud stray = {Eigen::Vector2d(1.025, 0.525)};
+  std::vector<PosedReturns> posed = run.Posed();
+  posed.push_back({Rigid2(), &stray});
+  posed.push_back({Rigid2(), &stray});
+  const ProbabilityGrid normalised = BuildHitDensityGrid(posed, 0.05, 1.0, 2, 0.0);
+  const ProbabilityGrid floored = BuildHitDensityGrid(posed, 0.05, 1.0, 2, 10.0);
+  const Eigen::Vector2d person(1.025, 0.525), wall(kWallX, 0.025);
+  // Normalised to its own peak, the stray looks as solid as the wall ...
+  EXPECT_NEAR(normalised.Interpolate(person), normalised.Interpolate(wall), 0.1);
+  // ... with a floor of 10 returns it reads far lower, the wall unchanged.
+  EXPECT_LT(floored.Interpolate(person), 0.35);
+  EXPECT_NEAR(floored.Interpolate(wall), normalised.Interpolate(wall), 1e-6);
+}
+
 TEST(HitDensityGrid, EmptyInputGivesAnEmptyGrid) {
   EXPECT_TRUE(BuildHitDensityGrid({}, 0.05, 1.0, 2).empty());
 }
