@@ -43,6 +43,7 @@ classmate_library(classmate_net
     lease.cc
     connection.cc
     server.cc
+    server_session.cc
     client.cc
     replay_backend.cc
   PUBLIC_DEPS classmate_net_core classmate_safety classmate_common Boost::system Threads::Threads

@@ -25,7 +25,8 @@ struct PosedReturns {
 /// `normalise_radius` cells, or by `min_peak` when that is larger (in
 /// returns: a ridge of fewer returns reads lower), and maps the ratio to
 /// [kMinProbability, kMaxProbability]. Cells no return came near stay unknown.
-ProbabilityGrid BuildHitDensityGrid(const std::vector<PosedReturns>& scans, double resolution, double sigma_cells,
-                                    int normalise_radius, double min_peak = 0.0);
+ProbabilityGrid BuildHitDensityGrid(const std::vector<PosedReturns>& scans, double resolution,
+                                    double sigma_cells, int normalise_radius,
+                                    double min_peak = 0.0);
 
 }  // namespace classmate::slam

@@ -41,7 +41,8 @@ struct OneSidedRun {
     for (int i = 0; i < n; ++i) {
       const Rigid2 truth(x(rng), y(rng), theta(rng));
       scans.push_back(ScanOfWall(truth, 0.015, &rng));
-      map_poses.emplace_back(truth.x + error(rng), truth.y + error(rng), truth.theta + 0.3 * error(rng));
+      map_poses.emplace_back(truth.x + error(rng), truth.y + error(rng),
+                             truth.theta + 0.3 * error(rng));
     }
   }
   std::vector<PosedReturns> Posed() const {
@@ -71,7 +72,8 @@ TEST(HitDensityGrid, RidgeLiesOnAWallSeenFromOneSide) {
 // A scan that sees the wall ahead only (a 180-degree LMS sees nothing
 // behind it), matched without a prior from 4 cm short of or beyond its true
 // pose 0.6 m.
-std::vector<double> MatchOneSidedScan(const std::vector<const ProbabilityGrid*>& levels_finest_first) {
+std::vector<double> MatchOneSidedScan(
+    const std::vector<const ProbabilityGrid*>& levels_finest_first) {
   const PointCloud scan = ScanOfWall(Rigid2(0.6, 0.0, 0.0), 0.0, nullptr);
   std::vector<double> out;
   for (double start : {-0.04, 0.04}) {
