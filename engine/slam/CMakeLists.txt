@@ -1,4 +1,5 @@
 find_package(Ceres REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 classmate_library(classmate_slam
   SOURCES
     probability_grid.cc
@@ -11,4 +12,5 @@ classmate_library(classmate_slam
     hit_density_grid.cc
     slam_2d.cc
   PUBLIC_DEPS classmate_common Eigen3::Eigen
-  PRIVATE_DEPS Ceres::ceres)
+  PRIVATE_DEPS Ceres::ceres opencv_core opencv_imgproc)
+target_include_directories(classmate_slam SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
