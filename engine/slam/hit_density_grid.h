@@ -3,8 +3,8 @@
 // returns, smoothed and normalised to its local maximum. Unlike a
 // ray-cast probability grid it has no flat saturated plateau and no erosion
 // of a wall's near side by misses, so its ridge lies where the returns
-// cluster and a scan that sees walls from one side only is not pushed away
-// from them (see docs/slam.md, "Final refinement").
+// cluster and a scan that sees walls from one side only is not pulled
+// towards them (docs/slam.md, pipeline step 7).
 
 #include <vector>
 

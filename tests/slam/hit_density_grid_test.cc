@@ -86,7 +86,7 @@ std::vector<double> MatchOneSidedScan(
   return out;
 }
 
-TEST(HitDensityGrid, AScanSeeingOnlyAheadIsNotPushedAway) {
+TEST(HitDensityGrid, AScanSeeingOnlyAheadIsNotPulledForward) {
   const OneSidedRun run(400);
   const std::vector<PosedReturns> posed = run.Posed();
   const ProbabilityGrid fine = BuildHitDensityGrid(posed, 0.05, 1.0, 2);
