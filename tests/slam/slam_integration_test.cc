@@ -83,7 +83,7 @@ TEST(Slam2D, MapsTheFirstFifteenMinutesOfIntelFarBetterThanOdometry) {
               seconds, e_slam.trans_mean_m, e_slam.rot_mean_deg, e_odom.trans_mean_m,
               e_odom.rot_mean_deg, e_slam.matched);
   EXPECT_EQ(e_slam.matched, static_cast<int>(inside.size()));
-  // Measured: SLAM 0.0175 m / 0.22 deg against odometry 3.7 m / 43 deg on 898
+  // Measured: SLAM 0.0170 m / 0.22 deg against odometry 3.7 m / 43 deg on 898
   // relations (0.021 m before the final refinement used the density grid).
   EXPECT_LT(e_slam.trans_mean_m, 0.020);
   EXPECT_LT(e_slam.rot_mean_deg, 0.4);
