@@ -84,13 +84,18 @@ MatchResult MatchGaussNewton(const ProbabilityGrid& grid, const PointCloud& poin
   return {pose, ScorePose(grid, points, pose)};
 }
 
-MatchResult MatchMultiResolution(const Submap& submap, const PointCloud& points, const Rigid2& initial,
-                                 const MatchOptions& options) {
+MatchResult MatchMultiResolution(const std::vector<ProbabilityGrid>& levels, const PointCloud& points,
+                                 const Rigid2& initial, const MatchOptions& options) {
   MatchResult result{initial, 0.0};
-  for (int level = submap.num_levels() - 1; level >= 0; --level) {
-    result = MatchGaussNewton(submap.grid(level), points, result.pose, options);
+  for (auto level = levels.rbegin(); level != levels.rend(); ++level) {
+    result = MatchGaussNewton(*level, points, result.pose, options);
   }
   return result;
+}
+
+MatchResult MatchMultiResolution(const Submap& submap, const PointCloud& points, const Rigid2& initial,
+                                 const MatchOptions& options) {
+  return MatchMultiResolution(submap.grids(), points, initial, options);
 }
 
 MatchResult CorrelativeSearch(const Submap& submap, const PointCloud& points, const Rigid2& center,

@@ -35,7 +35,10 @@ double ScorePose(const ProbabilityGrid& grid, const PointCloud& points, const Ri
 MatchResult MatchGaussNewton(const ProbabilityGrid& grid, const PointCloud& points, const Rigid2& initial,
                              const MatchOptions& options);
 
-/// Runs MatchGaussNewton on the submap's levels, coarsest first.
+/// Runs MatchGaussNewton on the levels (given finest first), coarsest first.
+MatchResult MatchMultiResolution(const std::vector<ProbabilityGrid>& levels, const PointCloud& points,
+                                 const Rigid2& initial, const MatchOptions& options);
+/// The same on the submap's levels.
 MatchResult MatchMultiResolution(const Submap& submap, const PointCloud& points, const Rigid2& initial,
                                  const MatchOptions& options);
 

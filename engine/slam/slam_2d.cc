@@ -385,10 +385,7 @@ void Slam2D::Finish() {
       if (s.filtered.size() < 5) continue;
       MatchOptions options = m.LocalMatchOptions(current[k].global_from_base);
       options.bicubic = true;  // the density grid is smooth: place its peaks between cell centres
-      MatchResult r{current[k].global_from_base, 0.0};
-      for (auto level = levels.rbegin(); level != levels.rend(); ++level) {
-        r = MatchGaussNewton(*level, s.filtered, r.pose, options);
-      }
+      const MatchResult r = MatchMultiResolution(levels, s.filtered, current[k].global_from_base, options);
       if (r.score >= m.config.match_min_accept_score) s.refined = r.pose;
     }
   }

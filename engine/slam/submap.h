@@ -57,6 +57,7 @@ class Submap {
   bool finished() const { return finished_; }
   int num_levels() const { return static_cast<int>(grids_.size()); }
   const ProbabilityGrid& grid(int level = 0) const { return grids_[static_cast<std::size_t>(level)]; }
+  const std::vector<ProbabilityGrid>& grids() const { return grids_; }  ///< finest first
 
   /// Ray-casts the range data into every level: the end cell is a hit, cells
   /// crossed on the way are misses.

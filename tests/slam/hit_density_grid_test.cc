@@ -72,16 +72,12 @@ TEST(HitDensityGrid, RidgeLiesOnAWallSeenFromOneSide) {
 // A scan that sees the wall ahead only (a 180-degree LMS sees nothing
 // behind it), matched without a prior from 4 cm short of or beyond its true
 // pose 0.6 m.
-std::vector<double> MatchOneSidedScan(
-    const std::vector<const ProbabilityGrid*>& levels_finest_first) {
+std::vector<double> MatchOneSidedScan(const std::vector<ProbabilityGrid>& levels_finest_first) {
   const PointCloud scan = ScanOfWall(Rigid2(0.6, 0.0, 0.0), 0.0, nullptr);
   std::vector<double> out;
   for (double start : {-0.04, 0.04}) {
-    MatchResult r{Rigid2(0.6 + start, 0.0, 0.0), 0.0};
-    for (auto level = levels_finest_first.rbegin(); level != levels_finest_first.rend(); ++level) {
-      r = MatchGaussNewton(**level, scan, r.pose, MatchOptions());
-    }
-    out.push_back(r.pose.x);
+    out.push_back(
+        MatchMultiResolution(levels_finest_first, scan, Rigid2(0.6 + start, 0.0, 0.0), MatchOptions()).pose.x);
   }
   return out;
 }
@@ -89,9 +85,9 @@ std::vector<double> MatchOneSidedScan(
 TEST(HitDensityGrid, AScanSeeingOnlyAheadIsNotPulledForward) {
   const OneSidedRun run(400);
   const std::vector<PosedReturns> posed = run.Posed();
-  const ProbabilityGrid fine = BuildHitDensityGrid(posed, 0.05, 1.0, 2);
-  const ProbabilityGrid coarse = BuildHitDensityGrid(posed, 0.10, 1.0, 2);
-  for (double x : MatchOneSidedScan({&fine, &coarse})) EXPECT_NEAR(x, 0.6, 0.005);
+  const std::vector<ProbabilityGrid> levels = {BuildHitDensityGrid(posed, 0.05, 1.0, 2),
+                                               BuildHitDensityGrid(posed, 0.10, 1.0, 2)};
+  for (double x : MatchOneSidedScan(levels)) EXPECT_NEAR(x, 0.6, 0.005);
 }
 
 TEST(HitDensityGrid, ARayCastGridOfTheSameScansPushesTheScanTowardsTheWall) {
@@ -109,7 +105,7 @@ TEST(HitDensityGrid, ARayCastGridOfTheSameScansPushesTheScanTowardsTheWall) {
     for (const Eigen::Vector2d& p : run.scans[i]) data.returns.push_back(run.map_poses[i] * p);
     submap.Insert(data);
   }
-  for (double x : MatchOneSidedScan({&submap.grid(0), &submap.grid(1)})) EXPECT_GT(x, 0.615);
+  for (double x : MatchOneSidedScan(submap.grids())) EXPECT_GT(x, 0.615);
 }
 
 TEST(HitDensityGrid, AFewStrayReturnsReadLowerThanAWallManyScansAgreeOn) {
