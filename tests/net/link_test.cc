@@ -122,8 +122,10 @@ TEST(RobotLink, RobotStopsWithin300msWhenTheConsoleGoesSilent) {
   ASSERT_GT(backend.Wheels().linear, 0.4);
   // The console goes silent; its socket stays open (a frozen tablet, a dead Wi-Fi).
   ASSERT_TRUE(WaitFor([&] { return backend.Wheels().linear == 0.0; }, 2.0));
+  // The backend gets its wheels before the control cycle publishes its
+  // snapshot: wait for the snapshot, not just the wheels.
+  ASSERT_TRUE(WaitFor([&] { return robot.Snapshot().stopped_since >= 0.0; }, 1.0));
   const ServerSnapshot s = robot.Snapshot();
-  ASSERT_GE(s.stopped_since, 0.0);
   EXPECT_LE(s.stopped_since - s.last_controller_input, 0.30);
   EXPECT_TRUE(robot.LogContains("watchdog"));
 }
@@ -156,9 +158,10 @@ TEST(RobotLink, RobotStopsWithin300msWhenTheConsoleProcessIsKilled) {
   waitpid(child, nullptr, 0);
   ASSERT_TRUE(moving);
   ASSERT_TRUE(WaitFor([&] { return backend.Wheels().linear == 0.0; }, 2.0));
+  ASSERT_TRUE(WaitFor([&] { return robot.Snapshot().stopped_since >= 0.0; }, 1.0));  // see above
   const ServerSnapshot s = robot.Snapshot();
   EXPECT_LE(s.stopped_since - s.last_controller_input, 0.30);
-  EXPECT_FALSE(s.lease_held);
+  EXPECT_TRUE(WaitFor([&] { return !robot.Snapshot().lease_held; }, 2.0));
 }
 
 TEST(RobotLink, EstopLatchesThroughReconnects) {
