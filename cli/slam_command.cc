@@ -141,15 +141,7 @@ int RunSlam(int argc, char** argv) {
     for (const slam::TrajectoryPose& p : slam.Trajectory()) poses.push_back({p.stamp, p.global_from_base});
     io::WriteTrajectory(trajectory_path, poses);
     if (!map_path.empty()) {
-      const slam::OccupancyMap m = slam.BuildMap();
-      io::OccupancyImage image;
-      image.width = m.width;
-      image.height = m.height;
-      image.resolution = m.resolution;
-      image.origin_x = m.origin_x;
-      image.origin_y = m.origin_y;
-      image.occupancy = m.occupancy;
-      io::WriteRosMap(map_path, image);
+      io::WriteRosMap(map_path, slam.BuildMap());
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double data = log.scans.back().stamp - log.scans.front().stamp;

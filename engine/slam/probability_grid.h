@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/common/grid.h"
+
 namespace classmate::slam {
 
 /// Value read for a cell that was never observed.
@@ -24,6 +26,7 @@ class ProbabilityGrid {
   int height() const { return height_; }
   Eigen::Vector2d origin() const { return origin_; }
   bool empty() const { return width_ == 0; }
+  MapLimits limits() const { return MapLimits(resolution_, origin_, width_, height_); }
 
   /// Cell holding point p (may lie outside the grid).
   Eigen::Array2i CellOf(const Eigen::Vector2d& p) const;

@@ -410,7 +410,7 @@ std::vector<TrajectoryPose> Slam2D::Trajectory() const {
   return out;
 }
 
-OccupancyMap Slam2D::BuildMap() const {
+OccupancyGrid Slam2D::BuildMap() const {
   const Impl& m = *impl_;
   std::vector<PlacedScan> placed;
   placed.reserve(m.nodes.size());

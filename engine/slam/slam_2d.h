@@ -68,7 +68,7 @@ class Slam2D {
   std::vector<TrajectoryPose> Trajectory() const;
 
   /// Occupancy grid from all graph nodes at their optimised poses.
-  OccupancyMap BuildMap() const;
+  OccupancyGrid BuildMap() const;
 
   SlamStats stats() const;
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace classmate::slam {
 
@@ -60,31 +59,10 @@ void Submap::Insert(const RangeData& range_data) {
     grid.GrowToInclude(lo, hi);
     // Hits first, so that a cell hit by one beam is not cleared by another.
     for (const Eigen::Vector2d& p : range_data.returns) grid.Update(grid.CellOf(p), hit_probability_, stamp);
-    const double r = grid.resolution();
-    const Eigen::Vector2d o = (range_data.origin - grid.origin()) / r;
+    const MapLimits limits = grid.limits();
     for (const Eigen::Vector2d& p : range_data.returns) {
-      // Walk the cells crossed by the beam (Amanatides-Woo traversal).
-      const Eigen::Vector2d e = (p - grid.origin()) / r;
-      const Eigen::Vector2d d = e - o;
-      Eigen::Array2i cell(static_cast<int>(std::floor(o.x())), static_cast<int>(std::floor(o.y())));
-      const Eigen::Array2i end(static_cast<int>(std::floor(e.x())), static_cast<int>(std::floor(e.y())));
-      const int sx = d.x() > 0 ? 1 : -1, sy = d.y() > 0 ? 1 : -1;
-      const double inf = std::numeric_limits<double>::infinity();
-      const double dtx = d.x() != 0 ? std::abs(1.0 / d.x()) : inf;
-      const double dty = d.y() != 0 ? std::abs(1.0 / d.y()) : inf;
-      double tx = d.x() != 0 ? (sx > 0 ? (cell.x() + 1 - o.x()) : (o.x() - cell.x())) * dtx : inf;
-      double ty = d.y() != 0 ? (sy > 0 ? (cell.y() + 1 - o.y()) : (o.y() - cell.y())) * dty : inf;
-      const int steps = std::abs(end.x() - cell.x()) + std::abs(end.y() - cell.y());
-      for (int k = 0; k < steps; ++k) {
-        grid.Update(cell, miss_probability_, stamp);
-        if (tx < ty) {
-          cell.x() += sx;
-          tx += dtx;
-        } else {
-          cell.y() += sy;
-          ty += dty;
-        }
-      }
+      TraverseRay(limits, range_data.origin, p,
+                  [&](const Eigen::Array2i& cell) { grid.Update(cell, miss_probability_, stamp); });
     }
   }
 }

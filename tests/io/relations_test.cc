@@ -98,13 +98,9 @@ TEST(TrajectoryIo, WritesMicrosecondStampsAndReadsBack) {
 }
 
 TEST(MapWriter, WritesPgmAndMapServerYaml) {
-  OccupancyImage map;
-  map.width = 3;
-  map.height = 2;
-  map.resolution = 0.05;
-  map.origin_x = -1.0;
-  map.origin_y = 2.0;
-  map.occupancy = {0, 100, -1, 50, 10, 90};  // bottom row first
+  OccupancyGrid map;
+  map.limits = MapLimits(0.05, Eigen::Vector2d(-1.0, 2.0), 3, 2);
+  map.cells = {0, 100, -1, 50, 10, 90};  // bottom row first
   const std::string yaml = TempPath("map.yaml");
   WriteRosMap(yaml, map);
   const std::string text = ReadBytes(yaml);

@@ -24,8 +24,8 @@ std::vector<io::StampedPose> RunSlice(const io::LogData& log, double seconds) {
   slam.Finish();
   std::vector<io::StampedPose> out;
   for (const TrajectoryPose& p : slam.Trajectory()) out.push_back({p.stamp, p.global_from_base});
-  const OccupancyMap map = slam.BuildMap();
-  EXPECT_GT(map.width, 100);
+  const OccupancyGrid map = slam.BuildMap();
+  EXPECT_GT(map.limits.width, 100);
   return out;
 }
 
@@ -117,7 +117,7 @@ TEST(Slam2D, ScansWithoutReturnsOrOdometryDoNotCrash) {
   slam.AddScan(empty);
   slam.Finish();
   EXPECT_EQ(slam.Trajectory().size(), 2u);
-  EXPECT_EQ(slam.BuildMap().width, 0);
+  EXPECT_TRUE(slam.BuildMap().empty());
 }
 
 }  // namespace
