@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "engine/io/log_data.h"
+#include "engine/io/log_replay.h"
 #include "engine/io/map_writer.h"
 #include "engine/io/trajectory_io.h"
 #include "engine/slam/slam_2d.h"
@@ -125,20 +126,18 @@ int RunSlam(int argc, char** argv) {
 
     slam::Slam2D slam(config);
     ProgressBar progress(log.scans.size());
-    std::size_t o = 0;
-    for (std::size_t k = 0; k < log.scans.size(); ++k) {
-      const LaserScan& scan = log.scans[k];
-      // Odometry up to the first reading at or after the scan, so that the
-      // scan's odometry pose is interpolated rather than extrapolated.
-      while (o < log.odometry.size() && log.odometry[o].stamp < scan.stamp) slam.AddOdometry(log.odometry[o++]);
-      if (o < log.odometry.size()) slam.AddOdometry(log.odometry[o++]);
-      slam.AddScan(scan);
-      progress.Update(k + 1);
-    }
+    std::size_t k = 0;
+    io::ReplayInStampOrder(
+        log, [&](const OdometryReading& o) { return slam.AddOdometry(o), true; },
+        [&](const LaserScan& scan) {
+          slam.AddScan(scan);
+          progress.Update(++k);
+          return true;
+        });
     slam.Finish();
 
     std::vector<io::StampedPose> poses;
-    for (const slam::TrajectoryPose& p : slam.Trajectory()) poses.push_back({p.stamp, p.global_from_base});
+    for (const slam::TrajectoryPose& p : slam.Trajectory()) poses.push_back({p.stamp, p.map_from_base});
     io::WriteTrajectory(trajectory_path, poses);
     if (!map_path.empty()) {
       io::WriteRosMap(map_path, slam.BuildMap());

@@ -10,6 +10,11 @@ classmate_library(classmate_slam
     pose_graph.cc
     occupancy_map.cc
     hit_density_grid.cc
+    local_slam.cc
+    local_pipeline.cc
+    loop_closure.cc
+    global_slam.cc
+    scan_trajectory.cc
     slam_2d.cc
   PUBLIC_DEPS classmate_common Eigen3::Eigen
   PRIVATE_DEPS Ceres::ceres opencv_core opencv_imgproc)

@@ -66,17 +66,15 @@ class Search {
 
 }  // namespace
 
-std::optional<MatchResult> MatchBranchAndBound(const Submap& submap, const PointCloud& points,
-                                               const Rigid2& initial, const BranchAndBoundWindow& window,
-                                               double min_score) {
-  const PrecomputationStack* stack = submap.precomputation();
-  if (stack == nullptr || points.empty()) return std::nullopt;
-  const ProbabilityGrid& grid = submap.grid(0);
+std::optional<MatchResult> MatchBranchAndBound(const ProbabilityGrid& grid, const PrecomputationStack& stack,
+                                               const PointCloud& points, const Rigid2& initial,
+                                               const BranchAndBoundWindow& window, double min_score) {
+  if (points.empty()) return std::nullopt;
   const double r = grid.resolution();
   const double angular_step = r / window.angular_step_range;
   const int num_angles = static_cast<int>(std::ceil(window.angular / angular_step));
   const int linear_cells = static_cast<int>(std::ceil(window.linear / r));
-  const int depth = stack->depth();
+  const int depth = stack.depth();
 
   std::vector<std::vector<Eigen::Array2i>> scans;
   scans.reserve(static_cast<std::size_t>(2 * num_angles + 1));
@@ -87,7 +85,7 @@ std::optional<MatchResult> MatchBranchAndBound(const Submap& submap, const Point
     for (const Eigen::Vector2d& p : points) cells.push_back(grid.CellOf(pose * p));
     scans.push_back(std::move(cells));
   }
-  Search search(*stack, std::move(scans), linear_cells);
+  Search search(stack, std::move(scans), linear_cells);
 
   std::vector<Candidate> top;
   const int step = 1 << depth;

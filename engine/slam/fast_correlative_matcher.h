@@ -18,11 +18,11 @@ struct BranchAndBoundWindow {
   double angular_step_range = 10.0; ///< metres: angular step = resolution / this
 };
 
-/// Searches `submap` (which must be finished) around `initial`
-/// (submap-grid_from_sensor). Returns nullopt when no pose scores at least
+/// Searches `grid` (with its precomputation stack) around `initial`
+/// (grid_frame_from_sensor). Returns nullopt when no pose scores at least
 /// `min_score`.
-std::optional<MatchResult> MatchBranchAndBound(const Submap& submap, const PointCloud& points,
-                                               const Rigid2& initial, const BranchAndBoundWindow& window,
-                                               double min_score);
+std::optional<MatchResult> MatchBranchAndBound(const ProbabilityGrid& grid, const PrecomputationStack& stack,
+                                               const PointCloud& points, const Rigid2& initial,
+                                               const BranchAndBoundWindow& window, double min_score);
 
 }  // namespace classmate::slam

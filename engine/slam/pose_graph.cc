@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <deque>
+#include <list>
 #include <stdexcept>
 
 namespace classmate::slam {
@@ -36,49 +37,81 @@ struct RelativePoseError {
   double wt_, wr_;
 };
 
+ceres::Problem::Options ProblemOptions() {
+  ceres::Problem::Options o;
+  o.enable_fast_removal = true;  // trimming removes vertices
+  return o;
+}
+
 }  // namespace
 
 struct PoseGraph::Impl {
-  ceres::Problem::Options ProblemOptions() {
-    ceres::Problem::Options o;
-    o.enable_fast_removal = false;
-    return o;
-  }
+  struct Vertex {
+    std::array<double, 3> pose{};
+    bool present = false;
+  };
   Impl() : problem(ProblemOptions()) {}
-  std::deque<std::array<double, 3>> poses;  // stable addresses for Ceres
+
+  Vertex& at(int v) {
+    if (v < 0 || static_cast<std::size_t>(v) >= vertices.size() || !vertices[static_cast<std::size_t>(v)].present) {
+      throw std::out_of_range("PoseGraph: no vertex " + std::to_string(v));
+    }
+    return vertices[static_cast<std::size_t>(v)];
+  }
+
+  std::deque<Vertex> vertices;  // stable addresses for Ceres
+  std::list<PoseConstraint> constraints;
   ceres::Problem problem;
-  int num_constraints = 0;
+  int present = 0;
 };
 
 PoseGraph::PoseGraph() : impl_(std::make_unique<Impl>()) {}
 PoseGraph::~PoseGraph() = default;
 
-int PoseGraph::AddVertex(const Rigid2& global_pose) {
-  impl_->poses.push_back({global_pose.x, global_pose.y, global_pose.theta});
-  double* block = impl_->poses.back().data();
+int PoseGraph::AddVertex(const Rigid2& map_pose, bool fixed) {
+  impl_->vertices.push_back({{map_pose.x, map_pose.y, map_pose.theta}, true});
+  double* block = impl_->vertices.back().pose.data();
   impl_->problem.AddParameterBlock(block, 3);
-  if (impl_->poses.size() == 1) impl_->problem.SetParameterBlockConstant(block);
-  return static_cast<int>(impl_->poses.size()) - 1;
+  if (fixed || impl_->vertices.size() == 1) impl_->problem.SetParameterBlockConstant(block);
+  ++impl_->present;
+  return static_cast<int>(impl_->vertices.size()) - 1;
 }
 
-int PoseGraph::num_vertices() const { return static_cast<int>(impl_->poses.size()); }
-int PoseGraph::num_constraints() const { return impl_->num_constraints; }
+void PoseGraph::RemoveVertex(int vertex) {
+  Impl::Vertex& v = impl_->at(vertex);
+  for (auto it = impl_->constraints.begin(); it != impl_->constraints.end();) {
+    it = (it->from == vertex || it->to == vertex) ? impl_->constraints.erase(it) : std::next(it);
+  }
+  impl_->problem.RemoveParameterBlock(v.pose.data());  // and its residual blocks
+  v.present = false;
+  --impl_->present;
+}
+
+bool PoseGraph::HasVertex(int vertex) const {
+  return vertex >= 0 && static_cast<std::size_t>(vertex) < impl_->vertices.size() &&
+         impl_->vertices[static_cast<std::size_t>(vertex)].present;
+}
+
+int PoseGraph::num_vertices() const { return impl_->present; }
+int PoseGraph::num_constraints() const { return static_cast<int>(impl_->constraints.size()); }
+
+std::vector<PoseConstraint> PoseGraph::constraints() const {
+  return {impl_->constraints.begin(), impl_->constraints.end()};
+}
 
 void PoseGraph::AddConstraint(const PoseConstraint& c) {
-  const int n = num_vertices();
-  if (c.from < 0 || c.to < 0 || c.from >= n || c.to >= n || c.from == c.to) {
+  if (!HasVertex(c.from) || !HasVertex(c.to) || c.from == c.to) {
     throw std::invalid_argument("PoseGraph::AddConstraint: bad vertex id");
   }
   auto* cost = new ceres::AutoDiffCostFunction<RelativePoseError, 3, 3, 3>(
       new RelativePoseError(c.from_from_to, c.translation_sigma, c.rotation_sigma));
   ceres::LossFunction* loss = c.huber_scale > 0.0 ? new ceres::HuberLoss(c.huber_scale) : nullptr;
-  impl_->problem.AddResidualBlock(cost, loss, impl_->poses[static_cast<std::size_t>(c.from)].data(),
-                                  impl_->poses[static_cast<std::size_t>(c.to)].data());
-  ++impl_->num_constraints;
+  impl_->problem.AddResidualBlock(cost, loss, impl_->at(c.from).pose.data(), impl_->at(c.to).pose.data());
+  impl_->constraints.push_back(c);
 }
 
 double PoseGraph::Optimize(int max_iterations) {
-  if (impl_->num_constraints == 0) return 0.0;
+  if (impl_->constraints.empty()) return 0.0;
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   options.max_num_iterations = max_iterations;
@@ -87,12 +120,14 @@ double PoseGraph::Optimize(int max_iterations) {
   options.minimizer_progress_to_stdout = false;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &impl_->problem, &summary);
-  for (auto& p : impl_->poses) p[2] = NormalizeAngle(p[2]);
+  for (Impl::Vertex& v : impl_->vertices) {
+    if (v.present) v.pose[2] = NormalizeAngle(v.pose[2]);
+  }
   return summary.final_cost;
 }
 
 Rigid2 PoseGraph::pose(int vertex) const {
-  const auto& p = impl_->poses.at(static_cast<std::size_t>(vertex));
+  const auto& p = impl_->at(vertex).pose;
   return {p[0], p[1], p[2]};
 }
 

@@ -1,13 +1,15 @@
 #pragma once
 // A sparse 2D pose graph optimised with Ceres (seed 001, Algorithm 1 step 12).
-// Vertices are poses in the global frame (graph nodes of scans, submap
-// origins, and later RGB-D keyframes); constraints are measured relative
-// poses between two vertices, weighted by their standard deviations, with an
-// optional Huber loss so that a false loop closure cannot wreck the map.
-// Ceres stays out of this header.
+// Vertices are poses in the map frame (graph nodes of scans, submap origins,
+// and later RGB-D keyframes); constraints are measured relative poses between
+// two vertices, weighted by their standard deviations, with an optional Huber
+// loss so that a false loop closure cannot wreck the map. Vertices can be
+// removed (a trimmed submap and its nodes) and held fixed (the gauge, or a
+// frozen map). Ceres stays out of this header. Not thread-safe.
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/common/rigid2.h"
 
@@ -30,19 +32,27 @@ class PoseGraph {
   PoseGraph(const PoseGraph&) = delete;
   PoseGraph& operator=(const PoseGraph&) = delete;
 
-  /// Adds a vertex at `global_pose`; returns its id (0, 1, 2, ...). The first
-  /// vertex is held fixed (it anchors the gauge freedom).
-  int AddVertex(const Rigid2& global_pose);
-  int num_vertices() const;
+  /// Adds a vertex at `map_pose`; returns its id (0, 1, 2, ... in order of
+  /// addition, never reused). The first vertex is held fixed (it anchors the
+  /// gauge freedom), and so is any vertex added with `fixed`.
+  int AddVertex(const Rigid2& map_pose, bool fixed = false);
+  /// Removes a vertex and every constraint that touches it.
+  void RemoveVertex(int vertex);
+  bool HasVertex(int vertex) const;
+  int num_vertices() const;  ///< vertices present (added minus removed)
 
   /// Adds a constraint between existing vertices.
+  /// @throws std::invalid_argument for a missing vertex or from == to.
   void AddConstraint(const PoseConstraint& constraint);
   int num_constraints() const;
+  /// The constraints present, in order of addition.
+  std::vector<PoseConstraint> constraints() const;
 
   /// Runs sparse Levenberg-Marquardt (SPARSE_NORMAL_CHOLESKY) for at most
   /// `max_iterations`. Returns the final cost.
   double Optimize(int max_iterations);
 
+  /// @throws std::out_of_range for a missing vertex.
   Rigid2 pose(int vertex) const;
 
  private:

@@ -1,32 +1,25 @@
 #pragma once
-// 2D LiDAR graph SLAM: the laser half of seed 001's Fusion SLAM.
+// 2D LiDAR graph SLAM in batch: the laser half of seed 001's Fusion SLAM for
+// logs processed offline. The same local SLAM (engine/slam/local_slam) and
+// global SLAM (global_slam) as the online engine, run inline in one thread,
+// then a final optimisation and a scan-to-map refinement of every scan
+// (Finish). The online engine (online_slam.h) is what the console runs.
 //
-// Local SLAM matches every scan against the current submap (multi-resolution
-// Gauss-Newton on bilinear grids, seeded by the odometry arc model, with a
-// correlative search when the match is poor or the motion large). Scans that
-// pass the motion filter become graph nodes and are inserted into the two
-// active submaps. Global SLAM keeps a pose graph of nodes and submaps,
-// searches loop closures with a branch-and-bound matcher, and optimises with
-// Ceres during the run and at the end.
-//
-// Frames: `local` is the frame local SLAM works in (drifts), `global` the
-// optimised frame of the pose graph; `odom` is the wheel odometry frame.
+// Readings may be added per channel in stamp order, the channels slightly out
+// of order with each other: a collator orders them (SlamConfig::collator_window).
+// Frames: `map` is the optimised frame, `local` local SLAM's, `odom` the
+// wheel odometry frame; `base_from_laser` comes with each scan.
 
 #include <memory>
-#include <optional>
 #include <vector>
 
+#include "engine/common/grid.h"
 #include "engine/common/rigid2.h"
 #include "engine/common/sensor_data.h"
-#include "engine/slam/occupancy_map.h"
+#include "engine/slam/scan_trajectory.h"
 #include "engine/slam/slam_config.h"
 
 namespace classmate::slam {
-
-struct TrajectoryPose {
-  double stamp = 0.0;
-  Rigid2 global_from_base;
-};
 
 struct SlamStats {
   int scans = 0;
@@ -34,40 +27,40 @@ struct SlamStats {
   int submaps = 0;
   int correlative_searches = 0;   ///< local matches that fell back to the correlative search
   int rejected_matches = 0;       ///< scans placed by odometry because no match was good enough
-  int loop_searches = 0;          ///< branch-and-bound searches run
+  int loop_searches = 0;          ///< windowed branch-and-bound searches run
   int loop_closures = 0;          ///< accepted loop-closure constraints
+  int global_searches = 0;        ///< whole-submap searches run
+  int global_closures = 0;        ///< of which accepted
   int optimizations = 0;
+  std::uint64_t dropped_readings = 0;  ///< too late for the collator
 };
 
 class Slam2D {
  public:
-  explicit Slam2D(const SlamConfig& config = {});
+  /// `map_from_base_at_start` anchors the map frame (the first scan's pose).
+  explicit Slam2D(const SlamConfig& config = {}, const Rigid2& map_from_base_at_start = Rigid2());
   ~Slam2D();
   Slam2D(const Slam2D&) = delete;
   Slam2D& operator=(const Slam2D&) = delete;
 
-  /// Odometry in stamp order. For best results add the readings up to the
-  /// first one at or after a scan's stamp before that scan.
   void AddOdometry(const OdometryReading& reading);
+  void AddScan(const LaserScan& scan, const Rigid2& base_from_laser = Rigid2());
 
-  /// Processes one scan (stamps increasing). Returns the scan's pose in the
-  /// global frame as currently estimated.
-  Rigid2 AddScan(const LaserScan& scan);
-
-  /// Adds a relative-pose constraint between the poses at two scan stamps
-  /// (e.g. from RGB-D registration): `relative` is the pose at `stamp_to` in
-  /// the frame of the pose at `stamp_from`. Returns false if a stamp is not
-  /// within 0.5 s of a processed scan.
+  /// Adds a relative-pose constraint between the poses at two processed scan
+  /// stamps (e.g. from RGB-D registration): `relative` is the base pose at
+  /// `stamp_to` in the frame of the base pose at `stamp_from`. Returns false
+  /// if a stamp is not within 0.5 s of a processed scan.
   bool AddRelativeConstraint(double stamp_from, double stamp_to, const Rigid2& relative,
                              double translation_sigma, double rotation_sigma, double huber_scale);
 
-  /// Final optimisation. Call once after the last scan.
+  /// Processes what is queued, optimises and refines. Call once after the
+  /// last reading.
   void Finish();
 
-  /// One pose per scan added, at that scan's stamp, in the global frame.
+  /// One pose per scan processed, at that scan's stamp, in the map frame.
   std::vector<TrajectoryPose> Trajectory() const;
 
-  /// Occupancy grid from all graph nodes at their optimised poses.
+  /// Occupancy grid from all graph nodes at their final poses (ray-cast).
   OccupancyGrid BuildMap() const;
 
   SlamStats stats() const;

@@ -73,6 +73,10 @@ struct SlamConfig {
   int density_normalise_radius = 2;
   double density_min_peak = 10.0;  ///< returns; a ridge of fewer (a passer-by) reads lower
 
+  // Sensor collation (sensor time, seconds): a reading waits at most this
+  // long for the other channels before it is processed.
+  double collator_window = 0.3;
+
   // Final map (log-odds occupancy grid).
   double map_resolution = 0.05;
   double map_log_odds_hit = 0.85;

@@ -67,12 +67,11 @@ void Submap::Insert(const RangeData& range_data) {
   }
 }
 
-void Submap::Finish(int bnb_depth) {
+void Submap::Finish() {
   if (finished_) return;
   finished_ = true;
   grids_.erase(grids_.begin() + 1, grids_.end());
   grids_.front().FreezeUpdates();
-  precomputation_ = std::make_unique<PrecomputationStack>(grids_.front(), bnb_depth);
 }
 
 }  // namespace classmate::slam

@@ -63,10 +63,9 @@ class Submap {
   /// crossed on the way are misses.
   void Insert(const RangeData& range_data);
 
-  /// Stops insertions, frees the coarse levels and builds the branch-and-bound
-  /// precomputation of `bnb_depth` levels.
-  void Finish(int bnb_depth);
-  const PrecomputationStack* precomputation() const { return precomputation_.get(); }
+  /// Stops insertions and frees the coarse levels and the bookkeeping only
+  /// insertion needs; the submap is immutable from then on.
+  void Finish();
 
  private:
   Rigid2 local_from_submap_;
@@ -75,7 +74,6 @@ class Submap {
   float miss_probability_;
   int num_insertions_ = 0;
   bool finished_ = false;
-  std::unique_ptr<PrecomputationStack> precomputation_;
 };
 
 }  // namespace classmate::slam

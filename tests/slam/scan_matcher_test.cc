@@ -94,7 +94,8 @@ TEST(LoopClosure, BranchAndBoundFindsTheTruePoseAndRejectsAWrongCandidate) {
   const io::LogData& log = testing::MitCsail();
   const ScanPair pair = RealPair();
   Submap submap = SubmapFrom(Points(*pair.first), Rigid2(2.0, -1.0, 0.5), 30);
-  submap.Finish(6);
+  submap.Finish();
+  const PrecomputationStack stack(submap.grid(0), 6);
   const Rigid2 truth = Rigid2(2.0, -1.0, 0.5) * pair.truth;
   BranchAndBoundWindow window;
   window.linear = 3.0;
@@ -103,7 +104,7 @@ TEST(LoopClosure, BranchAndBoundFindsTheTruePoseAndRejectsAWrongCandidate) {
   // (0.58 here); the engine's threshold (0.6) applies to full submaps.
   const double kMinScore = 0.5;
   // A true candidate, 1.5 m and 12 degrees off, is found.
-  const auto found = MatchBranchAndBound(submap, Points(*pair.second), truth * Rigid2(1.0, -1.1, 0.2), window, kMinScore);
+  const auto found = MatchBranchAndBound(submap.grid(0), stack, Points(*pair.second), truth * Rigid2(1.0, -1.1, 0.2), window, kMinScore);
   ASSERT_TRUE(found.has_value());
   EXPECT_NEAR(found->pose.x, truth.x, 0.08);
   EXPECT_NEAR(found->pose.y, truth.y, 0.08);
@@ -111,11 +112,11 @@ TEST(LoopClosure, BranchAndBoundFindsTheTruePoseAndRejectsAWrongCandidate) {
   // A scan taken two minutes later elsewhere in the building is rejected.
   const LaserScan& elsewhere = log.scans[log.scans.size() / 2];
   ASSERT_GT(elsewhere.stamp - pair.first->stamp, 100.0);
-  const auto wrong = MatchBranchAndBound(submap, Points(elsewhere), truth, window, 0.0);
+  const auto wrong = MatchBranchAndBound(submap.grid(0), stack, Points(elsewhere), truth, window, 0.0);
   ASSERT_TRUE(wrong.has_value());
   std::printf("scores: true %.3f, wrong %.3f\n", found->score, wrong->score);
   EXPECT_LT(wrong->score, kMinScore);
-  EXPECT_FALSE(MatchBranchAndBound(submap, Points(elsewhere), truth, window, kMinScore).has_value());
+  EXPECT_FALSE(MatchBranchAndBound(submap.grid(0), stack, Points(elsewhere), truth, window, kMinScore).has_value());
 }
 
 }  // namespace

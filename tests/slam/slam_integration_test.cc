@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "engine/io/log_replay.h"
 #include "engine/io/relations.h"
 #include "engine/slam/slam_2d.h"
 #include "tests/slam/test_data.h"
@@ -13,17 +14,17 @@ namespace {
 
 std::vector<io::StampedPose> RunSlice(const io::LogData& log, double seconds) {
   Slam2D slam;
-  std::size_t o = 0;
   const double end = log.scans.front().stamp + seconds;
-  for (const LaserScan& scan : log.scans) {
-    if (scan.stamp > end) break;
-    while (o < log.odometry.size() && log.odometry[o].stamp < scan.stamp) slam.AddOdometry(log.odometry[o++]);
-    if (o < log.odometry.size()) slam.AddOdometry(log.odometry[o++]);
-    slam.AddScan(scan);
-  }
+  io::ReplayInStampOrder(
+      log, [&](const OdometryReading& o) { return slam.AddOdometry(o), true; },
+      [&](const LaserScan& scan) {
+        if (scan.stamp > end) return false;
+        slam.AddScan(scan);
+        return true;
+      });
   slam.Finish();
   std::vector<io::StampedPose> out;
-  for (const TrajectoryPose& p : slam.Trajectory()) out.push_back({p.stamp, p.global_from_base});
+  for (const TrajectoryPose& p : slam.Trajectory()) out.push_back({p.stamp, p.map_from_base});
   const OccupancyGrid map = slam.BuildMap();
   EXPECT_GT(map.limits.width, 100);
   return out;

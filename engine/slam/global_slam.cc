@@ -1,0 +1,226 @@
+#include "engine/slam/global_slam.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "engine/slam/loop_closure.h"
+
+namespace classmate::slam {
+
+struct GlobalSlam::Impl {
+  struct Node {
+    std::shared_ptr<const NodeData> data;  // released once its loop search is done
+    double stamp = 0.0;
+    Rigid2 local_from_base;
+    Rigid2 odom_from_base;
+    bool has_odometry = false;
+    int vertex = -1;
+    std::vector<int> submaps;
+    bool present = false;
+  };
+  struct SubmapEntry {
+    int vertex = -1;
+    Rigid2 local_from_submap;
+    LoopSubmap loop;  // grid, precomputation, search bookkeeping (once finished)
+    std::vector<int> nodes;
+    bool present = false;
+  };
+
+  Impl(const SlamConfig& c, const Rigid2& initial) : config(c), initial_map_from_local(initial), loops(c) {}
+
+  Node& node(int id) {
+    if (id < 0 || static_cast<std::size_t>(id) >= nodes.size() || !nodes[static_cast<std::size_t>(id)].present) {
+      throw std::out_of_range("GlobalSlam: no node " + std::to_string(id));
+    }
+    return nodes[static_cast<std::size_t>(id)];
+  }
+  const Node& node(int id) const { return const_cast<Impl*>(this)->node(id); }
+
+  Rigid2 MapFromLocal() const {
+    if (newest_submap < 0) return initial_map_from_local;
+    const SubmapEntry& s = submaps[static_cast<std::size_t>(newest_submap)];
+    return graph.pose(s.vertex) * s.local_from_submap.inverse();
+  }
+
+  void AddSubmapIfNew(const SubmapRef& ref) {
+    if (ref.id < static_cast<int>(submaps.size()) && submaps[static_cast<std::size_t>(ref.id)].present) return;
+    if (ref.id >= static_cast<int>(submaps.size())) submaps.resize(static_cast<std::size_t>(ref.id) + 1);
+    SubmapEntry& e = submaps[static_cast<std::size_t>(ref.id)];
+    e.vertex = graph.AddVertex(MapFromLocal() * ref.local_from_submap);
+    e.local_from_submap = ref.local_from_submap;
+    e.present = true;
+    newest_submap = std::max(newest_submap, ref.id);
+    ++stats.submaps;
+  }
+
+  void AddLocalConstraints(int id, const InsertionResult& insertion) {
+    Node& n = node(id);
+    for (const SubmapRef& ref : insertion.submaps) {
+      SubmapEntry& e = submaps[static_cast<std::size_t>(ref.id)];
+      e.nodes.push_back(id);
+      n.submaps.push_back(ref.id);
+      // The node's pose in the submap, as local SLAM found it.
+      PoseConstraint c;
+      c.from = e.vertex;
+      c.to = n.vertex;
+      c.from_from_to = Between(e.local_from_submap, n.local_from_base);
+      c.translation_sigma = config.local_translation_sigma;
+      c.rotation_sigma = config.local_rotation_sigma;
+      c.kind = "local";
+      graph.AddConstraint(c);
+    }
+    if (previous_node >= 0 && n.has_odometry && node(previous_node).has_odometry) {
+      // Odometry between consecutive nodes: weak, but it bridges featureless stretches.
+      const Node& p = node(previous_node);
+      PoseConstraint c;
+      c.from = p.vertex;
+      c.to = n.vertex;
+      c.from_from_to = Between(p.odom_from_base, n.odom_from_base);
+      c.translation_sigma = config.odometry_translation_sigma;
+      c.rotation_sigma = config.odometry_rotation_sigma;
+      c.kind = "odometry";
+      graph.AddConstraint(c);
+    }
+  }
+
+  // Loop closure (seed 001 step 12 needs them): finished submaps near the
+  // node in the graph, searched and verified by LoopClosureSearch.
+  void SearchLoopClosures(int id) {
+    Node& n = node(id);
+    const Rigid2 map_from_node = graph.pose(n.vertex);
+    std::vector<LoopCandidate> candidates;
+    for (std::size_t s = 0; s < submaps.size(); ++s) {
+      SubmapEntry& e = submaps[s];
+      if (!e.present || !e.loop.finished()) continue;
+      if (std::find(n.submaps.begin(), n.submaps.end(), static_cast<int>(s)) != n.submaps.end()) continue;
+      LoopCandidate c;
+      c.submap = static_cast<int>(s);
+      c.loop = &e.loop;
+      c.map_from_submap = graph.pose(e.vertex);
+      c.local_from_submap = e.local_from_submap;
+      candidates.push_back(c);
+    }
+    for (const LoopConstraint& found : loops.Search(id, *n.data, map_from_node, &candidates, &stats)) {
+      const SubmapEntry& e = submaps[static_cast<std::size_t>(found.submap)];
+      PoseConstraint c;
+      c.from = e.vertex;
+      c.to = n.vertex;
+      c.from_from_to = found.submap_from_node;
+      c.translation_sigma = config.loop_translation_sigma;
+      c.rotation_sigma = config.loop_rotation_sigma;
+      c.huber_scale = config.loop_huber_scale;
+      c.kind = found.global ? "global" : "loop";
+      graph.AddConstraint(c);
+    }
+  }
+
+  void Optimize(int iterations) {
+    const auto start = std::chrono::steady_clock::now();
+    graph.Optimize(iterations);
+    stats.last_optimization_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++stats.optimizations;
+  }
+
+  SlamConfig config;
+  Rigid2 initial_map_from_local;
+  PoseGraph graph;
+  LoopClosureSearch loops;
+  std::vector<Node> nodes;          // by node id
+  std::vector<SubmapEntry> submaps; // by submap id
+  int newest_submap = -1;
+  int previous_node = -1;
+  int nodes_since_optimization = 0;
+  GlobalStats stats;
+};
+
+GlobalSlam::GlobalSlam(const SlamConfig& config, const Rigid2& map_from_local)
+    : impl_(std::make_unique<Impl>(config, map_from_local)) {}
+GlobalSlam::~GlobalSlam() = default;
+
+void GlobalSlam::AddInsertion(const InsertionResult& insertion) {
+  Impl& m = *impl_;
+  const NodeData& data = *insertion.node;
+  for (const SubmapRef& ref : insertion.submaps) m.AddSubmapIfNew(ref);
+  if (data.id >= static_cast<int>(m.nodes.size())) m.nodes.resize(static_cast<std::size_t>(data.id) + 1);
+  Impl::Node& n = m.nodes[static_cast<std::size_t>(data.id)];
+  n.data = insertion.node;
+  n.stamp = data.stamp;
+  n.local_from_base = data.local_from_base;
+  n.odom_from_base = data.odom_from_base;
+  n.has_odometry = data.has_odometry;
+  n.vertex = m.graph.AddVertex(m.MapFromLocal() * data.local_from_base);
+  n.present = true;
+  ++m.stats.nodes;
+  m.AddLocalConstraints(data.id, insertion);
+  m.previous_node = data.id;
+
+  for (const auto& [id, submap] : insertion.finished) {
+    Impl::SubmapEntry& e = m.submaps.at(static_cast<std::size_t>(id));
+    e.loop.SetFinished(submap, m.config.loop_branch_depth);
+  }
+  if (data.id % std::max(1, m.config.loop_every_n_nodes) == 0) m.SearchLoopClosures(data.id);
+  // Loop closure was this node's last use of its points.
+  n.data.reset();
+  if (++m.nodes_since_optimization >= m.config.optimize_every_n_nodes) {
+    m.Optimize(m.config.optimize_iterations);
+    m.nodes_since_optimization = 0;
+  }
+}
+
+bool GlobalSlam::AddRelativeConstraint(int node_from, int node_to, const Rigid2& relative,
+                                       double translation_sigma, double rotation_sigma, double huber_scale) {
+  Impl& m = *impl_;
+  if (!HasNode(node_from) || !HasNode(node_to) || node_from == node_to) return false;
+  PoseConstraint c;
+  c.from = m.node(node_from).vertex;
+  c.to = m.node(node_to).vertex;
+  c.from_from_to = relative;
+  c.translation_sigma = translation_sigma;
+  c.rotation_sigma = rotation_sigma;
+  c.huber_scale = huber_scale;
+  c.kind = "visual";
+  m.graph.AddConstraint(c);
+  return true;
+}
+
+void GlobalSlam::Optimize(int max_iterations) { impl_->Optimize(max_iterations); }
+
+bool GlobalSlam::HasNode(int node) const {
+  return node >= 0 && static_cast<std::size_t>(node) < impl_->nodes.size() &&
+         impl_->nodes[static_cast<std::size_t>(node)].present;
+}
+
+Rigid2 GlobalSlam::NodePose(int node) const { return impl_->graph.pose(impl_->node(node).vertex); }
+
+Rigid2 GlobalSlam::MapFromLocal() const { return impl_->MapFromLocal(); }
+
+std::shared_ptr<const Submap> GlobalSlam::FinishedSubmap(int id) const {
+  if (id < 0 || static_cast<std::size_t>(id) >= impl_->submaps.size()) return nullptr;
+  const Impl::SubmapEntry& e = impl_->submaps[static_cast<std::size_t>(id)];
+  return e.present ? e.loop.submap() : nullptr;
+}
+
+GlobalState GlobalSlam::State() const {
+  const Impl& m = *impl_;
+  GlobalState s;
+  s.last_node = m.previous_node;
+  s.map_from_local = m.MapFromLocal();
+  s.nodes.reserve(m.nodes.size());
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+    const Impl::Node& n = m.nodes[i];
+    if (n.present) s.nodes.push_back({static_cast<int>(i), n.stamp, m.graph.pose(n.vertex)});
+  }
+  for (std::size_t i = 0; i < m.submaps.size(); ++i) {
+    const Impl::SubmapEntry& e = m.submaps[i];
+    if (e.present) s.submaps.emplace_back(static_cast<int>(i), m.graph.pose(e.vertex));
+  }
+  s.stats = m.stats;
+  return s;
+}
+
+const GlobalStats& GlobalSlam::stats() const { return impl_->stats; }
+
+}  // namespace classmate::slam

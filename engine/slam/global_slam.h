@@ -1,0 +1,86 @@
+#pragma once
+// Global SLAM: the pose graph of nodes and submaps, loop-closure search and
+// optimisation (seed 001, Algorithm 1 step 12; Cartographer's PoseGraph2D).
+// It consumes local SLAM's insertion results in order and never calls back
+// into local SLAM, so it can run on a worker of its own (OnlineSlam) or
+// inline (Slam2D, batch). Not thread-safe: one thread calls it; what other
+// threads may read is the immutable GlobalState it publishes.
+//
+// Frames: `map` is the optimised frame (the map the console shows);
+// `map_from_local` aligns local SLAM's drifting frame with it.
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "engine/common/rigid2.h"
+#include "engine/slam/local_slam.h"
+#include "engine/slam/pose_graph.h"
+#include "engine/slam/slam_config.h"
+
+namespace classmate::slam {
+
+struct GlobalStats {
+  int nodes = 0;                 ///< nodes in the graph
+  int submaps = 0;               ///< submaps in the graph
+  int loop_searches = 0;         ///< windowed branch-and-bound searches run
+  int loop_closures = 0;         ///< accepted loop-closure constraints
+  int global_searches = 0;       ///< whole-submap, full-rotation searches run
+  int global_closures = 0;       ///< of which accepted
+  int optimizations = 0;
+  double last_optimization_seconds = 0.0;
+};
+
+struct NodePose {
+  int id = -1;
+  double stamp = 0.0;
+  Rigid2 map_from_base;
+};
+
+/// What global SLAM publishes after each node: immutable, shared.
+struct GlobalState {
+  int last_node = -1;           ///< newest node processed
+  Rigid2 map_from_local;        ///< for local SLAM's newest poses
+  std::vector<NodePose> nodes;  ///< every node in the graph, in id order
+  /// map_from_submap (the submap's grid frame is local SLAM's frame at the
+  /// time: map_from_grid = map_from_submap * local_from_submap^-1).
+  std::vector<std::pair<int, Rigid2>> submaps;
+  GlobalStats stats;
+};
+
+class GlobalSlam {
+ public:
+  /// `map_from_local` places the first node (the map frame's anchor).
+  explicit GlobalSlam(const SlamConfig& config, const Rigid2& map_from_local = Rigid2());
+  ~GlobalSlam();
+  GlobalSlam(const GlobalSlam&) = delete;
+  GlobalSlam& operator=(const GlobalSlam&) = delete;
+
+  /// Adds the node, its local and odometry constraints and the finished
+  /// submaps; searches loop closures for it; optimises every
+  /// `optimize_every_n_nodes`.
+  void AddInsertion(const InsertionResult& insertion);
+
+  /// A relative-pose constraint between two nodes (e.g. RGB-D registration):
+  /// `relative` is node_to's base in node_from's base frame. False if a node
+  /// is unknown.
+  bool AddRelativeConstraint(int node_from, int node_to, const Rigid2& relative, double translation_sigma,
+                             double rotation_sigma, double huber_scale);
+
+  void Optimize(int max_iterations);
+
+  bool HasNode(int node) const;
+  /// map_from_base of a node. @throws std::out_of_range
+  Rigid2 NodePose(int node) const;
+  Rigid2 MapFromLocal() const;
+  /// The grid of a finished submap in the graph, or null.
+  std::shared_ptr<const Submap> FinishedSubmap(int id) const;
+  GlobalState State() const;
+  const GlobalStats& stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace classmate::slam

@@ -1,0 +1,163 @@
+#include "engine/slam/local_slam.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_set>
+
+#include "engine/common/scan_points.h"
+#include "engine/slam/scan_matcher.h"
+
+namespace classmate::slam {
+namespace {
+
+constexpr double kDegree = M_PI / 180.0;
+
+}  // namespace
+
+PointCloud VoxelFilter(const PointCloud& points, double voxel_size) {
+  if (voxel_size <= 0.0) return points;
+  std::unordered_set<std::int64_t> seen;
+  PointCloud out;
+  for (const Eigen::Vector2d& p : points) {
+    const auto ix = static_cast<std::int64_t>(std::floor(p.x() / voxel_size));
+    const auto iy = static_cast<std::int64_t>(std::floor(p.y() / voxel_size));
+    if (seen.insert((ix << 32) ^ (iy & 0xffffffff)).second) out.push_back(p);
+  }
+  return out;
+}
+
+LocalSlam::LocalSlam(const SlamConfig& config) : config_(config) {
+  for (int k = 0; k < std::max(1, config_.grid_levels); ++k) resolutions_.push_back(config_.resolution * (1 << k));
+}
+
+void LocalSlam::AddOdometry(const OdometryReading& reading) { odometry_.Add(reading); }
+
+LocalResult LocalSlam::AddScan(const LaserScan& scan, const Rigid2& base_from_laser) {
+  ++stats_.scans;
+  LocalResult result;
+  result.stamp = scan.stamp;
+  result.base_from_laser = base_from_laser;
+  // Odometry pose at the scan's stamp (arc model, seed 000); without
+  // odometry the prediction is "no motion".
+  const std::optional<Rigid2> odom_at_scan = odometry_.PoseAt(scan.stamp);
+  const Rigid2 odom = odom_at_scan.value_or(last_odom_);
+  result.odom_from_base = odom;
+  PointCloud returns = ScanPoints(scan, Rigid2(), config_.min_range, config_.max_range);
+  PointCloud in_base;
+  in_base.reserve(returns.size());
+  for (const Eigen::Vector2d& p : returns) in_base.push_back(base_from_laser * p);
+  PointCloud filtered = VoxelFilter(in_base, config_.voxel_size);
+
+  Rigid2 local;
+  if (!first_scan_) {
+    const Rigid2 predicted = last_local_ * Between(last_odom_, odom);
+    local = predicted;
+    if (!active_.empty() && filtered.size() >= 5) {
+      local = MatchLocal(filtered, VoxelFilter(filtered, config_.loop_voxel_size), predicted, &result.score,
+                         &result.used_odometry);
+    } else {
+      result.used_odometry = true;
+    }
+  }
+  first_scan_ = false;
+  result.local_from_base = local;
+  if (!returns.empty() && MotionFilterPasses(scan.stamp, local)) {
+    auto node = std::make_shared<NodeData>();
+    node->id = next_node_id_++;
+    node->stamp = scan.stamp;
+    node->local_from_base = local;
+    node->odom_from_base = odom;
+    node->has_odometry = odom_at_scan.has_value();
+    node->base_from_laser = base_from_laser;
+    node->sparse = VoxelFilter(in_base, config_.loop_voxel_size);
+    node->filtered = filtered;
+    node->returns = std::move(returns);
+    result.insertion = Insert(std::move(node));
+  }
+  if (config_.final_refinement_passes > 0) result.filtered = std::move(filtered);
+  last_motion_ = Between(last_local_, local);
+  last_local_ = local;
+  last_odom_ = odom;
+  return result;
+}
+
+// Scan-to-submap matching, seeded by the odometry prediction (seed 001,
+// Algorithm 1 steps 3-7 and 14-20).
+Rigid2 LocalSlam::MatchLocal(const PointCloud& filtered, const PointCloud& sparse, const Rigid2& predicted,
+                             double* score, bool* used_odometry) {
+  const Submap& submap = *active_.front().submap;
+  const Rigid2 motion = Between(last_local_, predicted);
+  const bool large_motion = motion.translation().norm() > config_.correlative_large_motion ||
+                            std::abs(motion.theta) > config_.correlative_large_rotation_deg * kDegree;
+  SearchWindow window;
+  window.linear = config_.correlative_linear_window;
+  window.angular = config_.correlative_angular_window_deg * kDegree;
+  window.angular_step = config_.correlative_angular_step_deg * kDegree;
+  window.translation_cost_weight = config_.correlative_translation_cost_weight;
+  window.rotation_cost_weight = config_.correlative_rotation_cost_weight;
+  MatchOptions options;
+  options.max_iterations = config_.matcher_iterations;
+  options.translation_weight = config_.matcher_translation_weight;
+  options.rotation_weight = config_.matcher_rotation_weight;
+  options.prior = predicted;
+  // Recovery seeds: the odometry prediction, constant velocity (wheels
+  // slip, odometry stalls or jumps on real robots) and no motion.
+  bool searched = false;
+  const MatchResult result =
+      MatchWithRecovery(submap, filtered, {predicted, last_local_ * last_motion_, last_local_}, options, window,
+                        config_.correlative_min_score, large_motion, &searched, &sparse);
+  if (searched) ++stats_.correlative_searches;
+  *score = result.score;
+  // No hypothesis explains the scan (garbled or stale data, a view into
+  // unmapped space): trust the odometry rather than a meaningless match.
+  if (result.score < config_.match_min_accept_score) {
+    ++stats_.rejected_matches;
+    *used_odometry = true;
+    return predicted;
+  }
+  return result.pose;
+}
+
+bool LocalSlam::MotionFilterPasses(double stamp, const Rigid2& local) const {
+  if (!have_node_) return true;
+  const Rigid2 d = Between(last_node_local_, local);
+  return d.translation().norm() >= config_.node_min_distance ||
+         std::abs(d.theta) >= config_.node_min_angle_deg * kDegree || stamp - last_node_stamp_ >= config_.node_max_time;
+}
+
+InsertionResult LocalSlam::Insert(std::shared_ptr<NodeData> node) {
+  // Submaps: start a new one every scans_per_submap insertions; each node
+  // goes into the (at most two) active submaps.
+  if (active_.empty() || active_.back().submap->num_insertions() >= config_.scans_per_submap) {
+    active_.push_back({next_submap_id_++,
+                       std::make_shared<Submap>(node->local_from_base, resolutions_,
+                                                static_cast<float>(config_.hit_probability),
+                                                static_cast<float>(config_.miss_probability))});
+    ++stats_.submaps;
+  }
+  const Rigid2 local_from_laser = node->local_from_base * node->base_from_laser;
+  RangeData range_data;
+  range_data.origin = local_from_laser.translation();
+  range_data.returns.reserve(node->returns.size());
+  for (const Eigen::Vector2d& p : node->returns) range_data.returns.push_back(local_from_laser * p);
+
+  InsertionResult result;
+  for (ActiveSubmap& a : active_) {
+    a.submap->Insert(range_data);
+    result.submaps.push_back({a.id, a.submap->local_from_submap()});
+  }
+  if (active_.front().submap->num_insertions() >= 2 * config_.scans_per_submap) {
+    active_.front().submap->Finish();
+    result.finished.emplace_back(active_.front().id, std::move(active_.front().submap));
+    active_.pop_front();
+  }
+  have_node_ = true;
+  last_node_stamp_ = node->stamp;
+  last_node_local_ = node->local_from_base;
+  ++stats_.nodes;
+  result.node = std::move(node);
+  return result;
+}
+
+}  // namespace classmate::slam

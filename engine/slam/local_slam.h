@@ -1,0 +1,125 @@
+#pragma once
+// Local SLAM: the sensor path of the 2D LiDAR SLAM (Cartographer's local
+// trajectory builder). Every scan is matched against the active submap
+// (multi-resolution Gauss-Newton on bilinear grids seeded by the odometry arc
+// model, with a correlative search when the match is poor or the motion
+// large); scans that pass the motion filter become nodes and are inserted
+// into the (at most two) active submaps. Its cost per scan is bounded: no
+// loop search and no optimisation happen here.
+//
+// Frames: `local` is the frame local SLAM works in (it drifts; the first
+// scan's base_link is its origin), `odom` the wheel odometry frame, `base`
+// base_link, `laser` the scan's frame. `base_from_laser` comes with each scan.
+// Not thread-safe: one thread (the runtime's local thread) calls it.
+
+#include <deque>
+#include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "engine/common/rigid2.h"
+#include "engine/common/sensor_data.h"
+#include "engine/slam/odometry_model.h"
+#include "engine/slam/slam_config.h"
+#include "engine/slam/submap.h"
+
+namespace classmate::slam {
+
+/// What local SLAM keeps of a scan that became a graph node; immutable once
+/// made, shared with global SLAM.
+struct NodeData {
+  int id = -1;
+  double stamp = 0.0;
+  Rigid2 local_from_base;
+  Rigid2 odom_from_base;
+  bool has_odometry = false;
+  Rigid2 base_from_laser;
+  PointCloud returns;   ///< laser frame: every valid return in range (maps)
+  PointCloud filtered;  ///< base frame, voxel-filtered (matching)
+  PointCloud sparse;    ///< base frame, coarser voxel filter (loop-closure search)
+};
+
+/// A submap as global SLAM needs to know it.
+struct SubmapRef {
+  int id = -1;
+  Rigid2 local_from_submap;
+};
+
+/// A node and where it went.
+struct InsertionResult {
+  std::shared_ptr<const NodeData> node;
+  std::vector<SubmapRef> submaps;  ///< active submaps it was inserted into, oldest first
+  /// Submaps this insertion finished: immutable from now on.
+  std::vector<std::pair<int, std::shared_ptr<const Submap>>> finished;
+};
+
+/// Local SLAM's answer for one scan.
+struct LocalResult {
+  double stamp = 0.0;
+  Rigid2 local_from_base;
+  Rigid2 odom_from_base;
+  Rigid2 base_from_laser;
+  double score = -1.0;   ///< mean hit probability of the match; -1 when not matched
+  bool used_odometry = false;  ///< no match was good enough: placed by odometry
+  PointCloud filtered;   ///< base frame (the batch refinement matches it again)
+  std::optional<InsertionResult> insertion;  ///< set when the scan became a node
+};
+
+/// An active submap as the sensor thread sees it.
+struct ActiveSubmap {
+  int id = -1;
+  std::shared_ptr<Submap> submap;
+};
+
+struct LocalStats {
+  int scans = 0;
+  int nodes = 0;
+  int submaps = 0;
+  int correlative_searches = 0;  ///< matches that fell back to the correlative search
+  int rejected_matches = 0;      ///< scans placed by odometry because no match was good enough
+};
+
+class LocalSlam {
+ public:
+  explicit LocalSlam(const SlamConfig& config);
+
+  /// Odometry in stamp order (older readings are ignored).
+  void AddOdometry(const OdometryReading& reading);
+
+  /// Processes one scan (stamps increasing). For interpolated odometry,
+  /// add the reading at or after the scan's stamp first.
+  LocalResult AddScan(const LaserScan& scan, const Rigid2& base_from_laser);
+
+  /// Active submaps, oldest first.
+  const std::deque<ActiveSubmap>& active_submaps() const { return active_; }
+  const LocalStats& stats() const { return stats_; }
+  /// The local pose of the last scan.
+  const Rigid2& last_local_from_base() const { return last_local_; }
+
+ private:
+  Rigid2 MatchLocal(const PointCloud& filtered, const PointCloud& sparse, const Rigid2& predicted, double* score,
+                    bool* used_odometry);
+  bool MotionFilterPasses(double stamp, const Rigid2& local) const;
+  InsertionResult Insert(std::shared_ptr<NodeData> node);
+
+  SlamConfig config_;
+  std::vector<double> resolutions_;
+  OdometryBuffer odometry_;
+  std::deque<ActiveSubmap> active_;
+  int next_submap_id_ = 0;
+  int next_node_id_ = 0;
+  bool first_scan_ = true;
+  bool have_node_ = false;
+  double last_node_stamp_ = 0.0;
+  Rigid2 last_node_local_;
+  Rigid2 last_local_;
+  Rigid2 last_odom_;
+  Rigid2 last_motion_;  // local motion between the last two scans
+  LocalStats stats_;
+};
+
+/// Keeps the first point of every voxel_size x voxel_size cell.
+PointCloud VoxelFilter(const PointCloud& points, double voxel_size);
+
+}  // namespace classmate::slam
