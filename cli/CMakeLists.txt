@@ -4,6 +4,7 @@ add_executable(classmate
   world_command.cc
   sim_command.cc
   slam_command.cc
+  slam_online.cc
   eval_command.cc)
 classmate_target_defaults(classmate)
 target_link_libraries(classmate PRIVATE classmate_world)

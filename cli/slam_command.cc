@@ -1,4 +1,4 @@
-// classmate slam --input LOG --trajectory OUT.txt [--map OUT.yaml] [--config FILE] [--strict]
+// classmate slam --input LOG --trajectory OUT.txt [--map OUT.yaml] [--config FILE] [--strict] [--online]
 // Runs the 2D LiDAR graph SLAM on a CARMEN log or ROS1 bag and writes the
 // optimised pose of every scan. The last line on stdout is a JSON summary.
 
@@ -6,11 +6,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/slam_online.h"
 #include "engine/io/log_data.h"
 #include "engine/io/log_replay.h"
 #include "engine/io/map_writer.h"
@@ -22,9 +26,12 @@ namespace {
 
 void Usage() {
   std::cerr << "usage: classmate slam --input LOG --trajectory OUT.txt [--map OUT.yaml] [--config FILE.yaml]\n"
-               "                      [--strict]\n"
+               "                      [--strict] [--online [--realtime F]] [--initial-pose X,Y,YAW_DEG]\n"
                "  LOG: CARMEN log (.clf/.log, optionally .gz) or ROS1 bag (.bag)\n"
-               "  --strict: stop at the first malformed record (exit 1) instead of skipping it\n";
+               "  --strict: stop at the first malformed record (exit 1) instead of skipping it\n"
+               "  --online: exactly the console's engine (threads, collator, snapshots, no batch\n"
+               "            refinement), as fast as it can; --realtime F streams the log at F x real time\n"
+               "  --initial-pose: the robot's pose in the map frame at the first scan\n";
 }
 
 // Reads the keys of a --config YAML file into the SlamConfig fields of the
@@ -86,11 +93,67 @@ class ProgressBar {
   int last_ = -1;
 };
 
+
+bool ParsePose(const std::string& text, Rigid2* pose) {
+  double v[3];
+  char sep1 = 0, sep2 = 0;
+  std::istringstream in(text);
+  in >> v[0] >> sep1 >> v[1] >> sep2 >> v[2];
+  if (!in || sep1 != ',' || sep2 != ',' || in.peek() != std::char_traits<char>::eof()) return false;
+  *pose = Rigid2(v[0], v[1], v[2] * M_PI / 180.0);
+  return true;
+}
+
+struct Summary {
+  std::string input, mode;
+  slam::SlamStats stats;
+  std::size_t skipped = 0;
+  double data = 0.0, wall = 0.0;
+  const OnlineRunResult* online = nullptr;
+};
+
+void PrintSummary(const Summary& s) {
+  const slam::SlamStats& t = s.stats;
+  std::printf(
+      "{\"input\": \"%s\", \"mode\": \"%s\", \"scans\": %d, \"nodes\": %d, \"submaps\": %d, "
+      "\"loop_searches\": %d, \"loop_closures\": %d, \"global_searches\": %d, \"global_closures\": %d, "
+      "\"correlative_searches\": %d, \"rejected_matches\": %d, \"optimizations\": %d, "
+      "\"dropped_readings\": %llu, \"skipped_records\": %zu, \"data_seconds\": %.3f, \"wall_seconds\": %.3f, "
+      "\"realtime_factor\": %.2f",
+      s.input.c_str(), s.mode.c_str(), t.scans, t.nodes, t.submaps, t.loop_searches, t.loop_closures,
+      t.global_searches, t.global_closures, t.correlative_searches, t.rejected_matches, t.optimizations,
+      static_cast<unsigned long long>(t.dropped_readings), s.skipped, s.data, s.wall,
+      s.wall > 0 ? s.data / s.wall : 0.0);
+  if (s.online != nullptr) {
+    std::printf(", \"snapshots\": %zu, \"latency_p50_ms\": %.2f, \"latency_p99_ms\": %.2f, \"latency_max_ms\": %.2f",
+                s.online->snapshots, s.online->latency_p50_ms, s.online->latency_p99_ms, s.online->latency_max_ms);
+  }
+  std::printf("}\n");
+}
+
+slam::SlamStats FromSnapshot(const slam::SnapshotStats& s) {
+  slam::SlamStats t;
+  t.scans = s.scans;
+  t.nodes = s.nodes;
+  t.submaps = s.submaps;
+  t.correlative_searches = s.correlative_searches;
+  t.rejected_matches = s.rejected_matches;
+  t.loop_searches = s.loop_searches;
+  t.loop_closures = s.loop_closures;
+  t.global_searches = s.global_searches;
+  t.global_closures = s.global_closures;
+  t.optimizations = s.optimizations;
+  t.dropped_readings = s.dropped_readings;
+  return t;
+}
+
 }  // namespace
 
 int RunSlam(int argc, char** argv) {
   std::string input, trajectory_path, map_path, config_path;
   io::ReadOptions read_options;
+  bool online = false;
+  OnlineRunOptions online_options;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](std::string* out) {
@@ -98,12 +161,16 @@ int RunSlam(int argc, char** argv) {
       *out = argv[++i];
       return true;
     };
+    std::string text;
     bool ok = true;
     if (a == "--input") ok = value(&input);
     else if (a == "--trajectory") ok = value(&trajectory_path);
     else if (a == "--map") ok = value(&map_path);
     else if (a == "--config") ok = value(&config_path);
     else if (a == "--strict") read_options.strict = true;
+    else if (a == "--online") online = true;
+    else if (a == "--realtime") ok = value(&text) && (online_options.realtime_factor = std::atof(text.c_str())) > 0.0;
+    else if (a == "--initial-pose") ok = value(&text) && ParsePose(text, &online_options.map_from_base_at_start);
     else if (a == "--help" || a == "-h") return Usage(), 0;
     else ok = false;
     if (!ok) {
@@ -116,6 +183,10 @@ int RunSlam(int argc, char** argv) {
     Usage();
     return 2;
   }
+  if (online_options.realtime_factor > 0.0 && !online) {
+    std::cerr << "classmate slam: --realtime needs --online\n";
+    return 2;
+  }
   const auto start = std::chrono::steady_clock::now();
   try {
     slam::SlamConfig config;
@@ -123,34 +194,43 @@ int RunSlam(int argc, char** argv) {
     const io::LogData log = io::ReadLog(input, read_options);
     for (std::size_t k = 0; k < log.warnings.size() && k < 20; ++k) std::cerr << "warning: " << log.warnings[k] << "\n";
     if (log.warnings.size() > 20) std::cerr << "warning: ... " << log.warnings.size() - 20 << " more skipped records\n";
+    const Rigid2 base_from_laser;  // TODO(io): from the log
 
-    slam::Slam2D slam(config);
-    ProgressBar progress(log.scans.size());
-    std::size_t k = 0;
-    io::ReplayInStampOrder(
-        log, [&](const OdometryReading& o) { return slam.AddOdometry(o), true; },
-        [&](const LaserScan& scan) {
-          slam.AddScan(scan);
-          progress.Update(++k);
-          return true;
-        });
-    slam.Finish();
-
+    Summary summary;
+    summary.input = input;
     std::vector<io::StampedPose> poses;
-    for (const slam::TrajectoryPose& p : slam.Trajectory()) poses.push_back({p.stamp, p.map_from_base});
-    io::WriteTrajectory(trajectory_path, poses);
-    if (!map_path.empty()) {
-      io::WriteRosMap(map_path, slam.BuildMap());
+    OccupancyGrid map;
+    OnlineRunResult online_result;
+    if (online) {
+      summary.mode = "online";
+      online_result = RunOnline(log, config, base_from_laser, online_options);
+      for (const slam::TrajectoryPose& p : online_result.trajectory) poses.push_back({p.stamp, p.map_from_base});
+      map = std::move(online_result.map);
+      summary.stats = FromSnapshot(online_result.stats);
+      summary.online = &online_result;
+    } else {
+      summary.mode = "batch";
+      slam::Slam2D slam(config, online_options.map_from_base_at_start);
+      ProgressBar progress(log.scans.size());
+      std::size_t k = 0;
+      io::ReplayInStampOrder(
+          log, [&](const OdometryReading& o) { return slam.AddOdometry(o), true; },
+          [&](const LaserScan& scan) {
+            slam.AddScan(scan, base_from_laser);
+            progress.Update(++k);
+            return true;
+          });
+      slam.Finish();
+      for (const slam::TrajectoryPose& p : slam.Trajectory()) poses.push_back({p.stamp, p.map_from_base});
+      if (!map_path.empty()) map = slam.BuildMap();
+      summary.stats = slam.stats();
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double data = log.scans.back().stamp - log.scans.front().stamp;
-    const slam::SlamStats s = slam.stats();
-    std::printf(
-        "{\"input\": \"%s\", \"scans\": %d, \"nodes\": %d, \"submaps\": %d, \"loop_searches\": %d, "
-        "\"loop_closures\": %d, \"correlative_searches\": %d, \"rejected_matches\": %d, \"skipped_records\": %zu, \"data_seconds\": %.3f, "
-        "\"wall_seconds\": %.3f, \"realtime_factor\": %.2f}\n",
-        input.c_str(), s.scans, s.nodes, s.submaps, s.loop_searches, s.loop_closures, s.correlative_searches, s.rejected_matches,
-        log.warnings.size(), data, wall, wall > 0 ? data / wall : 0.0);
+    io::WriteTrajectory(trajectory_path, poses);
+    if (!map_path.empty()) io::WriteRosMap(map_path, map);
+    summary.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary.data = log.scans.back().stamp - log.scans.front().stamp;
+    summary.skipped = log.warnings.size();
+    PrintSummary(summary);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "classmate slam: " << e.what() << "\n";

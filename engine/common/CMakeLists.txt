@@ -1,4 +1,5 @@
 classmate_library(classmate_common
   SOURCES
     rigid2.cc
+    thread_util.cc
   PUBLIC_DEPS Eigen3::Eigen)

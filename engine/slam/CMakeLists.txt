@@ -1,4 +1,5 @@
 find_package(Ceres REQUIRED)
+find_package(Threads REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 classmate_library(classmate_slam
   SOURCES
@@ -16,6 +17,9 @@ classmate_library(classmate_slam
     global_slam.cc
     scan_trajectory.cc
     slam_2d.cc
-  PUBLIC_DEPS classmate_common Eigen3::Eigen
+    map_compositor.cc
+    slam_snapshot.cc
+    online_slam.cc
+  PUBLIC_DEPS classmate_common Eigen3::Eigen Threads::Threads
   PRIVATE_DEPS Ceres::ceres opencv_core opencv_imgproc)
 target_include_directories(classmate_slam SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

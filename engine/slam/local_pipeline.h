@@ -7,7 +7,6 @@
 // is interpolated rather than extrapolated whenever the robot sends
 // odometry. Not thread-safe: one thread calls it.
 
-#include <deque>
 #include <functional>
 #include <variant>
 
@@ -43,16 +42,11 @@ class LocalPipeline {
  private:
   using Reading = std::variant<OdometryReading, ScanInput>;
   void Dispatch(Reading&& reading);
-  /// Processes the pending scans stamped at or before `up_to`.
-  void ProcessPending(double up_to);
 
   LocalSlam local_;
-  double window_;
   OnResult on_result_;
   SensorCollator<Reading> collator_;
   int odometry_channel_ = -1, scan_channel_ = -1;
-  std::deque<ScanInput> pending_;  // scans waiting for the odometry after them
-  bool odometry_seen_ = false;
 };
 
 }  // namespace classmate::slam

@@ -72,10 +72,11 @@ LocalResult LocalSlam::AddScan(const LaserScan& scan, const Rigid2& base_from_la
     node->base_from_laser = base_from_laser;
     node->sparse = VoxelFilter(in_base, config_.loop_voxel_size);
     node->filtered = filtered;
-    node->returns = std::move(returns);
+    node->returns = returns;
     result.insertion = Insert(std::move(node));
   }
   if (config_.final_refinement_passes > 0) result.filtered = std::move(filtered);
+  result.returns = std::move(returns);
   last_motion_ = Between(last_local_, local);
   last_local_ = local;
   last_odom_ = odom;

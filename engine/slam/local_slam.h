@@ -62,6 +62,7 @@ struct LocalResult {
   Rigid2 base_from_laser;
   double score = -1.0;   ///< mean hit probability of the match; -1 when not matched
   bool used_odometry = false;  ///< no match was good enough: placed by odometry
+  PointCloud returns;    ///< laser frame: the valid returns in range
   PointCloud filtered;   ///< base frame (the batch refinement matches it again)
   std::optional<InsertionResult> insertion;  ///< set when the scan became a node
 };

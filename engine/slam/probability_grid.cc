@@ -131,6 +131,15 @@ double ProbabilityGrid::InterpolateBicubic(const Eigen::Vector2d& p, Eigen::Vect
   return m;
 }
 
+ProbabilityGrid ProbabilityGrid::CopyForReading() const {
+  ProbabilityGrid copy(resolution_);
+  copy.origin_ = origin_;
+  copy.width_ = width_;
+  copy.height_ = height_;
+  copy.cells_ = cells_;
+  return copy;
+}
+
 void ProbabilityGrid::FreezeUpdates() {
   stamps_.clear();
   stamps_.shrink_to_fit();

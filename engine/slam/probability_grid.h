@@ -62,6 +62,8 @@ class ProbabilityGrid {
 
   /// Drops bookkeeping needed only while inserting (call when a submap is finished).
   void FreezeUpdates();
+  /// A copy without the insertion bookkeeping (a snapshot of an active submap).
+  ProbabilityGrid CopyForReading() const;
 
   const std::vector<float>& cells() const { return cells_; }  ///< row-major, 0 = unknown
 

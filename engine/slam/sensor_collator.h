@@ -1,16 +1,21 @@
 #pragma once
 // Orders sensor readings that arrive on separate channels, each roughly in
 // stamp order and slightly out of order with the others (Cartographer's
-// OrderedMultiQueue). A reading is dispatched once every other channel has a
-// reading at least as new queued, so nothing older can still come — or once
-// the newest stamp seen anywhere is `latency_window` seconds past it (a
+// OrderedMultiQueue). A reading is dispatched once every other channel has
+// delivered a reading at least as new, so nothing older can still come — or
+// once the newest stamp seen anywhere is `latency_window` seconds past it (a
 // channel fell silent). Time is sensor time only, never the wall clock, so a
 // log replayed as fast as possible is ordered exactly as it is live.
 //
+// An *interpolation* channel (odometry) is not held back: its readings are
+// dispatched as they arrive, in their own stamp order, so that when a scan
+// is dispatched the odometry just after it is already there to interpolate
+// from. The ordered channels are dispatched in stamp order among themselves.
+//
 // A channel that has never delivered does not hold the others back (a robot
-// without odometry still maps). Readings older than what was already
-// dispatched cannot be ordered any more and are dropped (and counted).
-// Not thread-safe: the owner serialises calls.
+// without odometry still maps). Readings older than what their channel (or,
+// for ordered channels, any ordered channel) already dispatched are dropped
+// and counted. Not thread-safe: the owner serialises calls.
 
 #include <cstdint>
 #include <deque>
@@ -31,19 +36,35 @@ class SensorCollator {
       : window_(latency_window), dispatch_(std::move(dispatch)) {}
 
   /// Registers a channel; returns its id.
-  int AddChannel(std::string name) {
-    channels_.push_back(Channel{std::move(name), {}, false});
+  int AddChannel(std::string name, bool interpolation = false) {
+    Channel c;
+    c.name = std::move(name);
+    c.interpolation = interpolation;
+    channels_.push_back(std::move(c));
     return static_cast<int>(channels_.size()) - 1;
   }
 
   /// Queues a reading and dispatches whatever is ready.
   void Add(int channel, double stamp, T reading) {
     Channel& c = channels_.at(static_cast<std::size_t>(channel));
+    if (c.interpolation) {
+      if (stamp < c.newest) {
+        ++dropped_;
+        return;
+      }
+      c.active = true;
+      c.newest = stamp;
+      newest_ = std::max(newest_, stamp);
+      dispatch_(channel, std::move(reading));
+      DispatchReady(false);
+      return;
+    }
     if (stamp < last_dispatched_) {
       ++dropped_;
       return;
     }
     c.active = true;
+    c.newest = std::max(c.newest, stamp);
     // Keep the channel's queue sorted: readings within a channel may also
     // arrive slightly out of order.
     auto at = c.queue.end();
@@ -68,8 +89,10 @@ class SensorCollator {
  private:
   struct Channel {
     std::string name;
+    bool interpolation = false;
     std::deque<std::pair<double, T>> queue;  // sorted by stamp
-    bool active;                             // has delivered at least once
+    bool active = false;                     // has delivered at least once
+    double newest = -std::numeric_limits<double>::infinity();  // newest stamp delivered
   };
 
   void DispatchReady(bool flush) {
@@ -88,7 +111,7 @@ class SensorCollator {
       if (!flush && newest_ - stamp <= window_) {
         // Wait while an active channel could still deliver something older.
         bool wait = false;
-        for (const Channel& c : channels_) wait = wait || (c.active && c.queue.empty());
+        for (const Channel& c : channels_) wait = wait || (c.active && c.newest < stamp);
         if (wait) return;
       }
       std::pair<double, T> item = std::move(from.queue.front());

@@ -1,0 +1,33 @@
+#include "engine/common/thread_util.h"
+
+#if defined(__linux__)
+#include <pthread.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
+namespace classmate {
+
+void LowerCurrentThreadPriority(int increment) {
+#if defined(__linux__)
+  // On Linux the nice value is per thread: PRIO_PROCESS with a thread id.
+  const auto tid = static_cast<id_t>(syscall(SYS_gettid));
+  const int current = getpriority(PRIO_PROCESS, tid);
+  setpriority(PRIO_PROCESS, tid, current + increment);
+#else
+  (void)increment;
+#endif
+}
+
+void NameCurrentThread(const char* name) {
+#if defined(__linux__)
+  char buffer[16] = {};
+  for (int i = 0; i < 15 && name[i] != '\0'; ++i) buffer[i] = name[i];
+  pthread_setname_np(pthread_self(), buffer);
+#else
+  (void)name;
+#endif
+}
+
+}  // namespace classmate

@@ -1,0 +1,432 @@
+#include "engine/slam/online_slam.h"
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <future>
+#include <map>
+#include <mutex>
+#include <thread>
+#include <variant>
+
+#include "engine/common/thread_util.h"
+#include "engine/slam/global_slam.h"
+#include "engine/slam/latency_stats.h"
+#include "engine/slam/local_pipeline.h"
+#include "engine/slam/map_compositor.h"
+
+namespace classmate::slam {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// A queue between two threads; Pop blocks until an item or Close.
+template <typename T>
+class WorkQueue {
+ public:
+  void Push(T item) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      items_.push_back(std::move(item));
+    }
+    wake_.notify_one();
+  }
+  bool Pop(T* item) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    wake_.wait(lock, [this] { return closed_ || !items_.empty(); });
+    if (closed_) return false;
+    *item = std::move(items_.front());
+    items_.pop_front();
+    return true;
+  }
+  void Close() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      closed_ = true;
+    }
+    wake_.notify_all();
+  }
+  std::size_t size() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return items_.size();
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<T> items_;
+  bool closed_ = false;
+};
+
+struct TimedScan {
+  LaserScan scan;
+  Rigid2 base_from_laser;
+  Clock::time_point arrival;
+};
+/// Set by the thread that pops it, after everything queued before it.
+using Barrier = std::shared_ptr<std::promise<void>>;
+/// Local thread: process what is queued, then pass the barrier to global SLAM.
+struct FlushItem {
+  Barrier done;
+};
+/// Local thread: publish a snapshot of global SLAM's current state.
+struct RefreshItem {
+  Barrier done;
+};
+using LocalItem = std::variant<OdometryReading, TimedScan, FlushItem, RefreshItem>;
+
+struct OptimizeItem {
+  int iterations;
+};
+using GlobalItem = std::variant<InsertionResult, OptimizeItem, Barrier>;
+
+}  // namespace
+
+struct OnlineSlam::Impl {
+  Impl(const SlamConfig& c, SnapshotCallback cb, const OnlineSlamOptions& o)
+      : config(c),
+        options(o),
+        on_snapshot(std::move(cb)),
+        pipeline(c, [this](LocalResult&& r) { OnLocalResult(std::move(r)); }),
+        global(c, o.map_from_base_at_start) {
+    global_state = std::make_shared<const GlobalState>(global.State());
+    local_thread = std::thread([this] { LocalLoop(); });
+    global_thread = std::thread([this] { GlobalLoop(); });
+    map_thread = std::thread([this] { MapLoop(); });
+  }
+
+  ~Impl() {
+    local_queue.Close();
+    global_queue.Close();
+    {
+      std::lock_guard<std::mutex> lock(map_mutex);
+      stopping = true;
+    }
+    map_wake.notify_all();
+    local_thread.join();
+    global_thread.join();
+    map_thread.join();
+  }
+
+  // ---- local thread ---------------------------------------------------------
+  void LocalLoop() {
+    NameCurrentThread("slam-local");
+    LocalItem item;
+    while (local_queue.Pop(&item)) {
+      if (auto* odometry = std::get_if<OdometryReading>(&item)) {
+        pipeline.AddOdometry(*odometry);
+      } else if (auto* scan = std::get_if<TimedScan>(&item)) {
+        arrivals.emplace_back(scan->scan.stamp, scan->arrival);
+        pipeline.AddScan(scan->scan, scan->base_from_laser);
+      } else if (auto* flush = std::get_if<FlushItem>(&item)) {
+        pipeline.Flush();
+        // Forward the barrier: it completes once global SLAM has caught up.
+        global_queue.Push(flush->done);
+      } else {
+        Publish(nullptr);
+        std::get<RefreshItem>(item).done->set_value();
+      }
+    }
+  }
+
+  void OnLocalResult(LocalResult&& r) {
+    if (r.insertion) {
+      for (const auto& [id, submap] : r.insertion->finished) finished_submaps[id] = submap;
+      recent_nodes.push_back({r.insertion->node->id, r.insertion->node->stamp, r.insertion->node->local_from_base});
+      last_node = r.insertion->node->id;
+      last_node_local = r.insertion->node->local_from_base;
+      global_queue.Push(*r.insertion);
+    }
+    {
+      std::lock_guard<std::mutex> lock(trajectory_mutex);
+      trajectory.Add(r.stamp, r.local_from_base, last_node, last_node_local);
+    }
+    Publish(&r);
+  }
+
+  // Builds and publishes the snapshot that follows a scan (or, with null,
+  // refreshes the last one after global work).
+  void Publish(const LocalResult* r) {
+    auto snapshot = std::make_shared<SlamSnapshot>();
+    snapshot->sequence = ++sequence;
+    const std::shared_ptr<const GlobalState> g = GlobalStateNow();
+    snapshot->global = g;
+    const Rigid2 map_from_local = g->map_from_local;
+    if (r != nullptr) {
+      stamp = r->stamp;
+      match_score = r->score;
+      // Mapping is "lost" while scans match nothing and ride on odometry.
+      tracking = r->used_odometry && r->score >= 0.0 ? TrackingState::kLost : TrackingState::kTracking;
+      local_from_base = r->local_from_base;
+      odom_from_base = r->odom_from_base;
+      base_from_laser = r->base_from_laser;
+      scan_in_laser = r->returns;
+    }
+    snapshot->stamp = stamp;
+    snapshot->match_score = match_score;
+    snapshot->tracking = tracking;
+    snapshot->map_from_base = map_from_local * local_from_base;
+    snapshot->map_from_odom = snapshot->map_from_base * odom_from_base.inverse();
+    snapshot->map_from_laser = snapshot->map_from_base * base_from_laser;
+    snapshot->scan_in_map.reserve(scan_in_laser.size());
+    for (const Eigen::Vector2d& p : scan_in_laser) snapshot->scan_in_map.push_back(snapshot->map_from_laser * p);
+
+    // Nodes global SLAM has not placed yet ride on map_from_local.
+    while (!recent_nodes.empty() && recent_nodes.front().id <= g->last_node) recent_nodes.pop_front();
+    for (const NodePose& n : recent_nodes) snapshot->recent_nodes.push_back({n.id, n.stamp, map_from_local * n.map_from_base});
+
+    snapshot->submaps = Submaps(*g);
+    {
+      std::lock_guard<std::mutex> lock(map_mutex);
+      snapshot->map = map;
+      snapshot->map_version = map_version;
+    }
+    FillStats(*g, r, snapshot.get());
+    std::shared_ptr<const SlamSnapshot> frozen = std::move(snapshot);
+    {
+      std::lock_guard<std::mutex> lock(snapshot_mutex);
+      latest = frozen;
+    }
+    if (on_snapshot) on_snapshot(frozen);
+  }
+
+  std::vector<SubmapSlice> Submaps(const GlobalState& g) {
+    std::map<int, Rigid2> map_from_submap(g.submaps.begin(), g.submaps.end());
+    std::vector<SubmapSlice> out;
+    auto place = [&](int id, const Submap& submap) {
+      const auto it = map_from_submap.find(id);
+      // A submap global SLAM does not know yet is where local SLAM put it.
+      return it != map_from_submap.end() ? it->second * submap.local_from_submap().inverse() : g.map_from_local;
+    };
+    for (const auto& [id, submap] : finished_submaps) {
+      // Aliasing pointer: the slice shares the finished submap's grid.
+      out.push_back({id, submap->num_insertions(), true, place(id, *submap),
+                     std::shared_ptr<const ProbabilityGrid>(submap, &submap->grid(0))});
+    }
+    for (const ActiveSubmap& a : pipeline.local().active_submaps()) {
+      ActiveCopy& copy = active_copies[a.id];
+      if (!copy.grid || copy.version != a.submap->num_insertions()) {
+        copy.grid = std::make_shared<const ProbabilityGrid>(a.submap->grid(0).CopyForReading());
+        copy.version = a.submap->num_insertions();
+      }
+      out.push_back({a.id, copy.version, false, place(a.id, *a.submap), copy.grid});
+    }
+    for (auto it = active_copies.begin(); it != active_copies.end();) {
+      it = finished_submaps.count(it->first) != 0 ? active_copies.erase(it) : std::next(it);
+    }
+    return out;
+  }
+
+  void FillStats(const GlobalState& g, const LocalResult* r, SlamSnapshot* s) {
+    const LocalStats& l = pipeline.local().stats();
+    SnapshotStats& st = s->stats;
+    st.scans = l.scans;
+    st.nodes = l.nodes;
+    st.submaps = l.submaps;
+    st.correlative_searches = l.correlative_searches;
+    st.rejected_matches = l.rejected_matches;
+    st.loop_searches = g.stats.loop_searches;
+    st.loop_closures = g.stats.loop_closures;
+    st.global_searches = g.stats.global_searches;
+    st.global_closures = g.stats.global_closures;
+    st.optimizations = g.stats.optimizations;
+    st.last_optimization_seconds = g.stats.last_optimization_seconds;
+    st.global_queue = static_cast<int>(global_queue.size());
+    st.dropped_readings = pipeline.dropped();
+    if (r == nullptr) return;
+    const Clock::time_point now = Clock::now();
+    while (!arrivals.empty() && arrivals.front().first < r->stamp) arrivals.pop_front();
+    if (!arrivals.empty() && arrivals.front().first == r->stamp) {
+      st.latency_ms = std::chrono::duration<double, std::milli>(now - arrivals.front().second).count();
+      arrivals.pop_front();
+      latency.Add(st.latency_ms);
+      st.latency_p99_ms = latency.Percentile(0.99);
+    }
+    st.scans_per_second = rate.Tick(now);
+  }
+
+  // ---- global worker --------------------------------------------------------
+  void GlobalLoop() {
+    NameCurrentThread("slam-global");
+    if (options.lower_worker_priority) LowerCurrentThreadPriority(10);
+    GlobalItem item;
+    int since_publish = 0;
+    while (global_queue.Pop(&item)) {
+      if (auto* insertion = std::get_if<InsertionResult>(&item)) {
+        const int optimizations = global.stats().optimizations;
+        global.AddInsertion(*insertion);
+        // Node poses move only when the graph is optimised; in between, new
+        // nodes are placed by local SLAM. Publish then, and now and again.
+        if (global.stats().optimizations != optimizations || ++since_publish >= 10) {
+          PublishGlobalState();
+          since_publish = 0;
+        }
+      } else if (auto* optimize = std::get_if<OptimizeItem>(&item)) {
+        global.Optimize(optimize->iterations);
+        PublishGlobalState();
+      } else {
+        PublishGlobalState();
+        std::get<Barrier>(item)->set_value();
+      }
+    }
+  }
+
+  void PublishGlobalState() {
+    auto state = std::make_shared<const GlobalState>(global.State());
+    std::lock_guard<std::mutex> lock(global_mutex);
+    global_state = std::move(state);
+  }
+
+  std::shared_ptr<const GlobalState> GlobalStateNow() const {
+    std::lock_guard<std::mutex> lock(global_mutex);
+    return global_state;
+  }
+
+  // ---- map worker -----------------------------------------------------------
+  void MapLoop() {
+    NameCurrentThread("slam-map");
+    if (options.lower_worker_priority) LowerCurrentThreadPriority(10);
+    const auto period = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(std::max(0.0, options.map_period_seconds)));
+    std::uint64_t composed_sequence = 0;
+    for (;;) {
+      std::shared_ptr<const SlamSnapshot> snapshot;
+      {
+        std::unique_lock<std::mutex> lock(map_mutex);
+        map_wake.wait_for(lock, period, [this] { return stopping; });
+        if (stopping) return;
+      }
+      snapshot = LatestSnapshot();
+      if (!snapshot || snapshot->sequence == composed_sequence || !SubmapsChanged(*snapshot)) continue;
+      composed_sequence = snapshot->sequence;
+      auto composed = std::make_shared<const OccupancyGrid>(ComposeSubmaps(snapshot->submaps, config.map_resolution));
+      std::lock_guard<std::mutex> lock(map_mutex);
+      map = std::move(composed);
+      ++map_version;
+    }
+  }
+
+  // True when a submap's cells or pose differ from what the map was composed of.
+  bool SubmapsChanged(const SlamSnapshot& s) {
+    std::vector<std::tuple<int, int, double, double, double>> key;
+    key.reserve(s.submaps.size());
+    for (const SubmapSlice& m : s.submaps) {
+      key.emplace_back(m.id, m.version, m.map_from_grid.x, m.map_from_grid.y, m.map_from_grid.theta);
+    }
+    if (key == composed_key) return false;
+    composed_key = std::move(key);
+    return true;
+  }
+
+  std::shared_ptr<const SlamSnapshot> LatestSnapshot() const {
+    std::lock_guard<std::mutex> lock(snapshot_mutex);
+    return latest;
+  }
+
+  void RunOnLocalThread(LocalItem item) { local_queue.Push(std::move(item)); }
+
+  SlamConfig config;
+  OnlineSlamOptions options;
+  SnapshotCallback on_snapshot;
+
+  // Local thread only.
+  LocalPipeline pipeline;
+  std::deque<std::pair<double, Clock::time_point>> arrivals;
+  std::map<int, std::shared_ptr<const Submap>> finished_submaps;
+  struct ActiveCopy {
+    int version = -1;
+    std::shared_ptr<const ProbabilityGrid> grid;
+  };
+  std::map<int, ActiveCopy> active_copies;
+  std::deque<NodePose> recent_nodes;  // map_from_base holds local_from_base here
+  int last_node = -1;
+  Rigid2 last_node_local, local_from_base, odom_from_base, base_from_laser;
+  std::vector<Eigen::Vector2d> scan_in_laser;
+  double stamp = 0.0, match_score = -1.0;
+  TrackingState tracking = TrackingState::kInitializing;
+  std::uint64_t sequence = 0;
+  LatencyWindow latency{1000};
+  RateMeter rate{std::chrono::seconds(3)};
+
+  // Global worker only (state published through global_state).
+  GlobalSlam global;
+
+  WorkQueue<LocalItem> local_queue;
+  WorkQueue<GlobalItem> global_queue;
+
+  mutable std::mutex global_mutex;
+  std::shared_ptr<const GlobalState> global_state;  // guarded by global_mutex
+
+  mutable std::mutex snapshot_mutex;
+  std::shared_ptr<const SlamSnapshot> latest;  // guarded by snapshot_mutex
+
+  mutable std::mutex trajectory_mutex;
+  ScanTrajectory trajectory;  // guarded by trajectory_mutex
+
+  std::mutex map_mutex;
+  std::condition_variable map_wake;
+  bool stopping = false;                     // guarded by map_mutex
+  std::shared_ptr<const OccupancyGrid> map;  // guarded by map_mutex
+  std::uint64_t map_version = 0;             // guarded by map_mutex
+  std::vector<std::tuple<int, int, double, double, double>> composed_key;  // map thread only
+
+  std::thread local_thread, global_thread, map_thread;
+};
+
+OnlineSlam::OnlineSlam(const SlamConfig& config, SnapshotCallback on_snapshot, const OnlineSlamOptions& options)
+    : impl_(std::make_unique<Impl>(config, std::move(on_snapshot), options)) {}
+
+OnlineSlam::~OnlineSlam() = default;
+
+void OnlineSlam::AddOdometry(const OdometryReading& reading) { impl_->RunOnLocalThread(reading); }
+
+void OnlineSlam::AddScan(const LaserScan& scan, const Rigid2& base_from_laser) {
+  impl_->RunOnLocalThread(TimedScan{scan, base_from_laser, Clock::now()});
+}
+
+void OnlineSlam::Flush() {
+  auto done = std::make_shared<std::promise<void>>();
+  std::future<void> finished = done->get_future();
+  impl_->RunOnLocalThread(FlushItem{done});
+  finished.wait();
+  // A snapshot that shows global SLAM's final state, published by the local thread.
+  auto published = std::make_shared<std::promise<void>>();
+  std::future<void> refreshed = published->get_future();
+  impl_->RunOnLocalThread(RefreshItem{published});
+  refreshed.wait();
+}
+
+void OnlineSlam::FinishTrajectory() {
+  Flush();
+  auto done = std::make_shared<std::promise<void>>();
+  std::future<void> optimized = done->get_future();
+  impl_->global_queue.Push(OptimizeItem{impl_->config.final_optimize_iterations});
+  impl_->global_queue.Push(done);
+  optimized.wait();
+  Flush();
+}
+
+std::shared_ptr<const SlamSnapshot> OnlineSlam::LatestSnapshot() const { return impl_->LatestSnapshot(); }
+
+std::vector<TrajectoryPose> OnlineSlam::Trajectory() const {
+  const std::shared_ptr<const GlobalState> g = impl_->GlobalStateNow();
+  std::map<int, Rigid2> nodes;
+  for (const NodePose& n : g->nodes) nodes.emplace_hint(nodes.end(), n.id, n.map_from_base);
+  std::lock_guard<std::mutex> lock(impl_->trajectory_mutex);
+  return impl_->trajectory.Poses(
+      [&nodes](int id) -> std::optional<Rigid2> {
+        const auto it = nodes.find(id);
+        if (it == nodes.end()) return std::nullopt;
+        return it->second;
+      },
+      g->map_from_local);
+}
+
+OccupancyGrid OnlineSlam::BuildMap() const {
+  const std::shared_ptr<const SlamSnapshot> s = impl_->LatestSnapshot();
+  if (!s) return {};
+  return ComposeSubmaps(s->submaps, impl_->config.map_resolution);
+}
+
+}  // namespace classmate::slam

@@ -1,0 +1,64 @@
+#pragma once
+// The online 2D SLAM engine the console runs (Cartographer's map builder
+// shape): readings go in from any thread and never wait; three threads of
+// the engine's own do the work.
+//
+//   local thread   collator -> local SLAM (bounded time per scan) -> snapshot
+//   global worker  pose graph, loop-closure search, optimisation; publishes
+//                  node and submap poses (never blocks the local thread)
+//   map worker     composes the submaps into one occupancy grid, at most
+//                  every `map_period_seconds`
+//
+// The workers run at a lower priority, so on one core the sensor path keeps
+// its latency while an optimisation runs. Global SLAM consumes local SLAM's
+// results strictly in order and depends on nothing timed, so a log replayed
+// as fast as possible ends in the same state as when it is streamed live
+// (`classmate slam --online`).
+
+#include <memory>
+#include <vector>
+
+#include "engine/common/grid.h"
+#include "engine/slam/scan_trajectory.h"
+#include "engine/slam/slam_config.h"
+#include "engine/slam/slam_runtime.h"
+
+namespace classmate::slam {
+
+struct OnlineSlamOptions {
+  /// Pose of the robot at the first scan in the map frame (the map's anchor).
+  Rigid2 map_from_base_at_start;
+  /// Wall-clock seconds between rebuilds of the composed occupancy grid.
+  double map_period_seconds = 0.2;
+  /// Run the global and map workers at a lower priority than the sensor path.
+  bool lower_worker_priority = true;
+};
+
+class OnlineSlam : public SlamRuntime {
+ public:
+  OnlineSlam(const SlamConfig& config, SnapshotCallback on_snapshot, const OnlineSlamOptions& options = {});
+  ~OnlineSlam() override;  ///< stops and joins the threads (queued work is dropped)
+  OnlineSlam(const OnlineSlam&) = delete;
+  OnlineSlam& operator=(const OnlineSlam&) = delete;
+
+  void AddOdometry(const OdometryReading& reading) override;
+  void AddScan(const LaserScan& scan, const Rigid2& base_from_laser) override;
+  void Flush() override;
+  std::shared_ptr<const SlamSnapshot> LatestSnapshot() const override;
+  SlamMode mode() const override { return SlamMode::kMapping; }
+
+  /// Flush, then the final optimisation a mapping session ends with (before
+  /// a map is saved), and a snapshot of the result with a fresh map.
+  void FinishTrajectory();
+
+  /// One pose per scan processed, at its stamp, in the map frame (thread-safe).
+  std::vector<TrajectoryPose> Trajectory() const;
+  /// The submaps of the latest snapshot composed now (thread-safe).
+  OccupancyGrid BuildMap() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace classmate::slam
