@@ -12,7 +12,8 @@ classmate_library(classmate_slam
     occupancy_map.cc
     hit_density_grid.cc
     local_slam.cc
-    local_pipeline.cc
+    sensor_pipeline.cc
+    scan_descriptor.cc
     loop_closure.cc
     global_slam.cc
     scan_trajectory.cc

@@ -102,17 +102,25 @@ struct GlobalSlam::Impl {
       c.local_from_submap = e.local_from_submap;
       candidates.push_back(c);
     }
-    for (const LoopConstraint& found : loops.Search(id, *n.data, map_from_node, &candidates, &stats)) {
+    bool global_closure = false;
+    for (const LoopConstraint& found : loops.Search(id, *n.data, map_from_node, n.submaps, &candidates, &stats)) {
       const SubmapEntry& e = submaps[static_cast<std::size_t>(found.submap)];
       PoseConstraint c;
       c.from = e.vertex;
-      c.to = n.vertex;
+      c.to = node(found.node).vertex;
       c.from_from_to = found.submap_from_node;
       c.translation_sigma = config.loop_translation_sigma;
       c.rotation_sigma = config.loop_rotation_sigma;
       c.huber_scale = config.loop_huber_scale;
       c.kind = found.global ? "global" : "loop";
       graph.AddConstraint(c);
+      global_closure = global_closure || found.global;
+    }
+    // The map had drifted beyond the windows: correct it now, so that the
+    // next nodes' windowed searches start from the right place.
+    if (global_closure) {
+      Optimize(config.optimize_iterations);
+      nodes_since_optimization = 0;
     }
   }
 

@@ -1,14 +1,27 @@
 #pragma once
 // Loop-closure search of global SLAM: which finished submaps a new node is
-// matched against, and how (Hess et al. 2016: branch and bound over a window
-// around the graph's estimate, verified by score, refined by Gauss-Newton).
-// Internal to engine/slam (GlobalSlam's helper).
+// matched against, and how. Internal to engine/slam (GlobalSlam's helper).
+//
+//  * Windowed: the nearest finished submaps within reach of the graph's
+//    estimate, branch and bound over a window around it (Hess et al. 2016),
+//    verified by score, refined by Gauss-Newton. A submap whose search
+//    failed (or, optionally, succeeded) rests for a few nodes: the next
+//    nodes see the same place, so the search cost does not grow with the
+//    number of revisits.
+//  * Global: when nothing has closed for a while — the map may have drifted
+//    beyond any window — the node's place signature is compared with every
+//    older node's, and the best match is searched over the full circle
+//    around that node. Two matches that imply the same correction of the
+//    trajectory close the loop; one alone is not trusted.
 
+#include <deque>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "engine/common/rigid2.h"
 #include "engine/slam/local_slam.h"
+#include "engine/slam/scan_descriptor.h"
 #include "engine/slam/slam_config.h"
 #include "engine/slam/submap.h"
 
@@ -28,6 +41,7 @@ class LoopSubmap {
   const Eigen::Vector2d& center() const { return center_; }
 
   int last_failed_node = -1;  ///< latest node whose search here failed
+  int last_closed_node = -1;  ///< latest node that closed a loop here
 
  private:
   std::shared_ptr<const Submap> submap_;
@@ -43,23 +57,52 @@ struct LoopCandidate {
 };
 
 struct LoopConstraint {
+  int node = -1;
   int submap = -1;
   Rigid2 submap_from_node;  ///< measured
   double score = 0.0;
-  bool global = false;      ///< found by the whole-submap search
+  bool global = false;      ///< found by the global search
 };
 
 class LoopClosureSearch {
  public:
   explicit LoopClosureSearch(const SlamConfig& config) : config_(config) {}
 
-  /// Matches node `id` (at `map_from_node` in the graph) against the
-  /// candidates it picks from `candidates`; returns the verified closures.
+  /// Searches closures for node `id` (at `map_from_node` in the graph)
+  /// against `candidates` (every finished submap not holding the node).
+  /// Returns the closures to add: for this node, and for an earlier node
+  /// whose global match this one confirmed. Remembers the node's signature.
   std::vector<LoopConstraint> Search(int id, const NodeData& node, const Rigid2& map_from_node,
-                                     std::vector<LoopCandidate>* candidates, GlobalStats* stats);
+                                     const std::vector<int>& node_submaps, std::vector<LoopCandidate>* candidates,
+                                     GlobalStats* stats);
+
+  /// Forgets a node (trimmed from the graph).
+  void ForgetNode(int id) { places_.erase(id); }
 
  private:
+  std::vector<LoopConstraint> SearchWindowed(int id, const NodeData& node, const Rigid2& map_from_node,
+                                             std::vector<LoopCandidate>* candidates, GlobalStats* stats);
+  std::vector<LoopConstraint> SearchGlobal(int id, const NodeData& node, const ScanDescriptor& signature,
+                                           const Rigid2& map_from_node, std::vector<LoopCandidate>* candidates,
+                                           GlobalStats* stats);
+
+  struct Place {
+    double stamp = 0.0;
+    ScanDescriptor signature;
+    Rigid2 local_from_base;  ///< = the node's pose in its submaps' grid frame
+    std::vector<int> submaps;
+  };
+  /// A verified global match waiting for a second one that agrees.
+  struct Hypothesis {
+    LoopConstraint constraint;
+    Rigid2 correction;  ///< map_from_node as matched * (as the graph has it)^-1
+  };
+
   SlamConfig config_;
+  std::unordered_map<int, Place> places_;
+  std::deque<Hypothesis> hypotheses_;
+  double last_closure_stamp_ = -1e300;
+  int last_global_node_ = -1000000;
 };
 
 }  // namespace classmate::slam

@@ -13,7 +13,8 @@
 #include "engine/common/thread_util.h"
 #include "engine/slam/global_slam.h"
 #include "engine/slam/latency_stats.h"
-#include "engine/slam/local_pipeline.h"
+#include "engine/slam/local_slam.h"
+#include "engine/slam/sensor_pipeline.h"
 #include "engine/slam/map_compositor.h"
 
 namespace classmate::slam {
@@ -88,7 +89,10 @@ struct OnlineSlam::Impl {
       : config(c),
         options(o),
         on_snapshot(std::move(cb)),
-        pipeline(c, [this](LocalResult&& r) { OnLocalResult(std::move(r)); }),
+        local(c),
+        pipeline(
+            c.collator_window, [this](const OdometryReading& odometry) { local.AddOdometry(odometry); },
+            [this](const LaserScan& s, const Rigid2& mounting) { OnLocalResult(local.AddScan(s, mounting)); }),
         global(c, o.map_from_base_at_start) {
     global_state = std::make_shared<const GlobalState>(global.State());
     local_thread = std::thread([this] { LocalLoop(); });
@@ -204,7 +208,7 @@ struct OnlineSlam::Impl {
       out.push_back({id, submap->num_insertions(), true, place(id, *submap),
                      std::shared_ptr<const ProbabilityGrid>(submap, &submap->grid(0))});
     }
-    for (const ActiveSubmap& a : pipeline.local().active_submaps()) {
+    for (const ActiveSubmap& a : local.active_submaps()) {
       ActiveCopy& copy = active_copies[a.id];
       if (!copy.grid || copy.version != a.submap->num_insertions()) {
         copy.grid = std::make_shared<const ProbabilityGrid>(a.submap->grid(0).CopyForReading());
@@ -219,7 +223,7 @@ struct OnlineSlam::Impl {
   }
 
   void FillStats(const GlobalState& g, const LocalResult* r, SlamSnapshot* s) {
-    const LocalStats& l = pipeline.local().stats();
+    const LocalStats& l = local.stats();
     SnapshotStats& st = s->stats;
     st.scans = l.scans;
     st.nodes = l.nodes;
@@ -331,7 +335,8 @@ struct OnlineSlam::Impl {
   SnapshotCallback on_snapshot;
 
   // Local thread only.
-  LocalPipeline pipeline;
+  LocalSlam local;
+  SensorPipeline pipeline;
   std::deque<std::pair<double, Clock::time_point>> arrivals;
   std::map<int, std::shared_ptr<const Submap>> finished_submaps;
   struct ActiveCopy {

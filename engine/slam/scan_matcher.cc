@@ -98,10 +98,10 @@ MatchResult MatchMultiResolution(const Submap& submap, const PointCloud& points,
   return MatchMultiResolution(submap.grids(), points, initial, options);
 }
 
-MatchResult CorrelativeSearch(const Submap& submap, const PointCloud& points, const Rigid2& center,
-                              const SearchWindow& window) {
-  const ProbabilityGrid& coarse = submap.grid(submap.num_levels() - 1);
-  const ProbabilityGrid& fine = submap.grid(0);
+MatchResult CorrelativeSearch(const std::vector<ProbabilityGrid>& levels, const PointCloud& points,
+                              const Rigid2& center, const SearchWindow& window) {
+  const ProbabilityGrid& coarse = levels.back();
+  const ProbabilityGrid& fine = levels.front();
   struct Candidate {
     double score;
     double theta;
@@ -161,17 +161,25 @@ MatchResult CorrelativeSearch(const Submap& submap, const PointCloud& points, co
 MatchResult MatchWithRecovery(const Submap& submap, const PointCloud& points, const std::vector<Rigid2>& seeds,
                               const MatchOptions& options, const SearchWindow& window, double min_score,
                               bool force_search, bool* searched, const PointCloud* search_points) {
+  return MatchWithRecovery(submap.grids(), points, seeds, options, window, min_score, force_search, searched,
+                           search_points);
+}
+
+MatchResult MatchWithRecovery(const std::vector<ProbabilityGrid>& levels, const PointCloud& points,
+                              const std::vector<Rigid2>& seeds, const MatchOptions& options,
+                              const SearchWindow& window, double min_score, bool force_search, bool* searched,
+                              const PointCloud* search_points) {
   MatchOptions o = options;
   o.prior = seeds.front();
-  MatchResult result = MatchMultiResolution(submap, points, seeds.front(), o);
+  MatchResult result = MatchMultiResolution(levels, points, seeds.front(), o);
   const bool search = result.score < min_score || force_search;
   if (searched != nullptr) *searched = search;
   if (!search) return result;
   for (const Rigid2& seed : seeds) {
     o.prior = seed;
     const MatchResult coarse =
-        CorrelativeSearch(submap, search_points != nullptr ? *search_points : points, seed, window);
-    const MatchResult refined = MatchMultiResolution(submap, points, coarse.pose, o);
+        CorrelativeSearch(levels, search_points != nullptr ? *search_points : points, seed, window);
+    const MatchResult refined = MatchMultiResolution(levels, points, coarse.pose, o);
     if (refined.score > result.score) result = refined;
   }
   return result;

@@ -53,16 +53,21 @@ struct SearchWindow {
   double rotation_cost_weight = 0.1;     ///< 1/rad^2
 };
 
-/// Exhaustive correlative search around `center` on the submap's coarsest
-/// level, refined on the finest. Score as in MatchResult (nearest cell).
-MatchResult CorrelativeSearch(const Submap& submap, const PointCloud& points, const Rigid2& center,
-                              const SearchWindow& window);
+/// Exhaustive correlative search around `center` on the coarsest of the
+/// levels (finest first), refined on the finest. Score as in MatchResult
+/// (nearest cell).
+MatchResult CorrelativeSearch(const std::vector<ProbabilityGrid>& levels, const PointCloud& points,
+                              const Rigid2& center, const SearchWindow& window);
 
 /// Local matching with recovery: Gauss-Newton from `seeds[0]` (prior at the
 /// seed); when its score is below `min_score` or `force_search`, a
 /// correlative search around every seed, each refined by Gauss-Newton (prior
 /// at that seed). Returns the best-scoring result. The exhaustive search
 /// uses `search_points` (a thinner cloud) when given.
+MatchResult MatchWithRecovery(const std::vector<ProbabilityGrid>& levels, const PointCloud& points,
+                              const std::vector<Rigid2>& seeds, const MatchOptions& options,
+                              const SearchWindow& window, double min_score, bool force_search,
+                              bool* searched = nullptr, const PointCloud* search_points = nullptr);
 MatchResult MatchWithRecovery(const Submap& submap, const PointCloud& points, const std::vector<Rigid2>& seeds,
                               const MatchOptions& options, const SearchWindow& window, double min_score,
                               bool force_search, bool* searched = nullptr,

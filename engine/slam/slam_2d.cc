@@ -4,7 +4,8 @@
 
 #include "engine/slam/global_slam.h"
 #include "engine/slam/hit_density_grid.h"
-#include "engine/slam/local_pipeline.h"
+#include "engine/slam/local_slam.h"
+#include "engine/slam/sensor_pipeline.h"
 #include "engine/slam/occupancy_map.h"
 #include "engine/slam/scan_matcher.h"
 
@@ -12,7 +13,14 @@ namespace classmate::slam {
 
 struct Slam2D::Impl {
   Impl(const SlamConfig& c, const Rigid2& start)
-      : config(c), global(c, start), pipeline(c, [this](LocalResult&& r) { OnLocalResult(std::move(r)); }) {
+      : config(c),
+        local(c),
+        global(c, start),
+        pipeline(
+            c.collator_window, [this](const OdometryReading& o) { local.AddOdometry(o); },
+            [this](const LaserScan& s, const Rigid2& base_from_laser) {
+              OnLocalResult(local.AddScan(s, base_from_laser));
+            }) {
     for (int k = 0; k < std::max(1, config.grid_levels); ++k) resolutions.push_back(config.resolution * (1 << k));
   }
 
@@ -87,8 +95,9 @@ struct Slam2D::Impl {
 
   SlamConfig config;
   std::vector<double> resolutions;
+  LocalSlam local;
   GlobalSlam global;
-  LocalPipeline pipeline;
+  SensorPipeline pipeline;
   std::vector<std::shared_ptr<const NodeData>> nodes;  // kept for BuildMap and the refinement
   ScanTrajectory trajectory;
   std::vector<PointCloud> scan_points;  // base frame, per scan, for the refinement
@@ -149,7 +158,7 @@ OccupancyGrid Slam2D::BuildMap() const {
 
 SlamStats Slam2D::stats() const {
   const Impl& m = *impl_;
-  const LocalStats& l = m.pipeline.local().stats();
+  const LocalStats& l = m.local.stats();
   const GlobalStats& g = m.global.stats();
   SlamStats s;
   s.scans = l.scans;

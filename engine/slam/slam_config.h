@@ -51,6 +51,21 @@ struct SlamConfig {
   int loop_every_n_nodes = 1;               ///< try closures for every n-th node
   int loop_max_candidates = 5;              ///< nearest finished submaps tried per node
   int loop_retry_after_failure = 8;         ///< nodes to wait before retrying a submap that failed
+  int loop_retry_after_success = 0;         ///< nodes to wait before searching a submap that just closed again
+
+  // Global loop closure: when no loop has closed for a while, the node's
+  // place signature (ScanDescriptor) is compared with every older node's and
+  // the best match is searched over the whole circle around that node; two
+  // agreeing matches close the loop however far the map has drifted.
+  double global_search_after_seconds = 20.0;  ///< since the last closure (sensor time)
+  int global_search_every_n_nodes = 3;        ///< at most one verification per this many nodes
+  double global_min_age_seconds = 60.0;       ///< candidate nodes at least this much older
+  double global_max_descriptor_distance = 0.15;
+  double global_linear_window = 3.0;          ///< +- metres around the candidate node
+  double global_min_score = 0.62;             ///< verified match
+  int global_confirm_within_nodes = 30;       ///< a second agreeing match must come within this many nodes
+  double global_agree_translation = 0.5;      ///< metres between the two matches' corrections
+  double global_agree_rotation_deg = 5.0;
 
   // Pose graph (seed 001 step 12), residuals in units of one standard deviation.
   double local_translation_sigma = 0.02;    ///< metres, node-in-submap from local SLAM

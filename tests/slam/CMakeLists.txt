@@ -6,7 +6,7 @@ classmate_test(slam_test
     pose_graph_test.cc
     slam_integration_test.cc
     sensor_collator_test.cc
-    local_pipeline_test.cc
+    sensor_pipeline_test.cc
     map_compositor_test.cc
     online_slam_test.cc
   DEPS classmate_slam classmate_io)

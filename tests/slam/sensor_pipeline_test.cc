@@ -1,4 +1,6 @@
-#include "engine/slam/local_pipeline.h"
+#include "engine/slam/sensor_pipeline.h"
+
+#include "engine/slam/local_slam.h"
 
 #include <gtest/gtest.h>
 
@@ -29,9 +31,12 @@ OdometryReading Odom(double stamp, double x) {
   return o;
 }
 
-TEST(LocalPipeline, AScanWaitsForTheOdometryAfterItAndIsInterpolated) {
+TEST(SensorPipeline, AScanWaitsForTheOdometryAfterItAndIsInterpolated) {
   std::vector<LocalResult> results;
-  LocalPipeline p(SlamConfig{}, [&](LocalResult&& r) { results.push_back(std::move(r)); });
+  LocalSlam local{SlamConfig{}};
+  SensorPipeline p(
+      0.3, [&](const OdometryReading& o) { local.AddOdometry(o); },
+      [&](const LaserScan& s, const Rigid2& b) { results.push_back(local.AddScan(s, b)); });
   p.AddOdometry(Odom(0.0, 0.0));
   p.AddScan(WallScan(0.5, 2.0), Rigid2());
   EXPECT_TRUE(results.empty()) << "the odometry after the scan has not arrived";
@@ -40,20 +45,26 @@ TEST(LocalPipeline, AScanWaitsForTheOdometryAfterItAndIsInterpolated) {
   EXPECT_NEAR(results[0].odom_from_base.x, 0.5, 1e-9);
 }
 
-TEST(LocalPipeline, ScansOfARobotWithoutOdometryAreProcessedAtOnce) {
+TEST(SensorPipeline, ScansOfARobotWithoutOdometryAreProcessedAtOnce) {
   std::vector<LocalResult> results;
-  LocalPipeline p(SlamConfig{}, [&](LocalResult&& r) { results.push_back(std::move(r)); });
+  LocalSlam local{SlamConfig{}};
+  SensorPipeline p(
+      0.3, [&](const OdometryReading& o) { local.AddOdometry(o); },
+      [&](const LaserScan& s, const Rigid2& b) { results.push_back(local.AddScan(s, b)); });
   p.AddScan(WallScan(0.0, 2.0), Rigid2());
   p.AddScan(WallScan(0.1, 2.0), Rigid2());
   EXPECT_EQ(results.size(), 2u);
 }
 
-TEST(LocalPipeline, TheLaserMountingMovesTheScanIntoTheBaseFrame) {
+TEST(SensorPipeline, TheLaserMountingMovesTheScanIntoTheBaseFrame) {
   // The laser sits 0.3 m ahead of base_link: a wall 2 m from the laser is
   // 2.3 m from the base. Two robots, one with the mounting declared, map
   // the same wall; the base poses agree, the scan points differ by 0.3 m.
   std::vector<LocalResult> results;
-  LocalPipeline p(SlamConfig{}, [&](LocalResult&& r) { results.push_back(std::move(r)); });
+  LocalSlam local{SlamConfig{}};
+  SensorPipeline p(
+      0.3, [&](const OdometryReading& o) { local.AddOdometry(o); },
+      [&](const LaserScan& s, const Rigid2& b) { results.push_back(local.AddScan(s, b)); });
   const Rigid2 base_from_laser(0.3, 0.0, 0.0);
   for (int k = 0; k < 5; ++k) {
     p.AddOdometry(Odom(0.1 * k, 0.05 * k));
