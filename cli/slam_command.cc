@@ -67,7 +67,11 @@ void LoadConfig(const std::string& path, slam::SlamConfig* c) {
     CLASSMATE_FIELD(optimize_every_n_nodes) CLASSMATE_FIELD(optimize_iterations)
     CLASSMATE_FIELD(final_optimize_iterations) CLASSMATE_FIELD(final_refinement_passes)
     CLASSMATE_FIELD(density_sigma_cells) CLASSMATE_FIELD(density_normalise_radius) CLASSMATE_FIELD(density_min_peak) CLASSMATE_FIELD(map_resolution) CLASSMATE_FIELD(map_log_odds_hit)
-    CLASSMATE_FIELD(map_log_odds_miss)
+    CLASSMATE_FIELD(map_log_odds_miss) CLASSMATE_FIELD(collator_window) CLASSMATE_FIELD(loop_retry_after_success)
+    CLASSMATE_FIELD(global_search_after_seconds) CLASSMATE_FIELD(global_search_every_n_nodes)
+    CLASSMATE_FIELD(global_min_age_seconds) CLASSMATE_FIELD(global_max_descriptor_distance)
+    CLASSMATE_FIELD(global_linear_window) CLASSMATE_FIELD(global_min_score) CLASSMATE_FIELD(global_confirm_within_nodes)
+    CLASSMATE_FIELD(global_agree_translation) CLASSMATE_FIELD(global_agree_rotation_deg)
 #undef CLASSMATE_FIELD
     if (!known) throw std::runtime_error(path + ": unknown parameter '" + key + "'");
   }

@@ -15,50 +15,13 @@
 #include "engine/slam/latency_stats.h"
 #include "engine/slam/local_slam.h"
 #include "engine/slam/sensor_pipeline.h"
+#include "engine/slam/work_queue.h"
 #include "engine/slam/map_compositor.h"
 
 namespace classmate::slam {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-/// A queue between two threads; Pop blocks until an item or Close.
-template <typename T>
-class WorkQueue {
- public:
-  void Push(T item) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      items_.push_back(std::move(item));
-    }
-    wake_.notify_one();
-  }
-  bool Pop(T* item) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    wake_.wait(lock, [this] { return closed_ || !items_.empty(); });
-    if (closed_) return false;
-    *item = std::move(items_.front());
-    items_.pop_front();
-    return true;
-  }
-  void Close() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      closed_ = true;
-    }
-    wake_.notify_all();
-  }
-  std::size_t size() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return items_.size();
-  }
-
- private:
-  mutable std::mutex mutex_;
-  std::condition_variable wake_;
-  std::deque<T> items_;
-  bool closed_ = false;
-};
 
 struct TimedScan {
   LaserScan scan;

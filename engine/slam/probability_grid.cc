@@ -140,6 +140,35 @@ ProbabilityGrid ProbabilityGrid::CopyForReading() const {
   return copy;
 }
 
+ProbabilityGrid ProbabilityGrid::FromOccupancy(const OccupancyGrid& map) {
+  ProbabilityGrid g(map.limits.resolution);
+  g.origin_ = map.limits.origin;
+  g.width_ = map.limits.width;
+  g.height_ = map.limits.height;
+  g.cells_.assign(map.limits.num_cells(), 0.0f);
+  for (std::size_t i = 0; i < map.cells.size() && i < g.cells_.size(); ++i) {
+    if (map.cells[i] < 0) continue;
+    g.cells_[i] = std::clamp(static_cast<float>(map.cells[i]) / 100.0f, kMinProbability, kMaxProbability);
+  }
+  return g;
+}
+
+ProbabilityGrid ProbabilityGrid::Coarsened() const {
+  ProbabilityGrid g(2.0 * resolution_);
+  g.origin_ = origin_;
+  g.width_ = (width_ + 1) / 2;
+  g.height_ = (height_ + 1) / 2;
+  g.cells_.assign(static_cast<std::size_t>(g.width_) * static_cast<std::size_t>(g.height_), 0.0f);
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      const float p = cells_[Index({x, y})];
+      float& q = g.cells_[g.Index({x / 2, y / 2})];
+      q = std::max(q, p);
+    }
+  }
+  return g;
+}
+
 void ProbabilityGrid::FreezeUpdates() {
   stamps_.clear();
   stamps_.shrink_to_fit();

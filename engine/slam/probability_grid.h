@@ -65,6 +65,14 @@ class ProbabilityGrid {
   /// A copy without the insertion bookkeeping (a snapshot of an active submap).
   ProbabilityGrid CopyForReading() const;
 
+  /// A frozen map as a grid to match against: occupancy percent v becomes
+  /// probability v/100 clamped to [kMinProbability, kMaxProbability],
+  /// unknown stays unknown.
+  static ProbabilityGrid FromOccupancy(const OccupancyGrid& map);
+  /// Half the resolution: each cell the maximum of the 2 x 2 cells it covers
+  /// (a thin wall stays a wall on the coarse level).
+  ProbabilityGrid Coarsened() const;
+
   const std::vector<float>& cells() const { return cells_; }  ///< row-major, 0 = unknown
 
  private:

@@ -88,6 +88,12 @@ struct SlamConfig {
   int density_normalise_radius = 2;
   double density_min_peak = 10.0;  ///< returns; a ridge of fewer (a passer-by) reads lower
 
+  // Localization on a frozen map (MapLocalizer).
+  double localization_min_score = 0.35;     ///< a scan matching worse rides on odometry
+  int localization_lost_after_scans = 10;   ///< consecutive poor scans before the robot is lost
+  double relocalization_min_score = 0.60;   ///< global relocalization over the whole map
+  int relocalization_confirm_scans = 5;     ///< scans that must then match before it is trusted
+
   // Sensor collation (sensor time, seconds): a reading waits at most this
   // long for the other channels before it is processed.
   double collator_window = 0.3;
