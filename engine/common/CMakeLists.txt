@@ -1,4 +1,5 @@
 classmate_library(classmate_common
   SOURCES
     rigid2.cc
+    nearest_name.cc
   PUBLIC_DEPS Eigen3::Eigen)
