@@ -11,6 +11,7 @@ classmate_library(classmate_slam
     occupancy_map.cc
     hit_density_grid.cc
     slam_2d.cc
+    slam_config.cc
   PUBLIC_DEPS classmate_common Eigen3::Eigen
   PRIVATE_DEPS Ceres::ceres opencv_core opencv_imgproc)
 target_include_directories(classmate_slam SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -290,7 +290,7 @@ struct Slam2D::Impl {
   SlamStats stats;
 };
 
-Slam2D::Slam2D(const SlamConfig& config) : impl_(std::make_unique<Impl>(config)) {}
+Slam2D::Slam2D(const SlamConfig& config) { config.Validate(); impl_ = std::make_unique<Impl>(config); }
 Slam2D::~Slam2D() = default;
 
 void Slam2D::AddOdometry(const OdometryReading& reading) { impl_->odometry.Add(reading); }

@@ -1,7 +1,18 @@
 #pragma once
 // Every tunable of the 2D LiDAR SLAM engine, with the defaults used for all
 // benchmark logs. The engine never parses files: the CLI reads `--config`
-// YAML into this struct (keys are the field names).
+// YAML into this struct (cli/config_file.h; keys are the field names).
+//
+// The struct stays a plain struct with defaults; SlamConfigFields() (in
+// slam_config.cc) is its table of fields: name, type, bounds and a line of
+// documentation. Validate(), setting a field by name and listing the fields
+// all read that table, so a new field is one line there (the build fails
+// until it has one).
+
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
 
 namespace classmate::slam {
 
@@ -77,6 +88,55 @@ struct SlamConfig {
   double map_resolution = 0.05;
   double map_log_odds_hit = 0.85;
   double map_log_odds_miss = -0.4;
+
+  /// Checks every field against its bounds in SlamConfigFields() (NaN and
+  /// infinities are out of bounds) and the rules between fields (e.g.
+  /// min_range < max_range). Slam2D's constructor calls it.
+  /// @throws ConfigError naming the first offending field, its value and what is allowed.
+  void Validate() const;
 };
+
+/// A SlamConfig that cannot be used. what() reads "FIELD: problem", e.g.
+/// "grid_levels: 40 is outside the allowed range [1, 8]".
+class ConfigError : public std::invalid_argument {
+ public:
+  ConfigError(std::string field, std::string problem);
+  const std::string& field() const { return field_; }
+  const std::string& problem() const { return problem_; }  ///< what() without "FIELD: "
+
+ private:
+  std::string field_;
+  std::string problem_;
+};
+
+enum class FieldType { kInt, kDouble, kBool };
+
+/// One row of the field table.
+struct ConfigField {
+  const char* name;
+  std::variant<int SlamConfig::*, double SlamConfig::*, bool SlamConfig::*> member;
+  double min;  ///< inclusive; a bool's bounds are [0, 1]
+  double max;  ///< inclusive
+  const char* doc;
+
+  FieldType type() const;
+  /// The field's value; a bool reads 0 or 1.
+  double Get(const SlamConfig& config) const;
+  /// @throws ConfigError when `value` is not finite, not whole for an int
+  /// field, not 0 or 1 for a bool field, or outside [min, max].
+  void Set(SlamConfig* config, double value) const;
+  /// The same checks as Set, without setting.
+  void Check(double value) const;
+};
+
+/// Every field of SlamConfig, in declaration order.
+const std::vector<ConfigField>& SlamConfigFields();
+
+/// The field called `name`.
+/// @throws ConfigError when there is none (suggesting the nearest name).
+const ConfigField& FieldNamed(const std::string& name);
+
+/// FieldNamed(name).Set(config, value).
+void SetField(SlamConfig* config, const std::string& name, double value);
 
 }  // namespace classmate::slam

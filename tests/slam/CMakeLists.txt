@@ -5,4 +5,5 @@ classmate_test(slam_test
     scan_matcher_test.cc
     pose_graph_test.cc
     slam_integration_test.cc
+    slam_config_test.cc
   DEPS classmate_slam classmate_io)
