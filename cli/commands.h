@@ -7,6 +7,7 @@ namespace classmate::cli {
 int RunWorld(int argc, char** argv);
 int RunSim(int argc, char** argv);
 int RunSlam(int argc, char** argv);
+int RunSlamConfig(int argc, char** argv);
 int RunEval(int argc, char** argv);
 
 }  // namespace classmate::cli

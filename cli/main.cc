@@ -20,6 +20,8 @@ const Command kCommands[] = {
     {"world", "check a world file and print a summary", classmate::cli::RunWorld},
     {"sim", "simulate the classroom robot and write a session (or --bench)", classmate::cli::RunSim},
     {"slam", "2D LiDAR graph SLAM on a CARMEN log or ROS1 bag", classmate::cli::RunSlam},
+    {"slam-config", "print the SLAM parameters (defaults or a --config file) with bounds and docs",
+     classmate::cli::RunSlamConfig},
     {"eval", "evaluate a trajectory (eval relations: Kuemmerle et al. 2009 metric)", classmate::cli::RunEval},
 };
 

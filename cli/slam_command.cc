@@ -3,7 +3,6 @@
 // optimised pose of every scan. The last line on stdout is a JSON summary.
 
 #include <unistd.h>
-#include <yaml-cpp/yaml.h>
 
 #include <chrono>
 #include <cstdio>
@@ -11,6 +10,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/config_file.h"
 #include "engine/io/log_data.h"
 #include "engine/io/map_writer.h"
 #include "engine/io/trajectory_io.h"
@@ -24,45 +24,6 @@ void Usage() {
                "                      [--strict]\n"
                "  LOG: CARMEN log (.clf/.log, optionally .gz) or ROS1 bag (.bag)\n"
                "  --strict: stop at the first malformed record (exit 1) instead of skipping it\n";
-}
-
-// Reads the keys of a --config YAML file into the SlamConfig fields of the
-// same name; an unknown key is an error (it is most likely a typo).
-void LoadConfig(const std::string& path, slam::SlamConfig* c) {
-  const YAML::Node root = YAML::LoadFile(path);
-  if (!root.IsMap() && !root.IsNull()) throw std::runtime_error(path + ": expected a mapping of parameters");
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    const YAML::Node& v = kv.second;
-    bool known = false;
-#define CLASSMATE_FIELD(name)        \
-  if (key == #name) {                \
-    c->name = v.as<decltype(c->name)>(); \
-    known = true;                    \
-  }
-    CLASSMATE_FIELD(min_range) CLASSMATE_FIELD(max_range) CLASSMATE_FIELD(voxel_size)
-    CLASSMATE_FIELD(resolution) CLASSMATE_FIELD(grid_levels) CLASSMATE_FIELD(scans_per_submap)
-    CLASSMATE_FIELD(hit_probability) CLASSMATE_FIELD(miss_probability)
-    CLASSMATE_FIELD(node_min_distance) CLASSMATE_FIELD(node_min_angle_deg) CLASSMATE_FIELD(node_max_time)
-    CLASSMATE_FIELD(matcher_iterations) CLASSMATE_FIELD(matcher_translation_weight)
-    CLASSMATE_FIELD(matcher_rotation_weight) CLASSMATE_FIELD(correlative_min_score) CLASSMATE_FIELD(match_min_accept_score)
-    CLASSMATE_FIELD(correlative_large_motion) CLASSMATE_FIELD(correlative_large_rotation_deg)
-    CLASSMATE_FIELD(correlative_linear_window) CLASSMATE_FIELD(correlative_angular_window_deg)
-    CLASSMATE_FIELD(correlative_angular_step_deg) CLASSMATE_FIELD(correlative_translation_cost_weight)
-    CLASSMATE_FIELD(correlative_rotation_cost_weight) CLASSMATE_FIELD(loop_max_distance)
-    CLASSMATE_FIELD(loop_linear_window) CLASSMATE_FIELD(loop_angular_window_deg)
-    CLASSMATE_FIELD(loop_angular_step_range) CLASSMATE_FIELD(loop_branch_depth) CLASSMATE_FIELD(loop_voxel_size) CLASSMATE_FIELD(loop_min_score)
-    CLASSMATE_FIELD(loop_every_n_nodes) CLASSMATE_FIELD(loop_max_candidates) CLASSMATE_FIELD(loop_retry_after_failure)
-    CLASSMATE_FIELD(local_translation_sigma) CLASSMATE_FIELD(local_rotation_sigma)
-    CLASSMATE_FIELD(odometry_translation_sigma) CLASSMATE_FIELD(odometry_rotation_sigma)
-    CLASSMATE_FIELD(loop_translation_sigma) CLASSMATE_FIELD(loop_rotation_sigma) CLASSMATE_FIELD(loop_huber_scale)
-    CLASSMATE_FIELD(optimize_every_n_nodes) CLASSMATE_FIELD(optimize_iterations)
-    CLASSMATE_FIELD(final_optimize_iterations) CLASSMATE_FIELD(final_refinement_passes)
-    CLASSMATE_FIELD(density_sigma_cells) CLASSMATE_FIELD(density_normalise_radius) CLASSMATE_FIELD(density_min_peak) CLASSMATE_FIELD(map_resolution) CLASSMATE_FIELD(map_log_odds_hit)
-    CLASSMATE_FIELD(map_log_odds_miss)
-#undef CLASSMATE_FIELD
-    if (!known) throw std::runtime_error(path + ": unknown parameter '" + key + "'");
-  }
 }
 
 class ProgressBar {
@@ -118,7 +79,7 @@ int RunSlam(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   try {
     slam::SlamConfig config;
-    if (!config_path.empty()) LoadConfig(config_path, &config);
+    if (!config_path.empty()) LoadSlamConfig(config_path, &config);
     const io::LogData log = io::ReadLog(input, read_options);
     for (std::size_t k = 0; k < log.warnings.size() && k < 20; ++k) std::cerr << "warning: " << log.warnings[k] << "\n";
     if (log.warnings.size() > 20) std::cerr << "warning: ... " << log.warnings.size() - 20 << " more skipped records\n";

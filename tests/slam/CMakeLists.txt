@@ -6,4 +6,8 @@ classmate_test(slam_test
     pose_graph_test.cc
     slam_integration_test.cc
     slam_config_test.cc
-  DEPS classmate_slam classmate_io)
+    config_file_test.cc
+    slam_cli_test.cc
+  DEPS classmate_slam classmate_io classmate_cli_config)
+# slam_cli_test runs the classmate executable.
+add_dependencies(slam_test classmate)

@@ -1,0 +1,81 @@
+// Runs `classmate slam` and `classmate slam-config` as a user would.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "tests/cli_runner.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using classmate::testing::RunClassmate;
+
+std::string Temp(const std::string& name) {
+  return (fs::temp_directory_path() /
+          ("classmate_slam_cli_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+// A CARMEN log of three 5-beam scans: enough for `classmate slam` to start.
+std::string TinyLog() {
+  const std::string path = Temp("tiny.clf");
+  std::ofstream out(path);
+  for (int i = 0; i < 3; ++i) {
+    const double t = 100.0 + 0.2 * i;
+    out << "ODOM 0 0 0 0 0 0 " << t << " host " << t << "\n"
+        << "FLASER 5 2.0 2.1 2.2 2.1 2.0 0 0 0 0 0 0 " << t << " host " << t << "\n";
+  }
+  return path;
+}
+
+TEST(SlamCommand, BadConfigExitsOneNamingFileLineAndField) {
+  const std::string log = TinyLog(), config = Temp("bad.yaml"), trajectory = Temp("trajectory.txt");
+  std::ofstream(config) << "min_range: 0.1\ngrid_levels: 40\n";
+  const auto r =
+      RunClassmate("slam --input " + log + " --trajectory " + trajectory + " --config " + config);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find(config + ":2: grid_levels: 40 is outside the allowed range [1, 8]"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(trajectory));
+
+  std::ofstream(config) << "gird_levels: 3\n";
+  const auto typo =
+      RunClassmate("slam --input " + log + " --trajectory " + trajectory + " --config " + config);
+  EXPECT_EQ(typo.exit_code, 1) << typo.err;
+  EXPECT_NE(typo.err.find("did you mean 'grid_levels'?"), std::string::npos) << typo.err;
+  std::remove(log.c_str());
+  std::remove(config.c_str());
+}
+
+TEST(SlamConfigCommand, PrintsADefaultConfigurationThatItAcceptsBack) {
+  const auto defaults = RunClassmate("slam-config");
+  ASSERT_EQ(defaults.exit_code, 0) << defaults.err;
+  EXPECT_NE(defaults.out.find("grid_levels: 2 "), std::string::npos) << defaults.out;
+  EXPECT_NE(defaults.out.find("# [1, 8] multi-resolution grids"), std::string::npos)
+      << defaults.out;
+  const std::string file = Temp("defaults.yaml");
+  std::ofstream(file) << defaults.out;
+  const auto again = RunClassmate("slam-config " + file);
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(again.out, defaults.out);
+  std::remove(file.c_str());
+}
+
+TEST(SlamConfigCommand, BadFileExitsOne) {
+  const std::string file = Temp("bad.yaml");
+  std::ofstream(file) << "resolution: 0\n";
+  const auto r = RunClassmate("slam-config " + file);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(file + ":1: resolution: 0 is outside the allowed range [0.01, 1]"),
+            std::string::npos)
+      << r.err;
+  std::remove(file.c_str());
+}
+
+}  // namespace
