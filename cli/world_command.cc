@@ -25,7 +25,7 @@ int RunWorld(int argc, char** argv) {
     for (const auto& [cls, n] : counts) std::cout << "  " << cls << ": " << n << "\n";
     return 0;
   } catch (const world::WorldFormatError& e) {
-    std::cerr << "classmate: " << e.what() << "\n";
+    std::cerr << "classmate world: " << e.what() << "\n";
     return 1;
   }
 }

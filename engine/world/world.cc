@@ -33,30 +33,28 @@ const char* ToString(Material material) {
   return "opaque";
 }
 
-namespace {
-
-void Extend(Eigen::AlignedBox2d* bounds, const Solid& solid) {
+Eigen::AlignedBox2d FootprintBounds(const Solid& solid) {
+  Eigen::AlignedBox2d box;
   if (solid.shape == Solid::Shape::kCylinder) {
     const Eigen::Vector2d r(solid.cylinder.radius, solid.cylinder.radius);
-    bounds->extend(solid.cylinder.center - r);
-    bounds->extend(solid.cylinder.center + r);
-    return;
+    box.extend(solid.cylinder.center - r);
+    box.extend(solid.cylinder.center + r);
+    return box;
   }
   const Box& b = solid.box;
   const Eigen::Rotation2Dd rot(b.yaw);
   for (const double sx : {-1.0, 1.0}) {
     for (const double sy : {-1.0, 1.0}) {
-      bounds->extend(b.center + rot * Eigen::Vector2d(sx * b.half_size.x(), sy * b.half_size.y()));
+      box.extend(b.center + rot * Eigen::Vector2d(sx * b.half_size.x(), sy * b.half_size.y()));
     }
   }
+  return box;
 }
-
-}  // namespace
 
 Eigen::AlignedBox2d World::Bounds() const {
   Eigen::AlignedBox2d bounds;
   for (const auto& p : floor) bounds.extend(p);
-  for (const auto& s : solids) Extend(&bounds, s);
+  for (const auto& s : solids) bounds.extend(FootprintBounds(s));
   if (bounds.isEmpty()) bounds.extend(Eigen::Vector2d::Zero());
   return bounds;
 }

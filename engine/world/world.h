@@ -123,6 +123,9 @@ struct World {
   double MaxHeight() const;
 };
 
+/// The axis-aligned box around a solid's footprint.
+Eigen::AlignedBox2d FootprintBounds(const Solid& solid);
+
 /// True where p lies inside the floor polygon.
 bool InsideFloor(const World& world, const Eigen::Vector2d& p);
 

@@ -2,10 +2,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
 #include <sstream>
+
+#include "engine/common/nearest_name.h"
 
 namespace classmate::world {
 
@@ -20,6 +23,40 @@ WorldFormatError::WorldFormatError(std::string file, int line, std::string field
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
+
+// What a file may ask of the programs that use it (docs/worlds.md, "Bounds").
+// The simulator rasterises the box around the floor and every static solid
+// into a 5 cm clearance grid and the console into a 2 cm floor plan, testing
+// every cell against the floor outline: a 52 m square is 1.1 M cells for the
+// one and 6.8 M for the other, where a 10^6 m floor was 4 * 10^14 cells and
+// std::bad_alloc. The counts bound the solids every LiDAR ray, camera frame
+// and raster pass visits.
+constexpr double kMaxFloorExtent = 50.0;  // metres, the floor outline's box in x and in y
+// The box around the floor and every static solid: the floor's, with room
+// for the walls on its edges.
+constexpr double kMaxExtent = kMaxFloorExtent + 2.0;
+constexpr double kMaxCoordinate = 1000.0;  // metres from the origin; float rendering stays mm-exact
+constexpr double kMaxHeight = 10.0;        // metres, any height or z
+constexpr double kMaxSize = kMaxFloorExtent;  // metres, any horizontal size
+constexpr double kMaxWallThickness = 2.0;     // metres
+constexpr double kMaxLegRadius = 1.0;         // metres
+constexpr std::size_t kMaxFloorPoints = 100;
+constexpr std::size_t kMaxWalls = 500;
+constexpr std::size_t kMaxWallSegments = 2000;  // over all walls
+constexpr std::size_t kMaxObjects = 2000;
+constexpr std::size_t kMaxPosters = 500;
+constexpr std::size_t kMaxPlaces = 500;
+constexpr std::size_t kMaxChildren = 50;
+constexpr std::size_t kMaxWaypoints = 100;
+constexpr double kMaxChildSpeed = 5.0;  // m/s, faster than any child runs
+constexpr double kMaxPause = 3600.0;    // s
+
+// Numbers in messages: short, and exact for what people type.
+std::string NumberText(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
 
 // A YAML node together with its path ("objects[3].size") for error messages.
 class Field {
@@ -58,9 +95,38 @@ class Field {
     return Field(node_[i], path_ + "[" + std::to_string(i) + "]", file_, line());
   }
 
-  void ForEach(const std::function<void(const Field&)>& fn) const {
+  /// Calls fn for each entry of a list of at most max_n entries.
+  void ForEach(std::size_t max_n, const std::function<void(const Field&)>& fn) const {
     if (!present()) return;
+    if (size() > max_n) {
+      Fail("at most " + std::to_string(max_n) + " entries are allowed, got " +
+           std::to_string(size()));
+    }
     for (std::size_t i = 0; i < size(); ++i) fn(at(i));
+  }
+
+  /// Rejects any key of this mapping not in `known`: a misspelt `heigth:`
+  /// would otherwise be ignored and the default used without a word.
+  void OnlyKeys(const std::vector<std::string>& known, const std::string& what = "") const {
+    if (!present()) return;
+    if (!node_.IsMap()) Fail("expected a mapping");
+    for (const auto& kv : node_) {
+      const int key_line = kv.first.Mark().line >= 0 ? kv.first.Mark().line + 1 : line();
+      if (!kv.first.IsScalar()) {
+        throw WorldFormatError(*file_, key_line, path_, "expected a key name");
+      }
+      const std::string key = kv.first.Scalar();
+      if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+      std::string hint = DidYouMean(key, known);
+      if (hint.empty()) {
+        hint = " (expected one of";
+        for (std::size_t i = 0; i < known.size(); ++i) hint += (i == 0 ? " " : ", ") + known[i];
+        hint += ")";
+      }
+      throw WorldFormatError(
+          *file_, key_line, path_.empty() ? key : path_ + "." + key,
+          "unknown key" + (what.empty() ? std::string() : " for " + what) + hint);
+    }
   }
 
   double Number() const {
@@ -84,6 +150,31 @@ class Field {
     if (v <= 0.0) Fail("must be positive");
     return v;
   }
+  /// A number in [lo, hi].
+  double InRange(double lo, double hi, const char* unit) const {
+    const double v = Number();
+    if (v < lo || v > hi) {
+      Fail(NumberText(v) + " is outside [" + NumberText(lo) + ", " + NumberText(hi) + "]" + unit);
+    }
+    return v;
+  }
+  double InRange(double lo, double hi, const char* unit, double fallback) const {
+    return present() ? InRange(lo, hi, unit) : fallback;
+  }
+  /// A length or height in (0, max] metres.
+  double Length(double max) const {
+    const double v = Positive();
+    if (v > max) Fail(NumberText(v) + " m is more than the " + NumberText(max) + " m allowed");
+    return v;
+  }
+  double Length(double max, double fallback) const { return present() ? Length(max) : fallback; }
+  /// A list of exactly n lengths in (0, max] metres.
+  std::vector<double> Lengths(std::size_t n, double max) const {
+    Numbers(n, n);
+    std::vector<double> out;
+    for (std::size_t i = 0; i < n; ++i) out.push_back(at(i).Length(max));
+    return out;
+  }
 
   std::string Text() const {
     if (!node_.IsScalar()) Fail("expected a string");
@@ -105,12 +196,13 @@ class Field {
 
   Eigen::Vector2d Point() const {
     const auto v = Numbers(2, 2);
+    CheckCoordinates(v[0], v[1]);
     return {v[0], v[1]};
   }
 
-  std::vector<Eigen::Vector2d> Points(std::size_t min_n) const {
+  std::vector<Eigen::Vector2d> Points(std::size_t min_n, std::size_t max_n) const {
     std::vector<Eigen::Vector2d> pts;
-    ForEach([&](const Field& f) { pts.push_back(f.Point()); });
+    ForEach(max_n, [&](const Field& f) { pts.push_back(f.Point()); });
     if (pts.size() < min_n) Fail("expected at least " + std::to_string(min_n) + " points");
     return pts;
   }
@@ -118,10 +210,18 @@ class Field {
   /// [x, y] or [x, y, yaw_deg]
   Rigid2 Pose() const {
     const auto v = Numbers(2, 3);
+    CheckCoordinates(v[0], v[1]);
     return {v[0], v[1], v.size() == 3 ? NormalizeAngle(v[2] * kDegToRad) : 0.0};
   }
 
  private:
+  void CheckCoordinates(double x, double y) const {
+    if (std::abs(x) > kMaxCoordinate || std::abs(y) > kMaxCoordinate) {
+      Fail("[" + NumberText(x) + ", " + NumberText(y) + "] is farther than " +
+           NumberText(kMaxCoordinate) + " m from the origin");
+    }
+  }
+
   YAML::Node node_;
   std::string path_;
   const std::string* file_;
@@ -199,11 +299,18 @@ class Builder {
   }
 
   void Wall(const Field& f, std::size_t index) {
-    const auto pts = f.Required("points").Points(2);
+    f.OnlyKeys({"points", "name", "height", "thickness", "material", "color"});
+    const auto pts = f.Required("points").Points(2, kMaxWallSegments + 1);
+    wall_segments_ += pts.size() - 1;
+    if (wall_segments_ > kMaxWallSegments) {
+      f["points"].Fail("the walls would have " + std::to_string(wall_segments_) +
+                       " segments; at most " + std::to_string(kMaxWallSegments) +
+                       " are allowed in all");
+    }
     const Material m = ParseMaterial(f["material"], Material::kOpaque);
     const ObjectClass cls = m == Material::kGlass ? ObjectClass::kGlass : ObjectClass::kWall;
-    const double height = f["height"].Positive(2.5);
-    const double thickness = f["thickness"].Positive(0.1);
+    const double height = f["height"].Length(kMaxHeight, 2.5);
+    const double thickness = f["thickness"].Length(kMaxWallThickness, 0.1);
     const Rgb fallback = m == Material::kGlass ? Rgb{170, 210, 230}
                          : m == Material::kDark ? Rgb{45, 45, 50}
                                                 : Rgb{235, 228, 210};
@@ -217,18 +324,29 @@ class Builder {
       AddBox(id, 0.5 * (pts[i] + pts[i + 1]), std::atan2(d.y(), d.x()),
              {0.5 * len + 0.5 * thickness, 0.5 * thickness}, 0.0, height, m, color);
     }
+    CheckExtent(f);
   }
 
   void Thing(const Field& f, std::size_t index) {
+    // Misspellings first, against every key an object can have; then the
+    // keys of this type only (a table has no `radius`).
+    const std::vector<std::string> common = {"type", "pose", "name", "material", "color", "class"};
+    const std::vector<std::string> table = {"size", "height", "top_thickness", "leg_radius",
+                                            "leg_color"};
+    const std::vector<std::string> chair = {"size", "seat_height", "back_height", "leg_radius"};
+    const std::vector<std::string> box = {"size", "z"};
+    const std::vector<std::string> cylinder = {"radius", "height", "z"};
+    f.OnlyKeys(Join({common, table, chair, box, cylinder}));
     const std::string type = f.Required("type").Text();
     const Rigid2 pose = f.Required("pose").Pose();
     const Eigen::Vector2d c = pose.translation();
     const Material m = ParseMaterial(f["material"], Material::kOpaque);
     if (type == "table") {
-      const auto size = f.Required("size").Numbers(2, 2);
-      const double h = f["height"].Positive(0.55);
+      f.OnlyKeys(Join({common, table}), "a table");
+      const auto size = f.Required("size").Lengths(2, kMaxSize);
+      const double h = f["height"].Length(kMaxHeight, 0.55);
       const double top = f["top_thickness"].Positive(0.03);
-      const double leg = f["leg_radius"].Positive(0.025);
+      const double leg = f["leg_radius"].Length(kMaxLegRadius, 0.025);
       if (top >= h) f["top_thickness"].Fail("must be less than the height");
       const Rgb color = ParseColor(f["color"], {190, 140, 90});
       const int id = AddObject(f["name"].Text("table " + std::to_string(index)),
@@ -236,10 +354,13 @@ class Builder {
       AddBox(id, c, pose.theta, {0.5 * size[0], 0.5 * size[1]}, h - top, h, m, color);
       Legs(id, pose, size[0], size[1], leg, h - top, m, ParseColor(f["leg_color"], {120, 120, 125}));
     } else if (type == "chair") {
-      const auto size = f["size"].present() ? f["size"].Numbers(2, 2) : std::vector<double>{0.32, 0.32};
-      const double seat = f["seat_height"].Positive(0.3);
-      const double back = f["back_height"].Number(0.6);
-      const double leg = f["leg_radius"].Positive(0.012);
+      f.OnlyKeys(Join({common, chair}), "a chair");
+      const auto size =
+          f["size"].present() ? f["size"].Lengths(2, kMaxSize) : std::vector<double>{0.32, 0.32};
+      const double seat = f["seat_height"].Length(kMaxHeight, 0.3);
+      const double back = f["back_height"].InRange(0.0, kMaxHeight, " m", 0.6);
+      const double leg = f["leg_radius"].Length(kMaxLegRadius, 0.012);
+      if (seat <= 0.02) f["seat_height"].Fail("the seat is 0.02 m thick: its height must be more");
       const Rgb color = ParseColor(f["color"], {70, 140, 210});
       const int id = AddObject(f["name"].Text("chair " + std::to_string(index)),
                                ParseClass(f["class"], ObjectClass::kChair));
@@ -251,40 +372,54 @@ class Builder {
         AddBox(id, off, pose.theta, {0.01, 0.5 * size[1]}, seat, back, m, color);
       }
     } else if (type == "box") {
-      const auto size = f.Required("size").Numbers(3, 3);
-      const double z = f["z"].Number(0.0);
+      f.OnlyKeys(Join({common, box}), "a box");
+      const Field size_field = f.Required("size");
+      size_field.Numbers(3, 3);
+      const std::vector<double> size = {size_field.at(0).Length(kMaxSize),
+                                        size_field.at(1).Length(kMaxSize),
+                                        size_field.at(2).Length(kMaxHeight)};
+      const double z = f["z"].InRange(0.0, kMaxHeight, " m", 0.0);
       const ObjectClass cls = ParseClass(f["class"], ObjectClass::kOther);
       const Rgb color = ParseColor(f["color"], DefaultColor(cls));
-      const int id = AddObject(f["name"].Text(std::string(ToString(cls)) + " " + std::to_string(index)), cls);
-      if (size[0] <= 0 || size[1] <= 0 || size[2] <= 0) f["size"].Fail("must be positive");
+      const int id =
+          AddObject(f["name"].Text(std::string(ToString(cls)) + " " + std::to_string(index)), cls);
       AddBox(id, c, pose.theta, {0.5 * size[0], 0.5 * size[1]}, z, z + size[2], m, color);
     } else if (type == "cylinder") {
-      const double r = f.Required("radius").Positive();
-      const double h = f.Required("height").Positive();
-      const double z = f["z"].Number(0.0);
+      f.OnlyKeys(Join({common, cylinder}), "a cylinder");
+      const double r = f.Required("radius").Length(0.5 * kMaxSize);
+      const double h = f.Required("height").Length(kMaxHeight);
+      const double z = f["z"].InRange(0.0, kMaxHeight, " m", 0.0);
       const ObjectClass cls = ParseClass(f["class"], ObjectClass::kOther);
       const int id = AddObject(f["name"].Text(std::string(ToString(cls)) + " " + std::to_string(index)), cls);
       AddCylinder(id, c, r, z, z + h, m, ParseColor(f["color"], DefaultColor(cls)));
     } else {
       f["type"].Fail("unknown object type '" + type + "' (table, chair, box, cylinder)");
     }
+    CheckExtent(f);
   }
 
   void Poster(const Field& f, std::size_t index) {
+    f.OnlyKeys({"pose", "size", "z", "pattern", "name"});
     // A poster hangs on a wall: `pose` is its centre on the wall face and the
     // direction it faces (into the room).
     const Rigid2 pose = f.Required("pose").Pose();
-    const auto size = f.Required("size").Numbers(2, 2);
-    const double z = f["z"].Number(0.8);
-    const auto seed = static_cast<std::uint32_t>(f["pattern"].Number(static_cast<double>(index + 1)));
+    const auto size = f.Required("size").Lengths(2, kMaxHeight);
+    const double z = f["z"].InRange(0.0, kMaxHeight, " m", 0.8);
+    const double pattern =
+        f["pattern"].InRange(0.0, 4294967295.0, "", static_cast<double>(index + 1));
+    if (pattern != std::floor(pattern)) f["pattern"].Fail("expected a whole number");
+    const auto seed = static_cast<std::uint32_t>(pattern);
     const int id = AddObject(f["name"].Text("poster " + std::to_string(index)), ObjectClass::kPoster);
     const double t = 0.004;
     const Eigen::Vector2d c = pose * Eigen::Vector2d(-0.5 * t, 0.0);  // face flush with the pose
     AddBox(id, c, pose.theta, {0.5 * t, 0.5 * size[0]}, z, z + size[1], Material::kOpaque,
            {240, 240, 240}, seed == 0 ? 1 : seed);
+    CheckExtent(f);
   }
 
   void Child(const Field& f, std::size_t index) {
+    f.OnlyKeys({"name", "radius", "height", "speed", "pause", "behaviour", "waypoints",
+                "cross_robot_path", "color"});
     ChildSpec c;
     c.name = f["name"].Text("child " + std::to_string(index + 1));
     c.radius = f["radius"].Positive(0.2);
@@ -295,15 +430,21 @@ class Builder {
       const auto v = f["speed"].Numbers(2, 2);
       c.speed_min = v[0];
       c.speed_max = v[1];
-      if (v[0] <= 0 || v[1] < v[0]) f["speed"].Fail("expected [min, max] with 0 < min <= max");
+      if (v[0] <= 0 || v[1] < v[0] || v[1] > kMaxChildSpeed) {
+        f["speed"].Fail("expected [min, max] with 0 < min <= max <= " + NumberText(kMaxChildSpeed) +
+                        " m/s");
+      }
     }
     if (f["pause"].present()) {
       const auto v = f["pause"].Numbers(2, 2);
       c.pause_min = v[0];
       c.pause_max = v[1];
-      if (v[0] < 0 || v[1] < v[0]) f["pause"].Fail("expected [min, max] with 0 <= min <= max");
+      if (v[0] < 0 || v[1] < v[0] || v[1] > kMaxPause) {
+        f["pause"].Fail("expected [min, max] with 0 <= min <= max <= " + NumberText(kMaxPause) +
+                        " s");
+      }
     }
-    c.cross_robot_path_probability = f["cross_robot_path"].Number(0.2);
+    c.cross_robot_path_probability = f["cross_robot_path"].InRange(0.0, 1.0, "", 0.2);
     const std::string behaviour = f["behaviour"].Text("random");
     if (behaviour == "random") {
       c.behaviour = ChildSpec::Behaviour::kRandom;
@@ -312,13 +453,25 @@ class Builder {
     } else {
       f["behaviour"].Fail("expected random or waypoints; got '" + behaviour + "'");
     }
-    c.waypoints = f.Required("waypoints").Points(1);
+    c.waypoints = f.Required("waypoints").Points(1, kMaxWaypoints);
     if (c.behaviour == ChildSpec::Behaviour::kWaypoints && c.waypoints.size() < 2) {
       f["waypoints"].Fail("a waypoints child needs at least 2 waypoints");
     }
     c.color = ParseColor(f["color"], c.color);
     c.object_id = AddObject(c.name, ObjectClass::kChild, /*dynamic=*/true);
     w_->children.push_back(c);
+  }
+
+  /// The floor outline, whose box the solids then extend.
+  void Floor(const Field& f) {
+    w_->floor = f.Points(3, kMaxFloorPoints);
+    for (const Eigen::Vector2d& p : w_->floor) bounds_.extend(p);
+    const Eigen::Vector2d size = bounds_.sizes();
+    if (size.x() > kMaxFloorExtent || size.y() > kMaxFloorExtent) {
+      f.Fail("the floor spans " + NumberText(size.x()) + " m x " + NumberText(size.y()) +
+             " m; at most " + NumberText(kMaxFloorExtent) + " m x " + NumberText(kMaxFloorExtent) +
+             " m is allowed");
+    }
   }
 
  private:
@@ -344,7 +497,35 @@ class Builder {
     }
   }
 
+  // After each entry: the box around the floor and every solid so far must
+  // stay within kMaxExtent, which is what the simulator and the console
+  // rasterise.
+  void CheckExtent(const Field& f) {
+    for (; checked_solids_ < w_->solids.size(); ++checked_solids_) {
+      bounds_.extend(FootprintBounds(w_->solids[checked_solids_]));
+    }
+    const Eigen::Vector2d size = bounds_.sizes();
+    if (size.x() > kMaxExtent || size.y() > kMaxExtent) {
+      f.Fail("the world would span " + NumberText(size.x()) + " m x " + NumberText(size.y()) +
+             " m with this; at most " + NumberText(kMaxExtent) + " m x " + NumberText(kMaxExtent) +
+             " m is allowed");
+    }
+  }
+
+  static std::vector<std::string> Join(const std::vector<std::vector<std::string>>& lists) {
+    std::vector<std::string> out;
+    for (const auto& l : lists) {
+      for (const std::string& k : l) {
+        if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
+      }
+    }
+    return out;
+  }
+
   World* w_;
+  Eigen::AlignedBox2d bounds_;  // floor and solids[0, checked_solids_)
+  std::size_t checked_solids_ = 0;
+  std::size_t wall_segments_ = 0;
 };
 
 }  // namespace
@@ -359,32 +540,38 @@ World ParseWorld(const std::string& yaml_text, const std::string& file) {
   if (!root.IsMap()) throw WorldFormatError(file, 1, "", "a world file is a YAML mapping");
   const Field top(root, "", &file, 1);
 
+  top.OnlyKeys(
+      {"version", "name", "floor", "walls", "objects", "posters", "places", "children", "robot"});
+
   World world;
   world.source_path = file;
   world.name = top.Required("name").Text();
-  const int version = static_cast<int>(top["version"].Number(1));
-  if (version != 1) top["version"].Fail("unsupported world format version " + std::to_string(version));
-  world.floor = top.Required("floor").Points(3);
+  const double version = top["version"].Number(1);
+  if (version != 1) top["version"].Fail("unsupported world format version " + NumberText(version));
 
   Builder builder(&world);
+  builder.Floor(top.Required("floor"));
   {
     const int floor_id = builder.AddObject("floor", ObjectClass::kFloor);
     (void)floor_id;  // object 0 is always the floor
   }
   std::size_t i = 0;
-  top["walls"].ForEach([&](const Field& f) { builder.Wall(f, i++); });
+  top["walls"].ForEach(kMaxWalls, [&](const Field& f) { builder.Wall(f, i++); });
   i = 0;
-  top["objects"].ForEach([&](const Field& f) { builder.Thing(f, i++); });
+  top["objects"].ForEach(kMaxObjects, [&](const Field& f) { builder.Thing(f, i++); });
   i = 0;
-  top["posters"].ForEach([&](const Field& f) { builder.Poster(f, i++); });
+  top["posters"].ForEach(kMaxPosters, [&](const Field& f) { builder.Poster(f, i++); });
   i = 0;
-  top["children"].ForEach([&](const Field& f) { builder.Child(f, i++); });
-  top["places"].ForEach([&](const Field& f) {
+  top["children"].ForEach(kMaxChildren, [&](const Field& f) { builder.Child(f, i++); });
+  top["places"].ForEach(kMaxPlaces, [&](const Field& f) {
+    f.OnlyKeys({"name", "pose"});
     world.places.push_back(Place{f.Required("name").Text(), f.Required("pose").Pose()});
   });
-  world.robot_start = top.Required("robot").Required("start").Pose();
+  const Field robot = top.Required("robot");
+  robot.OnlyKeys({"start"});
+  world.robot_start = robot.Required("start").Pose();
   if (!InsideFloor(world, world.robot_start.translation())) {
-    top["robot"]["start"].Fail("the robot must start on the floor");
+    robot["start"].Fail("the robot must start on the floor");
   }
   return world;
 }

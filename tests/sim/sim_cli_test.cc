@@ -36,6 +36,24 @@ TEST(SimCommand, MalformedWorldNamesFileFieldAndLine) {
   EXPECT_FALSE(fs::exists("/tmp/never.cms"));
 }
 
+// A world the loader would once pass and the simulator then die on
+// (std::bad_alloc from a 10^6 m floor): now the loader's message and exit 1.
+TEST(SimCommand, HugeWorldExitsOneWithAMessageNotACrash) {
+  const std::string path =
+      (fs::temp_directory_path() / ("classmate_huge_world_" + std::to_string(::getpid()) + ".yaml"))
+          .string();
+  for (const std::string far : {"1000000", "100"}) {
+    SCOPED_TRACE(far);
+    std::ofstream(path) << "version: 1\nname: huge\nfloor: [[0, 0], [" + far + ", 0], [" + far +
+                               ", " + far + "], [0, " + far + "]]\nrobot: {start: [1, 1]}\n";
+    const Result r = RunSim("--world " + path + " --duration 1 --no-camera --out /tmp/never.cms");
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find(path + ":3: floor"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists("/tmp/never.cms"));
+  }
+  std::remove(path.c_str());
+}
+
 TEST(SimCommand, BadUsageExitsWithTwo) {
   EXPECT_EQ(RunSim("--world " + World("classroom")).exit_code, 2);  // no --out, no --bench
   EXPECT_EQ(RunSim("--world " + World("classroom") + " --bench --lidar hokuyo").exit_code, 2);
