@@ -2,7 +2,9 @@
 //   classmate <command> [options]; `classmate help` lists the commands.
 
 #include <cstring>
+#include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 
 #include "cli/commands.h"
@@ -31,6 +33,24 @@ void PrintUsage(std::ostream& out) {
   out << "\n`classmate <command> --help` describes a command.\n";
 }
 
+// The last line of defence. Commands translate the errors they expect (a bad
+// world file, a bad --config) into messages of their own; whatever else
+// escapes one still becomes a message naming the command and exit status 1,
+// never an abort.
+int RunGuarded(const Command& c, int argc, char** argv) {
+  try {
+    return c.run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "classmate " << c.name
+              << ": out of memory (the input asks for more than this machine has)\n";
+  } catch (const std::exception& e) {
+    std::cerr << "classmate " << c.name << ": failed: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "classmate " << c.name << ": failed with an unknown error\n";
+  }
+  return 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -39,7 +59,7 @@ int main(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   for (const Command& c : kCommands) {
-    if (argv[1] == std::string(c.name)) return c.run(argc - 1, argv + 1);
+    if (argv[1] == std::string(c.name)) return RunGuarded(c, argc - 1, argv + 1);
   }
   std::cerr << "classmate: unknown command '" << argv[1] << "'\n";
   PrintUsage(std::cerr);

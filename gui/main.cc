@@ -9,12 +9,17 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QEvent>
 #include <QFileInfo>
+#include <QMetaEnum>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <cstdio>
+#include <exception>
+#include <functional>
 #include <memory>
+#include <new>
 
 #include "engine/world/world.h"
 #include "gui/robot_link.h"
@@ -35,12 +40,47 @@ QString ResourcesDir() {
   return QCoreApplication::applicationDirPath() + "/../share/classmate";
 }
 
+// An exception must not cross Qt's event loop: one thrown by a slot or an
+// event handler would abort the console. Every event passes through notify(),
+// so catching there turns it into a message naming what failed; the event is
+// dropped and the console carries on.
+class GuardedApplication : public QApplication {
+ public:
+  using QApplication::QApplication;
+
+  /// Also shows each caught error to the user (the window's banner).
+  std::function<void(const QString&)> on_error;
+
+  bool notify(QObject* receiver, QEvent* event) override {
+    try {
+      return QApplication::notify(receiver, event);
+    } catch (const std::bad_alloc&) {
+      Report(receiver, event, "out of memory");
+    } catch (const std::exception& e) {
+      Report(receiver, event, QString::fromStdString(e.what()));
+    }
+    return false;
+  }
+
+ private:
+  void Report(QObject* receiver, QEvent* event, const QString& what) {
+    const char* type = QMetaEnum::fromType<QEvent::Type>().valueToKey(event->type());
+    const QString message = QString("%1 failed on a %2 event: %3")
+                                .arg(receiver->metaObject()->className(),
+                                     type ? QString(type) : QString::number(event->type()), what);
+    std::fprintf(stderr, "classmate-console: %s\n", qPrintable(message));
+    if (on_error) on_error(message);
+  }
+};
+
 }  // namespace
 
-int main(int argc, char** argv) {
+// A function-try-block: whatever escapes the start-up or the shut-down (the
+// event loop itself is guarded above) is a message and exit status 1.
+int main(int argc, char** argv) try {
   // VTK's Qt widget needs its OpenGL format before the application exists.
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
+  GuardedApplication app(argc, argv);
   QApplication::setApplicationName("classmate-console");
   QApplication::setApplicationVersion(CLASSMATE_VERSION);
 
@@ -66,6 +106,7 @@ int main(int argc, char** argv) {
   parser.process(app);
 
   classmate::gui::MainWindow window(worlds_dir);
+  app.on_error = [&window](const QString& message) { window.ShowError(message); };
   const QStringList size = parser.value(size_opt).split('x');
   if (size.size() != 2 || size[0].toInt() < 200 || size[1].toInt() < 200) {
     std::fprintf(stderr, "classmate-console: --size expects WxH, e.g. 1400x800\n");
@@ -119,6 +160,13 @@ int main(int argc, char** argv) {
     });
   }
   const int code = app.exec();
-  window.DetachRobot();  // stop the link before the robot it talks to
+  app.on_error = nullptr;  // the window goes first
+  window.DetachRobot();    // stop the link before the robot it talks to
   return code;
+} catch (const std::bad_alloc&) {
+  std::fprintf(stderr, "classmate-console: out of memory\n");
+  return 1;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "classmate-console: failed: %s\n", e.what());
+  return 1;
 }

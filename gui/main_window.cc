@@ -13,6 +13,8 @@
 #include <QStatusBar>
 #include <QToolBar>
 #include <QVBoxLayout>
+#include <exception>
+#include <new>
 
 #include "engine/world/world_loader.h"
 #include "gui/builtin_robot.h"
@@ -198,8 +200,14 @@ bool MainWindow::OpenWorld(const QString& path) {
   try {
     auto loaded = std::make_unique<world::World>(world::LoadWorldFile(path.toStdString()));
     world_ = std::move(loaded);
-  } catch (const world::WorldFormatError& e) {
+  } catch (const world::WorldFormatError& e) {  // names file, line and field
     ShowError(tr("Could not open the world: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  } catch (const std::bad_alloc&) {
+    ShowError(tr("Could not open the world %1: out of memory").arg(path));
+    return false;
+  } catch (const std::exception& e) {
+    ShowError(tr("Could not open the world %1: %2").arg(path, QString::fromStdString(e.what())));
     return false;
   }
   last_error_.clear();

@@ -39,6 +39,9 @@ class MainWindow : public QMainWindow {
   bool OpenWorld(const QString& path);
   /// The last load error, empty after a successful load.
   QString lastError() const { return last_error_; }
+  /// Shows `message` in the banner and the status bar (also for errors the
+  /// application catches at its boundary, gui/main.cc).
+  void ShowError(const QString& message);
 
   /// Connects the views to a robot link (the window takes it) and starts it.
   /// The robot is drawn at map_from_odom * odom_from_base.
@@ -59,7 +62,6 @@ class MainWindow : public QMainWindow {
 
  private:
   void BuildMenus();
-  void ShowError(const QString& message);
   void SaveScreenshotInteractive();
   void BuildRobotToolbar();
   void ShowStatus(const LiveStatus& status);
