@@ -4,4 +4,5 @@ classmate_test(io_test
     carmen_reader_test.cc
     rosbag_reader_test.cc
     relations_test.cc
+    shared_data_test.cc
   DEPS classmate_io ZLIB::ZLIB)

@@ -10,13 +10,16 @@
 #include "engine/io/log_data.h"
 
 #include "tests/io/test_files.h"
+#include "tests/shared_data.h"
 
 namespace classmate::io {
 namespace {
 
 using testing::ReadBytes;
 using testing::TempPath;
-std::string DataPath(const std::string& name) { return std::string(CLASSMATE_SHARED_DIR) + "/data/slam2d/" + name; }
+std::string DataPath(const std::string& name) {
+  return classmate::testing::SharedDataPath("slam2d/" + name);
+}
 
 LogData SmallLog() {
   LogData d;
@@ -82,6 +85,8 @@ TEST(RosbagReader, DamagedBagIsReportedNotCrashed) {
 
 // The two recordings of the Freiburg logs hold the same data.
 TEST(RosbagReader, RealBagMatchesTheCarmenLog) {
+  CLASSMATE_REQUIRE_SHARED_DATA("slam2d/mit-csail.bag");
+  CLASSMATE_REQUIRE_SHARED_DATA("slam2d/mit-csail.clf.gz");
   const LogData bag = ReadLog(DataPath("mit-csail.bag"));
   const LogData clf = ReadLog(DataPath("mit-csail.clf.gz"));
   ASSERT_EQ(bag.scans.size(), clf.scans.size());

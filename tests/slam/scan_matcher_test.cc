@@ -46,6 +46,7 @@ ScanPair RealPair() {
 }
 
 TEST(ScanMatcher, GaussNewtonConvergesFromSmallOffsetsOnARealScanPair) {
+  CLASSMATE_REQUIRE_SHARED_DATA("slam2d/mit-csail.clf.gz");
   const ScanPair pair = RealPair();
   ASSERT_NE(pair.first, nullptr);
   ASSERT_NE(pair.second, nullptr);
@@ -61,6 +62,7 @@ TEST(ScanMatcher, GaussNewtonConvergesFromSmallOffsetsOnARealScanPair) {
 }
 
 TEST(ScanMatcher, ConvergesFromThirtyCentimetresAndTenDegreesOnARealScanPair) {
+  CLASSMATE_REQUIRE_SHARED_DATA("slam2d/mit-csail.clf.gz");
   const ScanPair pair = RealPair();
   const Submap submap = SubmapFrom(Points(*pair.first), Rigid2());
   const PointCloud points = Points(*pair.second);
@@ -82,6 +84,7 @@ TEST(ScanMatcher, ConvergesFromThirtyCentimetresAndTenDegreesOnARealScanPair) {
 }
 
 TEST(ScanMatcher, ScoreIsHighAtTheTruthAndLowFarAway) {
+  CLASSMATE_REQUIRE_SHARED_DATA("slam2d/mit-csail.clf.gz");
   const ScanPair pair = RealPair();
   const Submap submap = SubmapFrom(Points(*pair.first), Rigid2());
   const PointCloud points = Points(*pair.second);
@@ -91,6 +94,7 @@ TEST(ScanMatcher, ScoreIsHighAtTheTruthAndLowFarAway) {
 }
 
 TEST(LoopClosure, BranchAndBoundFindsTheTruePoseAndRejectsAWrongCandidate) {
+  CLASSMATE_REQUIRE_SHARED_DATA("slam2d/mit-csail.clf.gz");
   const io::LogData& log = testing::MitCsail();
   const ScanPair pair = RealPair();
   Submap submap = SubmapFrom(Points(*pair.first), Rigid2(2.0, -1.0, 0.5), 30);

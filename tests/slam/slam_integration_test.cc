@@ -30,6 +30,8 @@ std::vector<io::StampedPose> RunSlice(const io::LogData& log, double seconds) {
 }
 
 TEST(Slam2D, MapsASliceOfMitCsailWithinTheBenchmarkError) {
+  CLASSMATE_REQUIRE_SHARED_DATA("slam2d/mit-csail.clf.gz");
+  CLASSMATE_REQUIRE_SHARED_DATA("slam2d/mit-csail.relations");
   const io::LogData& log = testing::MitCsail();
   const auto trajectory = RunSlice(log, 150.0);
   ASSERT_GT(trajectory.size(), 500u);
@@ -70,6 +72,8 @@ std::vector<io::StampedPose> OdometryAtScans(const io::LogData& log, double end)
 }
 
 TEST(Slam2D, MapsTheFirstFifteenMinutesOfIntelFarBetterThanOdometry) {
+  CLASSMATE_REQUIRE_SHARED_DATA("slam2d/intel.clf.gz");
+  CLASSMATE_REQUIRE_SHARED_DATA("slam2d/intel.relations");
   static const io::LogData log = io::ReadLog(testing::DataPath("intel.clf.gz"));
   const double seconds = 900.0;
   const auto slam = RunSlice(log, seconds);
@@ -92,6 +96,8 @@ TEST(Slam2D, MapsTheFirstFifteenMinutesOfIntelFarBetterThanOdometry) {
 }
 
 TEST(Slam2D, BagAndCarmenCopiesOfARecordingGiveTheSameTrajectory) {
+  CLASSMATE_REQUIRE_SHARED_DATA("slam2d/mit-csail.bag");
+  CLASSMATE_REQUIRE_SHARED_DATA("slam2d/mit-csail.clf.gz");
   const io::LogData bag = io::ReadLog(testing::DataPath("mit-csail.bag"));
   const auto from_bag = RunSlice(bag, 40.0);
   const auto from_clf = RunSlice(testing::MitCsail(), 40.0);

@@ -1,15 +1,17 @@
 #pragma once
-// Real scans for the SLAM tests, read once from ../shared/data.
+// Real scans for the SLAM tests, read once from ../shared/data. A test that
+// reads them starts with CLASSMATE_REQUIRE_SHARED_DATA (tests/shared_data.h).
 
 #include <string>
 
 #include "engine/io/log_data.h"
 #include "engine/io/relations.h"
+#include "tests/shared_data.h"
 
 namespace classmate::slam::testing {
 
 inline std::string DataPath(const std::string& name) {
-  return std::string(CLASSMATE_SHARED_DIR) + "/data/slam2d/" + name;
+  return classmate::testing::SharedDataPath("slam2d/" + name);
 }
 
 inline const io::LogData& MitCsail() {
