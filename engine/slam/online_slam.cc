@@ -342,8 +342,10 @@ struct OnlineSlam::Impl {
   std::thread local_thread, global_thread, map_thread;
 };
 
-OnlineSlam::OnlineSlam(const SlamConfig& config, SnapshotCallback on_snapshot, const OnlineSlamOptions& options)
-    : impl_(std::make_unique<Impl>(config, std::move(on_snapshot), options)) {}
+OnlineSlam::OnlineSlam(const SlamConfig& config, SnapshotCallback on_snapshot, const OnlineSlamOptions& options) {
+  config.Validate();  // before anything is sized from it or a thread starts
+  impl_ = std::make_unique<Impl>(config, std::move(on_snapshot), options);
+}
 
 OnlineSlam::~OnlineSlam() = default;
 

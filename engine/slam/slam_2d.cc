@@ -104,8 +104,10 @@ struct Slam2D::Impl {
   std::vector<std::optional<Rigid2>> refined;
 };
 
-Slam2D::Slam2D(const SlamConfig& config, const Rigid2& map_from_base_at_start)
-    : impl_(std::make_unique<Impl>(config, map_from_base_at_start)) {}
+Slam2D::Slam2D(const SlamConfig& config, const Rigid2& map_from_base_at_start) {
+  config.Validate();  // before anything is sized from it
+  impl_ = std::make_unique<Impl>(config, map_from_base_at_start);
+}
 Slam2D::~Slam2D() = default;
 
 void Slam2D::AddOdometry(const OdometryReading& reading) { impl_->pipeline.AddOdometry(reading); }

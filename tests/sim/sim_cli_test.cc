@@ -1,7 +1,6 @@
 // Runs the `classmate sim` executable as a user would.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -9,31 +8,16 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/cli_runner.h"
 #include "tests/sim/sim_test_util.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
+using Result = classmate::testing::CliResult;
 
-
-Result RunSim(const std::string& args) {
-  const std::string base = (fs::temp_directory_path() / ("classmate_cli_" + std::to_string(::getpid()))).string();
-  const std::string cmd = std::string(CLASSMATE_BINARY_DIR) + "/cli/classmate sim " + args + " >" + base +
-                          ".out 2>" + base + ".err";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = classmate::sim::testing::ReadBytes(base + ".out");
-  r.err = classmate::sim::testing::ReadBytes(base + ".err");
-  std::remove((base + ".out").c_str());
-  std::remove((base + ".err").c_str());
-  return r;
-}
+Result RunSim(const std::string& args) { return classmate::testing::RunClassmate("sim " + args); }
 
 std::string World(const std::string& name) {
   return std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/" + name + ".yaml";
@@ -50,6 +34,24 @@ TEST(SimCommand, MalformedWorldNamesFileFieldAndLine) {
   EXPECT_NE(r.err.find(path + ":6: walls[0].material"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("chrome"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists("/tmp/never.cms"));
+}
+
+// A world the loader would once pass and the simulator then die on
+// (std::bad_alloc from a 10^6 m floor): now the loader's message and exit 1.
+TEST(SimCommand, HugeWorldExitsOneWithAMessageNotACrash) {
+  const std::string path =
+      (fs::temp_directory_path() / ("classmate_huge_world_" + std::to_string(::getpid()) + ".yaml"))
+          .string();
+  for (const std::string far : {"1000000", "100"}) {
+    SCOPED_TRACE(far);
+    std::ofstream(path) << "version: 1\nname: huge\nfloor: [[0, 0], [" + far + ", 0], [" + far +
+                               ", " + far + "], [0, " + far + "]]\nrobot: {start: [1, 1]}\n";
+    const Result r = RunSim("--world " + path + " --duration 1 --no-camera --out /tmp/never.cms");
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find(path + ":3: floor"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists("/tmp/never.cms"));
+  }
+  std::remove(path.c_str());
 }
 
 TEST(SimCommand, BadUsageExitsWithTwo) {

@@ -9,4 +9,9 @@ classmate_test(slam_test
     sensor_pipeline_test.cc
     map_compositor_test.cc
     online_slam_test.cc
-  DEPS classmate_slam classmate_io)
+    slam_config_test.cc
+    config_file_test.cc
+    slam_cli_test.cc
+  DEPS classmate_slam classmate_io classmate_cli_config)
+# slam_cli_test runs the classmate executable.
+add_dependencies(slam_test classmate)
