@@ -21,6 +21,8 @@ classmate_library(classmate_slam
     map_compositor.cc
     slam_snapshot.cc
     online_slam.cc
+    likelihood_field.cc
+    map_localizer.cc
     slam_config.cc
   PUBLIC_DEPS classmate_common Eigen3::Eigen Threads::Threads
   PRIVATE_DEPS Ceres::ceres opencv_core opencv_imgproc)

@@ -88,6 +88,7 @@ const ConfigField kFields[] = {
     {"density_normalise_radius", &C::density_normalise_radius, 0, 100, "cells over which the density is normalised to its maximum"},
     {"density_min_peak", &C::density_min_peak, 0.0, 1e6, "returns; a ridge of fewer (a passer-by) reads lower"},
     // Localization on a frozen map.
+    {"localization_field_sigma", &C::localization_field_sigma, 0.005, 1.0, "metres; fall-off of the likelihood field matched on a frozen map"},
     {"localization_min_score", &C::localization_min_score, 0.0, 1.0, "a scan matching worse rides on odometry"},
     {"localization_lost_after_scans", &C::localization_lost_after_scans, 1, 100000, "consecutive poor scans before the robot is lost"},
     {"relocalization_min_score", &C::relocalization_min_score, 0.0, 1.0, "score of a global relocalization over the whole map"},

@@ -100,6 +100,7 @@ struct SlamConfig {
   double density_min_peak = 10.0;  ///< returns; a ridge of fewer (a passer-by) reads lower
 
   // Localization on a frozen map (MapLocalizer).
+  double localization_field_sigma = 0.05;   ///< metres; the frozen map is matched as a likelihood field
   double localization_min_score = 0.35;     ///< a scan matching worse rides on odometry
   int localization_lost_after_scans = 10;   ///< consecutive poor scans before the robot is lost
   double relocalization_min_score = 0.60;   ///< global relocalization over the whole map

@@ -9,6 +9,7 @@ classmate_test(slam_test
     sensor_pipeline_test.cc
     map_compositor_test.cc
     online_slam_test.cc
+    map_localizer_test.cc
     slam_config_test.cc
     config_file_test.cc
     slam_cli_test.cc

@@ -35,6 +35,7 @@ void Feed(const io::LogData& log, double seconds, Engine* engine) {
 }
 
 TEST(OnlineSlam, EndsExactlyWhereTheBatchEngineWithoutRefinementEnds) {
+  CLASSMATE_REQUIRE_SHARED_DATA("slam2d/mit-csail.clf.gz");
   const io::LogData& log = testing::MitCsail();
   SlamConfig config;
   config.final_refinement_passes = 0;
@@ -60,6 +61,7 @@ TEST(OnlineSlam, EndsExactlyWhereTheBatchEngineWithoutRefinementEnds) {
 }
 
 TEST(OnlineSlam, SnapshotsShowTheScanOnTheMappedWalls) {
+  CLASSMATE_REQUIRE_SHARED_DATA("slam2d/mit-csail.clf.gz");
   const io::LogData& log = testing::MitCsail();
   std::mutex mutex;
   std::uint64_t last_sequence = 0;
@@ -101,6 +103,7 @@ TEST(OnlineSlam, SnapshotsShowTheScanOnTheMappedWalls) {
 }
 
 TEST(OnlineSlam, StopsCleanlyWithWorkStillQueued) {
+  CLASSMATE_REQUIRE_SHARED_DATA("slam2d/mit-csail.clf.gz");
   const io::LogData& log = testing::MitCsail();
   {
     OnlineSlam online(SlamConfig{}, nullptr);
