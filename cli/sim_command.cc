@@ -55,16 +55,16 @@ const char kUsage[] =
 class CountingSink : public sim::SensorSink {
  public:
   explicit CountingSink(sim::SensorSink* next) : next_(next) {}
-  void OnState(const sim::WorldState& s) override { if (next_) next_->OnState(s); }
+  void OnState(const WorldState& s) override { if (next_) next_->OnState(s); }
   void OnOdometry(const OdometryReading& o) override {
     ++odometry;
     if (next_) next_->OnOdometry(o);
   }
-  void OnScan(const LaserScan& s, const sim::ScanTruth& t) override {
+  void OnScan(const LaserScan& s, const ScanTruth& t) override {
     ++scans;
     if (next_) next_->OnScan(s, t);
   }
-  void OnRgbd(const RgbdFrame& f, const sim::FrameTruth& t) override {
+  void OnRgbd(const RgbdFrame& f, const FrameTruth& t) override {
     ++frames;
     if (next_) next_->OnRgbd(f, t);
   }
@@ -194,7 +194,7 @@ void Drive(sim::Simulator* simulator, sim::RouteDriver* driver, double duration,
   const double control_period = 0.1;
   double t = 0.0;
   while (t < duration - 1e-9) {
-    const sim::WorldState state = simulator->State();
+    const WorldState state = simulator->State();
     std::vector<Eigen::Vector2d> kids;
     for (const auto& a : state.agents) kids.push_back(a.map_from_agent.translation());
     const sim::DriveCommand cmd = driver->Update(simulator->now(), state.map_from_base, kids);

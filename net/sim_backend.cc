@@ -29,7 +29,7 @@ void SimBackend::Advance(double dt, const Twist& wheels, std::vector<v1::RobotMe
       static_cast<float>(std::clamp(1.0 - sim_.now() / (battery_hours * 3600.0), 0.0, 1.0));
 }
 
-void SimBackend::OnState(const sim::WorldState& state) {
+void SimBackend::OnState(const WorldState& state) {
   if (state.bumped && !bumped_) {
     v1::RobotMessage m;
     auto* e = m.mutable_event();
@@ -49,11 +49,11 @@ void SimBackend::OnOdometry(const OdometryReading& odometry) {
   *out_->emplace_back().mutable_odometry() = ToProto(odometry);
 }
 
-void SimBackend::OnScan(const LaserScan& scan, const sim::ScanTruth& /*truth*/) {
+void SimBackend::OnScan(const LaserScan& scan, const ScanTruth& /*truth*/) {
   *out_->emplace_back().mutable_scan() = ToProto(scan, sim_.config().base_from_laser);
 }
 
-void SimBackend::OnRgbd(const RgbdFrame& frame, const sim::FrameTruth& /*truth*/) {
+void SimBackend::OnRgbd(const RgbdFrame& frame, const FrameTruth& /*truth*/) {
   auto encoded = EncodeRgbd(frame, sim_.LidarFromCamera(), encoding_);
   if (!encoded) {
     ++encode_failures_;

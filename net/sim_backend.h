@@ -30,10 +30,10 @@ class SimBackend : public RobotBackend, private sim::SensorSink {
   double battery_hours = 4.0;
 
  private:
-  void OnState(const sim::WorldState& state) override;
+  void OnState(const WorldState& state) override;
   void OnOdometry(const OdometryReading& odometry) override;
-  void OnScan(const LaserScan& scan, const sim::ScanTruth& truth) override;
-  void OnRgbd(const RgbdFrame& frame, const sim::FrameTruth& truth) override;
+  void OnScan(const LaserScan& scan, const ScanTruth& truth) override;
+  void OnRgbd(const RgbdFrame& frame, const FrameTruth& truth) override;
 
   sim::Simulator sim_;
   RgbdEncoding encoding_;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/common/ground_truth.h"
 #include "engine/common/sensor_data.h"
 #include "engine/sim/plane_caster.h"
 #include "engine/sim/random.h"
@@ -52,17 +53,6 @@ enum class BeamOutcome : std::uint8_t {
   kShort = 3,       ///< unexpected short reading (U2)
   kRandom = 4,      ///< uniform random reading (U4)
   kTooNear = 5,     ///< closer than range_min: NaN
-};
-
-/// Ground truth for one scan, one entry per beam.
-struct ScanTruth {
-  Rigid2 map_from_base;   ///< true robot pose at the scan stamp
-  Rigid2 map_from_laser;
-  std::vector<std::uint16_t> object_ids;  ///< kNoObject where nothing was hit
-  std::vector<std::uint8_t> classes;      ///< world::ObjectClass
-  std::vector<float> true_ranges;         ///< noise-free range to the surface, +inf if none
-  std::vector<std::uint8_t> outcomes;     ///< BeamOutcome
-  static constexpr std::uint16_t kNoObject = 0xFFFF;
 };
 
 class Lidar {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/common/ground_truth.h"
 #include "engine/common/sensor_data.h"
 #include "engine/sim/mesh.h"
 #include "engine/sim/random.h"
@@ -50,15 +51,6 @@ struct ChildBody {
   double radius = 0.2, height = 1.0;
   world::Rgb color;
   int object_id = 0;
-};
-
-/// Ground truth of one frame, one entry per pixel (row-major).
-struct FrameTruth {
-  Rigid2 map_from_base;  ///< true robot pose at the frame stamp
-  Eigen::Isometry3d map_from_camera = Eigen::Isometry3d::Identity();
-  std::vector<std::uint16_t> object_ids;  ///< 0xFFFF: nothing (beyond the walls' tops)
-  std::vector<std::uint8_t> classes;      ///< world::ObjectClass
-  static constexpr std::uint16_t kNoObject = 0xFFFF;
 };
 
 class RgbdCamera {

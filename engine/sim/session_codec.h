@@ -10,10 +10,6 @@
 
 namespace classmate::sim {
 
-struct VelocityCommand {
-  double stamp = 0.0, linear = 0.0, angular = 0.0;
-};
-
 void EncodeState(const WorldState& s, ByteWriter* w);
 void EncodeOdometry(const OdometryReading& o, ByteWriter* w);
 /// `truth` may be null (live data): a flag byte says whether truth follows.

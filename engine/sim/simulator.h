@@ -17,6 +17,7 @@
 #include <memory>
 #include <vector>
 
+#include "engine/common/ground_truth.h"
 #include "engine/common/sensor_data.h"
 #include "engine/sim/children.h"
 #include "engine/sim/clearance_map.h"
@@ -41,22 +42,6 @@ struct SimConfig {
   CameraProfile camera = CameraProfile::RealsenseD455();
   bool camera_enabled = true;
   CameraMount camera_mount;        ///< lidar_from_camera (seed 001: delta, epsilon)
-};
-
-struct AgentTruth {
-  int object_id = 0;
-  Rigid2 map_from_agent;       ///< position and heading
-  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
-  double radius = 0.2, height = 1.0;
-};
-
-/// Ground truth of the whole scene at one stamp.
-struct WorldState {
-  double stamp = 0.0;
-  Rigid2 map_from_base;
-  double linear_velocity = 0.0, angular_velocity = 0.0;
-  bool bumped = false;
-  std::vector<AgentTruth> agents;
 };
 
 /// Receives the simulator's output. Calls come in stamp order; for one stamp
