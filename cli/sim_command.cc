@@ -15,9 +15,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "engine/io/session_reader.h"
+#include "engine/io/session_writer.h"
 #include "engine/sim/route_driver.h"
-#include "engine/sim/session_reader.h"
-#include "engine/sim/session_writer.h"
+#include "engine/sim/session_recording.h"
 #include "engine/sim/simulator.h"
 #include "engine/world/world_loader.h"
 
@@ -190,7 +191,7 @@ int Parse(int argc, char** argv, Options* o) {
 
 // Drives the robot with the route driver at 10 Hz; records commands if a writer is given.
 void Drive(sim::Simulator* simulator, sim::RouteDriver* driver, double duration,
-           sim::SensorSink* sink, sim::SessionWriter* writer) {
+           sim::SensorSink* sink, io::SessionWriter* writer) {
   const double control_period = 0.1;
   double t = 0.0;
   while (t < duration - 1e-9) {
@@ -208,8 +209,8 @@ void Drive(sim::Simulator* simulator, sim::RouteDriver* driver, double duration,
 // Reads a whole session, checking every chunk; prints what it holds.
 int CheckSession(const std::string& path) {
   try {
-    sim::SessionReader reader(path);
-    sim::SessionRecord r;
+    io::SessionReader reader(path);
+    io::SessionRecord r;
     std::map<std::string, std::uint64_t> counts;
     double first = -1.0, last = -1.0;
     std::uint64_t truth = 0;
@@ -218,21 +219,21 @@ int CheckSession(const std::string& path) {
       last = std::max(last, t);
     };
     while (reader.Next(&r)) {
-      ++counts[sim::ChunkName(static_cast<std::uint32_t>(r.type))];
+      ++counts[io::FourCcName(static_cast<std::uint32_t>(r.type))];
       switch (r.type) {
-        case sim::ChunkType::kState: stamp(r.state.stamp); break;
-        case sim::ChunkType::kOdom: stamp(r.odometry.stamp); break;
-        case sim::ChunkType::kScan: stamp(r.scan.stamp); truth += r.has_truth; break;
-        case sim::ChunkType::kRgbd: stamp(r.frame.stamp); truth += r.has_truth; break;
+        case io::SessionChunk::kState: stamp(r.state.stamp); break;
+        case io::SessionChunk::kOdom: stamp(r.odometry.stamp); break;
+        case io::SessionChunk::kScan: stamp(r.scan.stamp); truth += r.has_truth; break;
+        case io::SessionChunk::kRgbd: stamp(r.frame.stamp); truth += r.has_truth; break;
         default: break;
       }
     }
-    std::cout << path << ": session format " << reader.version() << ", " << reader.objects().size()
+    std::cout << path << ": session format " << reader.version() << ", " << reader.meta().objects.size()
               << " objects, " << (last >= first && first >= 0 ? last - first : 0.0) << " s of readings, "
               << truth << " readings with ground truth\n";
     for (const auto& [name, n] : counts) std::cout << "  " << name << ": " << n << "\n";
     return 0;
-  } catch (const sim::SessionError& e) {
+  } catch (const io::SessionError& e) {
     std::cerr << "classmate sim: " << e.what() << "\n";
     return 1;
   }
@@ -347,8 +348,9 @@ int RunSim(int argc, char** argv) {
       return 0;
     }
 
-    sim::SessionWriter writer(o.out, sim::SessionMetaJson(w, config), o.compression);
-    CountingSink counter(&writer);
+    io::SessionWriter writer(o.out, sim::SessionMetaJson(w, config), o.compression);
+    sim::SessionSink recorder(&writer);
+    CountingSink counter(&recorder);
     Drive(&simulator, &driver, duration, &counter, &writer);
     writer.Finish();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -357,7 +359,7 @@ int RunSim(int argc, char** argv) {
               << driver.goals_reached() << " goals reached, " << writer.bytes_written() << " bytes, "
               << wall << " s wall\n";
     return 0;
-  } catch (const sim::SessionError& e) {
+  } catch (const io::SessionError& e) {
     std::cerr << "classmate sim: " << e.what() << "\n";
     return 1;
   } catch (const std::invalid_argument& e) {

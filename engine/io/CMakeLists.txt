@@ -8,5 +8,9 @@ classmate_library(classmate_io
     trajectory_io.cc
     relations.cc
     map_writer.cc
+    chunk_file.cc
+    session_codec.cc
+    session_writer.cc
+    session_reader.cc
   PUBLIC_DEPS classmate_common
   PRIVATE_DEPS ZLIB::ZLIB BZip2::BZip2)

@@ -1,6 +1,6 @@
 # The simulated classroom robot: base, odometry, LiDAR, RGB-D camera, children,
-# ground truth, and session files. Plain C++ (no Qt, no VTK, no sockets).
-find_package(ZLIB REQUIRED)
+# ground truth; its output as a session (the format is engine/io's).
+# Plain C++ (no Qt, no VTK, no sockets).
 classmate_library(classmate_sim
   SOURCES
     random.cc
@@ -16,10 +16,7 @@ classmate_library(classmate_sim
     children.cc
     route_driver.cc
     simulator.cc
-    session_codec.cc
-    session_writer.cc
-    session_reader.cc
-  PUBLIC_DEPS classmate_world classmate_common Eigen3::Eigen
-  PRIVATE_DEPS ZLIB::ZLIB)
+    session_recording.cc
+  PUBLIC_DEPS classmate_world classmate_io classmate_common Eigen3::Eigen)
 # The simulator must be fast even in Debug-ish builds of the rest.
 target_compile_options(classmate_sim PRIVATE -O2)

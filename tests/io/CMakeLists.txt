@@ -4,4 +4,6 @@ classmate_test(io_test
     carmen_reader_test.cc
     rosbag_reader_test.cc
     relations_test.cc
-  DEPS classmate_io ZLIB::ZLIB)
+    chunk_file_test.cc
+    session_test.cc
+  DEPS classmate_io classmate_sim ZLIB::ZLIB)

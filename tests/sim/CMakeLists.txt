@@ -5,7 +5,6 @@ classmate_test(sim_test
     rgbd_camera_test.cc
     odometry_test.cc
     children_test.cc
-    session_test.cc
     worlds_test.cc
     simulator_test.cc
     sim_cli_test.cc

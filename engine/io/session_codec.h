@@ -2,13 +2,11 @@
 // Payload encodings of the session chunks (docs/sessions.md). Encode*
 // appends to a ByteWriter; Decode* returns false on a malformed payload.
 
+#include "engine/common/ground_truth.h"
 #include "engine/common/sensor_data.h"
-#include "engine/sim/byte_buffer.h"
-#include "engine/sim/lidar.h"
-#include "engine/sim/rgbd_camera.h"
-#include "engine/sim/simulator.h"
+#include "engine/io/byte_buffer.h"
 
-namespace classmate::sim {
+namespace classmate::io {
 
 void EncodeState(const WorldState& s, ByteWriter* w);
 void EncodeOdometry(const OdometryReading& o, ByteWriter* w);
@@ -23,4 +21,4 @@ bool DecodeScan(ByteReader* r, LaserScan* scan, ScanTruth* truth, bool* has_trut
 bool DecodeRgbd(ByteReader* r, RgbdFrame* frame, FrameTruth* truth, bool* has_truth);
 bool DecodeCommand(ByteReader* r, VelocityCommand* c);
 
-}  // namespace classmate::sim
+}  // namespace classmate::io

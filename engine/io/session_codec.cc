@@ -1,6 +1,6 @@
-#include "engine/sim/session_codec.h"
+#include "engine/io/session_codec.h"
 
-namespace classmate::sim {
+namespace classmate::io {
 
 void EncodeState(const WorldState& s, ByteWriter* w) {
   w->Put(s.stamp);
@@ -146,4 +146,4 @@ bool DecodeCommand(ByteReader* r, VelocityCommand* c) {
   return r->Get(&c->stamp) && r->Get(&c->linear) && r->Get(&c->angular) && r->done();
 }
 
-}  // namespace classmate::sim
+}  // namespace classmate::io

@@ -1,5 +1,5 @@
 #pragma once
-// Little-endian packing of plain values for session chunks.
+// Little-endian packing of plain values for chunk payloads (chunk_file.h).
 
 #include <cstdint>
 #include <cstring>
@@ -9,9 +9,9 @@
 
 #include "engine/common/rigid2.h"
 
-namespace classmate::sim {
+namespace classmate::io {
 
-static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "session files are little-endian");
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "chunk files are little-endian");
 
 class ByteWriter {
  public:
@@ -78,4 +78,4 @@ class ByteReader {
   const std::uint8_t* end_;
 };
 
-}  // namespace classmate::sim
+}  // namespace classmate::io

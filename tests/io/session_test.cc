@@ -4,61 +4,29 @@
 #include <filesystem>
 #include <fstream>
 
-#include "engine/sim/route_driver.h"
-#include "engine/sim/session_reader.h"
-#include "engine/sim/session_writer.h"
-#include "tests/sim/sim_test_util.h"
+#include "engine/io/session_reader.h"
+#include "engine/io/session_writer.h"
+#include "tests/io/session_fixture.h"
 
-namespace classmate::sim {
+namespace classmate::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string TempPath(const std::string& name) {
-  return (fs::temp_directory_path() / ("classmate_sim_test_" + std::to_string(::getpid()) + "_" + name)).string();
-}
+using sim::SessionMetaJson;
+using sim::SimConfig;
+using sim::testing::ReadBytes;
+using testing::Classroom;
+using testing::WriteBytes;
 
-using testing::ReadBytes;
-
-void WriteBytes(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
-
-world::World Classroom() {
-  return world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml");
-}
-
-// A short driven session, as `classmate sim` writes it.
+// A short driven session in the classroom, as `classmate sim` writes it.
 void WriteSession(const std::string& path, std::uint64_t seed, double seconds) {
-  const world::World w = Classroom();
   SimConfig c;
   c.seed = seed;
-  Simulator sim(w, c);
-  RouteDriver driver(sim.clearance(), c.base.footprint_radius, 0.45, Random(seed).Fork(99));
-  SessionWriter writer(path, SessionMetaJson(w, c));
-  for (double t = 0.0; t < seconds - 1e-9; t += 0.1) {
-    const WorldState s = sim.State();
-    std::vector<Eigen::Vector2d> kids;
-    for (const auto& a : s.agents) kids.push_back(a.map_from_agent.translation());
-    const DriveCommand cmd = driver.Update(sim.now(), s.map_from_base, kids);
-    sim.SetVelocityCommand(cmd.linear, cmd.angular);
-    writer.WriteCommand({sim.now(), cmd.linear, cmd.angular});
-    sim.AdvanceTo(t + 0.1, &writer);
-  }
-  writer.Finish();
+  testing::WriteDrivenSession(path, Classroom(), c, seconds);
 }
 
-class SessionFile : public ::testing::Test {
- protected:
-  void TearDown() override {
-    for (const auto& p : paths_) std::remove(p.c_str());
-  }
-  std::string Path(const std::string& name) {
-    paths_.push_back(TempPath(name));
-    return paths_.back();
-  }
-  std::vector<std::string> paths_;
-};
+class SessionFile : public testing::TempFiles {};
 
 TEST_F(SessionFile, RoundTripKeepsEveryStreamAndTheGroundTruth) {
   const std::string path = Path("roundtrip.cms");
@@ -67,36 +35,36 @@ TEST_F(SessionFile, RoundTripKeepsEveryStreamAndTheGroundTruth) {
   const world::World w = Classroom();
   SessionReader reader(path);
   EXPECT_EQ(reader.version(), kSessionVersion);
-  ASSERT_EQ(reader.objects().size(), w.objects.size());
-  EXPECT_EQ(reader.objects()[0].cls, world::ObjectClass::kFloor);
+  ASSERT_EQ(reader.meta().objects.size(), w.objects.size());
+  EXPECT_EQ(reader.meta().objects[0].class_id, static_cast<std::uint8_t>(world::ObjectClass::kFloor));
   EXPECT_NE(reader.meta_json().find("\"rplidar_a1\""), std::string::npos);
   SessionRecord r;
   int states = 0, odom = 0, scans = 0, frames = 0, commands = 0;
   double last_stamp = -1.0;
   while (reader.Next(&r)) {
     switch (r.type) {
-      case ChunkType::kState:
+      case SessionChunk::kState:
         ++states;
         EXPECT_GE(r.state.stamp, last_stamp);
         last_stamp = r.state.stamp;
         EXPECT_EQ(r.state.agents.size(), w.children.size());
         break;
-      case ChunkType::kOdom: ++odom; break;
-      case ChunkType::kScan:
+      case SessionChunk::kOdom: ++odom; break;
+      case SessionChunk::kScan:
         ++scans;
         ASSERT_TRUE(r.has_truth);
         EXPECT_EQ(r.scan.ranges.size(), 360u);
         EXPECT_EQ(r.scan_truth.classes.size(), 360u);
         EXPECT_DOUBLE_EQ(r.scan.stamp, last_stamp);  // truth precedes the reading
         break;
-      case ChunkType::kRgbd:
+      case SessionChunk::kRgbd:
         ++frames;
         ASSERT_TRUE(r.has_truth);
         EXPECT_EQ(r.frame.intrinsics.width, 320);
         EXPECT_EQ(r.frame.depth.size(), 320u * 240u);
         EXPECT_EQ(r.frame_truth.object_ids.size(), 320u * 240u);
         break;
-      case ChunkType::kCommand: ++commands; break;
+      case SessionChunk::kCommand: ++commands; break;
       default: ADD_FAILURE() << "unexpected chunk";
     }
   }
@@ -175,7 +143,7 @@ TEST_F(SessionFile, OtherFilesAreRejectedClearly) {
   const std::string junk = Path("junk.cms"), short_file = Path("short.cms"), future = Path("v9.cms");
   WriteBytes(junk, "this is not a session file at all, just some text");
   WriteBytes(short_file, "CLMT");
-  std::string header(kSessionMagic, 8);
+  std::string header(kSessionFile.magic, 8);
   header += std::string("\x09\0\0\0\0\0\0\0", 8);
   WriteBytes(future, header);
   for (const auto& [path, expect] : {std::pair<std::string, std::string>{junk, "not a Classmate session"},
@@ -195,7 +163,7 @@ TEST_F(SessionFile, OtherFilesAreRejectedClearly) {
 TEST_F(SessionFile, UnfinishedWriterLeavesNoFile) {
   const std::string path = Path("unfinished.cms");
   {
-    const world::World w = testing::FlatWorld("");
+    const world::World w = sim::testing::FlatWorld("");
     SessionWriter writer(path, SessionMetaJson(w, SimConfig()));
     writer.WriteCommand({0.0, 0.1, 0.0});
     EXPECT_FALSE(fs::exists(path));  // only the temporary file exists while writing
@@ -213,14 +181,14 @@ TEST_F(SessionFile, MinimalMetaIsEnoughForALiveRecording) {
     OdometryReading odom;
     odom.stamp = 0.5;
     odom.odom_from_base = Rigid2(1.0, 2.0, 0.3);
-    writer.OnOdometry(odom);
+    writer.WriteOdometry(odom);
     writer.Finish();
   }
   SessionReader reader(path);
-  EXPECT_TRUE(reader.objects().empty());
+  EXPECT_TRUE(reader.meta().objects.empty());
   SessionRecord r;
   ASSERT_TRUE(reader.Next(&r));
-  EXPECT_EQ(r.type, ChunkType::kOdom);
+  EXPECT_EQ(r.type, SessionChunk::kOdom);
   EXPECT_DOUBLE_EQ(r.odometry.odom_from_base.y, 2.0);
   EXPECT_FALSE(reader.Next(&r));
 }
@@ -235,7 +203,7 @@ TEST_F(SessionFile, LiveDataWithoutTruthRoundTrips) {
   scan.range_max = 8.0f;
   scan.ranges = {1.0f, LaserScan::kNoReturn, 2.5f, 3.0f, 0.5f};
   {
-    const world::World w = testing::FlatWorld("");
+    const world::World w = sim::testing::FlatWorld("");
     SessionWriter writer(path, SessionMetaJson(w, SimConfig(), "robot"));
     writer.WriteScan(scan);
     writer.Finish();
@@ -244,7 +212,7 @@ TEST_F(SessionFile, LiveDataWithoutTruthRoundTrips) {
   EXPECT_NE(reader.meta_json().find("\"robot\""), std::string::npos);
   SessionRecord r;
   ASSERT_TRUE(reader.Next(&r));
-  EXPECT_EQ(r.type, ChunkType::kScan);
+  EXPECT_EQ(r.type, SessionChunk::kScan);
   EXPECT_FALSE(r.has_truth);
   EXPECT_EQ(r.scan.ranges.size(), 5u);
   EXPECT_TRUE(std::isinf(r.scan.ranges[1]));
@@ -254,4 +222,4 @@ TEST_F(SessionFile, LiveDataWithoutTruthRoundTrips) {
 }
 
 }  // namespace
-}  // namespace classmate::sim
+}  // namespace classmate::io
