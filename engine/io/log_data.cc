@@ -26,6 +26,7 @@ void SortByStamp(LogData* data) {
   auto by_stamp = [](const auto& a, const auto& b) { return a.stamp < b.stamp; };
   std::stable_sort(data->scans.begin(), data->scans.end(), by_stamp);
   std::stable_sort(data->odometry.begin(), data->odometry.end(), by_stamp);
+  std::stable_sort(data->ground_truth.begin(), data->ground_truth.end(), by_stamp);
 }
 
 void Canonicalize(LogData* data) {

@@ -113,6 +113,7 @@ class BagParser {
   }
 
   LogData Take() {
+    data_.base_from_laser = BaseFromLaser();
     SortByStamp(&data_);
     return std::move(data_);
   }
@@ -142,14 +143,18 @@ class BagParser {
       const Fields connection = ParseFields(Cursor(body, size));
       const auto type = connection.find("type");
       if (type != connection.end()) types_[id] = type->second;
+      const auto topic = fields.find("topic");
+      if (topic != fields.end()) topics_[id] = topic->second;
     } else if (op == kOpMessage) {
       const auto id = FieldAs<std::uint32_t>(fields, "conn");
       const auto type = types_.find(id);
       if (type == types_.end()) return;
       if (type->second == "sensor_msgs/LaserScan") {
-        data_.scans.push_back(DecodeScan(Cursor(body, size)));
+        data_.scans.push_back(DecodeScan(Cursor(body, size), laser_frame_.empty() ? &laser_frame_ : nullptr));
       } else if (type->second == "nav_msgs/Odometry") {
-        data_.odometry.push_back(DecodeOdometry(Cursor(body, size)));
+        data_.odometry.push_back(DecodeOdometry(Cursor(body, size), base_frame_.empty() ? &base_frame_ : nullptr));
+      } else if (type->second == "tf2_msgs/TFMessage" && topics_[id] == "/tf_static") {
+        DecodeStaticTransforms(Cursor(body, size));
       }
     } else if (op == kOpBagHeader) {
       saw_header_ = true;
@@ -157,11 +162,13 @@ class BagParser {
     // Index data (0x04) and chunk info (0x06) only speed up random access.
   }
 
-  static LaserScan DecodeScan(Cursor c) {
+  // `frame_id`, if not null, receives the header's frame_id.
+  static LaserScan DecodeScan(Cursor c, std::string* frame_id) {
     LaserScan s;
     c.Read<std::uint32_t>();  // seq
     s.stamp = ReadStamp(&c);
-    c.String();  // frame_id
+    const std::string frame = c.String();
+    if (frame_id) *frame_id = frame;
     s.angle_min = c.Read<float>();
     s.angle_max = c.Read<float>();
     s.angle_increment = c.Read<float>();
@@ -176,12 +183,14 @@ class BagParser {
     return s;
   }
 
-  static OdometryReading DecodeOdometry(Cursor c) {
+  // `child_frame_id`, if not null, receives the base frame the pose is of.
+  static OdometryReading DecodeOdometry(Cursor c, std::string* child_frame_id) {
     OdometryReading o;
     c.Read<std::uint32_t>();  // seq
     o.stamp = ReadStamp(&c);
     c.String();  // frame_id
-    c.String();  // child_frame_id
+    const std::string child = c.String();
+    if (child_frame_id) *child_frame_id = child;
     double p[7];
     for (double& v : p) v = c.Read<double>();
     c.Take(36 * 8);  // pose covariance
@@ -194,13 +203,52 @@ class BagParser {
     return o;
   }
 
+  // tf2_msgs/TFMessage: geometry_msgs/TransformStamped[], each a header, the
+  // child frame, translation (x, y, z) and rotation (x, y, z, w). Only the
+  // planar part is kept: a 2D laser's mount is (x, y, yaw).
+  void DecodeStaticTransforms(Cursor c) {
+    const std::uint32_t n = c.Read<std::uint32_t>();
+    for (std::uint32_t i = 0; i < n; ++i) {
+      c.Read<std::uint32_t>();  // seq
+      ReadStamp(&c);
+      StaticTransform t;
+      t.parent = c.String();
+      const std::string child = c.String();
+      double v[7];
+      for (double& x : v) x = c.Read<double>();
+      t.parent_from_child = Rigid2(v[0], v[1], YawOf(v[3], v[4], v[5], v[6]));
+      static_transforms_[child] = t;
+    }
+  }
+
+  // base_from_laser from the static transforms, walking up from the scans'
+  // frame to the odometry's child frame; identity when they do not connect.
+  Rigid2 BaseFromLaser() const {
+    const std::string base = base_frame_.empty() ? "base_link" : base_frame_;
+    std::string frame = laser_frame_;
+    Rigid2 frame_from_laser;
+    for (int hops = 0; hops < 16 && frame != base; ++hops) {  // a bound: tf trees are shallow, cycles are not trees
+      const auto it = static_transforms_.find(frame);
+      if (it == static_transforms_.end()) return Rigid2();
+      frame_from_laser = it->second.parent_from_child * frame_from_laser;
+      frame = it->second.parent;
+    }
+    return frame == base ? frame_from_laser : Rigid2();
+  }
+
  public:
   bool saw_header_ = false;
 
  private:
   std::string path_;
   ReadOptions options_;
-  std::map<std::uint32_t, std::string> types_;
+  std::map<std::uint32_t, std::string> types_, topics_;
+  struct StaticTransform {
+    std::string parent;
+    Rigid2 parent_from_child;
+  };
+  std::map<std::string, StaticTransform> static_transforms_;  // by child frame
+  std::string laser_frame_, base_frame_;                      // of the first scan and odometry message
   LogData data_;
 };
 
@@ -278,6 +326,20 @@ std::string Message(std::uint32_t id, double stamp, const std::string& data) {
 
 void WriteRosBag(const LogData& data, const std::string& path) {
   std::vector<std::string> messages;
+  {
+    // /tf_static first, as recorders write it: base_link -> laser.
+    std::string m;
+    PutU32(&m, 1);  // one transform
+    PutU32(&m, 0);
+    PutStamp(&m, data.scans.empty() ? 0.0 : data.scans.front().stamp);
+    PutU32(&m, 9);
+    m += "base_link";
+    PutU32(&m, 5);
+    m += "laser";
+    const Rigid2& t = data.base_from_laser;
+    for (double v : {t.x, t.y, 0.0, 0.0, 0.0, std::sin(t.theta / 2), std::cos(t.theta / 2)}) Put(&m, v);
+    messages.push_back(Message(2, data.scans.empty() ? 0.0 : data.scans.front().stamp, m));
+  }
   for (const LaserScan& s : data.scans) {
     std::string m;
     PutU32(&m, 0);
@@ -315,13 +377,14 @@ void WriteRosBag(const LogData& data, const std::string& path) {
   std::string header;
   PutField(&header, "op", Bytes(kOpBagHeader));
   PutField(&header, "index_pos", Bytes(std::uint64_t{0}));
-  PutField(&header, "conn_count", Bytes(std::uint32_t{2}));
+  PutField(&header, "conn_count", Bytes(std::uint32_t{3}));
   PutField(&header, "chunk_count", Bytes(std::uint32_t{1}));
   PutRecord(&out, header, std::string(16, ' '));
   // Small uncompressed chunks of four messages, the connections in the first.
   for (std::size_t first = 0; first < messages.size(); first += 4) {
     std::string chunk = first == 0 ? Connection(0, "/scan", "sensor_msgs/LaserScan") +
-                                         Connection(1, "/odom", "nav_msgs/Odometry")
+                                         Connection(1, "/odom", "nav_msgs/Odometry") +
+                                         Connection(2, "/tf_static", "tf2_msgs/TFMessage")
                                    : std::string();
     for (std::size_t k = first; k < messages.size() && k < first + 4; ++k) chunk += messages[k];
     std::string chunk_header;

@@ -40,6 +40,16 @@ TEST(CarmenReader, ParsesOdometryAndLaser) {
   EXPECT_NEAR(d.odometry[1].angular_velocity, 0.01, 1e-12);
 }
 
+TEST(CarmenReader, SaysNothingOfTheLaserMountOrGroundTruth) {
+  std::istringstream in(kGoodLog);
+  const LogData d = ParseCarmenLog(in, "good");
+  EXPECT_EQ(d.base_from_laser.x, 0.0);
+  EXPECT_EQ(d.base_from_laser.y, 0.0);
+  EXPECT_EQ(d.base_from_laser.theta, 0.0);
+  EXPECT_TRUE(d.ground_truth.empty());
+  EXPECT_TRUE(d.world_file.empty());
+}
+
 TEST(CarmenReader, GarbledAndTruncatedLinesAreReportedWithLineNumbersAndSkipped) {
   std::string log = kGoodLog;
   log += "FLASER 3 1.0 2.0\n";                                           // line 7: truncated

@@ -59,6 +59,22 @@ TEST(RosbagReader, WriteThenReadRoundTrips) {
   }
 }
 
+TEST(RosbagReader, LaserMountComesFromTfStatic) {
+  LogData a = SmallLog();
+  a.base_from_laser = Rigid2(0.15, -0.02, 0.3);
+  const std::string path = TempPath("mounted.bag");
+  WriteRosBag(a, path);
+  const LogData b = ReadRosBag(path);
+  EXPECT_NEAR(b.base_from_laser.x, 0.15, 1e-12);
+  EXPECT_NEAR(b.base_from_laser.y, -0.02, 1e-12);
+  EXPECT_NEAR(b.base_from_laser.theta, 0.3, 1e-12);
+  EXPECT_TRUE(b.ground_truth.empty());
+  // The Freiburg bags mount the laser at base_link's origin.
+  const LogData intel = ReadLog(DataPath("intel.bag"));
+  EXPECT_EQ(intel.base_from_laser.x, 0.0);
+  EXPECT_EQ(intel.base_from_laser.theta, 0.0);
+}
+
 TEST(RosbagReader, DamagedBagIsReportedNotCrashed) {
   const std::string path = TempPath("damaged.bag");
   WriteRosBag(SmallLog(), path);
