@@ -12,5 +12,6 @@ classmate_library(classmate_io
     session_codec.cc
     session_writer.cc
     session_reader.cc
+    session_log.cc
   PUBLIC_DEPS classmate_common
   PRIVATE_DEPS ZLIB::ZLIB BZip2::BZip2)

@@ -7,6 +7,8 @@
 
 #include "engine/io/carmen_reader.h"
 #include "engine/io/rosbag_reader.h"
+#include "engine/io/session_format.h"
+#include "engine/io/session_log.h"
 
 namespace classmate::io {
 
@@ -52,6 +54,9 @@ LogData ReadLog(const std::string& path, const ReadOptions& options) {
   if (file.gcount() == 0) throw LogReadError(path + ": empty log");
   if (file.gcount() == sizeof(head) && std::memcmp(head, "#ROSBAG V2.0\n", sizeof(head)) == 0) {
     return Canonical(ReadRosBag(path, options));
+  }
+  if (file.gcount() >= 8 && std::memcmp(head, kSessionFile.magic, sizeof(kSessionFile.magic)) == 0) {
+    return Canonical(ReadSessionLog(path, options));
   }
   return Canonical(ReadCarmenLog(path, options));
 }

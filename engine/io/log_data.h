@@ -43,9 +43,9 @@ struct LogData {
   std::vector<std::string> warnings;        ///< "file:line: what" or "file: byte N: what", one per problem
 };
 
-/// Reads a CARMEN log (.clf/.log, gzipped or not) or a ROS1 bag (.bag),
-/// choosing by the file's first bytes, and canonicalises it (below). Throws
-/// LogReadError.
+/// Reads a CARMEN log (.clf/.log, gzipped or not), a ROS1 bag (.bag) or a
+/// Classmate session (.cms), choosing by the file's first bytes, and
+/// canonicalises it (below). Throws LogReadError.
 LogData ReadLog(const std::string& path, const ReadOptions& options = {});
 
 /// Sorts scans, odometry and ground truth by stamp (stable: equal stamps keep file order).

@@ -6,4 +6,5 @@ classmate_test(io_test
     relations_test.cc
     chunk_file_test.cc
     session_test.cc
+    session_log_test.cc
   DEPS classmate_io classmate_sim ZLIB::ZLIB)
