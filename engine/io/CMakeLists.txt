@@ -8,10 +8,12 @@ classmate_library(classmate_io
     trajectory_io.cc
     relations.cc
     map_writer.cc
+    map_reader.cc
+    pgm_image.cc
     chunk_file.cc
     session_codec.cc
     session_writer.cc
     session_reader.cc
     session_log.cc
   PUBLIC_DEPS classmate_common
-  PRIVATE_DEPS ZLIB::ZLIB BZip2::BZip2)
+  PRIVATE_DEPS ZLIB::ZLIB BZip2::BZip2 yaml-cpp)

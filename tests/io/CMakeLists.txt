@@ -7,4 +7,5 @@ classmate_test(io_test
     chunk_file_test.cc
     session_test.cc
     session_log_test.cc
+    map_reader_test.cc
   DEPS classmate_io classmate_sim ZLIB::ZLIB)
