@@ -150,11 +150,11 @@ void MapView2D::SetWorld(const world::World& world) {
   const world::FloorPlan plan = world::RasterizeFloorPlan(world, kMapResolution);
   const std::vector<std::uint8_t> rgb = RenderFloorPlanRgb(world, plan);
 
-  d.image->SetDimensions(plan.width, plan.height, 1);
+  d.image->SetDimensions(plan.limits.width, plan.limits.height, 1);
   // vtkImageData places sample (i, j) at origin + spacing * (i, j): the cell centres.
-  d.image->SetSpacing(plan.resolution, plan.resolution, 1.0);
-  d.image->SetOrigin(plan.origin.x() + 0.5 * plan.resolution,
-                     plan.origin.y() + 0.5 * plan.resolution, 0.0);
+  d.image->SetSpacing(plan.limits.resolution, plan.limits.resolution, 1.0);
+  d.image->SetOrigin(plan.limits.origin.x() + 0.5 * plan.limits.resolution,
+                     plan.limits.origin.y() + 0.5 * plan.limits.resolution, 0.0);
   d.image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
   std::memcpy(d.image->GetScalarPointer(), rgb.data(), rgb.size());
   d.image->Modified();

@@ -6,14 +6,10 @@
 namespace classmate::world {
 
 bool FloorPlan::CellOf(const Eigen::Vector2d& p, int* col, int* row) const {
-  const Eigen::Vector2d q = (p - origin) / resolution;
-  *col = static_cast<int>(std::floor(q.x()));
-  *row = static_cast<int>(std::floor(q.y()));
-  return *col >= 0 && *row >= 0 && *col < width && *row < height;
-}
-
-Eigen::Vector2d FloorPlan::CellCenter(int col, int row) const {
-  return origin + resolution * Eigen::Vector2d(col + 0.5, row + 0.5);
+  const Eigen::Array2i cell = limits.CellOf(p);
+  *col = cell.x();
+  *row = cell.y();
+  return limits.Contains(cell);
 }
 
 bool FootprintContains(const Solid& solid, const Eigen::Vector2d& p) {
@@ -26,58 +22,66 @@ bool FootprintContains(const Solid& solid, const Eigen::Vector2d& p) {
 }
 
 namespace {
+
 double ZMin(const Solid& s) { return s.shape == Solid::Shape::kBox ? s.box.z_min : s.cylinder.z_min; }
 double ZMax(const Solid& s) { return s.shape == Solid::Shape::kBox ? s.box.z_max : s.cylinder.z_max; }
+
+// The solid's footprint bounds in the grid frame.
+Eigen::AlignedBox2d GridBounds(const Solid& s, const Rigid2& grid_from_world) {
+  Eigen::AlignedBox2d box;
+  if (s.shape == Solid::Shape::kCylinder) {
+    const Eigen::Vector2d c = grid_from_world * s.cylinder.center;
+    const Eigen::Vector2d r(s.cylinder.radius, s.cylinder.radius);
+    box.extend(c - r);
+    box.extend(c + r);
+  } else {
+    const Eigen::Rotation2Dd rot(s.box.yaw);
+    for (const double sx : {-1.0, 1.0})
+      for (const double sy : {-1.0, 1.0})
+        box.extend(grid_from_world *
+                   Eigen::Vector2d(s.box.center + rot * Eigen::Vector2d(sx * s.box.half_size.x(), sy * s.box.half_size.y())));
+  }
+  return box;
+}
+
 }  // namespace
 
 FloorPlan RasterizeFloorPlan(const World& world, double resolution, double z_min, double z_max) {
-  FloorPlan plan;
-  plan.resolution = resolution;
   const Eigen::AlignedBox2d bounds = world.Bounds();
   const double margin = 2.0 * resolution;
-  plan.origin = bounds.min() - Eigen::Vector2d(margin, margin);
-  plan.width = static_cast<int>(std::ceil((bounds.sizes().x() + 2 * margin) / resolution));
-  plan.height = static_cast<int>(std::ceil((bounds.sizes().y() + 2 * margin) / resolution));
-  plan.cells.assign(static_cast<std::size_t>(plan.width) * plan.height, FloorPlan::kOutside);
+  const MapLimits limits(resolution, bounds.min() - Eigen::Vector2d(margin, margin),
+                         static_cast<int>(std::ceil((bounds.sizes().x() + 2 * margin) / resolution)),
+                         static_cast<int>(std::ceil((bounds.sizes().y() + 2 * margin) / resolution)));
+  return RasterizeFloorPlan(world, limits, Rigid2(), z_min, z_max);
+}
 
-  for (int r = 0; r < plan.height; ++r) {
-    for (int c = 0; c < plan.width; ++c) {
-      if (InsideFloor(world, plan.CellCenter(c, r))) {
-        plan.cells[static_cast<std::size_t>(r) * plan.width + c] = FloorPlan::kFree;
-      }
+FloorPlan RasterizeFloorPlan(const World& world, const MapLimits& limits, const Rigid2& world_from_grid,
+                             double z_min, double z_max) {
+  FloorPlan plan;
+  plan.limits = limits;
+  plan.cells.assign(limits.num_cells(), FloorPlan::kOutside);
+  auto world_point = [&](int c, int r) { return world_from_grid * plan.CellCenter(c, r); };
+
+  for (int r = 0; r < limits.height; ++r) {
+    for (int c = 0; c < limits.width; ++c) {
+      if (InsideFloor(world, world_point(c, r))) plan.cells[limits.Index({c, r})] = FloorPlan::kFree;
     }
   }
 
   // Tallest solid wins a cell, so walls draw over the furniture against them.
+  const Rigid2 grid_from_world = world_from_grid.inverse();
   std::vector<double> top(plan.cells.size(), -1.0);
   for (const Solid& s : world.solids) {
     if (ZMax(s) < z_min || ZMin(s) > z_max) continue;
-    Eigen::AlignedBox2d box;
-    if (s.shape == Solid::Shape::kCylinder) {
-      const Eigen::Vector2d r(s.cylinder.radius, s.cylinder.radius);
-      box.extend(s.cylinder.center - r);
-      box.extend(s.cylinder.center + r);
-    } else {
-      const Eigen::Rotation2Dd rot(s.box.yaw);
-      for (const double sx : {-1.0, 1.0})
-        for (const double sy : {-1.0, 1.0})
-          box.extend(s.box.center + rot * Eigen::Vector2d(sx * s.box.half_size.x(), sy * s.box.half_size.y()));
-    }
-    int c0, r0, c1, r1;
-    plan.CellOf(box.min(), &c0, &r0);
-    plan.CellOf(box.max(), &c1, &r1);
-    c0 = std::max(c0, 0);
-    r0 = std::max(r0, 0);
-    c1 = std::min(c1, plan.width - 1);
-    r1 = std::min(r1, plan.height - 1);
+    const Eigen::AlignedBox2d box = GridBounds(s, grid_from_world);
+    const Eigen::Array2i lo = limits.CellOf(box.min()).max(Eigen::Array2i(0, 0));
+    const Eigen::Array2i hi = limits.CellOf(box.max()).min(Eigen::Array2i(limits.width - 1, limits.height - 1));
     // A solid thinner than a cell (a chair leg) still marks the cell holding its centre.
-    int centre_c, centre_r;
-    plan.CellOf(box.center(), &centre_c, &centre_r);
-    for (int r = r0; r <= r1; ++r) {
-      for (int c = c0; c <= c1; ++c) {
-        const std::size_t i = static_cast<std::size_t>(r) * plan.width + c;
-        const bool covered = FootprintContains(s, plan.CellCenter(c, r)) ||
-                             (c == centre_c && r == centre_r);
+    const Eigen::Array2i centre = limits.CellOf(box.center());
+    for (int r = lo.y(); r <= hi.y(); ++r) {
+      for (int c = lo.x(); c <= hi.x(); ++c) {
+        const std::size_t i = limits.Index({c, r});
+        const bool covered = FootprintContains(s, world_point(c, r)) || (c == centre.x() && r == centre.y());
         if (ZMax(s) > top[i] && covered) {
           top[i] = ZMax(s);
           plan.cells[i] = s.object_id;

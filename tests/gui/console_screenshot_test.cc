@@ -65,8 +65,8 @@ void SamplePoints(MainWindow* w, std::vector<QPoint>* walls, std::vector<QPoint>
   }
   const world::FloorPlan plan = world::RasterizeFloorPlan(world, 0.05);
   const int k = 3;
-  for (int r = k; r < plan.height - k; r += 7) {
-    for (int c = k; c < plan.width - k; c += 7) {
+  for (int r = k; r < plan.limits.height - k; r += 7) {
+    for (int c = k; c < plan.limits.width - k; c += 7) {
       bool clear = true;
       for (int dr = -k; dr <= k && clear; ++dr)
         for (int dc = -k; dc <= k && clear; ++dc) clear = plan.at(c + dc, r + dr) == world::FloorPlan::kFree;
