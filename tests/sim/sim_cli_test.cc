@@ -1,7 +1,6 @@
 // Runs the `classmate sim` executable as a user would.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -9,31 +8,16 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/run_classmate.h"
 #include "tests/sim/sim_test_util.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
+using Result = classmate::testing::CommandResult;
 
-
-Result RunSim(const std::string& args) {
-  const std::string base = (fs::temp_directory_path() / ("classmate_cli_" + std::to_string(::getpid()))).string();
-  const std::string cmd = std::string(CLASSMATE_BINARY_DIR) + "/cli/classmate sim " + args + " >" + base +
-                          ".out 2>" + base + ".err";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = classmate::sim::testing::ReadBytes(base + ".out");
-  r.err = classmate::sim::testing::ReadBytes(base + ".err");
-  std::remove((base + ".out").c_str());
-  std::remove((base + ".err").c_str());
-  return r;
-}
+Result RunSim(const std::string& args) { return classmate::testing::RunClassmate("sim " + args); }
 
 std::string World(const std::string& name) {
   return std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/" + name + ".yaml";
@@ -96,9 +80,7 @@ TEST(SimCommand, CheckVerifiesASessionAndReportsTruncation) {
 TEST(SimCommand, BenchPrintsJsonAsItsLastLine) {
   const Result r = RunSim("--world " + World("classroom") + " --bench --bench-time 3");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::string last = r.out.substr(0, r.out.find_last_not_of('\n') + 1);
-  last = last.substr(last.find_last_of('\n') + 1);
-  const auto j = nlohmann::json::parse(last);
+  const auto j = nlohmann::json::parse(r.LastLine());
   EXPECT_GT(j.at("scans_per_s").get<double>(), 0.0);
   EXPECT_GT(j.at("rgbd_frames_per_s").get<double>(), 0.0);
   EXPECT_GT(j.at("realtime_factor").get<double>(), 0.0);

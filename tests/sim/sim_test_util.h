@@ -1,24 +1,16 @@
 #pragma once
 // Small worlds with known geometry and a sink that keeps the readings.
 
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "engine/sim/simulator.h"
 #include "engine/world/world_loader.h"
+#include "tests/read_bytes.h"
 
 namespace classmate::sim::testing {
 
-/// A whole file's bytes; empty when it cannot be read.
-inline std::string ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) return {};
-  std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');
-  in.seekg(0);
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  return bytes;
-}
+using classmate::testing::ReadBytes;
 
 /// A 12 m x 12 m floor centred on the origin, the robot at the origin facing
 /// +x, and `extra` YAML appended (walls:, objects:, ...).
