@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/args.h"
 #include "cli/commands.h"
 #include "engine/io/session_reader.h"
 #include "engine/io/session_writer.h"
@@ -74,12 +75,6 @@ class CountingSink : public sim::SensorSink {
  private:
   sim::SensorSink* next_;
 };
-
-bool ParseNumber(const std::string& s, double* out) {
-  std::istringstream in(s);
-  in >> *out;
-  return in && in.peek() == std::char_traits<char>::eof();
-}
 
 std::vector<std::string> Split(const std::string& s, char sep) {
   std::vector<std::string> out;
