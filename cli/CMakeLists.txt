@@ -4,8 +4,11 @@ add_executable(classmate
   world_command.cc
   sim_command.cc
   slam_command.cc
-  eval_command.cc)
+  eval_command.cc
+  eval_relations.cc
+  eval_ate.cc
+  eval_map.cc)
 classmate_target_defaults(classmate)
 target_link_libraries(classmate PRIVATE classmate_world)
 target_link_libraries(classmate PRIVATE classmate_sim)
-target_link_libraries(classmate PRIVATE classmate_slam classmate_io yaml-cpp)
+target_link_libraries(classmate PRIVATE classmate_slam classmate_io classmate_eval yaml-cpp)

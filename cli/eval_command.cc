@@ -1,45 +1,34 @@
-// classmate eval relations --trajectory T --relations R
-// The relation metric of Kümmerle et al. 2009 (see engine/io/relations.h);
-// prints one JSON object.
+// classmate eval <relations | ate | map> ...: scores of the engine's output
+// against ground truth (docs/evaluation.md). The last line on stdout is JSON.
 
-#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <string>
 
 #include "cli/commands.h"
-#include "engine/io/relations.h"
+#include "cli/eval_commands.h"
 
 namespace classmate::cli {
 
+bool ParseFrame(const char* value, bool* at_start) {
+  const std::string v = value;
+  if (v != "start" && v != "world") return false;
+  *at_start = v == "start";
+  return true;
+}
+
 int RunEval(int argc, char** argv) {
-  auto usage = [] {
-    std::cerr << "usage: classmate eval relations --trajectory TRAJ.txt --relations FILE.relations\n";
-    return 2;
-  };
-  if (argc < 2 || std::string(argv[1]) != "relations") return usage();
-  std::string trajectory_path, relations_path;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--trajectory" && i + 1 < argc) trajectory_path = argv[++i];
-    else if (a == "--relations" && i + 1 < argc) relations_path = argv[++i];
-    else return usage();
-  }
-  if (trajectory_path.empty() || relations_path.empty()) return usage();
-  try {
-    const auto trajectory = io::ReadTrajectory(trajectory_path);
-    const auto relations = io::ReadRelations(relations_path);
-    const io::RelationError e = io::EvaluateRelations(trajectory, relations);
-    std::printf(
-        "{\"trans_mean_m\": %.4f, \"trans_std_m\": %.4f, \"rot_mean_deg\": %.4f, \"rot_std_deg\": %.4f, "
-        "\"matched\": %d, \"relations\": %d, \"fit_scale\": %.4f, \"fit_offset_x_m\": %.4f, "
-        "\"fit_offset_y_m\": %.4f}\n",
-        e.trans_mean_m, e.trans_std_m, e.rot_mean_deg, e.rot_std_deg, e.matched, e.relations, e.fit_scale,
-        e.fit_offset_x_m, e.fit_offset_y_m);
-    return e.matched > 0 ? 0 : 1;
-  } catch (const std::exception& ex) {
-    std::cerr << "classmate eval: " << ex.what() << "\n";
-    return 1;
-  }
+  const std::string sub = argc >= 2 ? argv[1] : "";
+  if (sub == "relations") return RunEvalRelations(argc - 1, argv + 1);
+  if (sub == "ate") return RunEvalAte(argc - 1, argv + 1);
+  if (sub == "map") return RunEvalMap(argc - 1, argv + 1);
+  std::ostream& out = sub == "--help" || sub == "-h" ? std::cout : std::cerr;
+  out << "usage: classmate eval relations --trajectory T.txt --relations FILE.relations\n"
+         "       classmate eval ate --trajectory T.txt --session S.cms [--frame start|world]\n"
+         "       classmate eval map --map M.yaml (--world W.yaml | --session S.cms) [--laser-height H]\n"
+         "                          [--frame start|world]\n"
+         "`classmate eval <subcommand> --help` describes one; docs/evaluation.md defines the metrics.\n";
+  return sub == "--help" || sub == "-h" ? 0 : 2;
 }
 
 }  // namespace classmate::cli

@@ -2,6 +2,7 @@
 //   classmate <command> [options]; `classmate help` lists the commands.
 
 #include <cstring>
+#include <iomanip>
 #include <iostream>
 #include <string>
 
@@ -13,19 +14,26 @@ struct Command {
   const char* name;
   const char* summary;
   int (*run)(int argc, char** argv);  // argv[0] is the command name
+  const char* subcommands = nullptr;  // lines listed under the summary
 };
 
 // Each command lives in its own file under cli/ and is declared in commands.h.
 const Command kCommands[] = {
     {"world", "check a world file and print a summary", classmate::cli::RunWorld},
     {"sim", "simulate the classroom robot and write a session (or --bench)", classmate::cli::RunSim},
-    {"slam", "2D LiDAR graph SLAM on a CARMEN log or ROS1 bag", classmate::cli::RunSlam},
-    {"eval", "evaluate a trajectory (eval relations: Kuemmerle et al. 2009 metric)", classmate::cli::RunEval},
+    {"slam", "2D LiDAR graph SLAM on a CARMEN log, ROS1 bag or session", classmate::cli::RunSlam},
+    {"eval", "score the engine's output against ground truth (docs/evaluation.md):", classmate::cli::RunEval,
+     "          relations  the Freiburg relation error (Kuemmerle et al. 2009) of a trajectory\n"
+     "          ate        absolute trajectory error of a trajectory against a session's ground truth\n"
+     "          map        an occupancy map against the world's static solids: precision, recall, F1\n"},
 };
 
 void PrintUsage(std::ostream& out) {
   out << "usage: classmate <command> [options]\n\ncommands:\n";
-  for (const Command& c : kCommands) out << "  " << c.name << "\t" << c.summary << "\n";
+  for (const Command& c : kCommands) {
+    out << "  " << std::left << std::setw(8) << c.name << c.summary << "\n";
+    if (c.subcommands) out << c.subcommands;
+  }
   out << "\n`classmate <command> --help` describes a command.\n";
 }
 
