@@ -190,11 +190,7 @@ void Drive(sim::Simulator* simulator, sim::RouteDriver* driver, double duration,
   const double control_period = 0.1;
   double t = 0.0;
   while (t < duration - 1e-9) {
-    const WorldState state = simulator->State();
-    std::vector<Eigen::Vector2d> kids;
-    for (const auto& a : state.agents) kids.push_back(a.map_from_agent.translation());
-    const sim::DriveCommand cmd = driver->Update(simulator->now(), state.map_from_base, kids);
-    simulator->SetVelocityCommand(cmd.linear, cmd.angular);
+    const sim::DriveCommand cmd = sim::Steer(driver, simulator);
     if (writer) writer->WriteCommand({simulator->now(), cmd.linear, cmd.angular});
     t = std::min(duration, t + control_period);
     simulator->AdvanceTo(t, sink);

@@ -152,4 +152,13 @@ DriveCommand RouteDriver::Update(double now, const Rigid2& pose,
   return cmd;
 }
 
+DriveCommand Steer(RouteDriver* driver, Simulator* simulator) {
+  const WorldState state = simulator->State();
+  std::vector<Eigen::Vector2d> children;
+  for (const AgentTruth& a : state.agents) children.push_back(a.map_from_agent.translation());
+  const DriveCommand command = driver->Update(simulator->now(), state.map_from_base, children);
+  simulator->SetVelocityCommand(command.linear, command.angular);
+  return command;
+}
+
 }  // namespace classmate::sim

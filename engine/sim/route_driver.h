@@ -11,6 +11,7 @@
 #include "engine/common/rigid2.h"
 #include "engine/sim/clearance_map.h"
 #include "engine/sim/random.h"
+#include "engine/sim/simulator.h"
 
 namespace classmate::sim {
 
@@ -55,5 +56,10 @@ class RouteDriver {
   double backing_until_ = -1.0;  // reversing away from children until then
   int goals_reached_ = 0;
 };
+
+/// One control step of a driven run: the driver's command for the
+/// simulator's true state now (the robot's pose, the children as obstacles),
+/// issued to the simulated base and returned.
+DriveCommand Steer(RouteDriver* driver, Simulator* simulator);
 
 }  // namespace classmate::sim

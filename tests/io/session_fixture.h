@@ -34,11 +34,7 @@ inline void WriteDrivenSession(const std::string& path, const world::World& w, c
   SessionWriter writer(path, sim::SessionMetaJson(w, c));
   sim::SessionSink sink(&writer);
   for (double t = 0.0; t < seconds - 1e-9; t += 0.1) {
-    const WorldState s = simulator.State();
-    std::vector<Eigen::Vector2d> kids;
-    for (const auto& a : s.agents) kids.push_back(a.map_from_agent.translation());
-    const sim::DriveCommand cmd = driver.Update(simulator.now(), s.map_from_base, kids);
-    simulator.SetVelocityCommand(cmd.linear, cmd.angular);
+    const sim::DriveCommand cmd = sim::Steer(&driver, &simulator);
     writer.WriteCommand({simulator.now(), cmd.linear, cmd.angular});
     simulator.AdvanceTo(t + 0.1, &sink);
   }

@@ -62,11 +62,7 @@ TEST(ShippedWorlds, TheRobotDrivesAroundWithoutBumping) {
     double travelled = 0.0;
     Eigen::Vector2d last = w.robot_start.translation();
     for (int k = 0; k < 600; ++k) {  // 60 s
-      const WorldState s = sim.State();
-      std::vector<Eigen::Vector2d> kids;
-      for (const auto& a : s.agents) kids.push_back(a.map_from_agent.translation());
-      const DriveCommand cmd = driver.Update(sim.now(), s.map_from_base, kids);
-      sim.SetVelocityCommand(cmd.linear, cmd.angular);
+      Steer(&driver, &sim);
       sim.Advance(0.1, nullptr);
       bumps += sim.State().bumped ? 1 : 0;
       travelled += (sim.State().map_from_base.translation() - last).norm();
@@ -117,11 +113,7 @@ TEST(OddWorlds, SimulateWithoutCrashing) {
     RouteDriver driver(sim.clearance(), c.base.footprint_radius, 0.45, Random(seed));
     testing::Capture cap;
     for (int k = 0; k < 30; ++k) {
-      const WorldState s = sim.State();
-      std::vector<Eigen::Vector2d> kids;
-      for (const auto& a : s.agents) kids.push_back(a.map_from_agent.translation());
-      const DriveCommand cmd = driver.Update(sim.now(), s.map_from_base, kids);
-      sim.SetVelocityCommand(cmd.linear, cmd.angular);
+      Steer(&driver, &sim);
       sim.Advance(0.1, &cap);
     }
     ASSERT_EQ(cap.scans.size(), 31u);
