@@ -12,8 +12,11 @@ add_executable(classmate
   slam_command.cc
   slam_online.cc
   slam_config_command.cc
-  eval_command.cc)
+  eval_command.cc
+  eval_relations.cc
+  eval_ate.cc
+  eval_map.cc)
 classmate_target_defaults(classmate)
 target_link_libraries(classmate PRIVATE classmate_world)
 target_link_libraries(classmate PRIVATE classmate_sim)
-target_link_libraries(classmate PRIVATE classmate_slam classmate_io classmate_cli_config)
+target_link_libraries(classmate PRIVATE classmate_slam classmate_io classmate_eval classmate_cli_config yaml-cpp)

@@ -14,10 +14,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/args.h"
 #include "cli/commands.h"
+#include "engine/io/session_reader.h"
+#include "engine/io/session_writer.h"
 #include "engine/sim/route_driver.h"
-#include "engine/sim/session_reader.h"
-#include "engine/sim/session_writer.h"
+#include "engine/sim/session_recording.h"
 #include "engine/sim/simulator.h"
 #include "engine/world/world_loader.h"
 
@@ -55,16 +57,16 @@ const char kUsage[] =
 class CountingSink : public sim::SensorSink {
  public:
   explicit CountingSink(sim::SensorSink* next) : next_(next) {}
-  void OnState(const sim::WorldState& s) override { if (next_) next_->OnState(s); }
+  void OnState(const WorldState& s) override { if (next_) next_->OnState(s); }
   void OnOdometry(const OdometryReading& o) override {
     ++odometry;
     if (next_) next_->OnOdometry(o);
   }
-  void OnScan(const LaserScan& s, const sim::ScanTruth& t) override {
+  void OnScan(const LaserScan& s, const ScanTruth& t) override {
     ++scans;
     if (next_) next_->OnScan(s, t);
   }
-  void OnRgbd(const RgbdFrame& f, const sim::FrameTruth& t) override {
+  void OnRgbd(const RgbdFrame& f, const FrameTruth& t) override {
     ++frames;
     if (next_) next_->OnRgbd(f, t);
   }
@@ -73,12 +75,6 @@ class CountingSink : public sim::SensorSink {
  private:
   sim::SensorSink* next_;
 };
-
-bool ParseNumber(const std::string& s, double* out) {
-  std::istringstream in(s);
-  in >> *out;
-  return in && in.peek() == std::char_traits<char>::eof();
-}
 
 std::vector<std::string> Split(const std::string& s, char sep) {
   std::vector<std::string> out;
@@ -190,15 +186,11 @@ int Parse(int argc, char** argv, Options* o) {
 
 // Drives the robot with the route driver at 10 Hz; records commands if a writer is given.
 void Drive(sim::Simulator* simulator, sim::RouteDriver* driver, double duration,
-           sim::SensorSink* sink, sim::SessionWriter* writer) {
+           sim::SensorSink* sink, io::SessionWriter* writer) {
   const double control_period = 0.1;
   double t = 0.0;
   while (t < duration - 1e-9) {
-    const sim::WorldState state = simulator->State();
-    std::vector<Eigen::Vector2d> kids;
-    for (const auto& a : state.agents) kids.push_back(a.map_from_agent.translation());
-    const sim::DriveCommand cmd = driver->Update(simulator->now(), state.map_from_base, kids);
-    simulator->SetVelocityCommand(cmd.linear, cmd.angular);
+    const sim::DriveCommand cmd = sim::Steer(driver, simulator);
     if (writer) writer->WriteCommand({simulator->now(), cmd.linear, cmd.angular});
     t = std::min(duration, t + control_period);
     simulator->AdvanceTo(t, sink);
@@ -208,8 +200,8 @@ void Drive(sim::Simulator* simulator, sim::RouteDriver* driver, double duration,
 // Reads a whole session, checking every chunk; prints what it holds.
 int CheckSession(const std::string& path) {
   try {
-    sim::SessionReader reader(path);
-    sim::SessionRecord r;
+    io::SessionReader reader(path);
+    io::SessionRecord r;
     std::map<std::string, std::uint64_t> counts;
     double first = -1.0, last = -1.0;
     std::uint64_t truth = 0;
@@ -218,21 +210,21 @@ int CheckSession(const std::string& path) {
       last = std::max(last, t);
     };
     while (reader.Next(&r)) {
-      ++counts[sim::ChunkName(static_cast<std::uint32_t>(r.type))];
+      ++counts[io::FourCcName(static_cast<std::uint32_t>(r.type))];
       switch (r.type) {
-        case sim::ChunkType::kState: stamp(r.state.stamp); break;
-        case sim::ChunkType::kOdom: stamp(r.odometry.stamp); break;
-        case sim::ChunkType::kScan: stamp(r.scan.stamp); truth += r.has_truth; break;
-        case sim::ChunkType::kRgbd: stamp(r.frame.stamp); truth += r.has_truth; break;
+        case io::SessionChunk::kState: stamp(r.state.stamp); break;
+        case io::SessionChunk::kOdom: stamp(r.odometry.stamp); break;
+        case io::SessionChunk::kScan: stamp(r.scan.stamp); truth += r.has_truth; break;
+        case io::SessionChunk::kRgbd: stamp(r.frame.stamp); truth += r.has_truth; break;
         default: break;
       }
     }
-    std::cout << path << ": session format " << reader.version() << ", " << reader.objects().size()
+    std::cout << path << ": session format " << reader.version() << ", " << reader.meta().objects.size()
               << " objects, " << (last >= first && first >= 0 ? last - first : 0.0) << " s of readings, "
               << truth << " readings with ground truth\n";
     for (const auto& [name, n] : counts) std::cout << "  " << name << ": " << n << "\n";
     return 0;
-  } catch (const sim::SessionError& e) {
+  } catch (const io::SessionError& e) {
     std::cerr << "classmate sim: " << e.what() << "\n";
     return 1;
   }
@@ -347,8 +339,9 @@ int RunSim(int argc, char** argv) {
       return 0;
     }
 
-    sim::SessionWriter writer(o.out, sim::SessionMetaJson(w, config), o.compression);
-    CountingSink counter(&writer);
+    io::SessionWriter writer(o.out, sim::SessionMetaJson(w, config), o.compression);
+    sim::SessionSink recorder(&writer);
+    CountingSink counter(&recorder);
     Drive(&simulator, &driver, duration, &counter, &writer);
     writer.Finish();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -357,7 +350,7 @@ int RunSim(int argc, char** argv) {
               << driver.goals_reached() << " goals reached, " << writer.bytes_written() << " bytes, "
               << wall << " s wall\n";
     return 0;
-  } catch (const sim::SessionError& e) {
+  } catch (const io::SessionError& e) {
     std::cerr << "classmate sim: " << e.what() << "\n";
     return 1;
   } catch (const std::invalid_argument& e) {

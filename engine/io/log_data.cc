@@ -7,6 +7,8 @@
 
 #include "engine/io/carmen_reader.h"
 #include "engine/io/rosbag_reader.h"
+#include "engine/io/session_format.h"
+#include "engine/io/session_log.h"
 
 namespace classmate::io {
 
@@ -26,6 +28,7 @@ void SortByStamp(LogData* data) {
   auto by_stamp = [](const auto& a, const auto& b) { return a.stamp < b.stamp; };
   std::stable_sort(data->scans.begin(), data->scans.end(), by_stamp);
   std::stable_sort(data->odometry.begin(), data->odometry.end(), by_stamp);
+  std::stable_sort(data->ground_truth.begin(), data->ground_truth.end(), by_stamp);
 }
 
 void Canonicalize(LogData* data) {
@@ -51,6 +54,9 @@ LogData ReadLog(const std::string& path, const ReadOptions& options) {
   if (file.gcount() == 0) throw LogReadError(path + ": empty log");
   if (file.gcount() == sizeof(head) && std::memcmp(head, "#ROSBAG V2.0\n", sizeof(head)) == 0) {
     return Canonical(ReadRosBag(path, options));
+  }
+  if (file.gcount() >= 8 && std::memcmp(head, kSessionFile.magic, sizeof(kSessionFile.magic)) == 0) {
+    return Canonical(ReadSessionLog(path, options));
   }
   return Canonical(ReadCarmenLog(path, options));
 }

@@ -5,4 +5,8 @@ classmate_test(io_test
     rosbag_reader_test.cc
     relations_test.cc
     shared_data_test.cc
-  DEPS classmate_io ZLIB::ZLIB)
+    chunk_file_test.cc
+    session_test.cc
+    session_log_test.cc
+    map_reader_test.cc
+  DEPS classmate_io classmate_sim ZLIB::ZLIB)

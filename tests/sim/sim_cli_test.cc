@@ -8,14 +8,14 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "tests/cli_runner.h"
+#include "tests/run_classmate.h"
 #include "tests/sim/sim_test_util.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-using Result = classmate::testing::CliResult;
+using Result = classmate::testing::CommandResult;
 
 Result RunSim(const std::string& args) { return classmate::testing::RunClassmate("sim " + args); }
 
@@ -98,9 +98,7 @@ TEST(SimCommand, CheckVerifiesASessionAndReportsTruncation) {
 TEST(SimCommand, BenchPrintsJsonAsItsLastLine) {
   const Result r = RunSim("--world " + World("classroom") + " --bench --bench-time 3");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::string last = r.out.substr(0, r.out.find_last_not_of('\n') + 1);
-  last = last.substr(last.find_last_of('\n') + 1);
-  const auto j = nlohmann::json::parse(last);
+  const auto j = nlohmann::json::parse(r.LastLine());
   EXPECT_GT(j.at("scans_per_s").get<double>(), 0.0);
   EXPECT_GT(j.at("rgbd_frames_per_s").get<double>(), 0.0);
   EXPECT_GT(j.at("realtime_factor").get<double>(), 0.0);

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "tests/cli_runner.h"
+#include "tests/run_classmate.h"
 
 namespace {
 
