@@ -27,7 +27,7 @@ namespace {
 void Usage() {
   std::cerr << "usage: classmate slam --input LOG --trajectory OUT.txt [--map OUT.yaml] [--config FILE.yaml]\n"
                "                      [--strict] [--online [--realtime F]] [--initial-pose X,Y,YAW_DEG]\n"
-               "  LOG: CARMEN log (.clf/.log, optionally .gz) or ROS1 bag (.bag)\n"
+               "  LOG: CARMEN log (.clf/.log, optionally .gz), ROS1 bag (.bag) or session (.cms)\n"
                "  --strict: stop at the first malformed record (exit 1) instead of skipping it\n"
                "  --online: exactly the console's engine (threads, collator, snapshots, no batch\n"
                "            refinement), as fast as it can; --realtime F streams the log at F x real time\n"
@@ -155,7 +155,7 @@ int RunSlam(int argc, char** argv) {
     const io::LogData log = io::ReadLog(input, read_options);
     for (std::size_t k = 0; k < log.warnings.size() && k < 20; ++k) std::cerr << "warning: " << log.warnings[k] << "\n";
     if (log.warnings.size() > 20) std::cerr << "warning: ... " << log.warnings.size() - 20 << " more skipped records\n";
-    const Rigid2 base_from_laser;  // TODO(io): from the log
+    const Rigid2 base_from_laser = log.base_from_laser;
 
     Summary summary;
     summary.input = input;
