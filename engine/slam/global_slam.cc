@@ -71,15 +71,18 @@ struct GlobalSlam::Impl {
       c.kind = "local";
       graph.AddConstraint(c);
     }
-    if (previous_node >= 0 && n.has_odometry && node(previous_node).has_odometry) {
-      // Odometry between consecutive nodes: weak, but it bridges featureless stretches.
-      const Node& p = node(previous_node);
+    if (previous_node < 0) return;
+    const Node& p = node(previous_node);
+    if (n.has_odometry && p.has_odometry) {
+      // Odometry between consecutive nodes: weak, but it bridges featureless
+      // stretches; robust, because odometry glitches.
       PoseConstraint c;
       c.from = p.vertex;
       c.to = n.vertex;
       c.from_from_to = Between(p.odom_from_base, n.odom_from_base);
       c.translation_sigma = config.odometry_translation_sigma;
       c.rotation_sigma = config.odometry_rotation_sigma;
+      c.huber_scale = config.odometry_huber_scale;
       c.kind = "odometry";
       graph.AddConstraint(c);
     }

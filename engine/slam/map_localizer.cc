@@ -275,8 +275,8 @@ struct MapLocalizer::Impl {
   std::unique_ptr<PrecomputationStack> precomputation;
 
   // Tracking thread only.
-  SensorPipeline pipeline;
   OdometryBuffer odometry;
+  SensorPipeline pipeline;
   State state = State::kLost;
   int confirm_remaining = 0, bad_scans = 0, rejected = 0, relocalizations = 0;
   bool reloc_pending = false, have_odom = false, ever_tracked = false;

@@ -83,6 +83,7 @@ struct SlamConfig {
   double local_rotation_sigma = 0.005;      ///< radians
   double odometry_translation_sigma = 0.1;  ///< metres per consecutive node pair
   double odometry_rotation_sigma = 0.05;
+  double odometry_huber_scale = 3.0;        ///< odometry glitches (jumps, stale readings): robust loss
   double loop_translation_sigma = 0.02;
   double loop_rotation_sigma = 0.005;
   double loop_huber_scale = 2.0;            ///< in standard deviations
