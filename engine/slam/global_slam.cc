@@ -105,7 +105,7 @@ struct GlobalSlam::Impl {
       c.local_from_submap = e.local_from_submap;
       candidates.push_back(c);
     }
-    bool global_closure = false;
+    bool large_correction = false;
     for (const LoopConstraint& found : loops.Search(id, *n.data, map_from_node, n.submaps, &candidates, &stats)) {
       const SubmapEntry& e = submaps[static_cast<std::size_t>(found.submap)];
       PoseConstraint c;
@@ -117,11 +117,11 @@ struct GlobalSlam::Impl {
       c.huber_scale = config.loop_huber_scale;
       c.kind = found.global ? "global" : "loop";
       graph.AddConstraint(c);
-      global_closure = global_closure || found.global;
+      large_correction = large_correction || found.confirmed;
     }
-    // The map had drifted beyond the windows: correct it now, so that the
-    // next nodes' windowed searches start from the right place.
-    if (global_closure) {
+    // The map had drifted beyond the smallest window: correct it now, so
+    // that the next nodes' searches start from the right place.
+    if (large_correction) {
       Optimize(config.optimize_iterations);
       nodes_since_optimization = 0;
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <unordered_set>
 
 #include "engine/common/scan_points.h"
@@ -73,6 +74,8 @@ LocalResult LocalSlam::AddScan(const LaserScan& scan, const Rigid2& base_from_la
     node->sparse = VoxelFilter(in_base, config_.loop_voxel_size);
     node->filtered = filtered;
     node->returns = returns;
+    node->tracking_jump = tracking_jump_;
+    tracking_jump_ = 0.0;
     result.insertion = Insert(std::move(node));
   }
   if (config_.final_refinement_passes > 0) result.filtered = std::move(filtered);
@@ -115,8 +118,10 @@ Rigid2 LocalSlam::MatchLocal(const PointCloud& filtered, const PointCloud& spars
   if (result.score < config_.match_min_accept_score) {
     ++stats_.rejected_matches;
     *used_odometry = true;
+    tracking_jump_ = std::numeric_limits<double>::infinity();
     return predicted;
   }
+  tracking_jump_ = std::max(tracking_jump_, (result.pose.translation() - predicted.translation()).norm());
   return result.pose;
 }
 

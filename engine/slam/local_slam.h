@@ -38,6 +38,11 @@ struct NodeData {
   PointCloud returns;   ///< laser frame: every valid return in range (maps)
   PointCloud filtered;  ///< base frame, voxel-filtered (matching)
   PointCloud sparse;    ///< base frame, coarser voxel filter (loop-closure search)
+  /// Since the previous node, the largest distance by which a match moved a
+  /// scan away from its odometry prediction (infinite when a scan was placed
+  /// by odometry because nothing matched): how much local tracking may have
+  /// jumped, odometry glitches included.
+  double tracking_jump = 0.0;
 };
 
 /// A submap as global SLAM needs to know it.
@@ -112,6 +117,7 @@ class LocalSlam {
   int next_node_id_ = 0;
   bool first_scan_ = true;
   bool have_node_ = false;
+  double tracking_jump_ = 0.0;  // since the last node
   double last_node_stamp_ = 0.0;
   Rigid2 last_node_local_;
   Rigid2 last_local_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine/slam/fast_correlative_matcher.h"
 #include "engine/slam/global_slam.h"
@@ -39,17 +40,47 @@ std::vector<LoopConstraint> LoopClosureSearch::Search(int id, const NodeData& no
                                                       const std::vector<int>& node_submaps,
                                                       std::vector<LoopCandidate>* candidates, GlobalStats* stats) {
   const ScanDescriptor signature = ComputeScanDescriptor(node.sparse, node.base_from_laser.translation());
+  if (have_previous_) {
+    const double step = Between(previous_local_, node.local_from_base).translation().norm();
+    travelled_since_revisit_ += step;
+    travelled_ += step;
+  }
+  if (node.tracking_jump > config_.loop_window_reset_jump) travelled_since_revisit_ = std::numeric_limits<double>::infinity();
+  have_previous_ = true;
+  previous_local_ = node.local_from_base;
+  for (int s : node_submaps) newest_node_[s] = id;
+
+  while (!hypotheses_.empty() && id - hypotheses_.front().constraint.node > config_.global_confirm_within_nodes) {
+    hypotheses_.pop_front();
+  }
   std::vector<LoopConstraint> found = SearchWindowed(id, node, map_from_node, candidates, stats);
-  if (!found.empty()) {
-    last_closure_stamp_ = node.stamp;
-    hypotheses_.clear();  // connected again: what they would correct is corrected
-  } else if (node.stamp - last_closure_stamp_ > config_.global_search_after_seconds &&
-             id - last_global_node_ >= config_.global_search_every_n_nodes) {
-    found = SearchGlobal(id, node, signature, map_from_node, candidates, stats);
-    if (!found.empty()) last_closure_stamp_ = node.stamp;
+  // A closure with a submap the robot left long ago that finds the graph's
+  // estimate right (within the smallest window) is a revisit: no drift is
+  // left to cover. (Closures with the submaps just behind it say nothing of
+  // drift; one that corrects much says the estimate is not right yet.)
+  bool revisit = false;
+  for (const LoopConstraint& c : found) {
+    revisit = revisit ||
+              (id - NewestNodeIn(c.submap) >= config_.loop_old_submap_nodes && c.correction <= config_.loop_window_base);
+  }
+  if (!revisit && node.stamp - last_revisit_stamp_ > config_.global_search_after_seconds &&
+      id - last_global_node_ >= config_.global_search_every_n_nodes) {
+    const std::vector<LoopConstraint> global = SearchGlobal(id, node, signature, map_from_node, candidates, stats);
+    found.insert(found.end(), global.begin(), global.end());
+    revisit = !global.empty();
+  }
+  if (revisit) {
+    last_revisit_stamp_ = node.stamp;
+    travelled_since_revisit_ = 0.0;
+    hypotheses_.clear();  // what they would correct is corrected
   }
   places_[id] = Place{node.stamp, signature, node.local_from_base, node_submaps};
   return found;
+}
+
+int LoopClosureSearch::NewestNodeIn(int submap) const {
+  const auto it = newest_node_.find(submap);
+  return it == newest_node_.end() ? -1 : it->second;
 }
 
 std::vector<LoopConstraint> LoopClosureSearch::SearchWindowed(int id, const NodeData& node,
@@ -74,8 +105,11 @@ std::vector<LoopConstraint> LoopClosureSearch::SearchWindowed(int id, const Node
     near.resize(static_cast<std::size_t>(config_.loop_max_candidates));
   }
   BranchAndBoundWindow window;
-  window.linear = config_.loop_linear_window;
-  window.angular = config_.loop_angular_window_deg * kDegree;
+  const double d = travelled_since_revisit_;
+  window.linear = std::min(config_.loop_linear_window, config_.loop_window_base + config_.loop_window_growth * d);
+  window.angular = std::min(config_.loop_angular_window_deg,
+                            config_.loop_angular_window_base_deg + config_.loop_angular_window_growth_deg * d) *
+                   kDegree;
   window.angular_step_range = config_.loop_angular_step_range;
   std::vector<LoopConstraint> found;
   for (const Near& n : near) {
@@ -90,7 +124,8 @@ std::vector<LoopConstraint> LoopClosureSearch::SearchWindowed(int id, const Node
       continue;
     }
     s.last_closed_node = id;
-    found.push_back({id, c.submap, Between(c.local_from_submap, match->pose), match->score, false});
+    found.push_back({id, c.submap, Between(c.local_from_submap, match->pose), match->score, false, false,
+                     (match->pose.translation() - initial.translation()).norm()});
     ++stats->loop_closures;
   }
   return found;
@@ -120,9 +155,6 @@ std::vector<LoopConstraint> LoopClosureSearch::SearchGlobal(int id, const NodeDa
       break;
     }
   }
-  while (!hypotheses_.empty() && id - hypotheses_.front().constraint.node > config_.global_confirm_within_nodes) {
-    hypotheses_.pop_front();
-  }
   if (match_place == nullptr) return {};
   last_global_node_ = id;
 
@@ -137,22 +169,34 @@ std::vector<LoopConstraint> LoopClosureSearch::SearchGlobal(int id, const NodeDa
                             config_.matcher_iterations);
   if (!match) return {};
   const LoopCandidate& c = *match_submap;
-  Hypothesis h;
-  h.constraint = {id, c.submap, Between(c.local_from_submap, match->pose), match->score, true};
-  h.correction = (c.map_from_submap * h.constraint.submap_from_node) * map_from_node.inverse();
+  const LoopConstraint closure{id, c.submap, Between(c.local_from_submap, match->pose), match->score, true, false, 0.0};
+  std::vector<LoopConstraint> found = Confirm(closure, c.map_from_submap, map_from_node);
+  stats->global_closures += static_cast<int>(found.size());
+  return found;
+}
 
-  // A second match that implies the same correction of the trajectory
-  // confirms both (compare where each correction moves this node).
+std::vector<LoopConstraint> LoopClosureSearch::Confirm(const LoopConstraint& match, const Rigid2& map_from_submap,
+                                                       const Rigid2& map_from_node) {
+  Hypothesis h;
+  h.constraint = match;
+  h.correction = (map_from_submap * match.submap_from_node) * map_from_node.inverse();
+  h.travelled = travelled_;
+  // Compare where each correction moves this node; the two matches must come
+  // from places apart, so that one aliased view repeated does not confirm itself.
   for (auto it = hypotheses_.begin(); it != hypotheses_.end(); ++it) {
+    if (travelled_ - it->travelled < config_.global_confirm_separation) continue;
     const Rigid2 a = h.correction * map_from_node, b = it->correction * map_from_node;
     if ((a.translation() - b.translation()).norm() > config_.global_agree_translation ||
         std::abs(NormalizeAngle(a.theta - b.theta)) > config_.global_agree_rotation_deg * kDegree) {
       continue;
     }
-    std::vector<LoopConstraint> found = {it->constraint, h.constraint};
+    std::vector<LoopConstraint> confirmed = {it->constraint, h.constraint};
+    for (LoopConstraint& c : confirmed) {
+      c.confirmed = true;
+      c.correction = (a.translation() - map_from_node.translation()).norm();
+    }
     hypotheses_.clear();
-    stats->global_closures += 2;
-    return found;
+    return confirmed;
   }
   hypotheses_.push_back(h);
   return {};

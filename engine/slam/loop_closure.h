@@ -4,11 +4,13 @@
 //
 //  * Windowed: the nearest finished submaps within reach of the graph's
 //    estimate, branch and bound over a window around it (Hess et al. 2016),
-//    verified by score, refined by Gauss-Newton. A submap whose search
-//    failed (or, optionally, succeeded) rests for a few nodes: the next
-//    nodes see the same place, so the search cost does not grow with the
-//    number of revisits.
-//  * Global: when nothing has closed for a while — the map may have drifted
+//    verified by score, refined by Gauss-Newton. The window grows with the
+//    distance travelled since the last revisit (a closure with an old
+//    submap), as the drift it must cover does. A submap whose search failed
+//    (or, optionally, succeeded) rests for a few nodes: the next nodes see
+//    the same place, so the search cost does not grow with the number of
+//    revisits.
+//  * Global: when no revisit has closed for a while — the map may have drifted
 //    beyond any window — the node's place signature is compared with every
 //    older node's, and the best match is searched over the full circle
 //    around that node. Two matches that imply the same correction of the
@@ -62,6 +64,9 @@ struct LoopConstraint {
   Rigid2 submap_from_node;  ///< measured
   double score = 0.0;
   bool global = false;      ///< found by the global search
+  /// A global match confirmed by a second one that agrees with it.
+  bool confirmed = false;
+  double correction = 0.0;  ///< metres between the match and the graph's estimate
 };
 
 class LoopClosureSearch {
@@ -85,6 +90,14 @@ class LoopClosureSearch {
   std::vector<LoopConstraint> SearchGlobal(int id, const NodeData& node, const ScanDescriptor& signature,
                                            const Rigid2& map_from_node, std::vector<LoopCandidate>* candidates,
                                            GlobalStats* stats);
+  /// A global match is kept until a second one that implies the same
+  /// correction comes from a node far enough along; then both are returned,
+  /// confirmed.
+  std::vector<LoopConstraint> Confirm(const LoopConstraint& match, const Rigid2& map_from_submap,
+                                      const Rigid2& map_from_node);
+
+  /// The newest node in a submap (nodes are numbered in order).
+  int NewestNodeIn(int submap) const;
 
   struct Place {
     double stamp = 0.0;
@@ -92,16 +105,22 @@ class LoopClosureSearch {
     Rigid2 local_from_base;  ///< = the node's pose in its submaps' grid frame
     std::vector<int> submaps;
   };
-  /// A verified global match waiting for a second one that agrees.
+  /// A verified match waiting for a second one that agrees.
   struct Hypothesis {
     LoopConstraint constraint;
     Rigid2 correction;  ///< map_from_node as matched * (as the graph has it)^-1
+    double travelled = 0.0;  ///< travelled_ when it was found
   };
 
   SlamConfig config_;
   std::unordered_map<int, Place> places_;
   std::deque<Hypothesis> hypotheses_;
-  double last_closure_stamp_ = -1e300;
+  double last_revisit_stamp_ = -1e300;
+  double travelled_since_revisit_ = 0.0;  ///< metres of node-to-node motion
+  double travelled_ = 0.0;                ///< metres in all
+  bool have_previous_ = false;
+  Rigid2 previous_local_;
+  std::unordered_map<int, int> newest_node_;  ///< submap -> newest node inserted into it
   int last_global_node_ = -1000000;
 };
 

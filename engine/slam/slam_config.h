@@ -53,8 +53,20 @@ struct SlamConfig {
 
   // Loop closure (branch-and-bound correlative matcher, Hess et al. 2016).
   double loop_max_distance = 12.0;          ///< submaps whose origin is nearer to the node are tried
-  double loop_linear_window = 4.0;          ///< +- metres
-  double loop_angular_window_deg = 25.0;
+  double loop_linear_window = 4.0;          ///< +- metres, at most
+  double loop_angular_window_deg = 25.0;    ///< +- degrees, at most
+  // The window grows with the distance travelled since the last closure
+  // with an old submap (a revisit), as drift does; a small one keeps a maze
+  // or a row of alike rooms from closing onto the neighbouring corridor.
+  double loop_window_base = 0.5;            ///< metres right after a revisit
+  double loop_window_growth = 0.04;         ///< metres per metre travelled
+  double loop_angular_window_base_deg = 5.0;
+  double loop_angular_window_growth_deg = 0.4;  ///< degrees per metre travelled
+  int loop_old_submap_nodes = 180;          ///< a submap this many nodes old is a revisit
+  /// A match this far from the odometry prediction (a glitch, a doubtful
+  /// match) may have left drift no growth model covers: the window is the
+  /// widest until the next revisit.
+  double loop_window_reset_jump = 0.1;      ///< metres
   double loop_angular_step_range = 10.0;    ///< angular step = resolution / this range
   int loop_branch_depth = 6;
   double loop_voxel_size = 0.1;             ///< points for the search are thinned to this
@@ -75,6 +87,7 @@ struct SlamConfig {
   double global_linear_window = 3.0;          ///< +- metres around the candidate node
   double global_min_score = 0.62;             ///< verified match
   int global_confirm_within_nodes = 30;       ///< a second agreeing match must come within this many nodes
+  double global_confirm_separation = 1.0;     ///< metres travelled between the two (one view repeated is no confirmation)
   double global_agree_translation = 0.5;      ///< metres between the two matches' corrections
   double global_agree_rotation_deg = 5.0;
 
