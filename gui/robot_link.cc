@@ -64,6 +64,11 @@ void RobotLink::Stop() {
   if (decoder_.joinable()) decoder_.join();
 }
 
+void RobotLink::SetSensorSink(SensorSink* sink) {
+  std::lock_guard<std::mutex> lock(sink_mutex_);
+  sink_ = sink;
+}
+
 std::uint64_t RobotLink::skipped_frames() const {
   std::lock_guard<std::mutex> lock(decode_mutex_);
   return skipped_frames_;
@@ -87,15 +92,25 @@ void RobotLink::DecodeFrames() {
 void RobotLink::OnMessage(const v1::RobotMessage& m) {
   using M = v1::RobotMessage;
   switch (m.msg_case()) {
-    case M::kOdometry:
-      emit odometryReceived(net::FromProto(m.odometry()));
+    case M::kOdometry: {
+      const OdometryReading odometry = net::FromProto(m.odometry());
+      {
+        std::lock_guard<std::mutex> lock(sink_mutex_);
+        if (sink_) sink_->AddOdometry(odometry);
+      }
+      emit odometryReceived(odometry);
       break;
+    }
     case M::kScan: {
       auto scan = net::FromProto(m.scan());
       if (!scan) break;  // inconsistent message: the client counts it, we skip it
       auto live = std::make_shared<LiveScan>();
       live->scan = std::move(*scan);
       live->base_from_laser = net::FromProto(m.scan().base_from_laser());
+      {
+        std::lock_guard<std::mutex> lock(sink_mutex_);
+        if (sink_) sink_->AddScan(live->scan, live->base_from_laser);
+      }
       emit scanReceived(std::move(live));
       break;
     }

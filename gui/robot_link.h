@@ -1,11 +1,13 @@
 #pragma once
-// The bridge between the robot link and the GUI thread (RTAB-Map's pattern):
-// the client's io thread turns each message into an immutable value and
-// emits a signal; Qt queues it to the widgets, which live on the GUI thread
-// alone. RGB-D images are decoded on a thread of their own, newest frame
-// first (a frame still waiting when a newer one arrives is skipped), so a
-// camera stream cannot delay odometry and scans. Commands go the other way
-// through client(), which is thread-safe.
+// The bridge between the robot link and the rest of the console (RTAB-Map's
+// pattern): the client's io thread turns each message into an immutable value.
+// Odometry and scans go first, on that thread, to the sensor sink (the SLAM
+// runtime), so a busy GUI thread cannot delay the engine; then every value is
+// emitted as a signal, which Qt queues to receivers on the GUI thread. RGB-D
+// images are decoded on a thread of their own, newest frame first (a frame
+// still waiting when a newer one arrives is skipped), so a camera stream
+// cannot delay odometry and scans. Commands go the other way through
+// client(), which is thread-safe.
 
 #include <QObject>
 #include <QString>
@@ -17,6 +19,7 @@
 
 #include "engine/common/rigid2.h"
 #include "engine/common/sensor_data.h"
+#include "gui/sensor_sink.h"
 #include "net/client.h"
 
 namespace classmate::gui {
@@ -48,6 +51,10 @@ class RobotLink : public QObject {
   void Start();
   /// Stops the client and the image decoder. Idempotent.
   void Stop();
+  /// The sink the io thread feeds odometry and scans to, before the signals
+  /// (null: none). Thread-safe: when it returns, the previous sink is no
+  /// longer called and may be destroyed.
+  void SetSensorSink(SensorSink* sink);
   /// RGB-D frames skipped because a newer one arrived before they were decoded.
   std::uint64_t skipped_frames() const;
   /// Thread-safe commands (velocity, e-stop, lease) and link statistics.
@@ -68,6 +75,9 @@ class RobotLink : public QObject {
 
   net::RobotClient client_;
   QString endpoint_;
+
+  std::mutex sink_mutex_;         // held while the io thread calls the sink
+  SensorSink* sink_ = nullptr;    // guarded by sink_mutex_
 
   mutable std::mutex decode_mutex_;
   std::condition_variable decode_wake_;
