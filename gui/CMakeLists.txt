@@ -18,6 +18,8 @@ classmate_library(classmate_gui
     camera_view.cc
     robot_link.cc
     live_session.cc
+    snapshot_bridge.cc
+    redraw_throttle.cc
     teleop.cc
     builtin_robot.cc
     # Headers with Q_OBJECT, for automoc:
@@ -27,8 +29,10 @@ classmate_library(classmate_gui
     camera_view.h
     robot_link.h
     live_session.h
+    snapshot_bridge.h
+    redraw_throttle.h
     teleop.h
-  PUBLIC_DEPS classmate_world classmate_net Qt5::Widgets ${VTK_LIBRARIES}
+  PUBLIC_DEPS classmate_world classmate_slam classmate_net Qt5::Widgets ${VTK_LIBRARIES}
   PRIVATE_DEPS classmate_net_sim)
 # Boost.Asio's inlined scheduler trips GCC 12's -Wnull-dereference (see net/).
 target_compile_options(classmate_gui PRIVATE -Wno-null-dereference)
