@@ -11,26 +11,34 @@ classmate_library(classmate_gui
     palette.cc
     vtk_view_util.cc
     scale_bar.cc
+    occupancy_layer.cc
+    ground_truth_layer.cc
+    world_geometry.cc
+    map_interactor_style.cc
     map_view_2d.cc
     scene_view_3d.cc
     screenshot.cc
-    main_window.cc
     camera_view.cc
     robot_link.cc
-    live_session.cc
     snapshot_bridge.cc
     redraw_throttle.cc
+    console_controller.cc
+    slam_status.cc
+    robot_toolbar.cc
+    main_window.cc
     teleop.cc
+    guarded_application.cc
     builtin_robot.cc
     # Headers with Q_OBJECT, for automoc:
     map_view_2d.h
     scene_view_3d.h
-    main_window.h
     camera_view.h
     robot_link.h
-    live_session.h
     snapshot_bridge.h
     redraw_throttle.h
+    console_controller.h
+    robot_toolbar.h
+    main_window.h
     teleop.h
   PUBLIC_DEPS classmate_world classmate_slam classmate_net Qt5::Widgets ${VTK_LIBRARIES}
   PRIVATE_DEPS classmate_net_sim)

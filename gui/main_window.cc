@@ -2,9 +2,8 @@
 
 #include <QAction>
 #include <QComboBox>
-#include <QDockWidget>
-#include <QPushButton>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -13,23 +12,22 @@
 #include <QStatusBar>
 #include <QToolBar>
 #include <QVBoxLayout>
-#include <exception>
-#include <new>
 
-#include "engine/world/world_loader.h"
-#include "gui/builtin_robot.h"
+#include "engine/slam/slam_snapshot.h"
+#include "engine/world/world.h"
 #include "gui/camera_view.h"
-#include "gui/live_session.h"
+#include "gui/console_controller.h"
 #include "gui/map_view_2d.h"
-#include "gui/robot_link.h"
-#include "gui/teleop.h"
+#include "gui/robot_toolbar.h"
 #include "gui/scene_view_3d.h"
 #include "gui/screenshot.h"
+#include "gui/slam_status.h"
+#include "gui/teleop.h"
 
 namespace classmate::gui {
 
-MainWindow::MainWindow(QString worlds_dir, QWidget* parent)
-    : QMainWindow(parent), worlds_dir_(std::move(worlds_dir)) {
+MainWindow::MainWindow(ConsoleController* controller, QString worlds_dir, QWidget* parent)
+    : QMainWindow(parent), controller_(controller), worlds_dir_(std::move(worlds_dir)) {
   setWindowTitle(tr("Classmate console"));
 
   auto* central = new QWidget(this);
@@ -54,115 +52,85 @@ MainWindow::MainWindow(QString worlds_dir, QWidget* parent)
   layout->addWidget(splitter, 1);
   setCentralWidget(central);
 
-  status_ = new QLabel(this);
-  statusBar()->addPermanentWidget(status_);
+  slam_label_ = new QLabel(this);
+  statusBar()->addPermanentWidget(slam_label_);
+  world_label_ = new QLabel(this);
+  statusBar()->addPermanentWidget(world_label_);
   BuildMenus();
+  BuildWorldToolbar();
+  teleop_ = new Teleop(controller_, this);
+  ConnectController();
+  OnWorldChanged();
 }
 
-MainWindow::~MainWindow() {
-  // Stop the link's io thread before the widgets its signals reach go away.
-  DetachRobot();
+MainWindow::~MainWindow() = default;
+
+void MainWindow::ConnectController() {
+  ConsoleController* c = controller_;
+  connect(c, &ConsoleController::worldChanged, this, &MainWindow::OnWorldChanged);
+  connect(c, &ConsoleController::sessionStarted, this, &MainWindow::OnSessionStarted);
+  connect(c, &ConsoleController::sessionStopped, this, [this] {
+    map_view_->ClearSnapshot();
+    scene_view_->ClearSnapshot();
+    slam_label_->clear();
+  });
+  connect(c, &ConsoleController::snapshotReady, this,
+          [this](std::shared_ptr<const slam::SlamSnapshot> s) {
+            map_view_->ShowSnapshot(*s);
+            scene_view_->ShowSnapshot(*s);
+            slam_label_->setText(DescribeSlam(*s));
+          });
+  connect(c, &ConsoleController::cameraFrameReady, this, [this](std::shared_ptr<const RgbdFrame> f) {
+    if (camera_view_) camera_view_->SetFrame(*f);
+  });
+  connect(c, &ConsoleController::errorOccurred, this, &MainWindow::ShowError);
+  connect(c, &ConsoleController::linkStateChanged, this, [this](const QString& state, const QString& reason) {
+    if (robot_toolbar_ && controller_->link()) robot_toolbar_->ShowLinkState(controller_->link()->endpoint(), state);
+    if (!reason.isEmpty()) statusBar()->showMessage(reason, 8000);
+  });
+  connect(c, &ConsoleController::robotStatusChanged, this, [this](const LiveStatus& s) {
+    if (robot_toolbar_) robot_toolbar_->ShowStatus(s);
+  });
+  connect(c, &ConsoleController::robotEvent, this,
+          [this](const QString& severity, const QString& code, const QString& text) {
+            statusBar()->showMessage(tr("Robot %1 (%2): %3").arg(severity, code, text), 8000);
+          });
 }
 
-bool MainWindow::StartBuiltinRobot(std::uint64_t seed) {
-  DetachRobot();
-  if (!world_) return false;
-  builtin_seed_ = seed;
-  net::ClientConfig link;
-  link.name = "classmate-console";
-  try {
-    builtin_ = std::make_unique<BuiltinRobot>(*world_, seed);
-  } catch (const std::exception& e) {
-    ShowError(tr("The built-in robot did not start: %1").arg(QString::fromStdString(e.what())));
-    return false;
-  }
-  link.port = builtin_->port();
-  link.pairing_key = builtin_->pairing_key();
-  link.acquire_lease = true;  // our own robot: this console drives it
-  auto owned = std::move(builtin_);  // AttachRobot detaches, which would drop it
-  AttachRobot(std::make_unique<RobotLink>(link), world_->robot_start);
-  builtin_ = std::move(owned);
-  return true;
-}
-
-void MainWindow::DetachRobot() {
-  if (!link_) {
-    builtin_.reset();
-    return;
-  }
-  link_->Stop();
-  map_view_->SetStartingChildrenVisible(true);
-  scene_view_->SetStartingChildrenVisible(true);
-  delete live_;
-  live_ = nullptr;
-  delete teleop_;
-  teleop_ = nullptr;
-  link_.reset();
-  builtin_.reset();
-}
-
-void MainWindow::AttachRobot(std::unique_ptr<RobotLink> link, const Rigid2& map_from_odom) {
-  DetachRobot();
-  if (!link) return;
-  link_ = std::move(link);
+void MainWindow::OnSessionStarted(const QString& endpoint) {
+  map_view_->ClearSnapshot();
+  scene_view_->ClearSnapshot();
+  slam_label_->setText(tr("SLAM: starting"));
   if (camera_view_ == nullptr) {
     auto* dock = new QDockWidget(tr("Camera"), this);
     dock->setObjectName("camera_dock");
     camera_view_ = new CameraView(dock);
     dock->setWidget(camera_view_);
     addDockWidget(Qt::RightDockWidgetArea, dock);
-    BuildRobotToolbar();
+    robot_toolbar_ = new RobotToolbar(controller_, this);
+    addToolBar(robot_toolbar_);
   }
-  map_view_->SetStartingChildrenVisible(false);
-  scene_view_->SetStartingChildrenVisible(false);
-  live_ = new LiveSession(link_.get(), map_view_, scene_view_, camera_view_, map_from_odom, this);
-  teleop_ = new Teleop(link_.get(), this);
-  connect(link_.get(), &RobotLink::linkStateChanged, this,
-          [this](const QString& state, const QString& reason) {
-            link_label_->setText(tr("Link %1: %2").arg(link_->endpoint(), state));
-            if (!reason.isEmpty()) statusBar()->showMessage(reason, 8000);
-          });
-  connect(link_.get(), &RobotLink::statusReceived, this, &MainWindow::ShowStatus);
-  connect(link_.get(), &RobotLink::eventReceived, this,
-          [this](const QString& severity, const QString& code, const QString& text) {
-            statusBar()->showMessage(tr("Robot %1 (%2): %3").arg(severity, code, text), 8000);
-          });
-  link_label_->setText(tr("Link %1: connecting").arg(link_->endpoint()));
-  link_->Start();
+  robot_toolbar_->ShowLinkState(endpoint, tr("connecting"));
 }
 
-void MainWindow::BuildRobotToolbar() {
-  QToolBar* bar = addToolBar(tr("Robot"));
-  bar->setObjectName("robot_toolbar");
-  auto* estop = new QPushButton(tr("STOP"), bar);
-  estop->setToolTip(tr("Emergency stop (Space). Latched until released."));
-  estop->setStyleSheet("QPushButton { background: #c62828; color: white; font-weight: bold;"
-                       " padding: 4px 18px; border-radius: 4px; }");
-  connect(estop, &QPushButton::clicked, this,
-          [this] { link_->client().EngageEstop("STOP button on the console"); });
-  bar->addWidget(estop);
-  bar->addAction(tr("Release stop"), this, [this] { link_->client().ReleaseEstop(); });
-  bar->addSeparator();
-  bar->addAction(tr("Take control"), this, [this] { link_->client().AcquireLease(); });
-  bar->addAction(tr("Give up control"), this, [this] { link_->client().ReleaseLease(); });
-  bar->addSeparator();
-  link_label_ = new QLabel(bar);
-  bar->addWidget(link_label_);
-  robot_label_ = new QLabel(bar);
-  robot_label_->setContentsMargins(12, 0, 0, 0);
-  bar->addWidget(robot_label_);
-}
-
-void MainWindow::ShowStatus(const LiveStatus& s) {
-  QString text = tr("Robot: %1, %2 m/s, battery %3 %")
-                     .arg(s.mode)
-                     .arg(s.linear_velocity, 0, 'f', 2)
-                     .arg(qRound(100 * s.battery_fraction));
-  if (s.estop_latched) text += tr(" — STOPPED: %1").arg(s.estop_reason);
-  text += s.lease_held_by_me ? tr(" — you drive (arrow keys)")
-          : s.lease_held      ? tr(" — another console drives")
-                              : tr(" — nobody drives");
-  robot_label_->setText(text);
+void MainWindow::OnWorldChanged() {
+  const world::World* w = controller_->world();
+  map_view_->SetGroundTruth(w);
+  scene_view_->SetGroundTruth(w);
+  ground_truth_action_->setEnabled(w != nullptr);
+  if (!w) {
+    world_label_->setText(tr("no world loaded"));
+    return;
+  }
+  banner_->hide();
+  const int index = world_picker_->findData(controller_->worldPath());
+  if (index >= 0) world_picker_->setCurrentIndex(index);
+  const Eigen::Vector2d size = w->Bounds().sizes();
+  world_label_->setText(tr("%1 — %2 m × %3 m, %4 children")
+                            .arg(QString::fromStdString(w->name))
+                            .arg(size.x(), 0, 'f', 1)
+                            .arg(size.y(), 0, 'f', 1)
+                            .arg(w->children.size()));
 }
 
 void MainWindow::BuildMenus() {
@@ -170,7 +138,7 @@ void MainWindow::BuildMenus() {
   QAction* open = file->addAction(tr("&Open world..."), this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open world"), worlds_dir_,
                                                       tr("Worlds (*.yaml)"));
-    if (!path.isEmpty()) OpenWorld(path);
+    if (!path.isEmpty()) controller_->OpenWorld(path);
   });
   open->setShortcut(QKeySequence::Open);
   file->addAction(tr("Save &screenshot..."), this, &MainWindow::SaveScreenshotInteractive);
@@ -183,7 +151,30 @@ void MainWindow::BuildMenus() {
     map_view_->ResetView();
     scene_view_->ResetView();
   });
+  view->addSeparator();
+  ground_truth_action_ = view->addAction(tr("&Ground truth overlay"));
+  ground_truth_action_->setToolTip(
+      tr("The world file's floor plan, children and places over the SLAM map (simulated robots)"));
+  ground_truth_action_->setCheckable(true);
+  ground_truth_action_->setShortcut(QKeySequence(tr("Ctrl+G")));
+  connect(ground_truth_action_, &QAction::toggled, this, [this](bool on) {
+    map_view_->SetGroundTruthVisible(on);
+    scene_view_->SetGroundTruthVisible(on);
+  });
+  QMenu* layers = view->addMenu(tr("Map &layers"));
+  const std::pair<MapLayer, QString> kLayers[] = {{MapLayer::kMap, tr("SLAM map")},
+                                                  {MapLayer::kTrajectory, tr("Trajectory")},
+                                                  {MapLayer::kScan, tr("Laser scan")},
+                                                  {MapLayer::kRobot, tr("Robot")}};
+  for (const auto& [layer, name] : kLayers) {
+    QAction* a = layers->addAction(name);
+    a->setCheckable(true);
+    a->setChecked(true);
+    connect(a, &QAction::toggled, this, [this, l = layer](bool on) { map_view_->SetLayerVisible(l, on); });
+  }
+}
 
+void MainWindow::BuildWorldToolbar() {
   QToolBar* bar = addToolBar(tr("World"));
   bar->setObjectName("world_toolbar");
   bar->addWidget(new QLabel(tr("World: "), bar));
@@ -191,44 +182,19 @@ void MainWindow::BuildMenus() {
   for (const QFileInfo& f : QDir(worlds_dir_).entryInfoList({"*.yaml"}, QDir::Files, QDir::Name)) {
     world_picker_->addItem(f.completeBaseName(), f.absoluteFilePath());
   }
+  world_picker_->setCurrentIndex(-1);
   bar->addWidget(world_picker_);
   connect(world_picker_, qOverload<int>(&QComboBox::activated), this,
-          [this](int index) { OpenWorld(world_picker_->itemData(index).toString()); });
+          [this](int index) { controller_->OpenWorld(world_picker_->itemData(index).toString()); });
 }
 
-bool MainWindow::OpenWorld(const QString& path) {
-  try {
-    auto loaded = std::make_unique<world::World>(world::LoadWorldFile(path.toStdString()));
-    world_ = std::move(loaded);
-  } catch (const world::WorldFormatError& e) {  // names file, line and field
-    ShowError(tr("Could not open the world: %1").arg(QString::fromStdString(e.what())));
-    return false;
-  } catch (const std::bad_alloc&) {
-    ShowError(tr("Could not open the world %1: out of memory").arg(path));
-    return false;
-  } catch (const std::exception& e) {
-    ShowError(tr("Could not open the world %1: %2").arg(path, QString::fromStdString(e.what())));
-    return false;
-  }
-  last_error_.clear();
-  banner_->hide();
-  const bool restart_builtin = builtin_ != nullptr;
-  map_view_->SetWorld(*world_);
-  scene_view_->SetWorld(*world_);
-  if (restart_builtin) StartBuiltinRobot(builtin_seed_);
-  const Eigen::Vector2d size = world_->Bounds().sizes();
-  status_->setText(tr("%1 — %2 m × %3 m, %4 children")
-                       .arg(QString::fromStdString(world_->name))
-                       .arg(size.x(), 0, 'f', 1)
-                       .arg(size.y(), 0, 'f', 1)
-                       .arg(world_->children.size()));
-  const int index = world_picker_->findData(QFileInfo(path).absoluteFilePath());
-  if (index >= 0) world_picker_->setCurrentIndex(index);
-  return true;
-}
+void MainWindow::SetGroundTruthVisible(bool visible) { ground_truth_action_->setChecked(visible); }
+
+QString MainWindow::slamStatusText() const { return slam_label_->text(); }
+
+QString MainWindow::bannerText() const { return banner_->isHidden() ? QString() : banner_->text(); }
 
 void MainWindow::ShowError(const QString& message) {
-  last_error_ = message;
   banner_->setText(message);
   banner_->show();
   statusBar()->showMessage(message, 10000);

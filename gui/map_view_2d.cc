@@ -2,31 +2,27 @@
 
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkImageActor.h>
-#include <vtkImageData.h>
-#include <vtkImageMapper3D.h>
-#include <vtkInteractorStyleImage.h>
 #include <vtkNew.h>
-#include <vtkObjectFactory.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
-#include <vtkTextActor.h>
-#include <vtkTextProperty.h>
-#include <vtkRegularPolygonSource.h>
-#include <vtkUnsignedCharArray.h>
 
-#include <cstring>
+#include <algorithm>
+#include <cmath>
 
-#include "engine/world/floor_plan.h"
+#include "engine/slam/slam_snapshot.h"
 #include "engine/world/world.h"
+#include "gui/ground_truth_layer.h"
+#include "gui/map_interactor_style.h"
+#include "gui/occupancy_layer.h"
 #include "gui/palette.h"
 #include "gui/scale_bar.h"
 #include "gui/vtk_view_util.h"
@@ -35,26 +31,8 @@ namespace classmate::gui {
 
 namespace {
 
-constexpr double kMapResolution = 0.02;  // metres per floor-plan pixel
-
-// Map-viewer mouse: left or middle drag pans, right drag and wheel zoom.
-class MapInteractorStyle : public vtkInteractorStyleImage {
- public:
-  static MapInteractorStyle* New();
-  vtkTypeMacro(MapInteractorStyle, vtkInteractorStyleImage)
-
-  void OnLeftButtonDown() override {
-    FindPokedRenderer(Interactor->GetEventPosition()[0], Interactor->GetEventPosition()[1]);
-    if (CurrentRenderer == nullptr) return;
-    GrabFocus(EventCallbackCommand);
-    StartPan();
-  }
-  void OnLeftButtonUp() override {
-    if (State == VTKIS_PAN) EndPan();
-    if (Interactor) ReleaseFocus();
-  }
-};
-vtkStandardNewMacro(MapInteractorStyle)
+// Heights of the layers (the camera looks down the z axis).
+constexpr double kMapZ = 0.0, kOverlayZ = 0.01, kTrajectoryZ = 0.03, kScanZ = 0.04, kRobotZ = 0.05;
 
 // A triangle marking the robot in base_link, 0.37 m long; the actor places it.
 vtkSmartPointer<vtkPolyData> RobotMarker() {
@@ -71,12 +49,12 @@ vtkSmartPointer<vtkPolyData> RobotMarker() {
   return poly;
 }
 
-vtkSmartPointer<vtkActor> MakeMarker(vtkAlgorithm* source, Eigen::Vector3d rgb) {
+vtkSmartPointer<vtkActor> PolyActor(vtkPolyData* poly, Colour colour) {
   vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(source->GetOutputPort());
+  mapper->SetInputData(poly);
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(rgb.x(), rgb.y(), rgb.z());
+  SetColour(actor->GetProperty(), colour);
   return actor;
 }
 
@@ -86,18 +64,19 @@ struct MapView2D::Impl {
   QVTKOpenGLNativeWidget* widget = nullptr;
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkImageActor> image_actor;
-  vtkNew<vtkImageData> image;
+  std::unique_ptr<OccupancyLayer> map;
+  std::unique_ptr<GroundTruthLayer> overlay;
   std::unique_ptr<ScaleBar> scale;
-  vtkNew<vtkActor> robot_actor;
-  vtkNew<vtkPolyDataMapper> robot_mapper;
-  vtkNew<vtkPolyData> scan_points;
-  vtkNew<vtkActor> scan_actor;
-  Eigen::AlignedBox2d bounds{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)};
-  std::vector<vtkSmartPointer<vtkProp>> markers;  // places and children, rebuilt per world
-  std::vector<vtkSmartPointer<vtkProp>> child_markers;  // subset of markers
-  bool children_visible = true;
-  bool user_navigated = false;  // once the user pans or zooms, resizing keeps their view
+  vtkNew<vtkPolyData> trajectory, scan;
+  vtkSmartPointer<vtkActor> trajectory_actor, scan_actor, robot_actor;
+  bool layer_visible[4] = {true, true, true, true};  // by MapLayer
+  Eigen::AlignedBox2d world_bounds;                  // empty without a world
+  bool has_robot = false;
+  Eigen::Vector2d robot = Eigen::Vector2d::Zero();
+  const void* trajectory_of = nullptr;  // the GlobalState the trajectory was built from
+  std::size_t trajectory_recent = 0;
+  bool user_navigated = false;  // once the user pans or zooms, the view stays
+  std::uint64_t redraws = 0;
 };
 
 MapView2D::MapView2D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
@@ -108,29 +87,24 @@ MapView2D::MapView2D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   layout->addWidget(impl_->widget);
 
   Impl& d = *impl_;
-  d.renderer->SetBackground(palette::kUnknown.r / 255.0, palette::kUnknown.g / 255.0,
-                            palette::kUnknown.b / 255.0);
+  const Colour bg = palette::kUnknown;
+  d.renderer->SetBackground(bg.r / 255.0, bg.g / 255.0, bg.b / 255.0);
   d.window->AddRenderer(d.renderer);
-  d.image_actor->InterpolateOff();
-  d.image_actor->GetMapper()->SetInputData(d.image);
-  d.renderer->AddActor(d.image_actor);
+  d.map = std::make_unique<OccupancyLayer>(d.renderer, kMapZ);
+  d.overlay = std::make_unique<GroundTruthLayer>(d.renderer, kOverlayZ);
 
-  d.robot_mapper->SetInputData(RobotMarker());
-  d.robot_actor->SetMapper(d.robot_mapper);
-  d.robot_actor->GetProperty()->SetColor(0.10, 0.55, 0.25);
-  d.robot_actor->VisibilityOff();
-  d.renderer->AddActor(d.robot_actor);
-
-  vtkNew<vtkPolyDataMapper> scan_mapper;
-  scan_mapper->SetInputData(d.scan_points);
-  d.scan_actor->SetMapper(scan_mapper);
-  d.scan_actor->GetProperty()->SetColor(0.85, 0.1, 0.1);
+  d.trajectory_actor = PolyActor(d.trajectory, palette::kTrajectory);
+  d.trajectory_actor->GetProperty()->SetLineWidth(2.0);
+  d.trajectory_actor->SetPosition(0.0, 0.0, kTrajectoryZ);
+  d.scan_actor = PolyActor(d.scan, palette::kScan);
   d.scan_actor->GetProperty()->SetPointSize(3.0);
-  d.renderer->AddActor(d.scan_actor);
-
+  d.robot_actor = PolyActor(RobotMarker(), palette::kRobot);
+  d.robot_actor->VisibilityOff();
+  for (auto* a : {d.trajectory_actor.Get(), d.scan_actor.Get(), d.robot_actor.Get()}) d.renderer->AddActor(a);
   d.scale = std::make_unique<ScaleBar>(d.renderer);
 
   vtkNew<MapInteractorStyle> style;
+  style->on_reset = [this] { ResetView(); };
   d.window->GetInteractor()->SetInteractorStyle(style);
   vtkNew<vtkCallbackCommand> on_interaction;
   on_interaction->SetClientData(impl_.get());
@@ -139,119 +113,129 @@ MapView2D::MapView2D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   });
   style->AddObserver(vtkCommand::StartInteractionEvent, on_interaction);
   d.renderer->GetActiveCamera()->ParallelProjectionOn();
+  Fit();
 }
 
 MapView2D::~MapView2D() = default;
 
 QVTKOpenGLNativeWidget* MapView2D::vtkWidget() const { return impl_->widget; }
+std::uint64_t MapView2D::redraws() const { return impl_->redraws; }
+std::uint64_t MapView2D::mapUploads() const { return impl_->map->uploads(); }
+bool MapView2D::userNavigated() const { return impl_->user_navigated; }
+bool MapView2D::groundTruthVisible() const { return impl_->overlay->visible(); }
 
-void MapView2D::SetWorld(const world::World& world) {
+void MapView2D::ShowSnapshot(const slam::SlamSnapshot& s) {
   Impl& d = *impl_;
-  const world::FloorPlan plan = world::RasterizeFloorPlan(world, kMapResolution);
-  const std::vector<std::uint8_t> rgb = RenderFloorPlanRgb(world, plan);
+  if (d.map->Show(s.map, s.map_version)) d.overlay->SetTranslucent(true);
 
-  d.image->SetDimensions(plan.width, plan.height, 1);
-  // vtkImageData places sample (i, j) at origin + spacing * (i, j): the cell centres.
-  d.image->SetSpacing(plan.resolution, plan.resolution, 1.0);
-  d.image->SetOrigin(plan.origin.x() + 0.5 * plan.resolution,
-                     plan.origin.y() + 0.5 * plan.resolution, 0.0);
-  d.image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  std::memcpy(d.image->GetScalarPointer(), rgb.data(), rgb.size());
-  d.image->Modified();
+  d.robot = s.map_from_base.translation();
+  d.has_robot = true;
+  d.robot_actor->SetPosition(s.map_from_base.x, s.map_from_base.y, kRobotZ);
+  d.robot_actor->SetOrientation(0.0, 0.0, s.map_from_base.theta * 180.0 / M_PI);
+  d.robot_actor->SetVisibility(d.layer_visible[static_cast<int>(MapLayer::kRobot)]);
 
-  for (auto& m : d.markers) d.renderer->RemoveViewProp(m);
-  d.markers.clear();
-  d.child_markers.clear();
-  // Named places: a dot and the name.
-  for (const auto& place : world.places) {
-    vtkNew<vtkRegularPolygonSource> dot;
-    dot->SetCenter(place.map_from_place.x, place.map_from_place.y, 0.02);
-    dot->SetRadius(0.07);
-    dot->SetNumberOfSides(16);
-    d.markers.push_back(MakeMarker(dot, {0.35, 0.25, 0.65}));
-    auto label = vtkSmartPointer<vtkTextActor>::New();
-    label->SetInput(place.name.c_str());
-    label->GetPositionCoordinate()->SetCoordinateSystemToWorld();
-    label->GetPositionCoordinate()->SetValue(place.map_from_place.x + 0.1,
-                                             place.map_from_place.y + 0.05, 0.02);
-    label->GetTextProperty()->SetColor(0.35, 0.25, 0.65);
-    label->GetTextProperty()->SetFontSize(13);
-    d.markers.push_back(label);
+  // The trajectory changes when global SLAM publishes or a node is added.
+  if (s.global.get() != d.trajectory_of || s.recent_nodes.size() != d.trajectory_recent) {
+    std::vector<Eigen::Vector2d> path;
+    if (s.global) {
+      path.reserve(s.global->nodes.size() + s.recent_nodes.size());
+      for (const auto& n : s.global->nodes) path.push_back(n.map_from_base.translation());
+    }
+    for (const auto& n : s.recent_nodes) path.push_back(n.map_from_base.translation());
+    SetPolyline(d.trajectory, path, 0.0);
+    d.trajectory_of = s.global.get();
+    d.trajectory_recent = s.recent_nodes.size();
   }
-  // Children where they start (the simulator moves them).
-  for (const auto& child : world.children) {
-    vtkNew<vtkRegularPolygonSource> disc;
-    disc->SetCenter(child.waypoints.front().x(), child.waypoints.front().y(), 0.03);
-    disc->SetRadius(child.radius);
-    disc->SetNumberOfSides(24);
-    d.markers.push_back(MakeMarker(disc, {palette::kChild.r / 255.0, palette::kChild.g / 255.0,
-                                          palette::kChild.b / 255.0}));
-    d.markers.back()->SetVisibility(d.children_visible);
-    d.child_markers.push_back(d.markers.back());
-  }
-  for (auto& m : d.markers) d.renderer->AddViewProp(m);
-
-  SetRobotPose(world.robot_start);
-  SetScanPoints({});
-  d.bounds = world.Bounds();
-  ResetView();
+  SetVertices(d.scan, s.scan_in_map, kScanZ);
+  if (!d.user_navigated) Fit();
+  Render();
+  ++d.redraws;
 }
 
-void MapView2D::SetFloorPlanVisible(bool visible) {
-  impl_->image_actor->SetVisibility(visible);
-  impl_->window->Render();
-  impl_->widget->update();
+void MapView2D::ClearSnapshot() {
+  Impl& d = *impl_;
+  d.map->Clear();
+  d.overlay->SetTranslucent(false);
+  d.has_robot = false;
+  d.robot_actor->VisibilityOff();
+  SetPolyline(d.trajectory, {}, 0.0);
+  SetVertices(d.scan, {}, kScanZ);
+  d.trajectory_of = nullptr;
+  d.trajectory_recent = 0;
+  if (!d.user_navigated) Fit();
+  Render();
+}
+
+void MapView2D::SetLayerVisible(MapLayer layer, bool visible) {
+  Impl& d = *impl_;
+  d.layer_visible[static_cast<int>(layer)] = visible;
+  switch (layer) {
+    case MapLayer::kMap: d.map->SetVisible(visible); break;
+    case MapLayer::kTrajectory: d.trajectory_actor->SetVisibility(visible); break;
+    case MapLayer::kScan: d.scan_actor->SetVisibility(visible); break;
+    case MapLayer::kRobot: d.robot_actor->SetVisibility(visible && d.has_robot); break;
+  }
+  Render();
+}
+
+void MapView2D::SetGroundTruth(const world::World* world) {
+  Impl& d = *impl_;
+  d.overlay->SetWorld(world);
+  d.world_bounds = world ? world->Bounds() : Eigen::AlignedBox2d();
+  if (!d.user_navigated) Fit();
+  Render();
+}
+
+void MapView2D::SetGroundTruthVisible(bool visible) {
+  impl_->overlay->SetVisible(visible);
+  if (!impl_->user_navigated) Fit();
+  Render();
 }
 
 void MapView2D::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
-  if (!impl_->user_navigated) ResetView();
+  if (!impl_->user_navigated) Fit();
 }
 
 void MapView2D::ResetView() {
+  impl_->user_navigated = false;
+  Fit();
+  Render();
+}
+
+// Frames what there is: the SLAM map's walls (OccupancyLayer::fit_bounds)
+// and the robot; without a map, the world when it is shown, else the robot's
+// surroundings, else the world, else a 10 m square. The robot moves inside
+// the mapped room, so following the map does not make the view jitter.
+void MapView2D::Fit() {
   Impl& d = *impl_;
-  d.user_navigated = false;
+  Eigen::AlignedBox2d box = d.map->fit_bounds();
+  // The overlay is framed only when there is no SLAM map: switching it on
+  // over a map does not move the view.
+  if (box.isEmpty() && d.overlay->visible()) box = d.world_bounds;
+  if (d.has_robot) {
+    const Eigen::Vector2d margin(box.isEmpty() ? 3.0 : 0.5, box.isEmpty() ? 3.0 : 0.5);
+    box.extend(d.robot - margin);
+    box.extend(d.robot + margin);
+  }
+  if (box.isEmpty()) box = d.world_bounds;
+  if (box.isEmpty()) box = Eigen::AlignedBox2d(Eigen::Vector2d(-5, -5), Eigen::Vector2d(5, 5));
   vtkCamera* camera = d.renderer->GetActiveCamera();
-  const Eigen::Vector2d c = d.bounds.center();
+  const Eigen::Vector2d c = box.center();
   camera->SetFocalPoint(c.x(), c.y(), 0.0);
   camera->SetPosition(c.x(), c.y(), 50.0);
   camera->SetViewUp(0.0, 1.0, 0.0);
   d.renderer->ResetCameraClippingRange();
-  // Parallel scale is half the visible height; keep the whole map with a margin
-  // for the scale bar, whatever the widget's aspect ratio.
+  // Parallel scale is half the visible height; keep the whole box with a
+  // margin for the scale bar, whatever the widget's aspect ratio.
   const double aspect = std::max(1.0, static_cast<double>(width())) / std::max(1, height());
-  const Eigen::Vector2d size = d.bounds.sizes();
+  const Eigen::Vector2d size = box.sizes();
   camera->SetParallelScale(0.5 * 1.15 * std::max(size.y(), size.x() / aspect) + 0.3);
-  d.window->Render();
-  d.widget->update();
 }
 
-void MapView2D::SetStartingChildrenVisible(bool visible) {
-  impl_->children_visible = visible;
-  for (auto& m : impl_->child_markers) m->SetVisibility(visible);
-  impl_->widget->renderWindow()->Render();
-}
-
-void MapView2D::SetRobotPose(const Rigid2& map_from_base) {
-  Impl& d = *impl_;
-  d.robot_actor->SetPosition(map_from_base.x, map_from_base.y, 0.04);
-  d.robot_actor->SetOrientation(0.0, 0.0, map_from_base.theta * 180.0 / M_PI);
-  d.robot_actor->VisibilityOn();
-  d.widget->renderWindow()->Render();
-}
-
-void MapView2D::SetScanPoints(const std::vector<Eigen::Vector2d>& map_points) {
-  Impl& d = *impl_;
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> vertices;
-  for (const auto& p : map_points) {
-    const vtkIdType id = points->InsertNextPoint(p.x(), p.y(), 0.03);
-    vertices->InsertNextCell(1, &id);
-  }
-  d.scan_points->SetPoints(points);
-  d.scan_points->SetVerts(vertices);
-  d.scan_points->Modified();
-  d.widget->renderWindow()->Render();
+void MapView2D::Render() {
+  impl_->window->Render();
+  impl_->widget->update();
 }
 
 QPointF MapView2D::MapToWidget(const Eigen::Vector2d& p) const {

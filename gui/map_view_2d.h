@@ -1,23 +1,31 @@
 #pragma once
-// The top-down map: the floor plan as an occupancy image in the map frame,
-// with a metric scale bar. Left or middle drag pans, the wheel or right drag
-// zooms, `r` resets the view.
+// The top-down map: what the SLAM engine built — the occupancy map, the
+// robot at its estimated pose, the trajectory (graph nodes and the newest
+// ones) and the latest scan, all in the map frame — with a metric scale bar.
+// The world's ground truth (floor plan, children where they start, named
+// places) is an overlay that can be switched on, never the map.
+// The view follows the map as it grows until the user pans or zooms; left
+// or middle drag pans, the wheel or right drag zooms, `r` resets.
 
 #include <QWidget>
+#include <cstdint>
 #include <memory>
 
 #include <Eigen/Core>
-#include <vector>
-
-#include "engine/common/rigid2.h"
 
 namespace classmate::world {
 struct World;
+}
+namespace classmate::slam {
+struct SlamSnapshot;
 }
 
 class QVTKOpenGLNativeWidget;
 
 namespace classmate::gui {
+
+/// What the map view draws from a snapshot; each can be hidden.
+enum class MapLayer { kMap, kTrajectory, kScan, kRobot };
 
 class MapView2D : public QWidget {
   Q_OBJECT
@@ -25,28 +33,39 @@ class MapView2D : public QWidget {
   explicit MapView2D(QWidget* parent = nullptr);
   ~MapView2D() override;
 
-  /// Rasterizes the world's floor plan and frames it in the view.
-  void SetWorld(const world::World& world);
-  /// Shows or hides the occupancy image (tests use it to prove a blank view is caught).
-  void SetFloorPlanVisible(bool visible);
-  /// Fits the whole map into the view.
+  /// Draws a snapshot (one render). The map image is re-uploaded only when
+  /// the snapshot's map_version differs from the one shown.
+  void ShowSnapshot(const slam::SlamSnapshot& snapshot);
+  /// Forgets the snapshot drawn (a new session starts).
+  void ClearSnapshot();
+  void SetLayerVisible(MapLayer layer, bool visible);
+
+  /// The world the ground-truth overlay draws (null: none).
+  void SetGroundTruth(const world::World* world);
+  /// Shows or hides the ground-truth overlay (hidden at first).
+  void SetGroundTruthVisible(bool visible);
+  bool groundTruthVisible() const;
+
+  /// Fits the map (and the overlay, when shown) into the view and follows it again.
   void ResetView();
-  /// Shows or hides the children at their start positions (hidden while a
-  /// robot streams: its scans show where the children really are).
-  void SetStartingChildrenVisible(bool visible);
-  /// Moves the robot marker (live or replayed pose).
-  void SetRobotPose(const Rigid2& map_from_base);
-  /// Draws the latest laser scan's end points, in the map frame.
-  void SetScanPoints(const std::vector<Eigen::Vector2d>& map_points);
+  /// True once the user panned or zoomed (the view then stays where they put it).
+  bool userNavigated() const;
   /// Position in this widget's pixels (origin top-left) of a point in the map frame.
   QPointF MapToWidget(const Eigen::Vector2d& map_point) const;
   /// The VTK widget that renders the view.
   QVTKOpenGLNativeWidget* vtkWidget() const;
 
+  /// Snapshots drawn so far, and map images uploaded for them.
+  std::uint64_t redraws() const;
+  std::uint64_t mapUploads() const;
+
  protected:
   void resizeEvent(QResizeEvent* event) override;
 
  private:
+  void Fit();
+  void Render();
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -18,19 +18,32 @@ Colour MapColour(world::ObjectClass cls) {
   }
 }
 
-std::vector<std::uint8_t> RenderFloorPlanRgb(const world::World& world,
-                                             const world::FloorPlan& plan) {
-  std::vector<std::uint8_t> rgb(plan.cells.size() * 3);
+Colour OccupancyColour(std::int8_t percent) {
+  constexpr int kFreeMax = 49, kOccupiedMin = 65;
+  if (percent < 0) return palette::kUnknown;
+  if (percent <= kFreeMax) return palette::kFree;
+  if (percent >= kOccupiedMin) return palette::kOccupied;
+  const int t = (percent - kFreeMax) * 256 / (kOccupiedMin - kFreeMax);  // 0..256
+  auto mix = [t](std::uint8_t free, std::uint8_t occupied) {
+    return static_cast<std::uint8_t>((free * (256 - t) + occupied * t) / 256);
+  };
+  const Colour f = palette::kFree, o = palette::kOccupied;
+  return {mix(f.r, o.r), mix(f.g, o.g), mix(f.b, o.b)};
+}
+
+std::vector<std::uint8_t> RenderFloorPlanRgba(const world::World& world, const world::FloorPlan& plan,
+                                              bool translucent) {
+  std::vector<std::uint8_t> rgba(plan.cells.size() * 4);
   for (std::size_t i = 0; i < plan.cells.size(); ++i) {
     const int id = plan.cells[i];
-    const Colour c = id == world::FloorPlan::kOutside ? palette::kUnknown
-                     : id == world::FloorPlan::kFree  ? palette::kFree
-                                                      : MapColour(world.objects[id].cls);
-    rgb[3 * i] = c.r;
-    rgb[3 * i + 1] = c.g;
-    rgb[3 * i + 2] = c.b;
+    const bool outside = id == world::FloorPlan::kOutside, free = id == world::FloorPlan::kFree;
+    const Colour c = outside ? palette::kUnknown : free ? palette::kFree : MapColour(world.objects[id].cls);
+    rgba[4 * i] = c.r;
+    rgba[4 * i + 1] = c.g;
+    rgba[4 * i + 2] = c.b;
+    rgba[4 * i + 3] = outside ? 0 : !translucent ? 255 : free ? 0 : palette::kOverlayAlpha;
   }
-  return rgb;
+  return rgba;
 }
 
 }  // namespace classmate::gui

@@ -23,13 +23,29 @@ constexpr Colour kFurniture{150, 120, 95}; ///< tables, chairs, shelves, cubbies
 constexpr Colour kLow{225, 170, 60};       ///< below the LiDAR plane: toys, mats, books
 constexpr Colour kChild{235, 90, 70};
 constexpr Colour kBackground3d{46, 52, 64};
+// The SLAM map uses the floor plan's colours: unknown, free, occupied (= wall).
+constexpr Colour kOccupied = kWall;
+constexpr Colour kRobot{26, 140, 64};
+constexpr Colour kTrajectory{40, 110, 210};
+constexpr Colour kScan{217, 26, 26};
+constexpr Colour kPlace{89, 64, 166};
+/// Opacity of the ground-truth overlay's objects over a SLAM map (0..255).
+constexpr std::uint8_t kOverlayAlpha = 150;
 }  // namespace palette
+
+/// Colour of an occupancy cell (percent, -1 unknown). Below 50 (more likely
+/// free than not: the SLAM's misses are weak evidence, 0.49 each) it is free;
+/// from 65 (map_server's occupied threshold) occupied; blended in between.
+Colour OccupancyColour(std::int8_t percent);
 
 /// Colour of an object class in the top-down map.
 Colour MapColour(world::ObjectClass cls);
 
-/// RGB image of the floor plan, row 0 at the lowest y (as the plan's cells).
-std::vector<std::uint8_t> RenderFloorPlanRgb(const world::World& world,
-                                             const world::FloorPlan& plan);
+/// RGBA image of the floor plan, row 0 at the lowest y (as the plan's cells).
+/// Outside the floor is clear. Opaque, it is the world as a map; translucent
+/// (an overlay on a SLAM map), the free floor is clear too and objects are
+/// drawn at palette::kOverlayAlpha.
+std::vector<std::uint8_t> RenderFloorPlanRgba(const world::World& world, const world::FloorPlan& plan,
+                                              bool translucent);
 
 }  // namespace classmate::gui

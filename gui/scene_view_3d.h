@@ -1,15 +1,20 @@
 #pragma once
-// The 3D view: walls, furniture, posters, children and the robot as geometry.
-// Mouse as in ParaView: left drag rotates, middle (or shift+left) pans, right
-// drag and the wheel zoom, `r` resets.
+// The 3D view: the SLAM map on the floor, the robot at its estimated pose and
+// the latest scan; the world's geometry (walls, furniture, posters, children
+// where they start) only as the ground-truth overlay, when it is on. It
+// follows the map as it grows until the user moves the camera. Mouse as in
+// ParaView: left drag rotates, middle (or shift+left) pans, right drag and
+// the wheel zoom, `r` resets.
 
 #include <QWidget>
+#include <cstdint>
 #include <memory>
-
-#include "engine/common/rigid2.h"
 
 namespace classmate::world {
 struct World;
+}
+namespace classmate::slam {
+struct SlamSnapshot;
 }
 
 class QVTKOpenGLNativeWidget;
@@ -22,15 +27,23 @@ class SceneView3D : public QWidget {
   explicit SceneView3D(QWidget* parent = nullptr);
   ~SceneView3D() override;
 
-  void SetWorld(const world::World& world);
+  /// Draws a snapshot (one render); the map is re-uploaded only when its version changed.
+  void ShowSnapshot(const slam::SlamSnapshot& snapshot);
+  /// Forgets the snapshot drawn (a new session starts).
+  void ClearSnapshot();
+  /// The world the ground-truth overlay shows (null: none).
+  void SetGroundTruth(const world::World* world);
+  /// Shows or hides the world's geometry (hidden at first).
+  void SetGroundTruthVisible(bool visible);
+  /// Fits what is shown into the view and follows the map again.
   void ResetView();
-  /// Shows or hides the children at their start positions.
-  void SetStartingChildrenVisible(bool visible);
-  /// Moves the robot (live or replayed pose).
-  void SetRobotPose(const Rigid2& map_from_base);
   QVTKOpenGLNativeWidget* vtkWidget() const;
+  std::uint64_t redraws() const;
 
  private:
+  void Fit();
+  void Render();
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -4,11 +4,13 @@
 #include <QKeyEvent>
 #include <QWidget>
 
+#include "gui/console_controller.h"
 #include "gui/robot_link.h"
 
 namespace classmate::gui {
 
-Teleop::Teleop(RobotLink* link, QWidget* window) : QObject(window), link_(link), window_(window) {
+Teleop::Teleop(ConsoleController* controller, QWidget* window)
+    : QObject(window), controller_(controller), window_(window) {
   qApp->installEventFilter(this);
   connect(&timer_, &QTimer::timeout, this, &Teleop::Send);
   timer_.start(50);
@@ -32,7 +34,7 @@ bool Teleop::eventFilter(QObject* watched, QEvent* event) {
       case Qt::Key_Left: left_ = press; return true;
       case Qt::Key_Right: right_ = press; return true;
       case Qt::Key_Space:
-        if (press) link_->client().EngageEstop("space bar on the console");
+        if (press && controller_->link()) controller_->link()->client().EngageEstop("space bar on the console");
         return true;
       default: break;
     }
@@ -46,7 +48,8 @@ void Teleop::Send() {
   const bool moving = v != 0.0 || w != 0.0;
   // Commands expire after 150 ms on the robot; one zero command on release
   // stops it at once instead of at expiry.
-  if (moving || was_moving_) link_->client().SendVelocity(v, w, 150);
+  RobotLink* link = controller_->link();
+  if (link && (moving || was_moving_)) link->client().SendVelocity(v, w, 150);
   was_moving_ = moving;
 }
 

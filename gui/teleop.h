@@ -8,12 +8,13 @@
 
 namespace classmate::gui {
 
-class RobotLink;
+class ConsoleController;
 
 class Teleop : public QObject {
   Q_OBJECT
  public:
-  Teleop(RobotLink* link, QWidget* window);
+  /// Drives the robot of whatever session `controller` runs.
+  Teleop(ConsoleController* controller, QWidget* window);
 
   double max_linear = 0.35;   ///< m/s with Up held
   double max_angular = 0.9;   ///< rad/s with Left/Right held
@@ -24,7 +25,7 @@ class Teleop : public QObject {
  private:
   void Send();
 
-  RobotLink* link_;
+  ConsoleController* controller_;
   QWidget* window_;
   QTimer timer_;
   bool up_ = false, down_ = false, left_ = false, right_ = false;

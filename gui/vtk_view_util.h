@@ -3,13 +3,27 @@
 
 #include <QPointF>
 #include <Eigen/Core>
+#include <vector>
+
+#include "gui/palette.h"
 
 class vtkRenderer;
+class vtkPolyData;
+class vtkProperty;
 
 namespace classmate::gui {
 
 /// Widget pixel (origin top-left, logical pixels) of a world point as the renderer draws it.
 QPointF WorldToWidget(vtkRenderer* renderer, const Eigen::Vector3d& world_point,
                       double device_pixel_ratio);
+
+/// Replaces `poly`'s contents with one vertex per point, at height z.
+void SetVertices(vtkPolyData* poly, const std::vector<Eigen::Vector2d>& points, double z);
+
+/// Replaces `poly`'s contents with one polyline through the points, at height z.
+void SetPolyline(vtkPolyData* poly, const std::vector<Eigen::Vector2d>& points, double z);
+
+/// Sets a property's colour from the palette.
+void SetColour(vtkProperty* property, Colour colour);
 
 }  // namespace classmate::gui

@@ -1,10 +1,15 @@
-# GUI tests need a display: CTest runs them under xvfb-run (Mesa llvmpipe).
+# GUI tests need a display: CTest runs them under xvfb-run (Mesa llvmpipe),
+# one CTest entry per suite, one at a time (RESOURCE_LOCK: parallel
+# `xvfb-run -a` can pick the same display, and two consoles mapping at once
+# would starve each other on two cores).
 # Screenshots are kept in ${PROJECT_BINARY_DIR}/tests/gui/screenshots.
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_executable(gui_test
+  gui_test_main.cc
+  gui_test_util.cc
+  screenshot_checks.cc
   console_screenshot_test.cc
-  live_console_test.cc
-  screenshot_checks.cc)
+  live_console_test.cc)
 classmate_target_defaults(gui_test)
 target_include_directories(gui_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gui_test PRIVATE classmate_gui GTest::gtest)
@@ -13,7 +18,10 @@ target_compile_definitions(gui_test PRIVATE
   CLASSMATE_RESOURCES_DIR="${CLASSMATE_RESOURCES_DIR}"
   CLASSMATE_BINARY_DIR="${PROJECT_BINARY_DIR}"
   CLASSMATE_CONSOLE_BINARY="$<TARGET_FILE:classmate-console>")
-add_dependencies(gui_test classmate-console)
-add_test(NAME gui_screenshots
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_test>)
-set_tests_properties(gui_screenshots PROPERTIES TIMEOUT 300 LABELS gui)
+add_dependencies(gui_test classmate-console classmate-robot)
+
+foreach(suite IN ITEMS ConsoleScreenshot ConsoleCommandLine LiveConsole)
+  add_test(NAME gui_${suite}
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_test> --gtest_filter=${suite}.*)
+  set_tests_properties(gui_${suite} PROPERTIES TIMEOUT 400 LABELS gui RESOURCE_LOCK xvfb_console)
+endforeach()

@@ -69,4 +69,30 @@ CheckResult CheckNotUniform(const QImage& shot, const QRect& region, int min_col
   return r;
 }
 
+PointsOnColour CountPointsOnColour(const QImage& shot, const std::vector<QPoint>& points, Colour colour,
+                                   int radius) {
+  PointsOnColour r;
+  for (const QPoint& p : points) {
+    ++r.total;
+    bool on = false;
+    for (int dy = -radius; dy <= radius && !on; ++dy) {
+      for (int dx = -radius; dx <= radius && !on; ++dx) {
+        const QPoint q(p.x() + dx, p.y() + dy);
+        on = shot.rect().contains(q) && IsColour(shot.pixel(q), colour);
+      }
+    }
+    r.on += on;
+  }
+  return r;
+}
+
+int CountColour(const QImage& shot, const QRect& region, Colour colour) {
+  int n = 0;
+  const QRect rect = region.intersected(shot.rect());
+  for (int y = rect.top(); y <= rect.bottom(); ++y) {
+    for (int x = rect.left(); x <= rect.right(); ++x) n += IsColour(shot.pixel(x, y), colour);
+  }
+  return n;
+}
+
 }  // namespace classmate::gui::testing

@@ -30,4 +30,17 @@ CheckResult CheckMapPixels(const QImage& shot, const std::vector<QPoint>& wall_p
 CheckResult CheckNotUniform(const QImage& shot, const QRect& region, int min_colours = 16,
                             int min_spread = 40);
 
+/// How many of the points have a pixel of `colour` (within IsColour's
+/// tolerance) within `radius` pixels (a square neighbourhood).
+struct PointsOnColour {
+  int on = 0;
+  int total = 0;
+  double fraction() const { return total > 0 ? static_cast<double>(on) / total : 0.0; }
+};
+PointsOnColour CountPointsOnColour(const QImage& shot, const std::vector<QPoint>& points, Colour colour,
+                                   int radius = 1);
+
+/// Pixels of `colour` (within IsColour's tolerance) in the region.
+int CountColour(const QImage& shot, const QRect& region, Colour colour);
+
 }  // namespace classmate::gui::testing
