@@ -27,6 +27,7 @@ classmate_library(classmate_gui
     robot_toolbar.cc
     main_window.cc
     teleop.cc
+    scripted_drive.cc
     guarded_application.cc
     builtin_robot.cc
     # Headers with Q_OBJECT, for automoc:
@@ -40,6 +41,7 @@ classmate_library(classmate_gui
     robot_toolbar.h
     main_window.h
     teleop.h
+    scripted_drive.h
   PUBLIC_DEPS classmate_world classmate_slam classmate_net Qt5::Widgets ${VTK_LIBRARIES}
   PRIVATE_DEPS classmate_net_sim)
 # Boost.Asio's inlined scheduler trips GCC 12's -Wnull-dereference (see net/).

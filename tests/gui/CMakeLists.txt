@@ -8,8 +8,11 @@ add_executable(gui_test
   gui_test_main.cc
   gui_test_util.cc
   screenshot_checks.cc
+  robot_daemon.cc
   console_screenshot_test.cc
-  live_console_test.cc)
+  live_console_test.cc
+  slam_console_test.cc
+  remote_console_test.cc)
 classmate_target_defaults(gui_test)
 target_include_directories(gui_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gui_test PRIVATE classmate_gui GTest::gtest)
@@ -20,7 +23,7 @@ target_compile_definitions(gui_test PRIVATE
   CLASSMATE_CONSOLE_BINARY="$<TARGET_FILE:classmate-console>")
 add_dependencies(gui_test classmate-console classmate-robot)
 
-foreach(suite IN ITEMS ConsoleScreenshot ConsoleCommandLine LiveConsole)
+foreach(suite IN ITEMS ConsoleScreenshot ConsoleCommandLine LiveConsole SlamConsole RemoteConsole)
   add_test(NAME gui_${suite}
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_test> --gtest_filter=${suite}.*)
   set_tests_properties(gui_${suite} PROPERTIES TIMEOUT 400 LABELS gui RESOURCE_LOCK xvfb_console)
