@@ -28,6 +28,8 @@ classmate_library(classmate_gui
     main_window.cc
     teleop.cc
     scripted_drive.cc
+    thread_cpu.cc
+    mapping_bench.cc
     guarded_application.cc
     builtin_robot.cc
     # Headers with Q_OBJECT, for automoc:
@@ -42,6 +44,7 @@ classmate_library(classmate_gui
     main_window.h
     teleop.h
     scripted_drive.h
+    mapping_bench.h
   PUBLIC_DEPS classmate_world classmate_slam classmate_net Qt5::Widgets ${VTK_LIBRARIES}
   PRIVATE_DEPS classmate_net_sim)
 # Boost.Asio's inlined scheduler trips GCC 12's -Wnull-dereference (see net/).

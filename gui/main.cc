@@ -1,6 +1,7 @@
 // classmate-console: the teacher's and engineer's console.
 //   classmate-console [--world FILE] [--robot HOST:PORT] [--no-robot] [--ground-truth]
 //                     [--screenshot OUT.png [--after SECONDS]]
+//                     [--bench-mapping SECONDS --bench-json OUT.json]
 // By default it starts the built-in simulated robot in the world (the
 // classroom) and maps it with the SLAM engine; --robot connects to another
 // robot instead (pairing key from --pairing-key or $CLASSMATE_PAIRING_KEY)
@@ -20,6 +21,7 @@
 #include "gui/console_controller.h"
 #include "gui/guarded_application.h"
 #include "gui/main_window.h"
+#include "gui/mapping_bench.h"
 #include "gui/screenshot.h"
 
 namespace {
@@ -72,8 +74,14 @@ int main(int argc, char** argv) try {
   QCommandLineOption no_robot_opt("no-robot", "Show the world only (its ground truth); start no robot.");
   QCommandLineOption truth_opt("ground-truth", "Start with the world's ground truth overlaid on the SLAM map.");
   QCommandLineOption seed_opt("seed", "Random seed of the built-in robot's simulator.", "N", "1");
+  QCommandLineOption bench_opt("bench-mapping",
+                               "Drive the built-in robot round the classroom for SECONDS, measure "
+                               "redraw rate and CPU use, write --bench-json and exit.",
+                               "SECONDS");
+  QCommandLineOption bench_json_opt("bench-json", "Where --bench-mapping writes its figures.", "OUT.json",
+                                    "bench_console.json");
   parser.addOptions({world_opt, shot_opt, after_opt, size_opt, robot_opt, key_opt, no_robot_opt, truth_opt,
-                     seed_opt});
+                     seed_opt, bench_opt, bench_json_opt});
   parser.process(app);
 
   const QStringList size = parser.value(size_opt).split('x');
@@ -86,8 +94,14 @@ int main(int argc, char** argv) try {
     *out = parser.value(option).toDouble(&number);
     return number && (positive ? *out > 0.0 : *out >= 0.0);
   };
-  double shot_after = 0.0;
+  double shot_after = 0.0, bench_seconds = 0.0;
   if (parser.isSet(shot_opt) && !seconds_of(after_opt, false, &shot_after)) return Usage("--after expects seconds");
+  if (parser.isSet(bench_opt) && !seconds_of(bench_opt, true, &bench_seconds)) {
+    return Usage("--bench-mapping expects seconds");
+  }
+  if (parser.isSet(bench_opt) && (parser.isSet(robot_opt) || parser.isSet(no_robot_opt))) {
+    return Usage("--bench-mapping runs on the built-in robot");
+  }
 
   ConsoleController controller;  // outlives the window
   MainWindow window(&controller, worlds_dir);
@@ -123,6 +137,14 @@ int main(int argc, char** argv) try {
     controller.StartBuiltinRobot(parser.value(seed_opt).toULongLong());
   }
 
+  std::unique_ptr<classmate::gui::MappingBench> bench;
+  if (parser.isSet(bench_opt)) {
+    if (!controller.builtinRobotRunning()) return Usage("--bench-mapping: the built-in robot did not start");
+    bench = std::make_unique<classmate::gui::MappingBench>(&controller, &window, bench_seconds,
+                                                           parser.value(bench_json_opt));
+    bench->Start();
+  }
+
   int exit_code = 0;
   if (parser.isSet(shot_opt)) {
     const QString out = parser.value(shot_opt);
@@ -137,6 +159,7 @@ int main(int argc, char** argv) try {
   }
   const int code = app.exec();
   app.on_error = nullptr;  // the window goes first
+  bench.reset();
   controller.Stop();  // the link stops before the engine it feeds and the robot it talks to
   return code;
 } catch (const std::bad_alloc&) {
