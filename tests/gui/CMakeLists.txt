@@ -28,3 +28,5 @@ foreach(suite IN ITEMS ConsoleScreenshot ConsoleCommandLine LiveConsole SlamCons
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_test> --gtest_filter=${suite}.*)
   set_tests_properties(gui_${suite} PROPERTIES TIMEOUT 400 LABELS gui RESOURCE_LOCK xvfb_console)
 endforeach()
+# These measure rates (redraws, scans the engine processed): alone on the machine.
+set_tests_properties(gui_LiveConsole gui_SlamConsole PROPERTIES RUN_SERIAL TRUE)
