@@ -19,16 +19,19 @@ Colour MapColour(world::ObjectClass cls) {
 }
 
 Colour OccupancyColour(std::int8_t percent) {
-  constexpr int kFreeMax = 49, kOccupiedMin = 65;
+  // map_server's thresholds: free up to 19.6 %, occupied from 65 %; in
+  // between the evidence is weak (a cell seen once or twice), so the colour
+  // moves from free through the unknown grey (at 50 %) to occupied.
+  constexpr int kFreeMax = 19, kEven = 50, kOccupiedMin = 65;
   if (percent < 0) return palette::kUnknown;
   if (percent <= kFreeMax) return palette::kFree;
   if (percent >= kOccupiedMin) return palette::kOccupied;
-  const int t = (percent - kFreeMax) * 256 / (kOccupiedMin - kFreeMax);  // 0..256
-  auto mix = [t](std::uint8_t free, std::uint8_t occupied) {
-    return static_cast<std::uint8_t>((free * (256 - t) + occupied * t) / 256);
+  auto mix = [](const Colour& a, const Colour& b, int t) {  // t in 0..256
+    auto m = [t](std::uint8_t x, std::uint8_t y) { return static_cast<std::uint8_t>((x * (256 - t) + y * t) / 256); };
+    return Colour{m(a.r, b.r), m(a.g, b.g), m(a.b, b.b)};
   };
-  const Colour f = palette::kFree, o = palette::kOccupied;
-  return {mix(f.r, o.r), mix(f.g, o.g), mix(f.b, o.b)};
+  if (percent <= kEven) return mix(palette::kFree, palette::kUnknown, (percent - kFreeMax) * 256 / (kEven - kFreeMax));
+  return mix(palette::kUnknown, palette::kOccupied, (percent - kEven) * 256 / (kOccupiedMin - kEven));
 }
 
 std::vector<std::uint8_t> RenderFloorPlanRgba(const world::World& world, const world::FloorPlan& plan,

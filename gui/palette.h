@@ -33,9 +33,9 @@ constexpr Colour kPlace{89, 64, 166};
 constexpr std::uint8_t kOverlayAlpha = 150;
 }  // namespace palette
 
-/// Colour of an occupancy cell (percent, -1 unknown). Below 50 (more likely
-/// free than not: the SLAM's misses are weak evidence, 0.49 each) it is free;
-/// from 65 (map_server's occupied threshold) occupied; blended in between.
+/// Colour of an occupancy cell (percent, -1 unknown): free up to 19 %, occupied
+/// from 65 % (map_server's thresholds, as the saved map), and in between
+/// blended from free through the unknown grey (50 %) to occupied.
 Colour OccupancyColour(std::int8_t percent);
 
 /// Colour of an object class in the top-down map.
