@@ -9,6 +9,7 @@ classmate_library(classmate_io
     relations.cc
     map_writer.cc
     map_reader.cc
+    slam_map_file.cc
     pgm_image.cc
     chunk_file.cc
     session_codec.cc

@@ -23,7 +23,9 @@ classmate_library(classmate_slam
     online_slam.cc
     likelihood_field.cc
     map_localizer.cc
+    map_files.cc
     slam_config.cc
   PUBLIC_DEPS classmate_common Eigen3::Eigen Threads::Threads
-  PRIVATE_DEPS Ceres::ceres opencv_core opencv_imgproc)
+  # classmate_io: map files (native and map_server), plain formats with no SLAM knowledge
+  PRIVATE_DEPS classmate_io Ceres::ceres opencv_core opencv_imgproc)
 target_include_directories(classmate_slam SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -48,7 +48,11 @@ struct GlobalSlam::Impl {
     if (ref.id < static_cast<int>(submaps.size()) && submaps[static_cast<std::size_t>(ref.id)].present) return;
     if (ref.id >= static_cast<int>(submaps.size())) submaps.resize(static_cast<std::size_t>(ref.id) + 1);
     SubmapEntry& e = submaps[static_cast<std::size_t>(ref.id)];
-    e.vertex = graph.AddVertex(MapFromLocal() * ref.local_from_submap);
+    // On a resumed map the new trajectory's first submap anchors it until a
+    // closure ties it to the saved map (its gauge would float otherwise).
+    const bool anchor = first_new_submap > 0 && newest_submap < 0;
+    e.vertex = graph.AddVertex(MapFromLocal() * ref.local_from_submap, anchor);
+    if (anchor) anchor_vertex = e.vertex;
     e.local_from_submap = ref.local_from_submap;
     e.present = true;
     newest_submap = std::max(newest_submap, ref.id);
@@ -117,6 +121,11 @@ struct GlobalSlam::Impl {
       c.huber_scale = config.loop_huber_scale;
       c.kind = found.global ? "global" : "loop";
       graph.AddConstraint(c);
+      if (anchor_vertex >= 0 && found.submap < first_new_submap) {
+        graph.SetFixed(anchor_vertex, false);  // tied to the saved map now
+        anchor_vertex = -1;
+        large_correction = true;
+      }
       large_correction = large_correction || found.confirmed;
     }
     // The map had drifted beyond the smallest window: correct it now, so
@@ -141,8 +150,11 @@ struct GlobalSlam::Impl {
   LoopClosureSearch loops;
   std::vector<Node> nodes;          // by node id
   std::vector<SubmapEntry> submaps; // by submap id
-  int newest_submap = -1;
+  int newest_submap = -1;  // of the current trajectory
   int previous_node = -1;
+  int first_new_submap = 0;  // ids below are a saved map's
+  int first_new_node = 0;
+  int anchor_vertex = -1;    // the fixed first submap of a resumed trajectory
   int nodes_since_optimization = 0;
   GlobalStats stats;
 };
@@ -212,6 +224,123 @@ std::shared_ptr<const Submap> GlobalSlam::FinishedSubmap(int id) const {
   if (id < 0 || static_cast<std::size_t>(id) >= impl_->submaps.size()) return nullptr;
   const Impl::SubmapEntry& e = impl_->submaps[static_cast<std::size_t>(id)];
   return e.present ? e.loop.submap() : nullptr;
+}
+
+void GlobalSlam::Restore(const MapArchive& archive) {
+  Impl& m = *impl_;
+  if (!m.nodes.empty() || !m.submaps.empty()) throw std::invalid_argument("GlobalSlam::Restore: the graph is not empty");
+  std::vector<int> submap_vertex, node_vertex;
+  for (const ArchivedSubmap& a : archive.submaps) {
+    if (a.id < 0 || a.id > 10000000 || a.cells.size() != a.limits.num_cells()) {
+      throw std::invalid_argument("saved map: submap " + std::to_string(a.id) + " is inconsistent");
+    }
+    if (a.id >= static_cast<int>(m.submaps.size())) m.submaps.resize(static_cast<std::size_t>(a.id) + 1);
+    Impl::SubmapEntry& e = m.submaps[static_cast<std::size_t>(a.id)];
+    if (e.present) throw std::invalid_argument("saved map: submap " + std::to_string(a.id) + " twice");
+    e.vertex = m.graph.AddVertex(a.map_from_submap);
+    e.local_from_submap = a.local_from_submap;
+    e.loop.SetFinished(Submap::Restore(a.local_from_submap, ProbabilityGrid::FromCells(a.limits, a.cells),
+                                       a.num_insertions),
+                       m.config.loop_branch_depth);
+    e.present = true;
+    ++m.stats.submaps;
+    m.first_new_submap = std::max(m.first_new_submap, a.id + 1);
+  }
+  for (const ArchivedNode& a : archive.nodes) {
+    if (a.id < 0 || a.id > 100000000) throw std::invalid_argument("saved map: bad node id " + std::to_string(a.id));
+    if (a.id >= static_cast<int>(m.nodes.size())) m.nodes.resize(static_cast<std::size_t>(a.id) + 1);
+    Impl::Node& n = m.nodes[static_cast<std::size_t>(a.id)];
+    if (n.present) throw std::invalid_argument("saved map: node " + std::to_string(a.id) + " twice");
+    n.stamp = a.stamp;
+    n.local_from_base = a.local_from_base;
+    n.vertex = m.graph.AddVertex(a.map_from_base);
+    n.present = true;
+    for (int s : a.submaps) {
+      if (s < 0 || s >= static_cast<int>(m.submaps.size()) || !m.submaps[static_cast<std::size_t>(s)].present) {
+        throw std::invalid_argument("saved map: node " + std::to_string(a.id) + " names a missing submap");
+      }
+      n.submaps.push_back(s);
+      m.submaps[static_cast<std::size_t>(s)].nodes.push_back(a.id);
+    }
+    ScanDescriptor signature;
+    if (a.signature.size() == signature.bins.size()) {
+      std::copy(a.signature.begin(), a.signature.end(), signature.bins.begin());
+      signature.points = 1;
+      m.loops.AddSavedPlace(a.id, signature, a.local_from_base, a.submaps);
+    }
+    ++m.stats.nodes;
+    m.first_new_node = std::max(m.first_new_node, a.id + 1);
+  }
+  for (const ArchivedConstraint& a : archive.constraints) {
+    auto vertex = [&m](const ArchivedVertex& v) {
+      if (v.submap) {
+        if (v.id < 0 || v.id >= static_cast<int>(m.submaps.size()) || !m.submaps[static_cast<std::size_t>(v.id)].present) {
+          throw std::invalid_argument("saved map: a constraint names a missing submap");
+        }
+        return m.submaps[static_cast<std::size_t>(v.id)].vertex;
+      }
+      return m.node(v.id).vertex;
+    };
+    PoseConstraint c;
+    c.from = vertex(a.from);
+    c.to = vertex(a.to);
+    c.from_from_to = a.from_from_to;
+    c.translation_sigma = a.translation_sigma;
+    c.rotation_sigma = a.rotation_sigma;
+    c.huber_scale = a.huber_scale;
+    c.kind = a.kind;
+    m.graph.AddConstraint(c);
+  }
+}
+
+int GlobalSlam::next_node_id() const { return std::max(impl_->first_new_node, static_cast<int>(impl_->nodes.size())); }
+int GlobalSlam::next_submap_id() const {
+  return std::max(impl_->first_new_submap, static_cast<int>(impl_->submaps.size()));
+}
+
+MapArchive GlobalSlam::Export() const {
+  const Impl& m = *impl_;
+  MapArchive a;
+  a.resolution = m.config.resolution;
+  std::vector<ArchivedVertex> owner(static_cast<std::size_t>(m.graph.num_vertices()) + m.nodes.size() + m.submaps.size());
+  auto own = [&owner](int vertex, bool submap, int id) {
+    if (static_cast<std::size_t>(vertex) >= owner.size()) owner.resize(static_cast<std::size_t>(vertex) + 1);
+    owner[static_cast<std::size_t>(vertex)] = {submap, id};
+  };
+  for (std::size_t i = 0; i < m.submaps.size(); ++i) {
+    const Impl::SubmapEntry& e = m.submaps[i];
+    if (!e.present) continue;
+    own(e.vertex, true, static_cast<int>(i));
+    ArchivedSubmap s;
+    s.id = static_cast<int>(i);
+    s.map_from_submap = m.graph.pose(e.vertex);
+    s.local_from_submap = e.local_from_submap;
+    if (e.loop.finished()) {
+      const ProbabilityGrid& g = e.loop.submap()->grid(0);
+      s.num_insertions = e.loop.submap()->num_insertions();
+      s.limits = g.limits();
+      s.cells = g.cells();
+    }
+    a.submaps.push_back(std::move(s));
+  }
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+    const Impl::Node& n = m.nodes[i];
+    if (!n.present) continue;
+    own(n.vertex, false, static_cast<int>(i));
+    ArchivedNode node;
+    node.id = static_cast<int>(i);
+    node.stamp = n.stamp;
+    node.map_from_base = m.graph.pose(n.vertex);
+    node.local_from_base = n.local_from_base;
+    node.submaps = n.submaps;
+    if (const ScanDescriptor* d = m.loops.Signature(node.id)) node.signature.assign(d->bins.begin(), d->bins.end());
+    a.nodes.push_back(std::move(node));
+  }
+  for (const PoseConstraint& c : m.graph.constraints()) {
+    a.constraints.push_back({owner[static_cast<std::size_t>(c.from)], owner[static_cast<std::size_t>(c.to)],
+                             c.from_from_to, c.translation_sigma, c.rotation_sigma, c.huber_scale, c.kind});
+  }
+  return a;
 }
 
 GlobalState GlobalSlam::State() const {

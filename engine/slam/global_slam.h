@@ -13,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/common/map_archive.h"
 #include "engine/common/rigid2.h"
 #include "engine/slam/local_slam.h"
 #include "engine/slam/pose_graph.h"
@@ -75,6 +76,20 @@ class GlobalSlam {
   Rigid2 MapFromLocal() const;
   /// The grid of a finished submap in the graph, or null.
   std::shared_ptr<const Submap> FinishedSubmap(int id) const;
+
+  /// Loads a saved map (before the first insertion): its submaps, nodes and
+  /// constraints join the graph, its nodes are revisit candidates, and the
+  /// new trajectory starts at `map_from_local` (ids after the saved ones;
+  /// next_node_id / next_submap_id say which). The new trajectory's first
+  /// submap is held fixed until a loop closure connects it to the map.
+  /// @throws std::invalid_argument for an inconsistent archive.
+  void Restore(const MapArchive& archive);
+  int next_node_id() const;
+  int next_submap_id() const;
+
+  /// The graph and the finished submaps' grids as plain data. Submaps not
+  /// finished yet are left out: the caller adds what local SLAM holds.
+  MapArchive Export() const;
   GlobalState State() const;
   const GlobalStats& stats() const;
 

@@ -28,7 +28,8 @@ PointCloud VoxelFilter(const PointCloud& points, double voxel_size) {
   return out;
 }
 
-LocalSlam::LocalSlam(const SlamConfig& config) : config_(config) {
+LocalSlam::LocalSlam(const SlamConfig& config, int first_node_id, int first_submap_id)
+    : config_(config), next_submap_id_(first_submap_id), next_node_id_(first_node_id) {
   for (int k = 0; k < std::max(1, config_.grid_levels); ++k) resolutions_.push_back(config_.resolution * (1 << k));
 }
 

@@ -88,7 +88,9 @@ struct LocalStats {
 
 class LocalSlam {
  public:
-  explicit LocalSlam(const SlamConfig& config);
+  /// Node and submap ids start at the given values (a resumed map's ids
+  /// continue after its own).
+  explicit LocalSlam(const SlamConfig& config, int first_node_id = 0, int first_submap_id = 0);
 
   /// Odometry in stamp order (older readings are ignored).
   void AddOdometry(const OdometryReading& reading);

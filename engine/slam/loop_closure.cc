@@ -78,6 +78,17 @@ std::vector<LoopConstraint> LoopClosureSearch::Search(int id, const NodeData& no
   return found;
 }
 
+void LoopClosureSearch::AddSavedPlace(int id, const ScanDescriptor& signature, const Rigid2& local_from_base,
+                                      const std::vector<int>& submaps) {
+  places_[id] = Place{-std::numeric_limits<double>::infinity(), signature, local_from_base, submaps};
+  for (int s : submaps) newest_node_[s] = std::max(newest_node_[s], id);
+}
+
+const ScanDescriptor* LoopClosureSearch::Signature(int id) const {
+  const auto it = places_.find(id);
+  return it == places_.end() ? nullptr : &it->second.signature;
+}
+
 int LoopClosureSearch::NewestNodeIn(int submap) const {
   const auto it = newest_node_.find(submap);
   return it == newest_node_.end() ? -1 : it->second;

@@ -84,6 +84,12 @@ class LoopClosureSearch {
   /// Forgets a node (trimmed from the graph).
   void ForgetNode(int id) { places_.erase(id); }
 
+  /// A node of a saved map: a revisit candidate however old its stamp.
+  void AddSavedPlace(int id, const ScanDescriptor& signature, const Rigid2& local_from_base,
+                     const std::vector<int>& submaps);
+  /// The place signature of a node (for saving), if it is known.
+  const ScanDescriptor* Signature(int id) const;
+
  private:
   std::vector<LoopConstraint> SearchWindowed(int id, const NodeData& node, const Rigid2& map_from_node,
                                              std::vector<LoopCandidate>* candidates, GlobalStats* stats);

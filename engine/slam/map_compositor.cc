@@ -67,4 +67,14 @@ OccupancyGrid ComposeSubmaps(const std::vector<SubmapSlice>& submaps, double res
   return out;
 }
 
+OccupancyGrid ComposeArchive(const MapArchive& archive, double resolution) {
+  std::vector<SubmapSlice> slices;
+  for (const ArchivedSubmap& a : archive.submaps) {
+    if (a.cells.size() != a.limits.num_cells()) continue;
+    slices.push_back({a.id, a.num_insertions, true, a.map_from_submap * a.local_from_submap.inverse(),
+                      std::make_shared<const ProbabilityGrid>(ProbabilityGrid::FromCells(a.limits, a.cells))});
+  }
+  return ComposeSubmaps(slices, resolution);
+}
+
 }  // namespace classmate::slam

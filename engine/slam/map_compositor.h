@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/common/grid.h"
+#include "engine/common/map_archive.h"
 #include "engine/slam/slam_snapshot.h"
 
 namespace classmate::slam {
@@ -15,5 +16,8 @@ namespace classmate::slam {
 /// (OccupancyGrid). Each submap is sampled at the map cell centres (nearest
 /// submap cell).
 OccupancyGrid ComposeSubmaps(const std::vector<SubmapSlice>& submaps, double resolution);
+
+/// The same for a saved map's submaps.
+OccupancyGrid ComposeArchive(const MapArchive& archive, double resolution);
 
 }  // namespace classmate::slam

@@ -38,12 +38,32 @@ struct FlushItem {
 struct RefreshItem {
   Barrier done;
 };
-using LocalItem = std::variant<OdometryReading, TimedScan, FlushItem, RefreshItem>;
+/// Local thread: copies of the active submaps, for a saved map.
+struct ActiveExportItem {
+  std::shared_ptr<std::promise<std::vector<ArchivedSubmap>>> done;
+};
+using LocalItem = std::variant<OdometryReading, TimedScan, FlushItem, RefreshItem, ActiveExportItem>;
 
 struct OptimizeItem {
   int iterations;
 };
-using GlobalItem = std::variant<InsertionResult, OptimizeItem, Barrier>;
+/// Global worker: the graph as plain data.
+struct ExportItem {
+  std::shared_ptr<std::promise<MapArchive>> done;
+};
+using GlobalItem = std::variant<InsertionResult, OptimizeItem, ExportItem, Barrier>;
+
+// Ids a resumed map's new nodes and submaps start from.
+int NextId(const MapArchive* archive, bool submaps) {
+  int next = 0;
+  if (archive == nullptr) return next;
+  if (submaps) {
+    for (const ArchivedSubmap& s : archive->submaps) next = std::max(next, s.id + 1);
+  } else {
+    for (const ArchivedNode& n : archive->nodes) next = std::max(next, n.id + 1);
+  }
+  return next;
+}
 
 }  // namespace
 
@@ -52,11 +72,17 @@ struct OnlineSlam::Impl {
       : config(c),
         options(o),
         on_snapshot(std::move(cb)),
-        local(c),
+        local(c, NextId(o.resume.get(), false), NextId(o.resume.get(), true)),
         pipeline(
             c.collator_window, [this](const OdometryReading& odometry) { local.AddOdometry(odometry); },
             [this](const LaserScan& s, const Rigid2& mounting) { OnLocalResult(local.AddScan(s, mounting)); }),
         global(c, o.map_from_base_at_start) {
+    if (options.resume) {
+      global.Restore(*options.resume);
+      for (const ArchivedSubmap& a : options.resume->submaps) finished_submaps[a.id] = global.FinishedSubmap(a.id);
+      local_from_base = Rigid2();
+      odom_from_base = Rigid2();
+    }
     global_state = std::make_shared<const GlobalState>(global.State());
     local_thread = std::thread([this] { LocalLoop(); });
     global_thread = std::thread([this] { GlobalLoop(); });
@@ -90,11 +116,27 @@ struct OnlineSlam::Impl {
         pipeline.Flush();
         // Forward the barrier: it completes once global SLAM has caught up.
         global_queue.Push(flush->done);
-      } else {
+      } else if (auto* refresh = std::get_if<RefreshItem>(&item)) {
         Publish(nullptr);
-        std::get<RefreshItem>(item).done->set_value();
+        refresh->done->set_value();
+      } else {
+        std::get<ActiveExportItem>(item).done->set_value(ActiveSubmaps());
       }
     }
+  }
+
+  std::vector<ArchivedSubmap> ActiveSubmaps() const {
+    std::vector<ArchivedSubmap> out;
+    for (const ActiveSubmap& a : local.active_submaps()) {
+      ArchivedSubmap s;
+      s.id = a.id;
+      s.local_from_submap = a.submap->local_from_submap();
+      s.num_insertions = a.submap->num_insertions();
+      s.limits = a.submap->grid(0).limits();
+      s.cells = a.submap->grid(0).cells();
+      out.push_back(std::move(s));
+    }
+    return out;
   }
 
   void OnLocalResult(LocalResult&& r) {
@@ -130,6 +172,7 @@ struct OnlineSlam::Impl {
       base_from_laser = r->base_from_laser;
       scan_in_laser = r->returns;
     }
+    snapshot->mode = options.resume ? SlamMode::kContinueMapping : SlamMode::kMapping;
     snapshot->stamp = stamp;
     snapshot->match_score = match_score;
     snapshot->tracking = tracking;
@@ -232,6 +275,8 @@ struct OnlineSlam::Impl {
       } else if (auto* optimize = std::get_if<OptimizeItem>(&item)) {
         global.Optimize(optimize->iterations);
         PublishGlobalState();
+      } else if (auto* request = std::get_if<ExportItem>(&item)) {
+        request->done->set_value(global.Export());
       } else {
         PublishGlobalState();
         std::get<Barrier>(item)->set_value();
@@ -378,6 +423,37 @@ void OnlineSlam::FinishTrajectory() {
 }
 
 std::shared_ptr<const SlamSnapshot> OnlineSlam::LatestSnapshot() const { return impl_->LatestSnapshot(); }
+
+SlamMode OnlineSlam::mode() const {
+  return impl_->options.resume ? SlamMode::kContinueMapping : SlamMode::kMapping;
+}
+
+MapArchive OnlineSlam::ExportMap() {
+  FinishTrajectory();
+  auto graph = std::make_shared<std::promise<MapArchive>>();
+  std::future<MapArchive> exported = graph->get_future();
+  impl_->global_queue.Push(ExportItem{graph});
+  auto active = std::make_shared<std::promise<std::vector<ArchivedSubmap>>>();
+  std::future<std::vector<ArchivedSubmap>> copies = active->get_future();
+  impl_->RunOnLocalThread(ActiveExportItem{active});
+  MapArchive archive = exported.get();
+  // Submaps still receiving scans: their grids as local SLAM holds them now.
+  for (ArchivedSubmap& copy : copies.get()) {
+    for (ArchivedSubmap& s : archive.submaps) {
+      if (s.id != copy.id || !s.cells.empty()) continue;
+      s.num_insertions = copy.num_insertions;
+      s.limits = copy.limits;
+      s.cells = std::move(copy.cells);
+    }
+  }
+  // A submap global SLAM placed but nobody filled (cannot happen after the
+  // flush above, but a saved map must never hold an empty grid).
+  archive.submaps.erase(std::remove_if(archive.submaps.begin(), archive.submaps.end(),
+                                       [](const ArchivedSubmap& s) { return s.cells.empty(); }),
+                        archive.submaps.end());
+  if (const auto s = LatestSnapshot()) archive.last_map_from_base = s->map_from_base;
+  return archive;
+}
 
 std::vector<TrajectoryPose> OnlineSlam::Trajectory() const {
   const std::shared_ptr<const GlobalState> g = impl_->GlobalStateNow();

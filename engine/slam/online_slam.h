@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "engine/common/grid.h"
+#include "engine/common/map_archive.h"
 #include "engine/slam/scan_trajectory.h"
 #include "engine/slam/slam_config.h"
 #include "engine/slam/slam_runtime.h"
@@ -32,6 +33,12 @@ struct OnlineSlamOptions {
   double map_period_seconds = 0.2;
   /// Run the global and map workers at a lower priority than the sensor path.
   bool lower_worker_priority = true;
+  /// Continue mapping on this saved map (SlamMode::kContinueMapping): its
+  /// graph and submaps are loaded, and the robot starts at
+  /// map_from_base_at_start in its frame (the saved last pose, or where the
+  /// teacher says it is); loop closure ties the new scans to the map, by the
+  /// global search if that pose is wrong.
+  std::shared_ptr<const MapArchive> resume;
 };
 
 class OnlineSlam : public SlamRuntime {
@@ -45,11 +52,15 @@ class OnlineSlam : public SlamRuntime {
   void AddScan(const LaserScan& scan, const Rigid2& base_from_laser) override;
   void Flush() override;
   std::shared_ptr<const SlamSnapshot> LatestSnapshot() const override;
-  SlamMode mode() const override { return SlamMode::kMapping; }
+  SlamMode mode() const override;
 
   /// Flush, then the final optimisation a mapping session ends with (before
   /// a map is saved), and a snapshot of the result with a fresh map.
   void FinishTrajectory();
+
+  /// FinishTrajectory, then the whole map as plain data (to save it:
+  /// SaveMapFiles). Mapping goes on afterwards. Thread-safe; blocks.
+  MapArchive ExportMap();
 
   /// One pose per scan processed, at its stamp, in the map frame (thread-safe).
   std::vector<TrajectoryPose> Trajectory() const;

@@ -77,6 +77,15 @@ int PoseGraph::AddVertex(const Rigid2& map_pose, bool fixed) {
   return static_cast<int>(impl_->vertices.size()) - 1;
 }
 
+void PoseGraph::SetFixed(int vertex, bool fixed) {
+  double* block = impl_->at(vertex).pose.data();
+  if (fixed) {
+    impl_->problem.SetParameterBlockConstant(block);
+  } else if (vertex != 0) {
+    impl_->problem.SetParameterBlockVariable(block);
+  }
+}
+
 void PoseGraph::RemoveVertex(int vertex) {
   Impl::Vertex& v = impl_->at(vertex);
   for (auto it = impl_->constraints.begin(); it != impl_->constraints.end();) {

@@ -36,6 +36,8 @@ class PoseGraph {
   /// addition, never reused). The first vertex is held fixed (it anchors the
   /// gauge freedom), and so is any vertex added with `fixed`.
   int AddVertex(const Rigid2& map_pose, bool fixed = false);
+  /// Holds a vertex fixed or lets it move (the first vertex stays fixed).
+  void SetFixed(int vertex, bool fixed);
   /// Removes a vertex and every constraint that touches it.
   void RemoveVertex(int vertex);
   bool HasVertex(int vertex) const;

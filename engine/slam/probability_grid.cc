@@ -153,6 +153,19 @@ ProbabilityGrid ProbabilityGrid::FromOccupancy(const OccupancyGrid& map) {
   return g;
 }
 
+ProbabilityGrid ProbabilityGrid::FromCells(const MapLimits& limits, std::vector<float> cells) {
+  ProbabilityGrid g(limits.resolution);
+  g.origin_ = limits.origin;
+  g.width_ = limits.width;
+  g.height_ = limits.height;
+  cells.resize(limits.num_cells(), 0.0f);
+  for (float& c : cells) {
+    if (c != 0.0f) c = std::clamp(c, kMinProbability, kMaxProbability);
+  }
+  g.cells_ = std::move(cells);
+  return g;
+}
+
 ProbabilityGrid ProbabilityGrid::Coarsened() const {
   ProbabilityGrid g(2.0 * resolution_);
   g.origin_ = origin_;

@@ -69,6 +69,8 @@ class ProbabilityGrid {
   /// probability v/100 clamped to [kMinProbability, kMaxProbability],
   /// unknown stays unknown.
   static ProbabilityGrid FromOccupancy(const OccupancyGrid& map);
+  /// A grid with these limits and cells (row-major, 0 unknown).
+  static ProbabilityGrid FromCells(const MapLimits& limits, std::vector<float> cells);
   /// Half the resolution: each cell the maximum of the 2 x 2 cells it covers
   /// (a thin wall stays a wall on the coarse level).
   ProbabilityGrid Coarsened() const;

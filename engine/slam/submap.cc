@@ -67,6 +67,15 @@ void Submap::Insert(const RangeData& range_data) {
   }
 }
 
+std::shared_ptr<const Submap> Submap::Restore(const Rigid2& local_from_submap, ProbabilityGrid grid,
+                                              int num_insertions) {
+  auto submap = std::make_shared<Submap>(local_from_submap, std::vector<double>{grid.resolution()}, 0.55f, 0.49f);
+  submap->grids_.front() = std::move(grid);
+  submap->num_insertions_ = num_insertions;
+  submap->Finish();
+  return submap;
+}
+
 void Submap::Finish() {
   if (finished_) return;
   finished_ = true;

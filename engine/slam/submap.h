@@ -67,6 +67,10 @@ class Submap {
   /// insertion needs; the submap is immutable from then on.
   void Finish();
 
+  /// A finished submap from a saved map: its finest grid and insertion count.
+  static std::shared_ptr<const Submap> Restore(const Rigid2& local_from_submap, ProbabilityGrid grid,
+                                               int num_insertions);
+
  private:
   Rigid2 local_from_submap_;
   std::vector<ProbabilityGrid> grids_;

@@ -9,4 +9,5 @@ classmate_test(io_test
     session_test.cc
     session_log_test.cc
     map_reader_test.cc
+    slam_map_file_test.cc
   DEPS classmate_io classmate_sim ZLIB::ZLIB)
