@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -27,11 +28,18 @@ namespace {
 void Usage() {
   std::cerr << "usage: classmate slam --input LOG --trajectory OUT.txt [--map OUT.yaml] [--config FILE.yaml]\n"
                "                      [--strict] [--online [--realtime F]] [--initial-pose X,Y,YAW_DEG]\n"
+               "                      [--resume MAP.cmap | --localize MAP] [--memory-log FILE]\n"
                "  LOG: CARMEN log (.clf/.log, optionally .gz), ROS1 bag (.bag) or session (.cms)\n"
                "  --strict: stop at the first malformed record (exit 1) instead of skipping it\n"
                "  --online: exactly the console's engine (threads, collator, snapshots, no batch\n"
                "            refinement), as fast as it can; --realtime F streams the log at F x real time\n"
-               "  --initial-pose: the robot's pose in the map frame at the first scan\n";
+               "  --initial-pose: the robot's pose in the map frame at the first scan\n"
+               "  --memory-log FILE: (--online) resident memory, nodes and submaps every 60 s of data\n"
+               "  --resume MAP.cmap: continue mapping on a saved map (online; starts at its last pose\n"
+               "            unless --initial-pose)\n"
+               "  --localize MAP: localize on a saved map (.cmap or map_server .yaml; online; global\n"
+               "            localization unless --initial-pose); the trajectory is the pose at each scan\n"
+               "  --map OUT.yaml: the final map (map_server YAML + PGM; online mapping also OUT.cmap)\n";
 }
 
 class ProgressBar {
@@ -78,16 +86,18 @@ void PrintSummary(const Summary& s) {
   std::printf(
       "{\"input\": \"%s\", \"mode\": \"%s\", \"scans\": %d, \"nodes\": %d, \"submaps\": %d, "
       "\"loop_searches\": %d, \"loop_closures\": %d, \"global_searches\": %d, \"global_closures\": %d, "
-      "\"correlative_searches\": %d, \"rejected_matches\": %d, \"optimizations\": %d, "
+      "\"correlative_searches\": %d, \"rejected_matches\": %d, \"optimizations\": %d, \"trimmed_submaps\": %d, "
       "\"dropped_readings\": %llu, \"skipped_records\": %zu, \"data_seconds\": %.3f, \"wall_seconds\": %.3f, "
       "\"realtime_factor\": %.2f",
       s.input.c_str(), s.mode.c_str(), t.scans, t.nodes, t.submaps, t.loop_searches, t.loop_closures,
-      t.global_searches, t.global_closures, t.correlative_searches, t.rejected_matches, t.optimizations,
+      t.global_searches, t.global_closures, t.correlative_searches, t.rejected_matches, t.optimizations, t.trimmed_submaps,
       static_cast<unsigned long long>(t.dropped_readings), s.skipped, s.data, s.wall,
       s.wall > 0 ? s.data / s.wall : 0.0);
   if (s.online != nullptr) {
-    std::printf(", \"snapshots\": %zu, \"latency_p50_ms\": %.2f, \"latency_p99_ms\": %.2f, \"latency_max_ms\": %.2f",
-                s.online->snapshots, s.online->latency_p50_ms, s.online->latency_p99_ms, s.online->latency_max_ms);
+    std::printf(", \"snapshots\": %zu, \"tracked_scans\": %zu, \"relocalizations\": %d, \"latency_p50_ms\": %.2f, "
+                "\"latency_p99_ms\": %.2f, \"latency_max_ms\": %.2f",
+                s.online->snapshots, s.online->tracked_scans, s.online->stats.relocalizations, s.online->latency_p50_ms,
+                s.online->latency_p99_ms, s.online->latency_max_ms);
   }
   std::printf("}\n");
 }
@@ -104,6 +114,7 @@ slam::SlamStats FromSnapshot(const slam::SnapshotStats& s) {
   t.global_searches = s.global_searches;
   t.global_closures = s.global_closures;
   t.optimizations = s.optimizations;
+  t.trimmed_submaps = s.trimmed_submaps;
   t.dropped_readings = s.dropped_readings;
   return t;
 }
@@ -115,6 +126,7 @@ int RunSlam(int argc, char** argv) {
   io::ReadOptions read_options;
   bool online = false;
   OnlineRunOptions online_options;
+  std::optional<Rigid2> initial_pose;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](std::string* out) {
@@ -131,7 +143,13 @@ int RunSlam(int argc, char** argv) {
     else if (a == "--strict") read_options.strict = true;
     else if (a == "--online") online = true;
     else if (a == "--realtime") ok = value(&text) && (online_options.realtime_factor = std::atof(text.c_str())) > 0.0;
-    else if (a == "--initial-pose") ok = value(&text) && ParsePose(text, &online_options.map_from_base_at_start);
+    else if (a == "--initial-pose") {
+      Rigid2 pose;
+      ok = value(&text) && ParsePose(text, &pose);
+      initial_pose = pose;
+    } else if (a == "--resume") ok = value(&online_options.resume) && (online = true);
+    else if (a == "--localize") ok = value(&online_options.localize) && (online = true);
+    else if (a == "--memory-log") ok = value(&online_options.memory_log);
     else if (a == "--help" || a == "-h") return Usage(), 0;
     else ok = false;
     if (!ok) {
@@ -144,10 +162,15 @@ int RunSlam(int argc, char** argv) {
     Usage();
     return 2;
   }
-  if (online_options.realtime_factor > 0.0 && !online) {
-    std::cerr << "classmate slam: --realtime needs --online\n";
+  if ((online_options.realtime_factor > 0.0 || !online_options.memory_log.empty()) && !online) {
+    std::cerr << "classmate slam: --realtime and --memory-log need --online\n";
     return 2;
   }
+  if (!online_options.resume.empty() && !online_options.localize.empty()) {
+    std::cerr << "classmate slam: --resume (continue mapping) and --localize exclude each other\n";
+    return 2;
+  }
+  online_options.map_from_base_at_start = initial_pose;
   const auto start = std::chrono::steady_clock::now();
   try {
     slam::SlamConfig config;
@@ -163,15 +186,16 @@ int RunSlam(int argc, char** argv) {
     OccupancyGrid map;
     OnlineRunResult online_result;
     if (online) {
-      summary.mode = "online";
+      // The map (online mapping): the native file beside the map_server one.
+      if (!map_path.empty() && online_options.localize.empty()) online_options.save_map = map_path;
       online_result = RunOnline(log, config, base_from_laser, online_options);
+      summary.mode = std::string("online ") + slam::ModeName(online_result.mode);
       for (const slam::TrajectoryPose& p : online_result.trajectory) poses.push_back({p.stamp, p.map_from_base});
-      map = std::move(online_result.map);
       summary.stats = FromSnapshot(online_result.stats);
       summary.online = &online_result;
     } else {
       summary.mode = "batch";
-      slam::Slam2D slam(config, online_options.map_from_base_at_start);
+      slam::Slam2D slam(config, initial_pose.value_or(Rigid2()));
       ProgressBar progress(log.scans.size());
       std::size_t k = 0;
       io::ReplayInStampOrder(
@@ -187,7 +211,7 @@ int RunSlam(int argc, char** argv) {
       summary.stats = slam.stats();
     }
     io::WriteTrajectory(trajectory_path, poses);
-    if (!map_path.empty()) io::WriteRosMap(map_path, map);
+    if (!map_path.empty() && !online) io::WriteRosMap(map_path, map);
     summary.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     summary.data = log.scans.back().stamp - log.scans.front().stamp;
     summary.skipped = log.warnings.size();

@@ -1,30 +1,75 @@
 #include "cli/slam_online.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <map>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "engine/io/log_replay.h"
+#include "engine/slam/map_files.h"
+#include "engine/slam/map_localizer.h"
 #include "engine/slam/online_slam.h"
 
 namespace classmate::cli {
+namespace {
+
+// Resident set size of this process, MiB (/proc/self/statm).
+double ResidentMib() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+// What the snapshots said while the log streamed.
+struct Recorder {
+  std::mutex mutex;
+  std::vector<double> latencies;
+  std::map<double, Rigid2> poses;  // map_from_base as estimated at each scan
+  std::size_t snapshots = 0, tracked = 0;
+
+  void operator()(const std::shared_ptr<const slam::SlamSnapshot>& s) {
+    std::lock_guard<std::mutex> lock(mutex);
+    ++snapshots;
+    if (s->stats.latency_ms > 0.0) latencies.push_back(s->stats.latency_ms);
+    if (s->tracking == slam::TrackingState::kTracking) ++tracked;
+    poses[s->stamp] = s->map_from_base;
+  }
+};
+
+std::unique_ptr<slam::SlamRuntime> MakeEngine(const slam::SlamConfig& config, const OnlineRunOptions& options,
+                                              Recorder* recorder) {
+  auto callback = [recorder](const std::shared_ptr<const slam::SlamSnapshot>& s) { (*recorder)(s); };
+  if (!options.localize.empty()) {
+    const slam::LoadedMap map = slam::LoadMapFile(options.localize);
+    slam::LocalizerOptions localizer;
+    localizer.initial_map_from_base = options.map_from_base_at_start;
+    return std::make_unique<slam::MapLocalizer>(config, map.grid, callback, localizer);
+  }
+  slam::OnlineSlamOptions online;
+  if (!options.resume.empty()) {
+    const slam::LoadedMap map = slam::LoadMapFile(options.resume);
+    if (!map.archive) throw std::runtime_error(options.resume + ": not a native map (.cmap): cannot continue mapping");
+    online.resume = map.archive;
+    online.map_from_base_at_start = map.archive->last_map_from_base;
+  }
+  if (options.map_from_base_at_start) online.map_from_base_at_start = *options.map_from_base_at_start;
+  return std::make_unique<slam::OnlineSlam>(config, callback, online);
+}
+
+}  // namespace
 
 OnlineRunResult RunOnline(const io::LogData& log, const slam::SlamConfig& config, const Rigid2& base_from_laser,
                           const OnlineRunOptions& options) {
   OnlineRunResult result;
-  std::mutex mutex;
-  std::vector<double> latencies;
-  slam::OnlineSlamOptions online;
-  online.map_from_base_at_start = options.map_from_base_at_start;
-  slam::OnlineSlam engine(
-      config,
-      [&](const std::shared_ptr<const slam::SlamSnapshot>& s) {
-        std::lock_guard<std::mutex> lock(mutex);
-        ++result.snapshots;
-        if (s->stats.latency_ms > 0.0) latencies.push_back(s->stats.latency_ms);
-      },
-      online);
+  Recorder recorder;
+  std::unique_ptr<slam::SlamRuntime> engine = MakeEngine(config, options, &recorder);
+  result.mode = engine->mode();
 
   const auto start = std::chrono::steady_clock::now();
   const double first = std::min(log.scans.empty() ? 0.0 : log.scans.front().stamp,
@@ -36,23 +81,53 @@ OnlineRunResult RunOnline(const io::LogData& log, const slam::SlamConfig& config
                                  std::chrono::duration<double>((stamp - first) / options.realtime_factor));
     std::this_thread::sleep_until(due);
   };
+  std::ofstream memory_log;
+  if (!options.memory_log.empty()) {
+    memory_log.open(options.memory_log, std::ios::trunc);
+    if (!memory_log) throw std::runtime_error(options.memory_log + ": cannot write the memory log");
+    memory_log << "# data_s rss_mib nodes submaps trimmed_submaps global_queue\n";
+  }
+  double next_sample = first;
+  auto sample = [&](double stamp) {
+    if (!memory_log.is_open() || stamp < next_sample) return;
+    next_sample = stamp + options.memory_log_period;
+    const auto s = engine->LatestSnapshot();
+    memory_log << stamp - first << " " << ResidentMib() << " " << (s ? s->stats.nodes : 0) << " "
+               << (s ? s->stats.submaps - s->stats.trimmed_submaps : 0) << " " << (s ? s->stats.trimmed_submaps : 0)
+               << " " << (s ? s->stats.global_queue : 0) << std::endl;
+  };
   io::ReplayInStampOrder(
       log,
       [&](const OdometryReading& o) {
         wait_for(o.stamp);
-        engine.AddOdometry(o);
+        engine->AddOdometry(o);
         return true;
       },
       [&](const LaserScan& scan) {
         wait_for(scan.stamp);
-        engine.AddScan(scan, base_from_laser);
+        engine->AddScan(scan, base_from_laser);
+        sample(scan.stamp);
         return true;
       });
-  engine.FinishTrajectory();
-  result.trajectory = engine.Trajectory();
-  result.map = engine.BuildMap();
-  if (const auto last = engine.LatestSnapshot()) result.stats = last->stats;
-  std::lock_guard<std::mutex> lock(mutex);
+
+  if (auto* mapping = dynamic_cast<slam::OnlineSlam*>(engine.get())) {
+    if (!options.save_map.empty()) {
+      slam::SaveMapFiles(mapping->ExportMap(), options.save_map);  // includes the final optimisation
+    } else {
+      mapping->FinishTrajectory();
+    }
+    result.trajectory = mapping->Trajectory();
+    result.map = mapping->BuildMap();
+  } else {
+    engine->Flush();
+    std::lock_guard<std::mutex> lock(recorder.mutex);
+    for (const auto& [stamp, pose] : recorder.poses) result.trajectory.push_back({stamp, pose});
+  }
+  if (const auto last = engine->LatestSnapshot()) result.stats = last->stats;
+  engine.reset();  // joins its threads: the recorder is not called any more
+  result.snapshots = recorder.snapshots;
+  result.tracked_scans = recorder.tracked;
+  std::vector<double>& latencies = recorder.latencies;
   if (!latencies.empty()) {
     std::sort(latencies.begin(), latencies.end());
     auto at = [&](double q) { return latencies[static_cast<std::size_t>(q * static_cast<double>(latencies.size() - 1))]; };

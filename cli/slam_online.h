@@ -1,8 +1,11 @@
 #pragma once
 // `classmate slam --online`: a log through exactly the console's engine path
-// (OnlineSlam: collator, local thread, global and map workers, snapshots),
-// as fast as it can or paced at a multiple of real time.
+// (collator, engine threads, snapshots; no batch refinement), as fast as it
+// can or paced at a multiple of real time, in any of the console's modes:
+// mapping, continue mapping on a saved map (--resume), localization on a
+// saved map (--localize).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,17 +19,31 @@ namespace classmate::cli {
 
 struct OnlineRunOptions {
   double realtime_factor = 0.0;  ///< > 0: stream the log at this multiple of real time
-  Rigid2 map_from_base_at_start;
+  /// The robot's pose in the map frame at the first scan (mapping: the
+  /// map's anchor; resumed and localization: where it stands on the map).
+  std::optional<Rigid2> map_from_base_at_start;
+  std::string resume;    ///< continue mapping on this .cmap
+  std::string localize;  ///< localize on this map (.cmap or map_server .yaml)
+  std::string save_map;  ///< mapping: write the final map (STEM.cmap, STEM.yaml, STEM.pgm)
+  /// Non-empty: every `memory_log_period` seconds of data, a line
+  /// "data_s rss_mib nodes submaps trimmed_submaps" is appended here.
+  std::string memory_log;
+  double memory_log_period = 60.0;
 };
 
 struct OnlineRunResult {
+  slam::SlamMode mode = slam::SlamMode::kMapping;
+  /// Mapping: every scan at its final optimised pose; localization: the pose
+  /// estimated when the scan came in.
   std::vector<slam::TrajectoryPose> trajectory;
-  OccupancyGrid map;
+  OccupancyGrid map;          ///< mapping: the composed map at the end
   slam::SnapshotStats stats;  ///< of the final snapshot
   std::size_t snapshots = 0;
+  std::size_t tracked_scans = 0;  ///< snapshots reporting `tracking`
   double latency_p50_ms = 0.0, latency_p99_ms = 0.0, latency_max_ms = 0.0;  ///< scan -> snapshot, every scan
 };
 
+/// @throws std::exception (bad map file, bad configuration) with a message.
 OnlineRunResult RunOnline(const io::LogData& log, const slam::SlamConfig& config, const Rigid2& base_from_laser,
                           const OnlineRunOptions& options);
 

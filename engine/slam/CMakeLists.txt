@@ -24,6 +24,7 @@ classmate_library(classmate_slam
     likelihood_field.cc
     map_localizer.cc
     map_files.cc
+    submap_trimmer.cc
     slam_config.cc
   PUBLIC_DEPS classmate_common Eigen3::Eigen Threads::Threads
   # classmate_io: map files (native and map_server), plain formats with no SLAM knowledge

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "engine/slam/loop_closure.h"
+#include "engine/slam/submap_trimmer.h"
 
 namespace classmate::slam {
 
@@ -136,6 +137,48 @@ struct GlobalSlam::Impl {
     }
   }
 
+  // Removes the finished submaps newer ones cover (submap_trimmer.h), and
+  // the nodes that were in them only.
+  void Trim() {
+    std::vector<TrimCandidate> candidates;
+    for (std::size_t i = 0; i < submaps.size(); ++i) {
+      const SubmapEntry& e = submaps[i];
+      // The map's origin (the graph's fixed vertex) and a resumed
+      // trajectory's anchor stay.
+      if (!e.present || !e.loop.finished() || e.vertex == 0 || e.vertex == anchor_vertex) continue;
+      candidates.push_back({static_cast<int>(i), graph.pose(e.vertex) * e.local_from_submap.inverse(),
+                            &e.loop.submap()->grid(0)});
+    }
+    const std::vector<int> redundant =
+        RedundantSubmaps(std::move(candidates), config.trim_fresh_submaps, config.trim_min_fresh_area,
+                         config.trim_cell_size);
+    if (redundant.empty()) return;
+    auto frozen = std::make_shared<std::vector<slam::NodePose>>(*trimmed_nodes);
+    for (int id : redundant) {
+      SubmapEntry& e = submaps[static_cast<std::size_t>(id)];
+      graph.RemoveVertex(e.vertex);
+      e.present = false;
+      e.loop = LoopSubmap();
+      ++stats.trimmed_submaps;
+      --stats.submaps;
+      for (int n : e.nodes) {
+        Node& node = nodes[static_cast<std::size_t>(n)];
+        if (!node.present) continue;
+        node.submaps.erase(std::remove(node.submaps.begin(), node.submaps.end(), id), node.submaps.end());
+        if (!node.submaps.empty()) continue;
+        frozen->push_back({n, node.stamp, graph.pose(node.vertex)});
+        graph.RemoveVertex(node.vertex);
+        loops.ForgetNode(n);
+        node.present = false;
+        node.data.reset();
+        ++stats.trimmed_nodes;
+        --stats.nodes;
+      }
+      std::vector<int>().swap(e.nodes);
+    }
+    trimmed_nodes = std::move(frozen);
+  }
+
   void Optimize(int iterations) {
     const auto start = std::chrono::steady_clock::now();
     graph.Optimize(iterations);
@@ -155,6 +198,7 @@ struct GlobalSlam::Impl {
   int first_new_submap = 0;  // ids below are a saved map's
   int first_new_node = 0;
   int anchor_vertex = -1;    // the fixed first submap of a resumed trajectory
+  std::shared_ptr<const std::vector<slam::NodePose>> trimmed_nodes = std::make_shared<const std::vector<slam::NodePose>>();
   int nodes_since_optimization = 0;
   GlobalStats stats;
 };
@@ -184,6 +228,7 @@ void GlobalSlam::AddInsertion(const InsertionResult& insertion) {
     Impl::SubmapEntry& e = m.submaps.at(static_cast<std::size_t>(id));
     e.loop.SetFinished(submap, m.config.loop_branch_depth);
   }
+  if (!insertion.finished.empty() && m.config.trim_fresh_submaps > 0) m.Trim();
   if (data.id % std::max(1, m.config.loop_every_n_nodes) == 0) m.SearchLoopClosures(data.id);
   // Loop closure was this node's last use of its points.
   n.data.reset();
@@ -357,6 +402,7 @@ GlobalState GlobalSlam::State() const {
     const Impl::SubmapEntry& e = m.submaps[i];
     if (e.present) s.submaps.emplace_back(static_cast<int>(i), m.graph.pose(e.vertex));
   }
+  s.trimmed_nodes = m.trimmed_nodes;
   s.stats = m.stats;
   return s;
 }

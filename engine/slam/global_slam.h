@@ -30,6 +30,8 @@ struct GlobalStats {
   int global_closures = 0;       ///< of which accepted
   int optimizations = 0;
   double last_optimization_seconds = 0.0;
+  int trimmed_submaps = 0;       ///< removed by the trimmer (bounded memory)
+  int trimmed_nodes = 0;
 };
 
 struct NodePose {
@@ -46,6 +48,9 @@ struct GlobalState {
   /// map_from_submap (the submap's grid frame is local SLAM's frame at the
   /// time: map_from_grid = map_from_submap * local_from_submap^-1).
   std::vector<std::pair<int, Rigid2>> submaps;
+  /// Nodes the trimmer removed, at their last optimised pose (shared between
+  /// states; it only grows).
+  std::shared_ptr<const std::vector<NodePose>> trimmed_nodes;
   GlobalStats stats;
 };
 

@@ -203,6 +203,12 @@ struct OnlineSlam::Impl {
 
   std::vector<SubmapSlice> Submaps(const GlobalState& g) {
     std::map<int, Rigid2> map_from_submap(g.submaps.begin(), g.submaps.end());
+    // Global SLAM trims submaps newer ones cover: a finished submap it no
+    // longer lists, older than one it does, is gone (and its memory with it).
+    const int newest_known = g.submaps.empty() ? -1 : g.submaps.back().first;
+    for (auto it = finished_submaps.begin(); it != finished_submaps.end();) {
+      it = it->first < newest_known && map_from_submap.count(it->first) == 0 ? finished_submaps.erase(it) : std::next(it);
+    }
     std::vector<SubmapSlice> out;
     auto place = [&](int id, const Submap& submap) {
       const auto it = map_from_submap.find(id);
@@ -241,6 +247,7 @@ struct OnlineSlam::Impl {
     st.global_searches = g.stats.global_searches;
     st.global_closures = g.stats.global_closures;
     st.optimizations = g.stats.optimizations;
+    st.trimmed_submaps = g.stats.trimmed_submaps;
     st.last_optimization_seconds = g.stats.last_optimization_seconds;
     st.global_queue = static_cast<int>(global_queue.size());
     st.dropped_readings = pipeline.dropped();
@@ -459,6 +466,7 @@ std::vector<TrajectoryPose> OnlineSlam::Trajectory() const {
   const std::shared_ptr<const GlobalState> g = impl_->GlobalStateNow();
   std::map<int, Rigid2> nodes;
   for (const NodePose& n : g->nodes) nodes.emplace_hint(nodes.end(), n.id, n.map_from_base);
+  for (const NodePose& n : *g->trimmed_nodes) nodes.emplace(n.id, n.map_from_base);
   std::lock_guard<std::mutex> lock(impl_->trajectory_mutex);
   return impl_->trajectory.Poses(
       [&nodes](int id) -> std::optional<Rigid2> {

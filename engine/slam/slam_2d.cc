@@ -11,11 +11,22 @@
 
 namespace classmate::slam {
 
+namespace {
+
+// The batch engine keeps every node for its final map and refinement:
+// nothing is trimmed (the online engine bounds its memory instead).
+SlamConfig Untrimmed(SlamConfig c) {
+  c.trim_fresh_submaps = 0;
+  return c;
+}
+
+}  // namespace
+
 struct Slam2D::Impl {
   Impl(const SlamConfig& c, const Rigid2& start)
       : config(c),
         local(c),
-        global(c, start),
+        global(Untrimmed(c), start),
         pipeline(
             c.collator_window, [this](const OdometryReading& o) { local.AddOdometry(o); },
             [this](const LaserScan& s, const Rigid2& base_from_laser) {

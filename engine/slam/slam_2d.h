@@ -32,6 +32,7 @@ struct SlamStats {
   int global_searches = 0;        ///< whole-submap searches run
   int global_closures = 0;        ///< of which accepted
   int optimizations = 0;
+  int trimmed_submaps = 0;        ///< removed because newer ones cover them (online engine)
   std::uint64_t dropped_readings = 0;  ///< too late for the collator
 };
 

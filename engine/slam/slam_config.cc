@@ -95,6 +95,10 @@ const ConfigField kFields[] = {
     {"density_sigma_cells", &C::density_sigma_cells, 0.25, 20.0, "Gaussian blur of the refinement's return density, cells"},
     {"density_normalise_radius", &C::density_normalise_radius, 0, 100, "cells over which the density is normalised to its maximum"},
     {"density_min_peak", &C::density_min_peak, 0.0, 1e6, "returns; a ridge of fewer (a passer-by) reads lower"},
+    // Bounded memory.
+    {"trim_fresh_submaps", &C::trim_fresh_submaps, 0, 1000, "newer submaps that make a finished submap's cell stale (0: never trim)"},
+    {"trim_min_fresh_area", &C::trim_min_fresh_area, 0.0, 1e6, "square metres of fresh cells a submap needs to be kept"},
+    {"trim_cell_size", &C::trim_cell_size, 0.01, 10.0, "metres, raster the trimmer counts coverage on"},
     // Localization on a frozen map.
     {"localization_field_sigma", &C::localization_field_sigma, 0.005, 1.0, "metres; fall-off of the likelihood field matched on a frozen map"},
     {"localization_min_score", &C::localization_min_score, 0.0, 1.0, "a scan matching worse rides on odometry"},

@@ -113,6 +113,14 @@ struct SlamConfig {
   int density_normalise_radius = 2;
   double density_min_peak = 10.0;  ///< returns; a ridge of fewer (a passer-by) reads lower
 
+  // Bounded memory (Cartographer's overlapping-submaps trimmer): a finished
+  // submap whose cells are, but for `trim_min_fresh_area`, all covered by
+  // `trim_fresh_submaps` newer submaps is removed with the nodes only it
+  // holds, so that revisits do not grow the map (0: keep everything).
+  int trim_fresh_submaps = 3;
+  double trim_min_fresh_area = 1.0;  ///< square metres
+  double trim_cell_size = 0.2;       ///< metres, raster the coverage is counted on
+
   // Localization on a frozen map (MapLocalizer).
   double localization_field_sigma = 0.05;   ///< metres; the frozen map is matched as a likelihood field
   double localization_min_score = 0.35;     ///< a scan matching worse rides on odometry

@@ -51,6 +51,7 @@ struct SnapshotStats {
   int global_searches = 0;
   int global_closures = 0;
   int optimizations = 0;
+  int trimmed_submaps = 0;         ///< removed because newer ones cover them (bounded memory)
   int relocalizations = 0;         ///< localization mode: global relocalizations that succeeded
   double scans_per_second = 0.0;   ///< over the last few seconds, wall clock
   double latency_ms = 0.0;         ///< this scan: arrival at the engine -> this snapshot

@@ -11,6 +11,7 @@ classmate_test(slam_test
     online_slam_test.cc
     map_localizer_test.cc
     map_files_test.cc
+    submap_trimmer_test.cc
     slam_config_test.cc
     config_file_test.cc
     slam_cli_test.cc
