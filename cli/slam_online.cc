@@ -1,5 +1,6 @@
 #include "cli/slam_online.h"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,6 +20,13 @@ namespace classmate::cli {
 namespace {
 
 // Resident set size of this process, MiB (/proc/self/statm).
+// Bytes the allocator has handed out and not taken back (glibc): RSS minus
+// this is what fragmentation and free lists hold.
+double HeapInUseMib() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks + m.hblkhd) / (1024.0 * 1024.0);
+}
+
 double ResidentMib() {
   std::ifstream statm("/proc/self/statm");
   long pages = 0, resident = 0;
@@ -85,7 +93,7 @@ OnlineRunResult RunOnline(const io::LogData& log, const slam::SlamConfig& config
   if (!options.memory_log.empty()) {
     memory_log.open(options.memory_log, std::ios::trunc);
     if (!memory_log) throw std::runtime_error(options.memory_log + ": cannot write the memory log");
-    memory_log << "# data_s rss_mib nodes submaps trimmed_submaps global_queue\n";
+    memory_log << "# data_s rss_mib nodes submaps trimmed_submaps global_queue graph_nodes constraints global_busy_s heap_mib\n";
   }
   double next_sample = first;
   auto sample = [&](double stamp) {
@@ -94,7 +102,10 @@ OnlineRunResult RunOnline(const io::LogData& log, const slam::SlamConfig& config
     const auto s = engine->LatestSnapshot();
     memory_log << stamp - first << " " << ResidentMib() << " " << (s ? s->stats.nodes : 0) << " "
                << (s ? s->stats.submaps - s->stats.trimmed_submaps : 0) << " " << (s ? s->stats.trimmed_submaps : 0)
-               << " " << (s ? s->stats.global_queue : 0) << std::endl;
+               << " " << (s ? s->stats.global_queue : 0);
+    const slam::GlobalStats* g = s && s->global ? &s->global->stats : nullptr;
+    memory_log << " " << (g ? g->nodes : 0) << " " << (g ? g->constraints : 0) << " " << (g ? g->busy_seconds : 0.0)
+               << " " << HeapInUseMib() << std::endl;
   };
   io::ReplayInStampOrder(
       log,

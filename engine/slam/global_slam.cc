@@ -85,8 +85,9 @@ struct GlobalSlam::Impl {
       c.from = p.vertex;
       c.to = n.vertex;
       c.from_from_to = Between(p.odom_from_base, n.odom_from_base);
-      c.translation_sigma = config.odometry_translation_sigma;
-      c.rotation_sigma = config.odometry_rotation_sigma;
+      const double driven = c.from_from_to.translation().norm();
+      c.translation_sigma = config.odometry_translation_sigma + config.odometry_translation_sigma_per_m * driven;
+      c.rotation_sigma = config.odometry_rotation_sigma + config.odometry_rotation_sigma_per_m * driven;
       c.huber_scale = config.odometry_huber_scale;
       c.kind = "odometry";
       graph.AddConstraint(c);
@@ -209,6 +210,7 @@ GlobalSlam::~GlobalSlam() = default;
 
 void GlobalSlam::AddInsertion(const InsertionResult& insertion) {
   Impl& m = *impl_;
+  const auto start = std::chrono::steady_clock::now();
   const NodeData& data = *insertion.node;
   for (const SubmapRef& ref : insertion.submaps) m.AddSubmapIfNew(ref);
   if (data.id >= static_cast<int>(m.nodes.size())) m.nodes.resize(static_cast<std::size_t>(data.id) + 1);
@@ -236,6 +238,7 @@ void GlobalSlam::AddInsertion(const InsertionResult& insertion) {
     m.Optimize(m.config.optimize_iterations);
     m.nodes_since_optimization = 0;
   }
+  m.stats.busy_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 bool GlobalSlam::AddRelativeConstraint(int node_from, int node_to, const Rigid2& relative,
@@ -254,7 +257,11 @@ bool GlobalSlam::AddRelativeConstraint(int node_from, int node_to, const Rigid2&
   return true;
 }
 
-void GlobalSlam::Optimize(int max_iterations) { impl_->Optimize(max_iterations); }
+void GlobalSlam::Optimize(int max_iterations) {
+  const auto start = std::chrono::steady_clock::now();
+  impl_->Optimize(max_iterations);
+  impl_->stats.busy_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 bool GlobalSlam::HasNode(int node) const {
   return node >= 0 && static_cast<std::size_t>(node) < impl_->nodes.size() &&
@@ -404,6 +411,7 @@ GlobalState GlobalSlam::State() const {
   }
   s.trimmed_nodes = m.trimmed_nodes;
   s.stats = m.stats;
+  s.stats.constraints = m.graph.num_constraints();
   return s;
 }
 

@@ -32,6 +32,8 @@ struct GlobalStats {
   double last_optimization_seconds = 0.0;
   int trimmed_submaps = 0;       ///< removed by the trimmer (bounded memory)
   int trimmed_nodes = 0;
+  int constraints = 0;           ///< in the graph
+  double busy_seconds = 0.0;     ///< wall time spent adding nodes and optimising
 };
 
 struct NodePose {

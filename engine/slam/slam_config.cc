@@ -84,6 +84,8 @@ const ConfigField kFields[] = {
     {"local_rotation_sigma", &C::local_rotation_sigma, 1e-6, 100.0, "radians"},
     {"odometry_translation_sigma", &C::odometry_translation_sigma, 1e-6, 100.0, "metres per consecutive node pair"},
     {"odometry_rotation_sigma", &C::odometry_rotation_sigma, 1e-6, 100.0, "radians per consecutive node pair"},
+    {"odometry_translation_sigma_per_m", &C::odometry_translation_sigma_per_m, 0.0, 100.0, "metres added per metre between the nodes"},
+    {"odometry_rotation_sigma_per_m", &C::odometry_rotation_sigma_per_m, 0.0, 100.0, "radians added per metre between the nodes"},
     {"odometry_huber_scale", &C::odometry_huber_scale, 0.0, 100.0, "standard deviations (0: no robust loss)"},
     {"loop_translation_sigma", &C::loop_translation_sigma, 1e-6, 100.0, "metres"},
     {"loop_rotation_sigma", &C::loop_rotation_sigma, 1e-6, 100.0, "radians"},

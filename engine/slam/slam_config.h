@@ -96,6 +96,11 @@ struct SlamConfig {
   double local_rotation_sigma = 0.005;      ///< radians
   double odometry_translation_sigma = 0.1;  ///< metres per consecutive node pair
   double odometry_rotation_sigma = 0.05;
+  /// Odometry's error grows with the distance driven (seed 000's motion
+  /// model): the sigmas above grow by these per metre between the two nodes,
+  /// so that odometry across a long gap without scans is not held stiff.
+  double odometry_translation_sigma_per_m = 0.1;
+  double odometry_rotation_sigma_per_m = 0.05;  ///< radians per metre
   double odometry_huber_scale = 3.0;        ///< odometry glitches (jumps, stale readings): robust loss
   double loop_translation_sigma = 0.02;
   double loop_rotation_sigma = 0.005;
@@ -117,7 +122,7 @@ struct SlamConfig {
   // submap whose cells are, but for `trim_min_fresh_area`, all covered by
   // `trim_fresh_submaps` newer submaps is removed with the nodes only it
   // holds, so that revisits do not grow the map (0: keep everything).
-  int trim_fresh_submaps = 3;
+  int trim_fresh_submaps = 6;
   double trim_min_fresh_area = 1.0;  ///< square metres
   double trim_cell_size = 0.2;       ///< metres, raster the coverage is counted on
 
