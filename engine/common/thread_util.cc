@@ -1,6 +1,7 @@
 #include "engine/common/thread_util.h"
 
 #if defined(__linux__)
+#include <malloc.h>
 #include <pthread.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -27,6 +28,18 @@ void NameCurrentThread(const char* name) {
   pthread_setname_np(pthread_self(), buffer);
 #else
   (void)name;
+#endif
+}
+
+void ReleaseFreeMemory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
+
+void UseOneAllocatorArena() {
+#if defined(__GLIBC__)
+  mallopt(M_ARENA_MAX, 1);
 #endif
 }
 

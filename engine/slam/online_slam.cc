@@ -309,6 +309,7 @@ struct OnlineSlam::Impl {
     const auto period = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(std::max(0.0, options.map_period_seconds)));
     std::uint64_t composed_sequence = 0;
+    Clock::time_point last_release = Clock::now();
     for (;;) {
       std::shared_ptr<const SlamSnapshot> snapshot;
       {
@@ -320,9 +321,17 @@ struct OnlineSlam::Impl {
       if (!snapshot || snapshot->sequence == composed_sequence || !SubmapsChanged(*snapshot)) continue;
       composed_sequence = snapshot->sequence;
       auto composed = std::make_shared<const OccupancyGrid>(ComposeSubmaps(snapshot->submaps, config.map_resolution));
-      std::lock_guard<std::mutex> lock(map_mutex);
-      map = std::move(composed);
-      ++map_version;
+      {
+        std::lock_guard<std::mutex> lock(map_mutex);
+        map = std::move(composed);
+        ++map_version;
+      }
+      // Free pages go back to the system now and again (with
+      // UseOneAllocatorArena: bounded memory over hours).
+      if (Clock::now() - last_release > std::chrono::seconds(10)) {
+        ReleaseFreeMemory();
+        last_release = Clock::now();
+      }
     }
   }
 
@@ -396,6 +405,7 @@ struct OnlineSlam::Impl {
 
 OnlineSlam::OnlineSlam(const SlamConfig& config, SnapshotCallback on_snapshot, const OnlineSlamOptions& options) {
   config.Validate();  // before anything is sized from it or a thread starts
+  UseOneAllocatorArena();  // bounded memory over hours (thread_util.h)
   impl_ = std::make_unique<Impl>(config, std::move(on_snapshot), options);
 }
 
