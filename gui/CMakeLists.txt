@@ -23,8 +23,14 @@ classmate_library(classmate_gui
     snapshot_bridge.cc
     redraw_throttle.cc
     console_controller.cc
+    console_controller_maps.cc
+    map_session.cc
+    map_job.cc
+    recent_maps.cc
     slam_status.cc
     robot_toolbar.cc
+    map_menu.cc
+    mode_toolbar.cc
     main_window.cc
     teleop.cc
     scripted_drive.cc
@@ -40,7 +46,10 @@ classmate_library(classmate_gui
     snapshot_bridge.h
     redraw_throttle.h
     console_controller.h
+    map_job.h
     robot_toolbar.h
+    map_menu.h
+    mode_toolbar.h
     main_window.h
     teleop.h
     scripted_drive.h

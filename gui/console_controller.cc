@@ -4,46 +4,24 @@
 #include <exception>
 #include <new>
 
-#include "engine/slam/online_slam.h"
 #include "engine/world/world.h"
 #include "engine/world/world_loader.h"
 #include "gui/builtin_robot.h"
+#include "gui/map_job.h"
 #include "gui/redraw_throttle.h"
+#include "gui/runtime_feed.h"
 
 namespace classmate::gui {
 
-namespace {
-
-// The link's io thread hands readings straight to the runtime (whose Add*
-// calls are thread-safe and never block).
-class RuntimeFeed final : public SensorSink {
- public:
-  explicit RuntimeFeed(slam::SlamRuntime* runtime) : runtime_(runtime) {}
-  void AddOdometry(const OdometryReading& reading) override { runtime_->AddOdometry(reading); }
-  void AddScan(const LaserScan& scan, const Rigid2& base_from_laser) override {
-    runtime_->AddScan(scan, base_from_laser);
-  }
-
- private:
-  slam::SlamRuntime* runtime_;
-};
-
-}  // namespace
-
-ConsoleController::RuntimeFactory ConsoleController::OnlineMapping(const slam::SlamConfig& config) {
-  return [config](slam::SnapshotCallback on_snapshot, const Rigid2& map_from_base_at_start) {
-    slam::OnlineSlamOptions options;
-    options.map_from_base_at_start = map_from_base_at_start;
-    return std::unique_ptr<slam::SlamRuntime>(
-        std::make_unique<slam::OnlineSlam>(config, std::move(on_snapshot), options));
-  };
-}
-
 ConsoleController::ConsoleController(QObject* parent)
-    : QObject(parent), factory_(OnlineMapping()), throttle_(new RedrawThrottle(15.0, this)) {
+    : QObject(parent),
+      factory_(maps_.Factory(config_)),
+      job_(new MapJob(this)),
+      throttle_(new RedrawThrottle(15.0, this)) {
   RegisterSnapshotMetaType();
   connect(throttle_, &RedrawThrottle::snapshotDue, this, &ConsoleController::snapshotReady);
   connect(throttle_, &RedrawThrottle::frameDue, this, &ConsoleController::cameraFrameReady);
+  connect(job_, &MapJob::finished, this, &ConsoleController::OnMapJobFinished);
 }
 
 ConsoleController::~ConsoleController() { Stop(); }
@@ -69,7 +47,12 @@ bool ConsoleController::OpenWorld(const QString& path) {
   }
   last_error_.clear();
   const bool restart_builtin = builtin_ != nullptr;
-  if (restart_builtin) Stop();  // the robot's room is going away
+  if (restart_builtin) {
+    Stop();  // the robot's room is going away, and the map of it
+    maps_.StartMapping();
+    factory_ = maps_.Factory(config_);
+    emit mapStateChanged();
+  }
   world_ = std::move(loaded);
   world_path_ = QFileInfo(path).absoluteFilePath();
   emit worldChanged();
@@ -114,7 +97,7 @@ void ConsoleController::Attach(std::unique_ptr<RobotLink> link, const Rigid2& ma
   latest_.reset();
   snapshots_arrived_ = 0;
   throttle_->Clear();
-  if (!StartRuntime(anchor_)) {
+  if (!SwapRuntime(factory_, anchor_)) {
     link_.reset();
     builtin_.reset();
     return;
@@ -124,44 +107,72 @@ void ConsoleController::Attach(std::unique_ptr<RobotLink> link, const Rigid2& ma
   connect(link_.get(), &RobotLink::statusReceived, this, &ConsoleController::robotStatusChanged);
   connect(link_.get(), &RobotLink::eventReceived, this, &ConsoleController::robotEvent);
   emit sessionStarted(link_->endpoint());
+  RuntimeSwapped();
   link_->Start();
 }
 
-bool ConsoleController::StartRuntime(const Rigid2& map_from_base_at_start) {
-  bridge_ = std::make_unique<SnapshotBridge>();
-  connect(bridge_.get(), &SnapshotBridge::snapshotArrived, this,
-          [this](std::shared_ptr<const slam::SlamSnapshot> snapshot) {
-            latest_ = snapshot;
-            ++snapshots_arrived_;
-            throttle_->OfferSnapshot(std::move(snapshot));
-          });
+bool ConsoleController::SwapRuntime(const RuntimeFactory& factory, const Rigid2& anchor) {
+  // The new runtime first: if it cannot start, the running one stays.
+  auto bridge = std::make_unique<SnapshotBridge>();
+  std::unique_ptr<slam::SlamRuntime> runtime;
   try {
-    runtime_ = factory_(bridge_->callback(), map_from_base_at_start);
-  } catch (const std::exception& e) {  // e.g. slam::ConfigError
-    bridge_.reset();
+    runtime = factory(bridge->callback(), anchor);
+  } catch (const std::exception& e) {  // e.g. slam::ConfigError, an empty map
     Fail(tr("The SLAM engine did not start: %1").arg(QString::fromStdString(e.what())));
     return false;
   }
+  StopRuntime();
+  connect(bridge.get(), &SnapshotBridge::snapshotArrived, this,
+          [this](std::shared_ptr<const slam::SlamSnapshot> snapshot) {
+            latest_ = snapshot;
+            ++snapshots_arrived_;
+            if (maps_.Observe(*snapshot)) emit mapStateChanged();
+            throttle_->OfferSnapshot(std::move(snapshot));
+          });
+  bridge_ = std::move(bridge);
+  runtime_ = std::move(runtime);
+  ++runtime_serial_;
+  maps_.RuntimeStarted();
+  latest_.reset();
+  throttle_->Clear();
   feed_ = std::make_unique<RuntimeFeed>(runtime_.get());
   link_->SetSensorSink(feed_.get());
   return true;
 }
 
+// After a runtime started: the views clear, then draw the saved map at once
+// (the engine's first snapshot comes with the first scan).
+void ConsoleController::RuntimeSwapped() {
+  emit runtimeStarted();
+  if (auto opening = maps_.OpeningSnapshot(anchor_)) {
+    latest_ = opening;
+    emit snapshotReady(std::move(opening));
+  }
+}
+
 void ConsoleController::StopRuntime() {
+  job_->Wait();      // a job exporting the runtime finishes first
   if (link_) link_->SetSensorSink(nullptr);  // the io thread no longer calls the feed
   feed_.reset();
   runtime_.reset();  // joins the engine's threads: no callback after this
   bridge_.reset();   // drops its snapshots still queued to the GUI thread
 }
 
+// The engine's newest pose (the GUI's trails it by a redraw), carried on by
+// the odometry since: where the robot is now.
+Rigid2 ConsoleController::LatestPose() const {
+  const std::shared_ptr<const slam::SlamSnapshot> engine = runtime_ ? runtime_->LatestSnapshot() : nullptr;
+  if (engine) {
+    const std::optional<Rigid2> odom = feed_ ? feed_->odom_from_base() : std::nullopt;
+    return odom ? engine->map_from_odom * *odom : engine->map_from_base;
+  }
+  return latest_ ? latest_->map_from_base : anchor_;  // the opening snapshot, or the session's anchor
+}
+
 void ConsoleController::ReplaceRuntime() {
   if (!link_) return;
-  const Rigid2 anchor = latest_ ? latest_->map_from_base : anchor_;
-  StopRuntime();
-  latest_.reset();
-  throttle_->Clear();
-  if (!StartRuntime(anchor)) return;
-  emit sessionStarted(link_->endpoint());
+  anchor_ = LatestPose();
+  if (SwapRuntime(factory_, anchor_)) RuntimeSwapped();
 }
 
 void ConsoleController::SetRuntimeFactory(RuntimeFactory factory) { factory_ = std::move(factory); }

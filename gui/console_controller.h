@@ -9,8 +9,10 @@
 //   SlamRuntime --callback--> SnapshotBridge --queued--> RedrawThrottle
 //     --(at most 15 Hz, newest only)--> snapshotReady() --> views, status line
 //
-// Holding the runtime as a slam::SlamRuntime lets a session swap it (live
-// mapping now; localization on a saved map later) with ReplaceRuntime().
+// Holding the runtime as a slam::SlamRuntime lets a session swap it: the
+// map modes (mapping afresh, localization on a saved map, continuing one)
+// are runtimes made by the MapSession's factory, and the map files are
+// written by a MapJob off the GUI thread.
 
 #include <QObject>
 #include <QString>
@@ -21,6 +23,7 @@
 #include "engine/common/rigid2.h"
 #include "engine/slam/slam_config.h"
 #include "engine/slam/slam_runtime.h"
+#include "gui/map_session.h"
 #include "gui/robot_link.h"
 #include "gui/snapshot_bridge.h"
 
@@ -31,23 +34,24 @@ struct World;
 namespace classmate::gui {
 
 class BuiltinRobot;
+class MapJob;
+struct MapJobResult;
 class RedrawThrottle;
+class RuntimeFeed;
 
 class ConsoleController : public QObject {
   Q_OBJECT
  public:
-  /// Makes a runtime that calls `on_snapshot` (on its own thread) and anchors
-  /// its map frame so that the robot is at `map_from_base_at_start` at the first scan.
-  using RuntimeFactory = std::function<std::unique_ptr<slam::SlamRuntime>(
-      slam::SnapshotCallback on_snapshot, const Rigid2& map_from_base_at_start)>;
+  /// Makes a runtime (gui/map_session.h).
+  using RuntimeFactory = gui::RuntimeFactory;
   /// Live mapping (slam::OnlineSlam) with `config`.
-  static RuntimeFactory OnlineMapping(const slam::SlamConfig& config = {});
+  static RuntimeFactory OnlineMapping(const slam::SlamConfig& config = {}) { return MappingRuntime(config); }
 
   explicit ConsoleController(QObject* parent = nullptr);
   ~ConsoleController() override;  ///< stops the session: link, then engine, then robot
 
   /// Loads a world file: the built-in robot's room and the ground-truth
-  /// overlay. A running built-in robot restarts in it (with a fresh map).
+  /// overlay. A running built-in robot restarts in it (mapping afresh).
   /// On failure errorOccurred() names file, line and field, and the previous world stays.
   bool OpenWorld(const QString& path);
   const world::World* world() const { return world_.get(); }
@@ -65,13 +69,43 @@ class ConsoleController : public QObject {
   /// Stops the link, the engine and the built-in robot, if any. Idempotent.
   void Stop();
 
-  /// The runtime that sessions started afterwards use (and ReplaceRuntime).
+  /// The runtime that sessions started afterwards use (and ReplaceRuntime),
+  /// until the next map mode change.
   void SetRuntimeFactory(RuntimeFactory factory);
-  /// Swaps the running session's runtime for a new one from the factory (a
-  /// mode switch): the link stops feeding the old one, it is destroyed, and
-  /// snapshots of it still queued are dropped. The new map is anchored at
-  /// the latest pose. No-op without a session.
+  /// Swaps the running session's runtime for a new one from the factory: the
+  /// new one is made first (if that fails the old one stays), then the link
+  /// feeds it instead, the old one is destroyed (after a map job exporting
+  /// it) and its snapshots still queued are dropped. The new runtime is
+  /// anchored at the latest pose. No-op without a session.
   void ReplaceRuntime();
+
+  // ---- Maps: the Map menu and the mode toolbar call these. ----------------
+  /// The mode, the map it runs on, its file and unsaved changes.
+  const MapSession& maps() const { return maps_; }
+  slam::SlamMode mode() const { return maps_.mode(); }
+  /// Mapping afresh (a running session's engine is replaced). False (and
+  /// errorOccurred) while a map job runs.
+  bool NewMap();
+  /// Reads a map file (.cmap or map_server .yaml) and switches to `mode` on
+  /// it: kLocalization, or kContinueMapping (a .cmap). Without a session the
+  /// next one starts so. A bad file, or a mode it cannot do, is an
+  /// errorOccurred naming the file, and the mode and map stay as they were.
+  bool OpenMap(const QString& path, slam::SlamMode mode);
+  /// Saves the map as `path` (.cmap, with .yaml + .pgm beside it; empty: the
+  /// map's file) off the GUI thread: the engine's map exported (mapping goes
+  /// on), or the map localized on. Returns at once: mapSaved() or
+  /// errorOccurred() follow, and a failure changes nothing.
+  bool SaveMap(const QString& path = {});
+  /// There is a map to save (a map_server map localized on has no graph).
+  bool CanSave() const;
+  /// The mode switch: kMapping is NewMap; kLocalization is on the map opened,
+  /// or on the current SLAM map exported on the spot (off the GUI thread;
+  /// the switch follows); kContinueMapping is on the map localized on (an archive).
+  bool SwitchMode(slam::SlamMode mode);
+  bool CanSwitchTo(slam::SlamMode mode) const;
+  /// A save or an export runs.
+  bool mapBusy() const;
+  MapActivity mapActivity() const;
 
   bool hasSession() const { return link_ != nullptr; }
   bool builtinRobotRunning() const { return builtin_ != nullptr; }
@@ -86,9 +120,19 @@ class ConsoleController : public QObject {
 
  signals:
   void worldChanged();
-  /// A session started (views clear what the previous one drew).
+  /// A session started (a new link).
   void sessionStarted(QString endpoint);
+  /// A runtime started, in a new session or a new mode (views clear what the
+  /// previous one drew).
+  void runtimeStarted();
   void sessionStopped();
+  /// The mode, the map, its file, its unsaved changes or mapBusy() changed.
+  void mapStateChanged();
+  void mapSaveStarted(QString path);
+  /// The map was written (.cmap and map_server .yaml; the .pgm beside it).
+  void mapSaved(QString native, QString ros_yaml);
+  /// A map file was opened (for the recent maps).
+  void mapOpened(QString path);
   /// The newest snapshot, at most 15 times a second.
   void snapshotReady(std::shared_ptr<const classmate::slam::SlamSnapshot> snapshot);
   /// The newest camera frame, at most 15 times a second.
@@ -100,26 +144,41 @@ class ConsoleController : public QObject {
 
  private:
   void Attach(std::unique_ptr<RobotLink> link, const Rigid2& map_from_base_at_start);
-  bool StartRuntime(const Rigid2& map_from_base_at_start);
+  /// Makes a runtime with `factory` and feeds it instead of the running one.
+  bool SwapRuntime(const RuntimeFactory& factory, const Rigid2& anchor);
   void StopRuntime();
+  void RuntimeSwapped();
+  /// Switches to `next` once its runtime runs (at once without a session).
+  bool Apply(MapSession next);
+  bool RefuseWhileBusy();
+  void OnMapJobFinished(const MapJobResult& result);
+  /// Where the robot is in the running runtime's map frame, as well as known.
+  Rigid2 LatestPose() const;
   void Fail(const QString& message);
 
   std::unique_ptr<world::World> world_;
   QString world_path_;
   QString last_error_;
   std::uint64_t builtin_seed_ = 1;
+  slam::SlamConfig config_;
+  MapSession maps_;
   RuntimeFactory factory_;
+  MapJob* job_ = nullptr;
+  enum class JobPurpose { kSave, kLocalize } job_purpose_ = JobPurpose::kSave;
+  std::uint64_t job_runtime_ = 0;  // the runtime_serial_ the job worked on
+  int job_nodes_ = 0;              // that runtime's nodes when the job started
   // Declared so that they are destroyed (as Stop() stops them) link first,
   // then the feed and the runtime its io thread called, then the bridge the
   // runtime's thread emitted on, then the robot the link talked to.
   std::unique_ptr<BuiltinRobot> builtin_;
   std::unique_ptr<SnapshotBridge> bridge_;
   std::unique_ptr<slam::SlamRuntime> runtime_;
-  std::unique_ptr<SensorSink> feed_;
+  std::unique_ptr<RuntimeFeed> feed_;
   std::unique_ptr<RobotLink> link_;
   RedrawThrottle* throttle_ = nullptr;
   std::shared_ptr<const slam::SlamSnapshot> latest_;
   std::uint64_t snapshots_arrived_ = 0;
+  std::uint64_t runtime_serial_ = 0;  // counts the runtimes started
   Rigid2 anchor_;
 };
 

@@ -2,10 +2,13 @@
 //   classmate-console [--world FILE] [--robot HOST:PORT] [--no-robot] [--ground-truth]
 //                     [--screenshot OUT.png [--after SECONDS]]
 //                     [--bench-mapping SECONDS --bench-json OUT.json]
+//                     [--map FILE [--mode localization|continue]]
 // By default it starts the built-in simulated robot in the world (the
 // classroom) and maps it with the SLAM engine; --robot connects to another
 // robot instead (pairing key from --pairing-key or $CLASSMATE_PAIRING_KEY)
-// and needs no world. With no display, run it under `xvfb-run -a`.
+// and needs no world. --map starts localized on a saved map (or, with
+// --mode continue, continuing a .cmap). With no display, run it under
+// `xvfb-run -a`.
 
 #include <QCommandLineParser>
 #include <QFileInfo>
@@ -17,6 +20,7 @@
 #include <memory>
 #include <new>
 
+#include "engine/slam/slam_snapshot.h"
 #include "engine/world/world.h"
 #include "gui/console_controller.h"
 #include "gui/guarded_application.h"
@@ -53,6 +57,7 @@ int main(int argc, char** argv) try {
   // VTK's Qt widget needs its OpenGL format before the application exists.
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   classmate::gui::GuardedApplication app(argc, argv);
+  QApplication::setOrganizationName("Classmate");  // QSettings: ~/.config/Classmate/classmate-console.conf
   QApplication::setApplicationName("classmate-console");
   QApplication::setApplicationVersion(CLASSMATE_VERSION);
 
@@ -80,8 +85,13 @@ int main(int argc, char** argv) try {
                                "SECONDS");
   QCommandLineOption bench_json_opt("bench-json", "Where --bench-mapping writes its figures.", "OUT.json",
                                     "bench_console.json");
+  QCommandLineOption map_opt("map", "Start on this saved map (.cmap, or a ROS map_server .yaml).", "FILE");
+  QCommandLineOption mode_opt("mode",
+                              "With --map: localization (the default: the map stays as it is) or continue "
+                              "(continue mapping it; a .cmap).",
+                              "MODE", "localization");
   parser.addOptions({world_opt, shot_opt, after_opt, size_opt, robot_opt, key_opt, no_robot_opt, truth_opt,
-                     seed_opt, bench_opt, bench_json_opt});
+                     seed_opt, bench_opt, bench_json_opt, map_opt, mode_opt});
   parser.process(app);
 
   const QStringList size = parser.value(size_opt).split('x');
@@ -102,6 +112,14 @@ int main(int argc, char** argv) try {
   if (parser.isSet(bench_opt) && (parser.isSet(robot_opt) || parser.isSet(no_robot_opt))) {
     return Usage("--bench-mapping runs on the built-in robot");
   }
+  if (parser.isSet(mode_opt) && !parser.isSet(map_opt)) return Usage("--mode needs --map");
+  const QString mode_name = parser.value(mode_opt);
+  if (mode_name != "localization" && mode_name != "continue") {
+    return Usage("--mode expects localization or continue");
+  }
+  if (parser.isSet(map_opt) && (parser.isSet(no_robot_opt) || parser.isSet(bench_opt))) {
+    return Usage("--map needs a robot to localize or map (not --no-robot or --bench-mapping)");
+  }
 
   ConsoleController controller;  // outlives the window
   MainWindow window(&controller, worlds_dir);
@@ -117,6 +135,15 @@ int main(int argc, char** argv) try {
   }
   // Without a robot the world is all there is to show.
   window.SetGroundTruthVisible(parser.isSet(truth_opt) || parser.isSet(no_robot_opt));
+  // The session starts on the map (before the robot, whose first scan it meets).
+  if (parser.isSet(map_opt)) {
+    const auto mode = mode_name == "continue" ? classmate::slam::SlamMode::kContinueMapping
+                                              : classmate::slam::SlamMode::kLocalization;
+    if (!controller.OpenMap(parser.value(map_opt), mode)) {
+      std::fprintf(stderr, "classmate-console: %s\n", qPrintable(controller.lastError()));
+      return 1;
+    }
+  }
 
   if (remote) {
     const QStringList hp = parser.value(robot_opt).split(':');
@@ -149,6 +176,9 @@ int main(int argc, char** argv) try {
   if (parser.isSet(shot_opt)) {
     const QString out = parser.value(shot_opt);
     QTimer::singleShot(static_cast<int>(shot_after * 1000), &window, [&] {
+      // What the status line says, for scripts and tests that look at the picture.
+      std::printf("status: %s\nmap: %s\n", qPrintable(window.slamStatusText()), qPrintable(window.mapStatusText()));
+      std::fflush(stdout);
       const QString error = classmate::gui::SavePngAtomically(classmate::gui::GrabWindow(&window), out);
       if (!error.isEmpty()) {
         std::fprintf(stderr, "classmate-console: cannot write %s: %s\n", qPrintable(out), qPrintable(error));

@@ -17,7 +17,9 @@
 #include "engine/world/world.h"
 #include "gui/camera_view.h"
 #include "gui/console_controller.h"
+#include "gui/map_menu.h"
 #include "gui/map_view_2d.h"
+#include "gui/mode_toolbar.h"
 #include "gui/robot_toolbar.h"
 #include "gui/scene_view_3d.h"
 #include "gui/screenshot.h"
@@ -52,12 +54,16 @@ MainWindow::MainWindow(ConsoleController* controller, QString worlds_dir, QWidge
   layout->addWidget(splitter, 1);
   setCentralWidget(central);
 
+  map_label_ = new QLabel(this);
+  statusBar()->addPermanentWidget(map_label_);
   slam_label_ = new QLabel(this);
   statusBar()->addPermanentWidget(slam_label_);
   world_label_ = new QLabel(this);
   statusBar()->addPermanentWidget(world_label_);
   BuildMenus();
   BuildWorldToolbar();
+  mode_toolbar_ = new ModeToolbar(controller_, map_menu_, this);
+  addToolBar(mode_toolbar_);
   teleop_ = new Teleop(controller_, this);
   ConnectController();
   OnWorldChanged();
@@ -69,6 +75,7 @@ void MainWindow::ConnectController() {
   ConsoleController* c = controller_;
   connect(c, &ConsoleController::worldChanged, this, &MainWindow::OnWorldChanged);
   connect(c, &ConsoleController::sessionStarted, this, &MainWindow::OnSessionStarted);
+  connect(c, &ConsoleController::runtimeStarted, this, &MainWindow::OnRuntimeStarted);
   connect(c, &ConsoleController::sessionStopped, this, [this] {
     map_view_->ClearSnapshot();
     scene_view_->ClearSnapshot();
@@ -78,8 +85,19 @@ void MainWindow::ConnectController() {
           [this](std::shared_ptr<const slam::SlamSnapshot> s) {
             map_view_->ShowSnapshot(*s);
             scene_view_->ShowSnapshot(*s);
-            slam_label_->setText(DescribeSlam(*s));
+            slam_label_->setText(DescribeSlam(*s, controller_->maps().name()));
           });
+  connect(c, &ConsoleController::mapStateChanged, this, [this] {
+    map_label_->setText(DescribeMapFile(controller_->maps(), controller_->mapActivity()));
+    map_label_->setToolTip(QDir::toNativeSeparators(controller_->maps().file()));
+  });
+  connect(c, &ConsoleController::mapSaved, this, [this](const QString& native, const QString& ros_yaml) {
+    banner_->hide();  // what went wrong before is mended
+    statusBar()->showMessage(tr("Map saved to %1 (and for ROS map_server %2)")
+                                 .arg(QDir::toNativeSeparators(native), QFileInfo(ros_yaml).fileName()),
+                             10000);
+  });
+  connect(c, &ConsoleController::mapOpened, this, [this] { banner_->hide(); });
   connect(c, &ConsoleController::cameraFrameReady, this, [this](std::shared_ptr<const RgbdFrame> f) {
     if (camera_view_) camera_view_->SetFrame(*f);
   });
@@ -97,10 +115,13 @@ void MainWindow::ConnectController() {
           });
 }
 
-void MainWindow::OnSessionStarted(const QString& endpoint) {
+void MainWindow::OnRuntimeStarted() {
   map_view_->ClearSnapshot();
   scene_view_->ClearSnapshot();
   slam_label_->setText(tr("SLAM: starting"));
+}
+
+void MainWindow::OnSessionStarted(const QString& endpoint) {
   if (camera_view_ == nullptr) {
     auto* dock = new QDockWidget(tr("Camera"), this);
     dock->setObjectName("camera_dock");
@@ -138,13 +159,16 @@ void MainWindow::BuildMenus() {
   QAction* open = file->addAction(tr("&Open world..."), this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open world"), worlds_dir_,
                                                       tr("Worlds (*.yaml)"));
-    if (!path.isEmpty()) controller_->OpenWorld(path);
+    if (!path.isEmpty()) OpenWorldAsking(path);
   });
   open->setShortcut(QKeySequence::Open);
   file->addAction(tr("Save &screenshot..."), this, &MainWindow::SaveScreenshotInteractive);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
+
+  map_menu_ = new MapMenu(controller_, this);
+  menuBar()->addMenu(map_menu_);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(tr("&Reset views"), this, [this] {
@@ -185,12 +209,24 @@ void MainWindow::BuildWorldToolbar() {
   world_picker_->setCurrentIndex(-1);
   bar->addWidget(world_picker_);
   connect(world_picker_, qOverload<int>(&QComboBox::activated), this,
-          [this](int index) { controller_->OpenWorld(world_picker_->itemData(index).toString()); });
+          [this](int index) { OpenWorldAsking(world_picker_->itemData(index).toString()); });
+}
+
+void MainWindow::OpenWorldAsking(const QString& path) {
+  auto open = [this, path] { controller_->OpenWorld(path); };
+  if (controller_->builtinRobotRunning()) {
+    map_menu_->IfChangesMayGo(tr("Open the world %1").arg(QFileInfo(path).completeBaseName()), open);
+  } else {
+    open();
+  }
+  world_picker_->setCurrentIndex(world_picker_->findData(controller_->worldPath()));  // if cancelled
 }
 
 void MainWindow::SetGroundTruthVisible(bool visible) { ground_truth_action_->setChecked(visible); }
 
 QString MainWindow::slamStatusText() const { return slam_label_->text(); }
+
+QString MainWindow::mapStatusText() const { return map_label_->text(); }
 
 QString MainWindow::bannerText() const { return banner_->isHidden() ? QString() : banner_->text(); }
 

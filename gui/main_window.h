@@ -15,7 +15,9 @@ class QLabel;
 namespace classmate::gui {
 
 class ConsoleController;
+class MapMenu;
 class MapView2D;
+class ModeToolbar;
 class SceneView3D;
 class CameraView;
 class RobotToolbar;
@@ -36,8 +38,10 @@ class MainWindow : public QMainWindow {
   QString bannerText() const;
   /// Switches the ground-truth overlay (View menu) in both views.
   void SetGroundTruthVisible(bool visible);
-  /// The status line's SLAM part (mode, tracking, rate, nodes, closures, latency).
+  /// The status line's SLAM part (mode, map, tracking, closures, nodes, rate, latency).
   QString slamStatusText() const;
+  /// The status line's map file part (saving, saved where, unsaved changes).
+  QString mapStatusText() const;
 
   ConsoleController* controller() const { return controller_; }
   MapView2D* mapView() const { return map_view_; }
@@ -45,6 +49,8 @@ class MainWindow : public QMainWindow {
   /// Null until the first robot session.
   CameraView* cameraView() const { return camera_view_; }
   QAction* groundTruthAction() const { return ground_truth_action_; }
+  MapMenu* mapMenu() const { return map_menu_; }
+  ModeToolbar* modeToolbar() const { return mode_toolbar_; }
 
  private:
   void BuildMenus();
@@ -52,6 +58,9 @@ class MainWindow : public QMainWindow {
   void ConnectController();
   void OnWorldChanged();
   void OnSessionStarted(const QString& endpoint);
+  void OnRuntimeStarted();
+  /// Opens a world; the built-in robot restarts in it, so unsaved changes may be lost: asks.
+  void OpenWorldAsking(const QString& path);
   void SaveScreenshotInteractive();
 
   ConsoleController* controller_;
@@ -60,11 +69,14 @@ class MainWindow : public QMainWindow {
   SceneView3D* scene_view_ = nullptr;
   CameraView* camera_view_ = nullptr;
   RobotToolbar* robot_toolbar_ = nullptr;
+  MapMenu* map_menu_ = nullptr;
+  ModeToolbar* mode_toolbar_ = nullptr;
   Teleop* teleop_ = nullptr;
   QLabel* banner_ = nullptr;
   QComboBox* world_picker_ = nullptr;
   QLabel* world_label_ = nullptr;
   QLabel* slam_label_ = nullptr;
+  QLabel* map_label_ = nullptr;
   QAction* ground_truth_action_ = nullptr;
 };
 

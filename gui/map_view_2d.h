@@ -34,7 +34,8 @@ class MapView2D : public QWidget {
   ~MapView2D() override;
 
   /// Draws a snapshot (one render). The map image is re-uploaded only when
-  /// the snapshot's map_version differs from the one shown.
+  /// the snapshot's map (or its map_version) differs from the one shown; a
+  /// snapshot without a map keeps the map shown.
   void ShowSnapshot(const slam::SlamSnapshot& snapshot);
   /// Forgets the snapshot drawn (a new session starts).
   void ClearSnapshot();

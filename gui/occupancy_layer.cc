@@ -29,11 +29,12 @@ OccupancyLayer::OccupancyLayer(vtkRenderer* renderer, double z, bool clear_unkno
 OccupancyLayer::~OccupancyLayer() { renderer_->RemoveActor(actor_); }
 
 bool OccupancyLayer::Show(const std::shared_ptr<const OccupancyGrid>& grid, std::uint64_t version) {
-  if (!grid || grid->empty()) {
+  if (!grid) return false;
+  if (grid->empty()) {
     Clear();
     return false;
   }
-  if (has_map_ && version == version_) return false;
+  if (has_map_ && version == version_ && grid == shown_) return false;
   const MapLimits& l = grid->limits;
   image_->SetDimensions(l.width, l.height, 1);
   // vtkImageData places sample (i, j) at origin + spacing * (i, j): the cell centres.
@@ -67,6 +68,7 @@ bool OccupancyLayer::Show(const std::shared_ptr<const OccupancyGrid>& grid, std:
   }
   image_->Modified();
   has_map_ = true;
+  shown_ = grid;
   version_ = version;
   ++uploads_;
   actor_->SetVisibility(visible_);
@@ -79,6 +81,7 @@ const Eigen::AlignedBox2d& OccupancyLayer::fit_bounds() const {
 
 void OccupancyLayer::Clear() {
   has_map_ = false;
+  shown_.reset();
   known_.setEmpty();
   occupied_.setEmpty();
   occupied_cells_ = 0;

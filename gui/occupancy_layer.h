@@ -1,7 +1,8 @@
 #pragma once
 // The SLAM map in a VTK view: an occupancy grid as an image in the map frame
 // (unknown, free and occupied in the palette's colours). The texture is
-// uploaded only when the map's version changes. Internal to gui/ (VTK).
+// uploaded only when the map changes (its version, or another grid: a saved
+// map shown before the engine's first). Internal to gui/ (VTK).
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -27,8 +28,9 @@ class OccupancyLayer {
   OccupancyLayer(const OccupancyLayer&) = delete;
   OccupancyLayer& operator=(const OccupancyLayer&) = delete;
 
-  /// Shows `grid` (null: nothing). Uploads only when `version` differs from
-  /// the grid shown. @return true when it uploaded.
+  /// Shows `grid`; null keeps what is shown (a runtime's first snapshots
+  /// come before its first map; Clear() forgets it). Uploads only when
+  /// `grid` or `version` differs from the one shown. @return true when it uploaded.
   bool Show(const std::shared_ptr<const OccupancyGrid>& grid, std::uint64_t version);
   void Clear();
   void SetVisible(bool visible);
@@ -50,6 +52,7 @@ class OccupancyLayer {
   bool clear_unknown_;
   bool visible_ = true;
   bool has_map_ = false;
+  std::shared_ptr<const OccupancyGrid> shown_;
   std::uint64_t version_ = 0;
   Eigen::AlignedBox2d known_, occupied_;
   int occupied_cells_ = 0;

@@ -3,25 +3,64 @@
 #include <QCoreApplication>
 
 #include "engine/slam/slam_snapshot.h"
+#include "gui/map_session.h"
 
 namespace classmate::gui {
 
 namespace {
+
 QString Tr(const char* text) { return QCoreApplication::translate("SlamStatus", text); }
+
+QString Count(int n, const char* one, const char* many) { return n == 1 ? Tr(one) : Tr(many).arg(n); }
+
+// How well the robot is placed on a frozen map.
+QString Localized(slam::TrackingState tracking) {
+  switch (tracking) {
+    case slam::TrackingState::kInitializing:
+      return Tr("initializing: looking for the robot on the map");
+    case slam::TrackingState::kTracking:
+      return Tr("tracking");
+    case slam::TrackingState::kLost:
+      return Tr("lost: searching the whole map for the robot");
+  }
+  return {};
+}
+
 }  // namespace
 
 // Loop closures are the windowed ones and the global (place-signature) ones together.
-QString DescribeSlam(const slam::SlamSnapshot& s) {
+QString DescribeSlam(const slam::SlamSnapshot& s, const QString& map_name) {
   const slam::SnapshotStats& st = s.stats;
-  const int closures = st.loop_closures + st.global_closures;
-  QString text = Tr("SLAM: %1, %2").arg(QString::fromLatin1(slam::ModeName(s.mode)),
-                                        QString::fromLatin1(slam::TrackingName(s.tracking)));
+  if (s.sequence == 0) {  // the opening snapshot: a saved map, shown before the engine's first
+    return s.mode == slam::SlamMode::kLocalization ? Tr("Localizing on %1 — waiting for the first scan").arg(map_name)
+                                                   : Tr("Continuing %1 — waiting for the first scan").arg(map_name);
+  }
+  QString text;
+  if (s.mode == slam::SlamMode::kLocalization) {
+    text = Tr("Localizing on %1 — %2").arg(map_name, Localized(s.tracking));
+    if (st.relocalizations > 0) text += Count(st.relocalizations, " · 1 relocalization", " · %1 relocalizations");
+  } else {
+    text = s.mode == slam::SlamMode::kMapping ? Tr("Mapping — ") : Tr("Continuing %1 — ").arg(map_name);
+    // Mapping reports lost while the scans match nothing and ride on odometry.
+    if (s.tracking == slam::TrackingState::kLost) text += Tr("lost: the scans match nothing, on odometry · ");
+    text += Count(st.loop_closures + st.global_closures, "1 loop closure", "%1 loop closures");
+    // Continuing, the engine counts the nodes it added to the saved map.
+    text += s.mode == slam::SlamMode::kMapping ? Count(st.nodes, " · 1 node", " · %1 nodes")
+                                               : Count(st.nodes, " · 1 new node", " · %1 new nodes");
+  }
   text += Tr(" · %1 scans/s").arg(st.scans_per_second, 0, 'f', 1);
-  text += (st.nodes == 1 ? Tr(" · 1 node") : Tr(" · %1 nodes").arg(st.nodes));
-  text += (closures == 1 ? Tr(" · 1 loop closure") : Tr(" · %1 loop closures").arg(closures));
   auto ms = [](double v) { return QString::number(v, 'f', v < 10.0 ? 1 : 0); };
   text += Tr(" · latency %1 ms (p99 %2 ms)").arg(ms(st.latency_ms), ms(st.latency_p99_ms));
   return text;
+}
+
+QString DescribeMapFile(const MapSession& maps, MapActivity activity) {
+  if (activity == MapActivity::kSaving) return Tr("Map: saving…");
+  if (activity == MapActivity::kExporting) return Tr("Map: exporting the current map to localize on it…");
+  if (maps.unsaved()) return maps.file().isEmpty() ? Tr("Map: not saved") : Tr("Map: %1, unsaved changes").arg(maps.name());
+  if (maps.file().isEmpty()) return {};
+  return maps.mode() == slam::SlamMode::kLocalization ? Tr("Map: %1").arg(maps.name())
+                                                      : Tr("Map: saved to %1").arg(maps.name());
 }
 
 }  // namespace classmate::gui

@@ -12,6 +12,7 @@ add_executable(gui_test
   console_screenshot_test.cc
   live_console_test.cc
   slam_console_test.cc
+  map_console_test.cc
   remote_console_test.cc)
 classmate_target_defaults(gui_test)
 target_include_directories(gui_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -23,10 +24,12 @@ target_compile_definitions(gui_test PRIVATE
   CLASSMATE_CONSOLE_BINARY="$<TARGET_FILE:classmate-console>")
 add_dependencies(gui_test classmate-console classmate-robot)
 
-foreach(suite IN ITEMS ConsoleScreenshot ConsoleCommandLine LiveConsole SlamConsole RemoteConsole)
+foreach(suite IN ITEMS ConsoleScreenshot ConsoleCommandLine LiveConsole SlamConsole MapConsole RemoteConsole)
   add_test(NAME gui_${suite}
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_test> --gtest_filter=${suite}.*)
   set_tests_properties(gui_${suite} PROPERTIES TIMEOUT 400 LABELS gui RESOURCE_LOCK xvfb_console)
 endforeach()
 # These measure rates (redraws, scans the engine processed): alone on the machine.
 set_tests_properties(gui_LiveConsole gui_SlamConsole PROPERTIES RUN_SERIAL TRUE)
+# Maps, saves, localizes, continues and starts a console process of its own.
+set_tests_properties(gui_MapConsole PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)

@@ -173,14 +173,15 @@ TEST_F(SlamConsole, GroundTruthOverlayIsOffByDefaultAndDrawsWhenSwitchedOn) {
 }
 
 TEST_F(SlamConsole, StatusLineShowsModeTrackingAndLoopClosures) {
-  ASSERT_TRUE(RunUntil([] { return window_->slamStatusText().contains("mapping"); }, 10000))
+  ASSERT_TRUE(RunUntil([] { return window_->slamStatusText().startsWith("Mapping — "); }, 10000))
       << window_->slamStatusText().toStdString();
   const QString text = window_->slamStatusText();
   std::printf("status line: %s\n", qPrintable(text));
   const auto closures = QRegularExpression("(\\d+) loop closures?").match(text);
   ASSERT_TRUE(closures.hasMatch()) << text.toStdString();
   EXPECT_EQ(closures.captured(1).toInt(), drawn_->stats.loop_closures + drawn_->stats.global_closures);
-  EXPECT_TRUE(text.contains(QString::fromLatin1(slam::TrackingName(drawn_->tracking))));
+  // Mapping says so only when it is lost (the scans match nothing).
+  EXPECT_EQ(text.contains("lost"), drawn_->tracking == slam::TrackingState::kLost) << text.toStdString();
   EXPECT_TRUE(text.contains(QRegularExpression("\\d+ nodes?"))) << text.toStdString();
   EXPECT_TRUE(text.contains(QRegularExpression("[0-9.]+ scans/s"))) << text.toStdString();
   EXPECT_TRUE(text.contains(QRegularExpression("latency [0-9.]+ ms \\(p99 [0-9.]+ ms\\)"))) << text.toStdString();

@@ -1,0 +1,173 @@
+#include "gui/console_controller.h"
+
+#include <exception>
+#include <new>
+
+#include "engine/slam/map_files.h"
+#include "engine/slam/online_slam.h"
+#include "gui/map_job.h"
+
+namespace classmate::gui {
+
+// ConsoleController's map modes and map files (console_controller.h, "Maps"):
+// each mode is a runtime from the MapSession's factory, switched to only once
+// it runs; saves and exports are MapJobs off the GUI thread.
+
+bool ConsoleController::mapBusy() const { return job_->running(); }
+
+MapActivity ConsoleController::mapActivity() const {
+  if (!mapBusy()) return MapActivity::kIdle;
+  return job_purpose_ == JobPurpose::kSave ? MapActivity::kSaving : MapActivity::kExporting;
+}
+
+bool ConsoleController::RefuseWhileBusy() {
+  if (!mapBusy()) return false;
+  Fail(tr("The map is being saved; try again when it is done."));
+  return true;
+}
+
+bool ConsoleController::Apply(MapSession next) {
+  RuntimeFactory factory = next.Factory(config_);
+  if (link_) {
+    const Rigid2 anchor = LatestPose();
+    if (!SwapRuntime(factory, anchor)) return false;  // the previous mode and map stay
+    anchor_ = anchor;
+  }
+  maps_ = std::move(next);
+  maps_.RuntimeStarted();
+  factory_ = std::move(factory);
+  if (link_) RuntimeSwapped();
+  emit mapStateChanged();
+  return true;
+}
+
+bool ConsoleController::NewMap() {
+  if (RefuseWhileBusy()) return false;
+  MapSession next;
+  next.StartMapping();
+  return Apply(std::move(next));
+}
+
+bool ConsoleController::OpenMap(const QString& path, slam::SlamMode mode) {
+  if (RefuseWhileBusy()) return false;
+  if (mode == slam::SlamMode::kMapping) {
+    Fail(tr("Open %1 to localize on it or to continue mapping it.").arg(path));
+    return false;
+  }
+  slam::LoadedMap loaded;
+  try {
+    loaded = slam::LoadMapFile(path.toStdString());  // a .cmap of a classroom reads in milliseconds
+  } catch (const std::bad_alloc&) {
+    Fail(tr("Could not open the map %1: out of memory").arg(path));
+    return false;
+  } catch (const std::exception& e) {  // io::MapFileError, io::MapFormatError: they name the file
+    Fail(tr("Could not open the map: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  if (mode == slam::SlamMode::kContinueMapping && !loaded.archive) {
+    Fail(tr("%1 is a map_server map: it can be localized on, but continuing needs a Classmate map (.cmap).")
+             .arg(path));
+    return false;
+  }
+  MapSession next = maps_;
+  next.Open(loaded, path, mode);
+  if (!Apply(std::move(next))) return false;
+  last_error_.clear();
+  emit mapOpened(maps_.file());
+  return true;
+}
+
+bool ConsoleController::CanSave() const {
+  if (mapBusy()) return false;
+  if (maps_.mode() != slam::SlamMode::kLocalization) return runtime_ != nullptr && maps_.hasNodes();
+  return maps_.archive() != nullptr;
+}
+
+bool ConsoleController::SaveMap(const QString& path) {
+  if (RefuseWhileBusy()) return false;
+  const QString target = path.isEmpty() ? maps_.file() : path;
+  if (target.isEmpty()) {
+    Fail(tr("The map has no file yet: choose where to save it (Map ▸ Save map as…)."));
+    return false;
+  }
+  MapJobRequest request;
+  request.save_to = target;
+  if (maps_.mode() != slam::SlamMode::kLocalization) {
+    request.source = dynamic_cast<slam::OnlineSlam*>(runtime_.get());
+    if (!request.source) {
+      Fail(tr("There is no map to save: no robot is being mapped."));
+      return false;
+    }
+  } else if (!(request.archive = maps_.archive())) {
+    Fail(tr("%1 is a map_server map, localized on and unchanged: there is nothing to save.").arg(maps_.name()));
+    return false;
+  }
+  job_purpose_ = JobPurpose::kSave;
+  job_runtime_ = runtime_serial_;
+  job_nodes_ = latest_ ? latest_->stats.nodes : 0;
+  job_->Start(std::move(request));
+  emit mapSaveStarted(target);
+  emit mapStateChanged();
+  return true;
+}
+
+bool ConsoleController::CanSwitchTo(slam::SlamMode mode) const {
+  if (mapBusy() || mode == maps_.mode()) return false;
+  switch (mode) {
+    case slam::SlamMode::kMapping:
+      return true;
+    case slam::SlamMode::kLocalization:  // on the map being built, or the one opened
+      return (runtime_ != nullptr && maps_.hasNodes()) || maps_.grid() != nullptr;
+    case slam::SlamMode::kContinueMapping:
+      return maps_.mode() == slam::SlamMode::kLocalization && maps_.archive() != nullptr;
+  }
+  return false;
+}
+
+bool ConsoleController::SwitchMode(slam::SlamMode mode) {
+  if (RefuseWhileBusy()) return false;
+  if (mode == maps_.mode()) return true;
+  if (!CanSwitchTo(mode)) {
+    Fail(tr("Cannot switch to %1 now: there is no map for it.").arg(QString::fromLatin1(slam::ModeName(mode))));
+    return false;
+  }
+  if (mode == slam::SlamMode::kMapping) return NewMap();
+  MapSession next = maps_;
+  if (mode == slam::SlamMode::kContinueMapping) {
+    next.ContinueOnMap();
+    return Apply(std::move(next));
+  }
+  // Localization on what is being mapped: export it first, off the GUI thread.
+  if (auto* slam = dynamic_cast<slam::OnlineSlam*>(runtime_.get()); slam && maps_.hasNodes()) {
+    MapJobRequest request;
+    request.source = slam;
+    request.compose = true;
+    request.resolution = config_.map_resolution;
+    job_purpose_ = JobPurpose::kLocalize;
+    job_runtime_ = runtime_serial_;
+    job_nodes_ = latest_ ? latest_->stats.nodes : 0;
+    job_->Start(std::move(request));
+    emit mapStateChanged();
+    return true;
+  }
+  next.LocalizeOnExported(maps_.archive(), maps_.grid());
+  return Apply(std::move(next));
+}
+
+void ConsoleController::OnMapJobFinished(const MapJobResult& result) {
+  const bool same_runtime = job_runtime_ == runtime_serial_;
+  if (!result.error.isEmpty()) {
+    Fail(job_purpose_ == JobPurpose::kSave ? tr("Could not save the map: %1").arg(result.error)
+                                           : tr("Could not localize on the current map: %1").arg(result.error));
+  } else if (job_purpose_ == JobPurpose::kSave) {
+    if (same_runtime) maps_.Saved(result.native, job_nodes_);
+    emit mapSaved(result.native, result.ros_yaml);
+  } else if (same_runtime) {
+    MapSession next = maps_;
+    next.LocalizeOnExported(result.archive, result.grid);
+    Apply(std::move(next));
+  }
+  emit mapStateChanged();
+}
+
+}  // namespace classmate::gui

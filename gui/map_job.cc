@@ -1,0 +1,67 @@
+#include "gui/map_job.h"
+
+#include <exception>
+#include <new>
+
+#include "engine/common/thread_util.h"
+#include "engine/slam/map_compositor.h"
+#include "engine/slam/map_files.h"
+#include "engine/slam/online_slam.h"
+
+namespace classmate::gui {
+
+namespace {
+
+MapJobResult Run(const MapJobRequest& request) {
+  MapJobResult result;
+  try {
+    result.archive = request.source ? std::make_shared<const MapArchive>(request.source->ExportMap())
+                                    : request.archive;
+    if (!result.archive) throw std::runtime_error("there is no map to save");
+    if (request.compose) {
+      result.grid = std::make_shared<const OccupancyGrid>(slam::ComposeArchive(*result.archive, request.resolution));
+      if (result.grid->empty()) throw std::runtime_error("the map is empty");
+    }
+    if (!request.save_to.isEmpty()) {
+      const slam::SavedMapFiles files = slam::SaveMapFiles(*result.archive, request.save_to.toStdString());
+      result.native = QString::fromStdString(files.native);
+      result.ros_yaml = QString::fromStdString(files.ros_yaml);
+    }
+  } catch (const std::bad_alloc&) {
+    result.error = QStringLiteral("out of memory");
+  } catch (const std::exception& e) {  // the map files' errors name the file
+    result.error = QString::fromStdString(e.what());
+  }
+  return result;
+}
+
+}  // namespace
+
+MapJob::MapJob(QObject* parent) : QObject(parent) {}
+
+MapJob::~MapJob() { Wait(); }
+
+bool MapJob::Start(MapJobRequest request) {
+  if (running_) return false;
+  Wait();  // the previous job's thread, already done
+  running_ = true;
+  thread_ = std::thread([this, request = std::move(request)] {
+    NameCurrentThread("map-job");
+    MapJobResult result = Run(request);
+    // Queued to the GUI thread; dropped if this object is destroyed first.
+    QMetaObject::invokeMethod(this, [this, result = std::move(result)] { Deliver(result); }, Qt::QueuedConnection);
+  });
+  return true;
+}
+
+void MapJob::Wait() {
+  if (thread_.joinable()) thread_.join();
+}
+
+void MapJob::Deliver(const MapJobResult& result) {
+  Wait();
+  running_ = false;
+  emit finished(result);
+}
+
+}  // namespace classmate::gui

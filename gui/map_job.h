@@ -1,0 +1,67 @@
+#pragma once
+// The console's background work on maps, on a thread of its own ("map-job")
+// so that the GUI thread never waits for it: exporting the SLAM map
+// (OnlineSlam::ExportMap blocks for the final optimisation), composing its
+// grid, and writing the files (slam::SaveMapFiles). One job at a time; the
+// result comes back as finished() on the GUI thread. Whoever owns the
+// runtime a job exports waits for the job (Wait) before destroying it.
+
+#include <QObject>
+#include <QString>
+#include <memory>
+#include <thread>
+
+#include "engine/common/grid.h"
+#include "engine/common/map_archive.h"
+
+namespace classmate::slam {
+class OnlineSlam;
+}
+
+namespace classmate::gui {
+
+struct MapJobRequest {
+  /// Export this runtime's map (mapping goes on meanwhile) ...
+  slam::OnlineSlam* source = nullptr;
+  /// ... or use this map (one loaded or exported before).
+  std::shared_ptr<const MapArchive> archive;
+  /// Save it as this .cmap (+ .yaml + .pgm beside it); empty: do not save.
+  QString save_to;
+  /// Compose its occupancy grid (at `resolution`), e.g. to localize on it.
+  bool compose = false;
+  double resolution = 0.05;
+};
+
+struct MapJobResult {
+  std::shared_ptr<const MapArchive> archive;
+  std::shared_ptr<const OccupancyGrid> grid;  ///< when composing was asked for
+  QString native, ros_yaml;                    ///< the files written, when saving
+  QString error;                               ///< empty on success; names the file
+};
+
+class MapJob : public QObject {
+  Q_OBJECT
+ public:
+  explicit MapJob(QObject* parent = nullptr);
+  ~MapJob() override;  ///< waits for a running job (its result is not delivered)
+
+  /// Starts the job; false when one is running.
+  bool Start(MapJobRequest request);
+  /// A job started and its result was not delivered yet.
+  bool running() const { return running_; }
+  /// Blocks until the job's thread is done (its result is still delivered,
+  /// later, by the event loop).
+  void Wait();
+
+ signals:
+  /// GUI thread.
+  void finished(const classmate::gui::MapJobResult& result);
+
+ private:
+  void Deliver(const MapJobResult& result);
+
+  std::thread thread_;
+  bool running_ = false;
+};
+
+}  // namespace classmate::gui

@@ -1,0 +1,44 @@
+#pragma once
+// The Map menu: New map, Open map…, Save map (Ctrl+S), Save map as… and the
+// recent maps. It asks the user (file dialogs, how to use a .cmap, what to
+// do with unsaved changes) and calls the controller; the modes and the files
+// are the controller's (ConsoleController's "Maps").
+
+#include <QMenu>
+#include <functional>
+
+namespace classmate::gui {
+
+class ConsoleController;
+
+class MapMenu : public QMenu {
+  Q_OBJECT
+ public:
+  MapMenu(ConsoleController* controller, QWidget* parent);
+
+  /// Runs `go_on` at once, unless the map has unsaved changes: then asks
+  /// (`what` is about to happen, e.g. "Start a new map") whether to save
+  /// them first (go_on runs once saved), discard them, or cancel.
+  void IfChangesMayGo(const QString& what, const std::function<void()>& go_on);
+  /// Opens `path`; for a .cmap, asks whether to localize or continue mapping.
+  void OpenAsking(const QString& path);
+
+  QAction* saveAction() const { return save_; }
+  QAction* saveAsAction() const { return save_as_; }
+
+ private:
+  void Update();
+  void FillRecent();
+  void OpenInteractive();
+  /// Save to the map's file, else ask where; `then` runs once it is saved.
+  void Save(const std::function<void()>& then = {});
+  void SaveAs(const std::function<void()>& then = {});
+  void SaveTo(const QString& path, const std::function<void()>& then);
+
+  ConsoleController* controller_;
+  QAction* save_ = nullptr;
+  QAction* save_as_ = nullptr;
+  QMenu* recent_ = nullptr;
+};
+
+}  // namespace classmate::gui

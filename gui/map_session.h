@@ -1,0 +1,95 @@
+#pragma once
+// What the console does with maps, as plain state (no widget, no thread):
+// the mode — mapping afresh, localization on a frozen map, or continuing a
+// saved map — the map that mode runs on (read from a file, or the SLAM map
+// exported on the spot), the file it came from or was last saved to, and
+// whether it has changes no file holds. From that it makes the runtime
+// factory for the mode, and the opening snapshot that shows a saved map
+// before the engine's first. ConsoleController owns one and changes it only
+// once the new mode's runtime is running, so a failed switch leaves the
+// previous mode and map as they were; the Map menu and the mode toolbar
+// only read it.
+
+#include <QString>
+#include <functional>
+#include <memory>
+
+#include "engine/common/grid.h"
+#include "engine/common/map_archive.h"
+#include "engine/common/rigid2.h"
+#include "engine/slam/map_files.h"
+#include "engine/slam/slam_config.h"
+#include "engine/slam/slam_runtime.h"
+
+namespace classmate::gui {
+
+/// Makes a runtime that calls `on_snapshot` (on its own thread). `anchor`
+/// is where the robot is in the map frame as far as the console knows (the
+/// world's start pose, or the latest pose on a mode switch); a mode that
+/// knows better (a saved map's last pose) uses that instead.
+using RuntimeFactory =
+    std::function<std::unique_ptr<slam::SlamRuntime>(slam::SnapshotCallback on_snapshot, const Rigid2& anchor)>;
+
+/// What a map job is doing (ConsoleController::mapActivity()).
+enum class MapActivity { kIdle, kSaving, kExporting };
+
+/// Live mapping afresh (slam::OnlineSlam), its map anchored at `anchor`.
+RuntimeFactory MappingRuntime(const slam::SlamConfig& config);
+
+class MapSession {
+ public:
+  slam::SlamMode mode() const { return mode_; }
+  /// The map localization or continued mapping runs on (null when mapping afresh).
+  const std::shared_ptr<const OccupancyGrid>& grid() const { return grid_; }
+  /// Its pose graph and submaps (null for a map_server map).
+  const std::shared_ptr<const MapArchive>& archive() const { return archive_; }
+  /// The map's file: where it was opened from or last saved to (empty: never saved).
+  const QString& file() const { return file_; }
+  /// The file's name ("classroom.cmap"), or "the current map" for one never saved.
+  QString name() const;
+  /// The map has changes that no file holds (new nodes since it was opened or saved).
+  bool unsaved() const { return unsaved_; }
+  /// The running runtime has mapped at least one node (there is a map to export).
+  bool hasNodes() const { return has_nodes_; }
+
+  /// Mapping afresh: the map and its file are forgotten.
+  void StartMapping();
+  /// A map read from `path`, in `mode` (kLocalization, or kContinueMapping
+  /// for a map with an archive). The robot starts where it is if `path` is
+  /// the file of the map in use (same frame), else at the archive's last
+  /// pose; on a map_server map its pose is unknown (the localizer searches).
+  void Open(const slam::LoadedMap& map, const QString& path, slam::SlamMode mode);
+  /// Localization on the SLAM map just exported, from where the robot is now.
+  void LocalizeOnExported(std::shared_ptr<const MapArchive> archive, std::shared_ptr<const OccupancyGrid> grid);
+  /// Continue mapping on the map localized on (needs an archive), from where the robot is now.
+  void ContinueOnMap();
+
+  /// A new runtime started: its nodes are counted from zero.
+  void RuntimeStarted();
+  /// Follows the runtime's snapshots. True when unsaved() or hasNodes() changed.
+  bool Observe(const slam::SlamSnapshot& snapshot);
+  /// The map was saved as `native` (.cmap) when the running runtime had `nodes` nodes.
+  void Saved(const QString& native, int nodes);
+
+  /// The runtime for the mode, on the map.
+  RuntimeFactory Factory(const slam::SlamConfig& config) const;
+  /// What the views show until the engine's first snapshot: the saved map,
+  /// the robot at its start pose (null when mapping afresh).
+  std::shared_ptr<const slam::SlamSnapshot> OpeningSnapshot(const Rigid2& anchor) const;
+
+ private:
+  enum class Start { kAtAnchor, kAtPose, kUnknown };
+  Rigid2 StartPose(const Rigid2& anchor) const { return start_ == Start::kAtPose ? start_pose_ : anchor; }
+
+  slam::SlamMode mode_ = slam::SlamMode::kMapping;
+  std::shared_ptr<const OccupancyGrid> grid_;
+  std::shared_ptr<const MapArchive> archive_;
+  QString file_;
+  bool unsaved_ = false;
+  bool has_nodes_ = false;
+  int saved_nodes_ = 0;  // nodes of the running runtime that a file holds
+  Start start_ = Start::kAtAnchor;
+  Rigid2 start_pose_;
+};
+
+}  // namespace classmate::gui

@@ -1,0 +1,43 @@
+#pragma once
+// The controller's SensorSink (internal to gui/): the link's io thread hands
+// readings straight to the runtime, whose Add* calls are thread-safe and
+// never block. It keeps the newest odometry, so that a mode switch anchors
+// the next runtime where the robot is now (the newest snapshot's
+// map_from_odom times it), not where the last snapshot had it.
+
+#include <mutex>
+#include <optional>
+
+#include "engine/slam/slam_runtime.h"
+#include "gui/sensor_sink.h"
+
+namespace classmate::gui {
+
+class RuntimeFeed final : public SensorSink {
+ public:
+  explicit RuntimeFeed(slam::SlamRuntime* runtime) : runtime_(runtime) {}
+
+  void AddOdometry(const OdometryReading& reading) override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      odom_from_base_ = reading.odom_from_base;
+    }
+    runtime_->AddOdometry(reading);
+  }
+  void AddScan(const LaserScan& scan, const Rigid2& base_from_laser) override {
+    runtime_->AddScan(scan, base_from_laser);
+  }
+
+  /// The newest odometry pose (none before the first reading). Thread-safe.
+  std::optional<Rigid2> odom_from_base() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return odom_from_base_;
+  }
+
+ private:
+  slam::SlamRuntime* runtime_;
+  mutable std::mutex mutex_;
+  std::optional<Rigid2> odom_from_base_;  // guarded by mutex_
+};
+
+}  // namespace classmate::gui
