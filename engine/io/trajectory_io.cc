@@ -1,6 +1,10 @@
 #include "engine/io/trajectory_io.h"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -8,18 +12,23 @@
 namespace classmate::io {
 
 void WriteFileAtomically(const std::string& path, const std::string& contents) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write");
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
-    if (!out) throw std::runtime_error(path + ": write failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+  // Per process, like the chunk files' (chunk_file.cc): two writers never share one.
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  std::FILE* file = std::fopen(tmp.c_str(), "wb");
+  if (!file) throw std::runtime_error(path + ": cannot create " + tmp + ": " + std::strerror(errno));
+  // A write that fails half-way (disk full, a file size limit) leaves nothing behind.
+  auto fail = [&](const char* what) {
+    const std::string reason = std::strerror(errno);
+    if (file) std::fclose(file);
     std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename temporary file");
-  }
+    throw std::runtime_error(path + ": " + what + ": " + reason);
+  };
+  if (std::fwrite(contents.data(), 1, contents.size(), file) != contents.size()) fail("write failed");
+  if (std::fflush(file) != 0 || ::fsync(::fileno(file)) != 0) fail("cannot flush");
+  const int closed = std::fclose(file);
+  file = nullptr;
+  if (closed != 0) fail("cannot close");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename the temporary file into place");
 }
 
 void WriteTrajectory(const std::string& path, const std::vector<StampedPose>& poses) {

@@ -21,7 +21,8 @@ void WriteTrajectory(const std::string& path, const std::vector<StampedPose>& po
 std::vector<StampedPose> ReadTrajectory(const std::string& path);
 
 /// Writes `contents` to `path` through a temporary file in the same folder and
-/// a rename, so that readers never see a half-written file.
+/// a rename, so that readers never see a half-written file; on failure the
+/// temporary file is removed and `path` is as it was. Throws std::runtime_error.
 void WriteFileAtomically(const std::string& path, const std::string& contents);
 
 }  // namespace classmate::io

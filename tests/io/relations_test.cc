@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <csignal>
+#include <filesystem>
 #include <fstream>
 
 #include "engine/io/map_writer.h"
@@ -95,6 +100,32 @@ TEST(TrajectoryIo, WritesMicrosecondStampsAndReadsBack) {
   EXPECT_DOUBLE_EQ(back[0].pose.y, -2.25);
   std::ofstream(TempPath("bad_traj.txt")) << "1.0 2.0\n";
   EXPECT_THROW(ReadTrajectory(TempPath("bad_traj.txt")), std::runtime_error);
+}
+
+// A write that fails half-way (here a file size limit, as a full disk would)
+// leaves the file as it was and no temporary file beside it.
+TEST(TrajectoryIo, AFailedAtomicWriteLeavesTheOldFileAndNoTemporary) {
+  const std::string path = TempPath("atomic_fail.txt");
+  WriteFileAtomically(path, "old contents\n");
+  rlimit old_limit{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old_limit), 0);
+  void (*old_handler)(int) = std::signal(SIGXFSZ, SIG_IGN);  // EFBIG instead of the signal
+  rlimit small = old_limit;
+  small.rlim_cur = 4096;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string error;
+  try {
+    WriteFileAtomically(path, std::string(64 * 1024, 'x'));
+  } catch (const std::runtime_error& e) {
+    error = e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &old_limit);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_NE(error.find(path), std::string::npos) << error;
+  EXPECT_EQ(ReadBytes(path), "old contents\n");
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(path).parent_path())) {
+    EXPECT_NE(entry.path().filename().string().rfind("atomic_fail.txt.tmp", 0), 0u) << entry.path() << " was left behind";
+  }
 }
 
 TEST(MapWriter, WritesPgmAndMapServerYaml) {
