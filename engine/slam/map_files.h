@@ -27,7 +27,8 @@ struct LoadedMap {
   std::shared_ptr<const OccupancyGrid> grid;  ///< the occupancy grid (composed for a native map)
 };
 
-/// Reads a native map (by its magic) or a map_server YAML.
+/// Reads a native map (by its magic) or a map_server YAML; a .cmap without
+/// the native header is an error saying so.
 /// @throws io::MapFileError, io::MapFormatError naming the file and the problem.
 LoadedMap LoadMapFile(const std::string& path);
 

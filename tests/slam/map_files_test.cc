@@ -174,5 +174,23 @@ TEST(MapFiles, ATruncatedOrForeignFileIsAnErrorNamingIt) {
   EXPECT_THROW(LoadMapFile(foreign), io::MapFormatError);
 }
 
+TEST(MapFiles, AFileNamedLikeANativeMapThatIsNotOneSaysSo) {
+  const std::string foreign = TempPath("an_image.cmap");
+  std::ofstream(foreign, std::ios::binary | std::ios::trunc) << "\x89PNG\r\n\x1a\n and then pixels";
+  try {
+    LoadMapFile(foreign);
+    FAIL() << "an image was loaded as a map";
+  } catch (const io::MapFileError& e) {
+    EXPECT_EQ(std::string(e.what()), foreign + ": not a Classmate map (it does not begin with the .cmap header)");
+  }
+  // A file that is not there is said to be missing, whatever its name.
+  try {
+    LoadMapFile(TempPath("not_there.cmap"));
+    FAIL() << "a missing file was loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace classmate::slam
