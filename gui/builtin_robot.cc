@@ -65,5 +65,8 @@ BuiltinRobot::~BuiltinRobot() {
 
 std::uint16_t BuiltinRobot::port() const { return impl_->server->port(); }
 const std::string& BuiltinRobot::pairing_key() const { return impl_->key; }
+std::optional<Rigid2> BuiltinRobot::TrueMapFromBaseAt(double stamp) const {
+  return impl_->backend->TrueMapFromBaseAt(stamp);
+}
 
 }  // namespace classmate::gui

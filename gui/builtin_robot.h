@@ -6,7 +6,10 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+
+#include "engine/common/rigid2.h"
 
 namespace classmate::world {
 struct World;
@@ -24,6 +27,9 @@ class BuiltinRobot {
 
   std::uint16_t port() const;
   const std::string& pairing_key() const;
+  /// The simulator's true pose at the scan stamped `stamp` (one of the last
+  /// minute's), in the world frame: ground truth for tests. Thread-safe.
+  std::optional<Rigid2> TrueMapFromBaseAt(double stamp) const;
 
  private:
   struct Impl;

@@ -109,6 +109,8 @@ class ConsoleController : public QObject {
 
   bool hasSession() const { return link_ != nullptr; }
   bool builtinRobotRunning() const { return builtin_ != nullptr; }
+  /// The built-in robot (null without one): its ground truth, for tests.
+  const BuiltinRobot* builtinRobot() const { return builtin_.get(); }
   /// Null without a session. Commands through link()->client() are thread-safe.
   RobotLink* link() const { return link_.get(); }
   /// The newest snapshot that reached the GUI thread (null before the first).

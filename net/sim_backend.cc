@@ -1,6 +1,7 @@
 #include "net/sim_backend.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace classmate::net {
 
@@ -49,7 +50,12 @@ void SimBackend::OnOdometry(const OdometryReading& odometry) {
   *out_->emplace_back().mutable_odometry() = ToProto(odometry);
 }
 
-void SimBackend::OnScan(const LaserScan& scan, const ScanTruth& /*truth*/) {
+void SimBackend::OnScan(const LaserScan& scan, const ScanTruth& truth) {
+  {
+    std::lock_guard<std::mutex> lock(truth_mutex_);
+    scan_truth_.emplace_back(scan.stamp, truth.map_from_base);
+    if (scan_truth_.size() > kTruthHistory) scan_truth_.pop_front();
+  }
   *out_->emplace_back().mutable_scan() = ToProto(scan, sim_.config().base_from_laser);
 }
 
@@ -60,6 +66,14 @@ void SimBackend::OnRgbd(const RgbdFrame& frame, const FrameTruth& /*truth*/) {
     return;
   }
   *out_->emplace_back().mutable_rgbd() = std::move(*encoded);
+}
+
+std::optional<Rigid2> SimBackend::TrueMapFromBaseAt(double stamp) const {
+  std::lock_guard<std::mutex> lock(truth_mutex_);
+  for (auto it = scan_truth_.rbegin(); it != scan_truth_.rend(); ++it) {
+    if (std::abs(it->first - stamp) < 1e-3) return it->second;
+  }
+  return std::nullopt;
 }
 
 }  // namespace classmate::net

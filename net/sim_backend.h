@@ -2,7 +2,10 @@
 // The simulator (engine/sim) as the daemon's robot: the safety layer's twist
 // goes to the simulated base, the simulated sensors go out on the link.
 
+#include <deque>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
 
 #include "engine/sim/simulator.h"
@@ -29,6 +32,12 @@ class SimBackend : public RobotBackend, private sim::SensorSink {
   /// Simulated battery: drains linearly over this many hours of operation.
   double battery_hours = 4.0;
 
+  /// The simulator's ground truth: the robot's true pose at the scan stamped
+  /// `stamp` (within a millisecond), one of the last kTruthHistory scans; for
+  /// tests and evaluation, never sent on the link. Thread-safe.
+  std::optional<Rigid2> TrueMapFromBaseAt(double stamp) const;
+  static constexpr std::size_t kTruthHistory = 600;  ///< a minute of scans at 10 Hz
+
  private:
   void OnState(const WorldState& state) override;
   void OnOdometry(const OdometryReading& odometry) override;
@@ -41,6 +50,8 @@ class SimBackend : public RobotBackend, private sim::SensorSink {
   BackendState state_;
   bool bumped_ = false;
   std::uint64_t encode_failures_ = 0;
+  mutable std::mutex truth_mutex_;
+  std::deque<std::pair<double, Rigid2>> scan_truth_;  // (stamp, map_from_base), guarded by truth_mutex_
 };
 
 }  // namespace classmate::net
