@@ -86,9 +86,11 @@ class ConsoleController : public QObject {
   /// Mapping afresh (a running session's engine is replaced). False (and
   /// errorOccurred) while a map job runs.
   bool NewMap();
-  /// Reads a map file (.cmap or map_server .yaml) and switches to `mode` on
-  /// it: kLocalization, or kContinueMapping (a .cmap). Without a session the
-  /// next one starts so. A bad file, or a mode it cannot do, is an
+  /// Reads a map file (.cmap or map_server .yaml) off the GUI thread, then
+  /// switches to `mode` on it: kLocalization, or kContinueMapping (a .cmap).
+  /// Without a session the next one starts so. Returns at once (false, and
+  /// errorOccurred, if it cannot start: a job runs, or kMapping): mapOpened()
+  /// or errorOccurred() follow. A bad file, or a mode it cannot do, is an
   /// errorOccurred naming the file, and the mode and map stay as they were.
   bool OpenMap(const QString& path, slam::SlamMode mode);
   /// Saves the map as `path` (.cmap, with .yaml + .pgm beside it; empty: the
@@ -103,7 +105,7 @@ class ConsoleController : public QObject {
   /// the switch follows); kContinueMapping is on the map localized on (an archive).
   bool SwitchMode(slam::SlamMode mode);
   bool CanSwitchTo(slam::SlamMode mode) const;
-  /// A save or an export runs.
+  /// A map file is read or saved, or the map exported.
   bool mapBusy() const;
   MapActivity mapActivity() const;
 
@@ -154,6 +156,7 @@ class ConsoleController : public QObject {
   bool Apply(MapSession next);
   bool RefuseWhileBusy();
   void OnMapJobFinished(const MapJobResult& result);
+  void OnMapRead(const MapJobResult& result);
   /// Where the robot is in the running runtime's map frame, as well as known.
   Rigid2 LatestPose() const;
   void Fail(const QString& message);
@@ -166,9 +169,11 @@ class ConsoleController : public QObject {
   MapSession maps_;
   RuntimeFactory factory_;
   MapJob* job_ = nullptr;
-  enum class JobPurpose { kSave, kLocalize } job_purpose_ = JobPurpose::kSave;
+  MapActivity job_purpose_ = MapActivity::kIdle;  // what the running (or last) job does
   std::uint64_t job_runtime_ = 0;  // the runtime_serial_ the job worked on
   int job_nodes_ = 0;              // that runtime's nodes when the job started
+  QString job_path_;               // the file a job reads
+  slam::SlamMode job_mode_ = slam::SlamMode::kLocalization;  // the mode asked for on it
   // Declared so that they are destroyed (as Stop() stops them) link first,
   // then the feed and the runtime its io thread called, then the bridge the
   // runtime's thread emitted on, then the robot the link talked to.

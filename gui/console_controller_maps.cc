@@ -1,8 +1,5 @@
 #include "gui/console_controller.h"
 
-#include <exception>
-#include <new>
-
 #include "engine/slam/map_files.h"
 #include "engine/slam/online_slam.h"
 #include "gui/map_job.h"
@@ -11,18 +8,16 @@ namespace classmate::gui {
 
 // ConsoleController's map modes and map files (console_controller.h, "Maps"):
 // each mode is a runtime from the MapSession's factory, switched to only once
-// it runs; saves and exports are MapJobs off the GUI thread.
+// it runs; reading, exporting and saving maps are MapJobs off the GUI thread.
 
 bool ConsoleController::mapBusy() const { return job_->running(); }
 
-MapActivity ConsoleController::mapActivity() const {
-  if (!mapBusy()) return MapActivity::kIdle;
-  return job_purpose_ == JobPurpose::kSave ? MapActivity::kSaving : MapActivity::kExporting;
-}
+MapActivity ConsoleController::mapActivity() const { return mapBusy() ? job_purpose_ : MapActivity::kIdle; }
 
 bool ConsoleController::RefuseWhileBusy() {
   if (!mapBusy()) return false;
-  Fail(tr("The map is being saved; try again when it is done."));
+  Fail(job_purpose_ == MapActivity::kOpening ? tr("A map is being opened; try again when it is done.")
+                                             : tr("The map is being saved; try again when it is done."));
   return true;
 }
 
@@ -54,27 +49,37 @@ bool ConsoleController::OpenMap(const QString& path, slam::SlamMode mode) {
     Fail(tr("Open %1 to localize on it or to continue mapping it.").arg(path));
     return false;
   }
-  slam::LoadedMap loaded;
-  try {
-    loaded = slam::LoadMapFile(path.toStdString());  // a .cmap of a classroom reads in milliseconds
-  } catch (const std::bad_alloc&) {
-    Fail(tr("Could not open the map %1: out of memory").arg(path));
-    return false;
-  } catch (const std::exception& e) {  // io::MapFileError, io::MapFormatError: they name the file
-    Fail(tr("Could not open the map: %1").arg(QString::fromStdString(e.what())));
-    return false;
+  // Read off the GUI thread (a .cmap's grid is composed as it is read);
+  // OnMapRead switches to it.
+  MapJobRequest request;
+  request.load_from = path;
+  job_purpose_ = MapActivity::kOpening;
+  job_runtime_ = runtime_serial_;
+  job_path_ = path;
+  job_mode_ = mode;
+  job_->Start(std::move(request));
+  emit mapStateChanged();
+  return true;
+}
+
+void ConsoleController::OnMapRead(const MapJobResult& result) {
+  if (!result.error.isEmpty()) {  // io::MapFileError, io::MapFormatError: they name the file
+    Fail(tr("Could not open the map: %1").arg(result.error));
+    return;
   }
-  if (mode == slam::SlamMode::kContinueMapping && !loaded.archive) {
+  if (job_mode_ == slam::SlamMode::kContinueMapping && !result.archive) {
     Fail(tr("%1 is a map_server map: it can be localized on, but continuing needs a Classmate map (.cmap).")
-             .arg(path));
-    return false;
+             .arg(job_path_));
+    return;
   }
+  slam::LoadedMap loaded;
+  loaded.archive = result.archive;
+  loaded.grid = result.grid;
   MapSession next = maps_;
-  next.Open(loaded, path, mode);
-  if (!Apply(std::move(next))) return false;
+  next.Open(loaded, job_path_, job_mode_);
+  if (!Apply(std::move(next))) return;
   last_error_.clear();
   emit mapOpened(maps_.file());
-  return true;
 }
 
 bool ConsoleController::CanSave() const {
@@ -102,7 +107,7 @@ bool ConsoleController::SaveMap(const QString& path) {
     Fail(tr("%1 is a map_server map, localized on and unchanged: there is nothing to save.").arg(maps_.name()));
     return false;
   }
-  job_purpose_ = JobPurpose::kSave;
+  job_purpose_ = MapActivity::kSaving;
   job_runtime_ = runtime_serial_;
   job_nodes_ = latest_ ? latest_->stats.nodes : 0;
   job_->Start(std::move(request));
@@ -143,7 +148,7 @@ bool ConsoleController::SwitchMode(slam::SlamMode mode) {
     request.source = slam;
     request.compose = true;
     request.resolution = config_.map_resolution;
-    job_purpose_ = JobPurpose::kLocalize;
+    job_purpose_ = MapActivity::kExporting;
     job_runtime_ = runtime_serial_;
     job_nodes_ = latest_ ? latest_->stats.nodes : 0;
     job_->Start(std::move(request));
@@ -156,16 +161,29 @@ bool ConsoleController::SwitchMode(slam::SlamMode mode) {
 
 void ConsoleController::OnMapJobFinished(const MapJobResult& result) {
   const bool same_runtime = job_runtime_ == runtime_serial_;
-  if (!result.error.isEmpty()) {
-    Fail(job_purpose_ == JobPurpose::kSave ? tr("Could not save the map: %1").arg(result.error)
-                                           : tr("Could not localize on the current map: %1").arg(result.error));
-  } else if (job_purpose_ == JobPurpose::kSave) {
-    if (same_runtime) maps_.Saved(result.native, job_nodes_);
-    emit mapSaved(result.native, result.ros_yaml);
-  } else if (same_runtime) {
-    MapSession next = maps_;
-    next.LocalizeOnExported(result.archive, result.grid);
-    Apply(std::move(next));
+  switch (job_purpose_) {
+    case MapActivity::kOpening:
+      OnMapRead(result);
+      break;
+    case MapActivity::kSaving:
+      if (!result.error.isEmpty()) {
+        Fail(tr("Could not save the map: %1").arg(result.error));
+        break;
+      }
+      if (same_runtime) maps_.Saved(result.native, job_nodes_);
+      emit mapSaved(result.native, result.ros_yaml);
+      break;
+    case MapActivity::kExporting:
+      if (!result.error.isEmpty()) {
+        Fail(tr("Could not localize on the current map: %1").arg(result.error));
+      } else if (same_runtime) {
+        MapSession next = maps_;
+        next.LocalizeOnExported(result.archive, result.grid);
+        Apply(std::move(next));
+      }
+      break;
+    case MapActivity::kIdle:
+      break;
   }
   emit mapStateChanged();
 }

@@ -11,6 +11,7 @@
 // `xvfb-run -a`.
 
 #include <QCommandLineParser>
+#include <QEventLoop>
 #include <QFileInfo>
 #include <QSurfaceFormat>
 #include <QTimer>
@@ -139,7 +140,15 @@ int main(int argc, char** argv) try {
   if (parser.isSet(map_opt)) {
     const auto mode = mode_name == "continue" ? classmate::slam::SlamMode::kContinueMapping
                                               : classmate::slam::SlamMode::kLocalization;
-    if (!controller.OpenMap(parser.value(map_opt), mode)) {
+    // Read off the GUI thread; the window draws meanwhile.
+    bool opened = false;
+    QEventLoop reading;
+    QObject::connect(&controller, &ConsoleController::mapOpened, &reading, [&opened] { opened = true; });
+    QObject::connect(&controller, &ConsoleController::mapStateChanged, &reading, [&] {
+      if (!controller.mapBusy()) reading.quit();
+    });
+    if (controller.OpenMap(parser.value(map_opt), mode) && controller.mapBusy()) reading.exec();
+    if (!opened) {
       std::fprintf(stderr, "classmate-console: %s\n", qPrintable(controller.lastError()));
       return 1;
     }

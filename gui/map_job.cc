@@ -2,6 +2,7 @@
 
 #include <exception>
 #include <new>
+#include <stdexcept>
 
 #include "engine/common/thread_util.h"
 #include "engine/slam/map_compositor.h"
@@ -15,6 +16,12 @@ namespace {
 MapJobResult Run(const MapJobRequest& request) {
   MapJobResult result;
   try {
+    if (!request.load_from.isEmpty()) {
+      const slam::LoadedMap loaded = slam::LoadMapFile(request.load_from.toStdString());
+      result.archive = loaded.archive;
+      result.grid = loaded.grid;
+      return result;
+    }
     result.archive = request.source ? std::make_shared<const MapArchive>(request.source->ExportMap())
                                     : request.archive;
     if (!result.archive) throw std::runtime_error("there is no map to save");
@@ -28,8 +35,9 @@ MapJobResult Run(const MapJobRequest& request) {
       result.ros_yaml = QString::fromStdString(files.ros_yaml);
     }
   } catch (const std::bad_alloc&) {
-    result.error = QStringLiteral("out of memory");
-  } catch (const std::exception& e) {  // the map files' errors name the file
+    const QString file = request.load_from.isEmpty() ? request.save_to : request.load_from;
+    result.error = file.isEmpty() ? QStringLiteral("out of memory") : file + QStringLiteral(": out of memory");
+  } catch (const std::exception& e) {  // the map files' errors name the file (io::MapFileError, MapFormatError)
     result.error = QString::fromStdString(e.what());
   }
   return result;

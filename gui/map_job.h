@@ -1,6 +1,7 @@
 #pragma once
 // The console's background work on maps, on a thread of its own ("map-job")
-// so that the GUI thread never waits for it: exporting the SLAM map
+// so that the GUI thread never waits for it: reading a map file
+// (slam::LoadMapFile, which composes a .cmap's grid), exporting the SLAM map
 // (OnlineSlam::ExportMap blocks for the final optimisation), composing its
 // grid, and writing the files (slam::SaveMapFiles). One job at a time; the
 // result comes back as finished() on the GUI thread. Whoever owns the
@@ -21,7 +22,9 @@ class OnlineSlam;
 namespace classmate::gui {
 
 struct MapJobRequest {
-  /// Export this runtime's map (mapping goes on meanwhile) ...
+  /// Read this map file (.cmap or map_server .yaml); nothing else is done ...
+  QString load_from;
+  /// ... or export this runtime's map (mapping goes on meanwhile) ...
   slam::OnlineSlam* source = nullptr;
   /// ... or use this map (one loaded or exported before).
   std::shared_ptr<const MapArchive> archive;
@@ -33,8 +36,8 @@ struct MapJobRequest {
 };
 
 struct MapJobResult {
-  std::shared_ptr<const MapArchive> archive;
-  std::shared_ptr<const OccupancyGrid> grid;  ///< when composing was asked for
+  std::shared_ptr<const MapArchive> archive;  ///< null for a map_server map read
+  std::shared_ptr<const OccupancyGrid> grid;  ///< when composing was asked for, or a map read
   QString native, ros_yaml;                    ///< the files written, when saving
   QString error;                               ///< empty on success; names the file
 };

@@ -31,7 +31,7 @@ using RuntimeFactory =
     std::function<std::unique_ptr<slam::SlamRuntime>(slam::SnapshotCallback on_snapshot, const Rigid2& anchor)>;
 
 /// What a map job is doing (ConsoleController::mapActivity()).
-enum class MapActivity { kIdle, kSaving, kExporting };
+enum class MapActivity { kIdle, kOpening, kSaving, kExporting };
 
 /// Live mapping afresh (slam::OnlineSlam), its map anchored at `anchor`.
 RuntimeFactory MappingRuntime(const slam::SlamConfig& config);

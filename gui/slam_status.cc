@@ -55,6 +55,7 @@ QString DescribeSlam(const slam::SlamSnapshot& s, const QString& map_name) {
 }
 
 QString DescribeMapFile(const MapSession& maps, MapActivity activity) {
+  if (activity == MapActivity::kOpening) return Tr("Map: opening…");
   if (activity == MapActivity::kSaving) return Tr("Map: saving…");
   if (activity == MapActivity::kExporting) return Tr("Map: exporting the current map to localize on it…");
   if (maps.unsaved()) return maps.file().isEmpty() ? Tr("Map: not saved") : Tr("Map: %1, unsaved changes").arg(maps.name());
