@@ -54,12 +54,15 @@ MainWindow::MainWindow(ConsoleController* controller, QString worlds_dir, QWidge
   layout->addWidget(splitter, 1);
   setCentralWidget(central);
 
+  // The world's summary is static: a message (an error, a robot event, where
+  // the map was saved) takes its place for a while, rather than squeezing
+  // in beside the map file's state and the SLAM engine's, which stay.
+  world_label_ = new QLabel(this);
+  statusBar()->addWidget(world_label_, 1);
   map_label_ = new QLabel(this);
   statusBar()->addPermanentWidget(map_label_);
   slam_label_ = new QLabel(this);
   statusBar()->addPermanentWidget(slam_label_);
-  world_label_ = new QLabel(this);
-  statusBar()->addPermanentWidget(world_label_);
   BuildMenus();
   BuildWorldToolbar();
   mode_toolbar_ = new ModeToolbar(controller_, map_menu_, this);
@@ -97,7 +100,10 @@ void MainWindow::ConnectController() {
                                  .arg(QDir::toNativeSeparators(native), QFileInfo(ros_yaml).fileName()),
                              10000);
   });
-  connect(c, &ConsoleController::mapOpened, this, [this] { banner_->hide(); });
+  connect(c, &ConsoleController::mapOpened, this, [this] {
+    banner_->hide();  // what went wrong before is mended
+    statusBar()->clearMessage();
+  });
   connect(c, &ConsoleController::cameraFrameReady, this, [this](std::shared_ptr<const RgbdFrame> f) {
     if (camera_view_) camera_view_->SetFrame(*f);
   });
@@ -116,6 +122,7 @@ void MainWindow::ConnectController() {
 }
 
 void MainWindow::OnRuntimeStarted() {
+  banner_->hide();  // a new mode runs: what a failed open or save said is past
   map_view_->ClearSnapshot();
   scene_view_->ClearSnapshot();
   slam_label_->setText(tr("SLAM: starting"));

@@ -42,6 +42,7 @@ void MapSession::Open(const slam::LoadedMap& map, const QString& path, slam::Sla
   archive_ = map.archive;
   file_ = file;
   unsaved_ = false;
+  saved_here_ = false;
 }
 
 void MapSession::LocalizeOnExported(std::shared_ptr<const MapArchive> archive,
@@ -74,6 +75,7 @@ void MapSession::Saved(const QString& native, int nodes) {
   file_ = QFileInfo(native).absoluteFilePath();
   saved_nodes_ = nodes;
   unsaved_ = false;
+  saved_here_ = true;
 }
 
 RuntimeFactory MapSession::Factory(const slam::SlamConfig& config) const {

@@ -49,6 +49,8 @@ class MapSession {
   QString name() const;
   /// The map has changes that no file holds (new nodes since it was opened or saved).
   bool unsaved() const { return unsaved_; }
+  /// file() was written by this console (saved), not only opened.
+  bool savedHere() const { return saved_here_; }
   /// The running runtime has mapped at least one node (there is a map to export).
   bool hasNodes() const { return has_nodes_; }
 
@@ -86,6 +88,7 @@ class MapSession {
   std::shared_ptr<const MapArchive> archive_;
   QString file_;
   bool unsaved_ = false;
+  bool saved_here_ = false;
   bool has_nodes_ = false;
   int saved_nodes_ = 0;  // nodes of the running runtime that a file holds
   Start start_ = Start::kAtAnchor;

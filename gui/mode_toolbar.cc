@@ -31,6 +31,10 @@ ModeToolbar::ModeToolbar(ConsoleController* controller, MapMenu* menu, QWidget* 
     group->addAction(a);
     actions_[i] = a;
     connect(a, &QAction::triggered, this, [this, menu, mode = kModes[i]] {
+      if (mode == controller_->mode()) {  // the mode in use: nothing to do (and no question)
+        Update();
+        return;
+      }
       auto go = [this, mode] { controller_->SwitchMode(mode); };
       // A new map drops the one being built.
       if (mode == slam::SlamMode::kMapping) {

@@ -60,8 +60,7 @@ QString DescribeMapFile(const MapSession& maps, MapActivity activity) {
   if (activity == MapActivity::kExporting) return Tr("Map: exporting the current map to localize on it…");
   if (maps.unsaved()) return maps.file().isEmpty() ? Tr("Map: not saved") : Tr("Map: %1, unsaved changes").arg(maps.name());
   if (maps.file().isEmpty()) return {};
-  return maps.mode() == slam::SlamMode::kLocalization ? Tr("Map: %1").arg(maps.name())
-                                                      : Tr("Map: saved to %1").arg(maps.name());
+  return maps.savedHere() ? Tr("Map: saved to %1").arg(maps.name()) : Tr("Map: %1").arg(maps.name());
 }
 
 }  // namespace classmate::gui
