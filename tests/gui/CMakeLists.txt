@@ -12,6 +12,8 @@ add_executable(gui_test
   console_screenshot_test.cc
   live_console_test.cc
   slam_console_test.cc
+  map_checks.cc
+  map_console_fixture.cc
   map_console_test.cc
   remote_console_test.cc)
 classmate_target_defaults(gui_test)

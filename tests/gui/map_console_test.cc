@@ -1,26 +1,29 @@
-// The console's map modes and map files, on the built-in robot's classroom.
-// The suite maps the room once, then, in order: saves the map through the
-// controller (the call the Map menu makes) off the GUI thread and reads
-// both files back; localizes on the saved .cmap while the robot turns;
-// continues mapping it (the saved map shows at once); opens bad files (the
-// banner names them, nothing changes); switches modes on the toolbar; and
-// starts a console process on the map from the command line.
+// The console's map modes and map files, on the built-in robot's classroom
+// (the fixture maps the room once: map_console_fixture.h). In order: saves
+// the map off the GUI thread and reads the three files back; fails to save
+// into a directory it may not write and half-way through a file (nothing
+// partial is left, the old files stay, mapping goes on); localizes on the
+// saved .cmap while the robot turns, against the simulator's ground truth;
+// continues mapping it (the saved map shows at once and stays in the map);
+// opens bad files (the banner names them, nothing changes); switches modes
+// on the toolbar; localizes globally on the map_server map; and starts
+// console processes on the map from the command line.
 
-#include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <QAction>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QProcess>
-#include <QSettings>
 #include <QStatusBar>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <set>
 
 #include "engine/slam/map_files.h"
 #include "engine/slam/slam_runtime.h"
-#include "engine/slam/slam_snapshot.h"
 #include "gui/console_controller.h"
 #include "gui/main_window.h"
 #include "gui/map_menu.h"
@@ -29,178 +32,131 @@
 #include "gui/recent_maps.h"
 #include "gui/scripted_drive.h"
 #include "gui_test_util.h"
+#include "map_console_fixture.h"
 #include "screenshot_checks.h"
 
 namespace classmate::gui {
 namespace {
 
 using slam::SlamMode;
+using testing::FilesIn;
+using testing::kMaps;
+using testing::kSaved;
 using testing::kShots;
+using testing::kUnwritable;
 using testing::kWorlds;
+using testing::MapConsole;
+using testing::OccupiedCells;
+using testing::OccupiedKept;
+using testing::PoseErrors;
 using testing::RunUntil;
-using Snapshot = std::shared_ptr<const slam::SlamSnapshot>;
+using testing::Snapshot;
 
-const QString kMaps = QStringLiteral(CLASSMATE_BINARY_DIR "/tests/gui/maps");
-const QString kSaved = kMaps + "/classroom.cmap";
-
-int OccupiedCells(const OccupancyGrid* grid) {
-  if (!grid) return 0;
-  int n = 0;
-  for (const std::int8_t c : grid->cells) n += c >= 65;
-  return n;
-}
-int OccupiedCells(const Snapshot& s) { return s ? OccupiedCells(s->map.get()) : 0; }
-
-// The map view's pixels above its scale bar (whose ink is as dark as a wall).
-QRect MapViewRect(MainWindow* window) {
-  const QSize size = window->mapView()->size();
-  return QRect(window->mapView()->mapTo(window, QPoint(0, 0)), QSize(size.width(), size.height() - 70));
+QByteArray ReadAll(const QString& path) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
-int OccupiedPixels(const QImage& shot, MainWindow* window) {
-  return testing::CountColour(shot, MapViewRect(window), palette::kOccupied);
-}
+const QStringList kSavedFiles = {"classroom.cmap", "classroom.pgm", "classroom.yaml"};
 
-class MapConsole : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    QDir(kMaps).removeRecursively();
-    QDir().mkpath(kMaps);
-    QSettings().remove("maps/recent");  // the tests' own settings (gui_test_main.cc)
-    controller_ = new ConsoleController;
-    window_ = new MainWindow(controller_, kWorlds);
-    window_->resize(1400, 800);
-    window_->show();
-    // The snapshot the views drew last (the window draws first: it connected first).
-    QObject::connect(controller_, &ConsoleController::snapshotReady, window_, [](Snapshot s) { drawn_ = s; });
-    QObject::connect(controller_, &ConsoleController::robotStatusChanged, window_,
-                     [](const LiveStatus& s) { lease_ = s.lease_held_by_me; });
-    if (!controller_->OpenWorld(kWorlds + "/classroom.yaml") || !controller_->StartBuiltinRobot(5)) {
-      error_ = controller_->lastError().toStdString();
-      return;
-    }
-    if (!RunUntil([] { return lease_ && drawn_; }, 30000)) {
-      error_ = "no lease or no snapshot within 30 s";
-      return;
-    }
-    ScriptedDrive drive(controller_, ScriptedDrive::TurnThenForwardBack(), /*repeat=*/false);
-    drive.Start();
-    RunUntil([&] { return drive.finished(); }, 90000);
-    if (!RunUntil([] { return OccupiedCells(drawn_) >= 300; }, 30000)) {
-      error_ = "the map has " + std::to_string(OccupiedCells(drawn_)) + " occupied cells";
-    }
-  }
-  static void TearDownTestSuite() {
-    delete window_;
-    delete controller_;
-    drawn_.reset();
-  }
-  void SetUp() override { ASSERT_TRUE(error_.empty()) << error_; }
-
-  /// The engine's snapshots (the opening one, the saved map, has sequence 0).
-  static bool EngineSnapshot(const Snapshot& s) { return s && s->sequence > 0; }
-
-  /// The fraction of the drawn scan's points within 1 px of an occupied
-  /// pixel of the map view, in a screenshot with the scan layer hidden.
-  static double ScanOnWalls(const QString& name) {
-    window_->mapView()->SetLayerVisible(MapLayer::kScan, false);
-    const QImage shot = testing::Shoot(window_, name);  // no event is processed since drawn_ was drawn
-    window_->mapView()->SetLayerVisible(MapLayer::kScan, true);
-    std::vector<QPoint> scan;
-    for (const Eigen::Vector2d& p : drawn_->scan_in_map) scan.push_back(testing::MapPixel(window_, p));
-    const auto on = testing::CountPointsOnColour(shot, scan, palette::kOccupied, 1);
-    std::printf("%s: %d of %d scan points on the map's walls\n", qPrintable(name), on.on, on.total);
-    return on.fraction();
-  }
-
-  static ConsoleController* controller_;
-  static MainWindow* window_;
-  static Snapshot drawn_;
-  static bool lease_;
-  static std::string error_;
-};
-
-ConsoleController* MapConsole::controller_ = nullptr;
-MainWindow* MapConsole::window_ = nullptr;
-Snapshot MapConsole::drawn_;
-bool MapConsole::lease_ = false;
-std::string MapConsole::error_;
-
-TEST_F(MapConsole, SavesTheMapOffTheGuiThreadAndBothFilesRead) {
+TEST_F(MapConsole, SavesTheMapOffTheGuiThreadAsCmapYamlAndPgm) {
   ASSERT_EQ(controller_->mode(), SlamMode::kMapping);
   ASSERT_TRUE(window_->mapMenu()->saveAction()->isEnabled());
   slam::SlamRuntime* runtime = controller_->runtime();
-  const int nodes = drawn_->stats.nodes;
+  const Snapshot shown = drawn_;
+  QString ros_yaml;
   QObject scope;
-  QString native, ros_yaml;
-  QObject::connect(controller_, &ConsoleController::mapSaved, &scope, [&](const QString& n, const QString& y) {
-    native = n;
-    ros_yaml = y;
-  });
-  ASSERT_TRUE(controller_->SaveMap(kSaved)) << controller_->lastError().toStdString();
-  // SaveMap returned with the job still running: the export and the files
-  // are written off the GUI thread, which goes on drawing meanwhile.
-  EXPECT_TRUE(controller_->mapBusy());
-  EXPECT_EQ(window_->mapStatusText(), "Map: saving…");
-  EXPECT_FALSE(window_->mapMenu()->saveAction()->isEnabled()) << "a second save while one runs";
-  const std::uint64_t redraws = window_->mapView()->redraws();
-  ASSERT_TRUE(RunUntil([&] { return !controller_->mapBusy(); }, 60000));
-  std::printf("saved with %d nodes; %llu redraws while saving\n", nodes,
-              static_cast<unsigned long long>(window_->mapView()->redraws() - redraws));
-  ASSERT_EQ(native, kSaved) << window_->bannerText().toStdString();
+  QObject::connect(controller_, &ConsoleController::mapSaved, &scope,
+                   [&](const QString&, const QString& y) { ros_yaml = y; });
+  ASSERT_EQ(Save(kSaved), kSaved) << window_->bannerText().toStdString();
   EXPECT_EQ(ros_yaml, kMaps + "/classroom.yaml");
-  EXPECT_TRUE(QFileInfo::exists(kMaps + "/classroom.pgm"));
+  EXPECT_EQ(FilesIn(kMaps), kSavedFiles) << "no temporary file is left";
   EXPECT_EQ(window_->bannerText(), QString());
   EXPECT_EQ(window_->mapStatusText(), "Map: saved to classroom.cmap");
   EXPECT_TRUE(window_->statusBar()->currentMessage().contains(kSaved)) << "where it was saved";
   EXPECT_EQ(controller_->maps().file(), kSaved);
+  EXPECT_FALSE(controller_->maps().unsaved());
   EXPECT_EQ(controller_->runtime(), runtime) << "saving replaced the engine";
   EXPECT_EQ(controller_->mode(), SlamMode::kMapping);
   EXPECT_EQ(RecentMaps().value(0), kSaved);
 
+  // Both files hold the map on screen: its walls are the saved map's walls.
   const slam::LoadedMap cmap = slam::LoadMapFile(kSaved.toStdString());
   ASSERT_NE(cmap.archive, nullptr);
-  EXPECT_GE(static_cast<int>(cmap.archive->nodes.size()), nodes);
-  EXPECT_GE(OccupiedCells(cmap.grid.get()), 300);
+  EXPECT_GE(cmap.archive->nodes.size(), shown->global ? shown->global->nodes.size() : 1u);
   const slam::LoadedMap yaml = slam::LoadMapFile(ros_yaml.toStdString());
   EXPECT_EQ(yaml.archive, nullptr);
-  EXPECT_GE(OccupiedCells(yaml.grid.get()), 300);
-  EXPECT_NEAR(yaml.grid->limits.width, cmap.grid->limits.width, 2);
-  EXPECT_NEAR(yaml.grid->limits.height, cmap.grid->limits.height, 2);
+  for (const slam::LoadedMap* m : {&cmap, &yaml}) {
+    EXPECT_GE(OccupiedCells(m->grid.get()), 300);
+    const double kept = OccupiedKept(*shown->map, *m->grid, 0.1);
+    std::printf("%.1f %% of the occupied cells shown are in the saved map\n", 100.0 * kept);
+    EXPECT_GE(kept, 0.9);
+  }
   testing::Shoot(window_, "map_saved");
 }
 
-TEST_F(MapConsole, SaveErrorGoesToTheBannerAndLosesNothing) {
+TEST_F(MapConsole, SaveIntoAnUnwritableDirectoryLeavesNoFileAndMappingGoesOn) {
+  ASSERT_TRUE(QDir().mkpath(kUnwritable));
+  ASSERT_TRUE(testing::SetWritable(kUnwritable, false));
+  if (testing::CanCreateFileIn(kUnwritable)) GTEST_SKIP() << "cannot make a directory unwritable here";
   slam::SlamRuntime* runtime = controller_->runtime();
-  const QString bad = "/nonexistent-dir/classroom.cmap";
-  ASSERT_TRUE(controller_->SaveMap(bad));
-  ASSERT_TRUE(RunUntil([&] { return !controller_->mapBusy(); }, 60000));
-  EXPECT_TRUE(window_->bannerText().contains("/nonexistent-dir/classroom")) << window_->bannerText().toStdString();
+  const QString target = kUnwritable + "/classroom.cmap";
+  EXPECT_EQ(Save(target), QString());
+  const QString banner = window_->bannerText();
+  std::printf("banner: %s\n", qPrintable(banner));
+  EXPECT_TRUE(banner.startsWith("Could not save the map: " + target)) << banner.toStdString();
+  EXPECT_EQ(FilesIn(kUnwritable), QStringList()) << "a partial file was left";
   EXPECT_EQ(controller_->runtime(), runtime);
   EXPECT_EQ(controller_->mode(), SlamMode::kMapping);
   EXPECT_EQ(controller_->maps().file(), kSaved) << "a failed save moved the map's file";
-  const std::uint64_t arrived = controller_->snapshotsArrived();
-  EXPECT_TRUE(RunUntil([&] { return controller_->snapshotsArrived() > arrived + 5; }, 20000))
-      << "mapping stopped after the failed save";
+  EXPECT_TRUE(EngineGoesOn()) << "mapping stopped after the failed save";
   testing::Shoot(window_, "map_save_error");
+  EXPECT_TRUE(testing::SetWritable(kUnwritable, true));
+  EXPECT_TRUE(QDir().rmdir(kUnwritable));
 }
 
-TEST_F(MapConsole, LocalizesOnTheSavedMapAndTracksWhileTheRobotTurns) {
-  ASSERT_TRUE(QFileInfo::exists(kSaved));
+// A write that fails part-way (a file size limit, as a full disk would): the
+// files saved before are as they were, and nothing partial is beside them.
+TEST_F(MapConsole, SaveThatFailsHalfWayKeepsTheSavedFiles) {
+  const QByteArray cmap = ReadAll(kSaved), pgm = ReadAll(kMaps + "/classroom.pgm");
+  ASSERT_GT(cmap.size(), 8192);
+  rlimit old_limit{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old_limit), 0);
+  void (*old_handler)(int) = std::signal(SIGXFSZ, SIG_IGN);  // EFBIG instead of the signal
+  rlimit small = old_limit;
+  small.rlim_cur = 4096;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  const QString saved = Save(kSaved);
+  ::setrlimit(RLIMIT_FSIZE, &old_limit);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_EQ(saved, QString());
+  EXPECT_TRUE(window_->bannerText().startsWith("Could not save the map: " + kSaved))
+      << window_->bannerText().toStdString();
+  EXPECT_EQ(ReadAll(kSaved), cmap) << "the saved map was damaged";
+  EXPECT_EQ(ReadAll(kMaps + "/classroom.pgm"), pgm);
+  EXPECT_EQ(FilesIn(kMaps), kSavedFiles) << "a partial file was left";
+  EXPECT_EQ(controller_->mode(), SlamMode::kMapping);
+  EXPECT_TRUE(EngineGoesOn());
+}
+
+TEST_F(MapConsole, LocalizesOnTheSavedMapAndTracksTheTruePose) {
+  const Opened opened = Open(kSaved, SlamMode::kLocalization);
+  ASSERT_TRUE(opened.ok) << window_->bannerText().toStdString();
   int other_modes = 0, engine_snapshots = 0;
   QObject scope;
   QObject::connect(controller_, &ConsoleController::snapshotReady, &scope, [&](const Snapshot& s) {
     engine_snapshots += EngineSnapshot(s);
     other_modes += s->mode != SlamMode::kLocalization;
   });
-  ASSERT_TRUE(controller_->OpenMap(kSaved, SlamMode::kLocalization)) << controller_->lastError().toStdString();
+  PoseErrors errors;
+  WatchTruth(&scope, SlamMode::kLocalization, &errors);
   EXPECT_EQ(controller_->mode(), SlamMode::kLocalization);
-  ASSERT_NE(controller_->runtime(), nullptr);
   EXPECT_EQ(controller_->runtime()->mode(), SlamMode::kLocalization);
   EXPECT_EQ(window_->bannerText(), QString());
+  EXPECT_EQ(window_->mapStatusText(), "Map: classroom.cmap");
   // The frozen map is drawn at once, before the localizer's first snapshot.
-  ASSERT_FALSE(EngineSnapshot(drawn_));
-  EXPECT_GE(OccupiedCells(drawn_), 300);
+  ASSERT_FALSE(EngineSnapshot(opened.at_once));
+  EXPECT_GE(OccupiedCells(opened.at_once->map.get()), 300);
 
   ScriptedDrive turn(controller_, {{0.0, 0.6, 40.0, {}}}, /*repeat=*/false);
   turn.Start();
@@ -216,69 +172,89 @@ TEST_F(MapConsole, LocalizesOnTheSavedMapAndTracksWhileTheRobotTurns) {
   turn.Stop();
   EXPECT_GE(engine_snapshots, 10);
   EXPECT_EQ(other_modes, 0);
+  ExpectOnTheTruth(errors, 10);
   const QString status = window_->slamStatusText();
   std::printf("status line: %s\n", qPrintable(status));
   EXPECT_TRUE(status.startsWith("Localizing on classroom.cmap — tracking")) << status.toStdString();
-  // The scan lies on the frozen map's walls.
   EXPECT_GE(ScanOnWalls("localization_no_scan"), 0.6);
   testing::Shoot(window_, "localization_tracking");
 }
 
-TEST_F(MapConsole, ContinuesMappingOnTheSavedMapWhichShowsAtOnce) {
-  ASSERT_TRUE(QFileInfo::exists(kSaved));
-  const std::size_t saved_nodes = slam::LoadMapFile(kSaved.toStdString()).archive->nodes.size();
-  ASSERT_TRUE(controller_->OpenMap(kSaved, SlamMode::kContinueMapping)) << controller_->lastError().toStdString();
+TEST_F(MapConsole, ContinuesMappingTheSavedMapWhichShowsAtOnceAndStays) {
+  const slam::LoadedMap saved = slam::LoadMapFile(kSaved.toStdString());
+  const Opened opened = Open(kSaved, SlamMode::kContinueMapping, "continue_at_once");
+  ASSERT_TRUE(opened.ok) << window_->bannerText().toStdString();
   EXPECT_EQ(controller_->mode(), SlamMode::kContinueMapping);
   EXPECT_EQ(controller_->runtime()->mode(), SlamMode::kContinueMapping);
-  // No event was processed since: on screen is the saved map, before the
-  // engine has inserted any scan.
-  ASSERT_FALSE(EngineSnapshot(drawn_));
-  EXPECT_EQ(drawn_->mode, SlamMode::kContinueMapping);
-  EXPECT_EQ(drawn_->stats.scans, 0);
-  EXPECT_EQ(window_->slamStatusText(), "Continuing classroom.cmap — waiting for the first scan");
-  const QImage at_once = testing::Shoot(window_, "continue_at_once");
-  const int occupied = OccupiedPixels(at_once, window_);
+  // On screen as the mode starts: the saved map, before the engine inserted a scan.
+  ASSERT_FALSE(EngineSnapshot(opened.at_once));
+  EXPECT_EQ(opened.at_once->mode, SlamMode::kContinueMapping);
+  const int occupied = OccupiedPixels(opened.shot);
   std::printf("continue mapping: %d occupied pixels before the first scan\n", occupied);
   EXPECT_GE(occupied, 500);
 
-  // The engine's snapshots: the saved graph in them, the map still drawn.
-  ASSERT_TRUE(RunUntil([] { return EngineSnapshot(drawn_) && drawn_->stats.scans >= 5; }, 30000));
+  // The robot turns; the engine maps on, and its own map holds the saved one.
+  PoseErrors errors;
+  QObject scope;
+  WatchTruth(&scope, SlamMode::kContinueMapping, &errors);
+  ScriptedDrive turn(controller_, {{0.0, -0.5, 20.0, {}}}, /*repeat=*/false);
+  turn.Start();
+  ASSERT_TRUE(RunUntil(
+      [&] {
+        return EngineSnapshot(drawn_) && drawn_->stats.nodes >= 5 && errors.n >= 10 &&
+               drawn_->map != opened.at_once->map;
+      },
+      40000));
+  turn.Stop();
   EXPECT_EQ(drawn_->mode, SlamMode::kContinueMapping);
   ASSERT_NE(drawn_->global, nullptr);
-  EXPECT_GE(drawn_->global->nodes.size(), saved_nodes);
-  EXPECT_GE(OccupiedPixels(testing::Shoot(window_, "continue_mapping"), window_), 500);
-  // Reopened, the map in use keeps the robot where it is: the scan lies on the saved walls.
+  std::set<int> graph;
+  for (const auto& submap : drawn_->global->submaps) graph.insert(submap.first);
+  for (const ArchivedSubmap& s : saved.archive->submaps) EXPECT_EQ(graph.count(s.id), 1u) << "saved submap " << s.id;
+  const double kept = OccupiedKept(*saved.grid, *drawn_->map, 0.1);
+  std::printf("%.1f %% of the saved map's occupied cells are in the continued map\n", 100.0 * kept);
+  EXPECT_GE(kept, 0.9);
+  ExpectOnTheTruth(errors, 10);  // reopened, the map in use keeps the robot where it is
   EXPECT_GE(ScanOnWalls("continue_mapping_no_scan"), 0.6);
   const QString status = window_->slamStatusText();
   std::printf("status line: %s\n", qPrintable(status));
   EXPECT_TRUE(status.startsWith("Continuing classroom.cmap — ")) << status.toStdString();
+  EXPECT_EQ(window_->mapStatusText(), "Map: classroom.cmap, unsaved changes");
+
+  // Saved, the continued map holds the old graph and the new nodes.
+  const QString continued = kMaps + "/continued.cmap";
+  ASSERT_EQ(Save(continued), continued) << window_->bannerText().toStdString();
+  const MapArchive& again = *slam::LoadMapFile(continued.toStdString()).archive;
+  EXPECT_GT(again.nodes.size(), saved.archive->nodes.size());
+  EXPECT_GE(again.submaps.size(), saved.archive->submaps.size());
 }
 
 TEST_F(MapConsole, BadMapFilesShowTheBannerAndTheModeAndMapStay) {
-  ASSERT_TRUE(QFileInfo::exists(kSaved));
   const SlamMode mode = controller_->mode();
   slam::SlamRuntime* runtime = controller_->runtime();
   const QString file = controller_->maps().file();
-  const QString truncated = kMaps + "/truncated.cmap";
-  QFile::remove(truncated);
+  const std::shared_ptr<const OccupancyGrid> map = drawn_->map;
+  ASSERT_NE(map, nullptr);
+  const QString truncated = kMaps + "/truncated.cmap", foreign = kMaps + "/foreign.cmap";
   ASSERT_TRUE(QFile::copy(kSaved, truncated));
-  QFile cut(truncated);
-  ASSERT_TRUE(cut.resize(QFileInfo(kSaved).size() / 2));
+  ASSERT_TRUE(QFile(truncated).resize(QFileInfo(kSaved).size() / 2));
+  ASSERT_TRUE(QFile::copy(kShots + "/map_saved.png", foreign));  // an image named like a map
   struct Case {
     QString path;
     SlamMode mode;
     QString says;
   };
   const Case cases[] = {
-      {truncated, SlamMode::kLocalization, "truncated.cmap"},
-      {truncated, SlamMode::kContinueMapping, "truncated.cmap"},
+      {truncated, SlamMode::kLocalization, truncated + ": byte "},
+      {truncated, SlamMode::kContinueMapping, truncated + ": byte "},
+      {foreign, SlamMode::kLocalization, foreign + ": not a Classmate map"},
       {kWorlds + "/classroom.yaml", SlamMode::kLocalization, "classroom.yaml"},  // a world, not a map
       {kMaps + "/classroom.yaml", SlamMode::kContinueMapping, ".cmap"},          // map_server: localize only
       {kMaps + "/missing.cmap", SlamMode::kLocalization, "missing.cmap"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.path.toStdString());
-    EXPECT_FALSE(controller_->OpenMap(c.path, c.mode));
+    EXPECT_FALSE(Open(c.path, c.mode).ok);
     const QString banner = window_->bannerText();
     std::printf("banner: %s\n", qPrintable(banner));
     EXPECT_TRUE(banner.contains(c.says)) << banner.toStdString();
@@ -286,17 +262,20 @@ TEST_F(MapConsole, BadMapFilesShowTheBannerAndTheModeAndMapStay) {
     EXPECT_EQ(controller_->runtime(), runtime);
     EXPECT_EQ(controller_->maps().file(), file);
   }
+  EXPECT_FALSE(controller_->OpenMap(kSaved, SlamMode::kMapping)) << "mapping is New map, not a file";
   // The map on screen stays, and the engine goes on.
-  const std::uint64_t arrived = controller_->snapshotsArrived();
-  ASSERT_TRUE(RunUntil([&] { return controller_->snapshotsArrived() > arrived + 3; }, 20000));
-  const QImage shot = testing::Shoot(window_, "map_open_error");
-  EXPECT_GE(OccupiedPixels(shot, window_), 500);
+  EXPECT_TRUE(EngineGoesOn());
+  EXPECT_GE(OccupiedKept(*map, *drawn_->map, 0.1), 0.9);
+  EXPECT_GE(OccupiedPixels(testing::Shoot(window_, "map_open_error")), 500);
 }
 
 TEST_F(MapConsole, ModeToolbarSwitchesAndDisablesWhatMakesNoSense) {
   ModeToolbar* bar = window_->modeToolbar();
   ASSERT_EQ(controller_->mode(), SlamMode::kContinueMapping);
   ASSERT_TRUE(RunUntil([] { return controller_->maps().hasNodes(); }, 20000));
+  slam::SlamRuntime* runtime = controller_->runtime();
+  bar->action(SlamMode::kContinueMapping)->trigger();  // the mode in use: nothing happens
+  EXPECT_EQ(controller_->runtime(), runtime);
   EXPECT_TRUE(bar->action(SlamMode::kContinueMapping)->isChecked());
   EXPECT_TRUE(bar->action(SlamMode::kMapping)->isEnabled());
   EXPECT_TRUE(bar->action(SlamMode::kLocalization)->isEnabled());
@@ -308,11 +287,11 @@ TEST_F(MapConsole, ModeToolbarSwitchesAndDisablesWhatMakesNoSense) {
       << window_->bannerText().toStdString();
   EXPECT_TRUE(bar->action(SlamMode::kLocalization)->isChecked());
   EXPECT_TRUE(bar->action(SlamMode::kContinueMapping)->isEnabled());
-  EXPECT_TRUE(controller_->maps().unsaved()) << "the continued map was never saved";
   ASSERT_TRUE(RunUntil([] { return EngineSnapshot(drawn_) && drawn_->tracking == slam::TrackingState::kTracking; },
                        30000));
-  EXPECT_TRUE(window_->slamStatusText().startsWith("Localizing on classroom.cmap — tracking"));
-  EXPECT_EQ(window_->mapStatusText(), "Map: classroom.cmap, unsaved changes");
+  EXPECT_TRUE(window_->slamStatusText().startsWith("Localizing on continued.cmap — tracking"));
+  EXPECT_EQ(window_->mapStatusText(), controller_->maps().unsaved() ? "Map: continued.cmap, unsaved changes"
+                                                                     : "Map: saved to continued.cmap");
   testing::Shoot(window_, "mode_localization_exported");
 
   // A new map: nothing to continue, and nothing to localize on until a node is mapped.
@@ -327,8 +306,34 @@ TEST_F(MapConsole, ModeToolbarSwitchesAndDisablesWhatMakesNoSense) {
       << window_->slamStatusText().toStdString();
 }
 
+// A map_server map has no saved pose: the localizer searches the whole map.
+TEST_F(MapConsole, LocalizesGloballyOnTheMapServerMap) {
+  ASSERT_TRUE(Open(kMaps + "/classroom.yaml", SlamMode::kLocalization).ok) << window_->bannerText().toStdString();
+  PoseErrors errors;
+  QObject scope;
+  WatchTruth(&scope, SlamMode::kLocalization, &errors);
+  QString first_status;  // what the status line said on the localizer's first snapshot
+  QObject::connect(controller_, &ConsoleController::snapshotReady, &scope, [&](const Snapshot& s) {
+    if (first_status.isEmpty() && EngineSnapshot(s)) first_status = window_->slamStatusText();
+  });
+  EXPECT_FALSE(window_->mapMenu()->saveAction()->isEnabled()) << "a map_server map has nothing to save";
+  EXPECT_FALSE(window_->modeToolbar()->action(SlamMode::kContinueMapping)->isEnabled());
+  ScriptedDrive turn(controller_, {{0.0, 0.4, 30.0, {}}}, /*repeat=*/false);
+  turn.Start();
+  ASSERT_TRUE(RunUntil([&] { return errors.n >= 20; }, 60000))
+      << "tracking: " << (drawn_ ? slam::TrackingName(drawn_->tracking) : "no snapshot");
+  turn.Stop();
+  std::printf("first: %s\n", qPrintable(first_status));
+  EXPECT_TRUE(first_status.startsWith("Localizing on classroom.yaml — initializing: looking for the robot"))
+      << first_status.toStdString();
+  ExpectOnTheTruth(errors, 20);
+  EXPECT_TRUE(window_->slamStatusText().startsWith("Localizing on classroom.yaml — tracking"))
+      << window_->slamStatusText().toStdString();
+}
+
 TEST_F(MapConsole, RecentMapsKeepsTheFiveNewestFirst) {
-  EXPECT_EQ(RecentMaps().value(0), kSaved) << "the map opened and saved last";
+  EXPECT_EQ(RecentMaps().mid(0, 3),
+            QStringList({kMaps + "/classroom.yaml", kMaps + "/continued.cmap", kSaved}));
   for (int i = 0; i < 7; ++i) RememberMap(kMaps + QString("/recent%1.cmap").arg(i));
   RememberMap(kMaps + "/recent3.cmap");  // again: to the front, not twice
   const QStringList recent = RecentMaps();
@@ -341,8 +346,8 @@ TEST_F(MapConsole, RecentMapsKeepsTheFiveNewestFirst) {
 
 // A console process of its own; the suite's robot stops first (two consoles
 // mapping at once would starve each other on two cores).
-QProcess* RunConsole(const QStringList& args) {
-  auto* console = new QProcess;
+std::unique_ptr<QProcess> RunConsole(const QStringList& args) {
+  auto console = std::make_unique<QProcess>();
   QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
   env.insert("XDG_CONFIG_HOME", kMaps + "/config");  // not the user's recent maps
   console->setProcessEnvironment(env);
@@ -352,16 +357,16 @@ QProcess* RunConsole(const QStringList& args) {
 }
 
 TEST_F(MapConsole, CommandLineStartsLocalizedOnTheMap) {
-  ASSERT_TRUE(QFileInfo::exists(kSaved));
   controller_->Stop();
   const QString out = kShots + "/cli_localization.png";
   QFile::remove(out);
-  std::unique_ptr<QProcess> console(RunConsole(
-      {"--map", kSaved, "--mode", "localization", "--screenshot", out, "--after", "8", "--size", "1200x700"}));
+  const auto console =
+      RunConsole({"--map", kSaved, "--mode", "localization", "--screenshot", out, "--after", "8", "--size", "1200x700"});
   const QString stdout_text = QString::fromLocal8Bit(console->readAllStandardOutput());
   EXPECT_EQ(console->exitCode(), 0) << console->readAllStandardError().toStdString();
   std::printf("%s", qPrintable(stdout_text));
-  EXPECT_TRUE(stdout_text.contains("status: Localizing on classroom.cmap — ")) << stdout_text.toStdString();
+  EXPECT_TRUE(stdout_text.contains("status: Localizing on classroom.cmap — tracking")) << stdout_text.toStdString();
+  EXPECT_TRUE(stdout_text.contains("map: Map: classroom.cmap")) << stdout_text.toStdString();
   const QImage shot(out);
   ASSERT_FALSE(shot.isNull());
   const int occupied = testing::CountColour(shot, QRect(0, 0, shot.width() / 2, shot.height() - 100),
@@ -371,15 +376,16 @@ TEST_F(MapConsole, CommandLineStartsLocalizedOnTheMap) {
 }
 
 TEST_F(MapConsole, CommandLineBadMapExitsOneWithTheMessage) {
-  ASSERT_TRUE(QFileInfo::exists(kMaps + "/truncated.cmap"));
-  std::unique_ptr<QProcess> cut(RunConsole({"--map", kMaps + "/truncated.cmap", "--screenshot", kShots + "/x.png"}));
+  QFile::remove(kShots + "/x.png");
+  const auto cut = RunConsole({"--map", kMaps + "/truncated.cmap", "--screenshot", kShots + "/x.png"});
   EXPECT_EQ(cut->exitCode(), 1);
   const QString cut_error = QString::fromLocal8Bit(cut->readAllStandardError());
-  EXPECT_TRUE(cut_error.contains("truncated.cmap")) << cut_error.toStdString();
-  std::unique_ptr<QProcess> ros(RunConsole({"--map", kMaps + "/classroom.yaml", "--mode", "continue"}));
+  EXPECT_TRUE(cut_error.contains("truncated.cmap: byte ")) << cut_error.toStdString();
+  EXPECT_FALSE(QFileInfo::exists(kShots + "/x.png"));
+  const auto ros = RunConsole({"--map", kMaps + "/classroom.yaml", "--mode", "continue"});
   EXPECT_EQ(ros->exitCode(), 1);
   EXPECT_TRUE(QString::fromLocal8Bit(ros->readAllStandardError()).contains(".cmap"));
-  std::unique_ptr<QProcess> mode(RunConsole({"--map", kSaved, "--mode", "sideways"}));
+  const auto mode = RunConsole({"--map", kSaved, "--mode", "sideways"});
   EXPECT_EQ(mode->exitCode(), 2);
   EXPECT_TRUE(QString::fromLocal8Bit(mode->readAllStandardError()).contains("--mode"));
 }
