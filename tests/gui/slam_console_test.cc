@@ -155,13 +155,21 @@ TEST_F(SlamConsole, GroundTruthOverlayIsOffByDefaultAndDrawsWhenSwitchedOn) {
   ASSERT_GE(drawn.size(), 6u);
   ASSERT_GE(clear.size(), 20u);
   // No event is processed between the three screenshots, so only the
-  // overlay changes what is drawn.
+  // overlay changes what is drawn. The robot, its trajectory and the scan
+  // are hidden: the robot starts at the charging dock, and drawn over its
+  // dot it would hide the overlay there.
+  for (MapLayer layer : {MapLayer::kTrajectory, MapLayer::kScan, MapLayer::kRobot}) {
+    window_->mapView()->SetLayerVisible(layer, false);
+  }
   const QImage off = testing::Shoot(window_, "overlay_off");
   window_->SetGroundTruthVisible(true);
   EXPECT_TRUE(window_->mapView()->groundTruthVisible());
   const QImage on = testing::Shoot(window_, "overlay_on");
   window_->SetGroundTruthVisible(false);
   const QImage off_again = window_->grab().toImage().convertToFormat(QImage::Format_RGB32);
+  for (MapLayer layer : {MapLayer::kTrajectory, MapLayer::kScan, MapLayer::kRobot}) {
+    window_->mapView()->SetLayerVisible(layer, true);
+  }
   auto differ = [](const QImage& a, const QImage& b, const std::vector<QPoint>& at) {
     int n = 0;
     for (const QPoint& p : at) n += a.pixel(p) != b.pixel(p);
