@@ -155,13 +155,21 @@ TEST_F(SlamConsole, GroundTruthOverlayIsOffByDefaultAndDrawsWhenSwitchedOn) {
   ASSERT_GE(drawn.size(), 6u);
   ASSERT_GE(clear.size(), 20u);
   // No event is processed between the three screenshots, so only the
-  // overlay changes what is drawn.
+  // overlay changes what is drawn. The robot, its trajectory and the scan
+  // are hidden: the robot starts at the charging dock, and drawn over its
+  // dot it would hide the overlay there.
+  for (MapLayer layer : {MapLayer::kTrajectory, MapLayer::kScan, MapLayer::kRobot}) {
+    window_->mapView()->SetLayerVisible(layer, false);
+  }
   const QImage off = testing::Shoot(window_, "overlay_off");
   window_->SetGroundTruthVisible(true);
   EXPECT_TRUE(window_->mapView()->groundTruthVisible());
   const QImage on = testing::Shoot(window_, "overlay_on");
   window_->SetGroundTruthVisible(false);
   const QImage off_again = window_->grab().toImage().convertToFormat(QImage::Format_RGB32);
+  for (MapLayer layer : {MapLayer::kTrajectory, MapLayer::kScan, MapLayer::kRobot}) {
+    window_->mapView()->SetLayerVisible(layer, true);
+  }
   auto differ = [](const QImage& a, const QImage& b, const std::vector<QPoint>& at) {
     int n = 0;
     for (const QPoint& p : at) n += a.pixel(p) != b.pixel(p);
@@ -173,14 +181,15 @@ TEST_F(SlamConsole, GroundTruthOverlayIsOffByDefaultAndDrawsWhenSwitchedOn) {
 }
 
 TEST_F(SlamConsole, StatusLineShowsModeTrackingAndLoopClosures) {
-  ASSERT_TRUE(RunUntil([] { return window_->slamStatusText().contains("mapping"); }, 10000))
+  ASSERT_TRUE(RunUntil([] { return window_->slamStatusText().startsWith("Mapping — "); }, 10000))
       << window_->slamStatusText().toStdString();
   const QString text = window_->slamStatusText();
   std::printf("status line: %s\n", qPrintable(text));
   const auto closures = QRegularExpression("(\\d+) loop closures?").match(text);
   ASSERT_TRUE(closures.hasMatch()) << text.toStdString();
   EXPECT_EQ(closures.captured(1).toInt(), drawn_->stats.loop_closures + drawn_->stats.global_closures);
-  EXPECT_TRUE(text.contains(QString::fromLatin1(slam::TrackingName(drawn_->tracking))));
+  // Mapping says so only when it is lost (the scans match nothing).
+  EXPECT_EQ(text.contains("lost"), drawn_->tracking == slam::TrackingState::kLost) << text.toStdString();
   EXPECT_TRUE(text.contains(QRegularExpression("\\d+ nodes?"))) << text.toStdString();
   EXPECT_TRUE(text.contains(QRegularExpression("[0-9.]+ scans/s"))) << text.toStdString();
   EXPECT_TRUE(text.contains(QRegularExpression("latency [0-9.]+ ms \\(p99 [0-9.]+ ms\\)"))) << text.toStdString();

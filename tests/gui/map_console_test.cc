@@ -1,0 +1,394 @@
+// The console's map modes and map files, on the built-in robot's classroom
+// (the fixture maps the room once: map_console_fixture.h). In order: saves
+// the map off the GUI thread and reads the three files back; fails to save
+// into a directory it may not write and half-way through a file (nothing
+// partial is left, the old files stay, mapping goes on); localizes on the
+// saved .cmap while the robot turns, against the simulator's ground truth;
+// continues mapping it (the saved map shows at once and stays in the map);
+// opens bad files (the banner names them, nothing changes); switches modes
+// on the toolbar; localizes globally on the map_server map; and starts
+// console processes on the map from the command line.
+
+#include <sys/resource.h>
+
+#include <QAction>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QProcess>
+#include <QStatusBar>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <set>
+
+#include "engine/slam/map_files.h"
+#include "engine/slam/slam_runtime.h"
+#include "gui/console_controller.h"
+#include "gui/main_window.h"
+#include "gui/map_menu.h"
+#include "gui/map_view_2d.h"
+#include "gui/mode_toolbar.h"
+#include "gui/recent_maps.h"
+#include "gui/scripted_drive.h"
+#include "gui_test_util.h"
+#include "map_console_fixture.h"
+#include "screenshot_checks.h"
+
+namespace classmate::gui {
+namespace {
+
+using slam::SlamMode;
+using testing::FilesIn;
+using testing::kMaps;
+using testing::kSaved;
+using testing::kShots;
+using testing::kUnwritable;
+using testing::kWorlds;
+using testing::MapConsole;
+using testing::OccupiedCells;
+using testing::OccupiedKept;
+using testing::PoseErrors;
+using testing::RunUntil;
+using testing::Snapshot;
+
+QByteArray ReadAll(const QString& path) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+const QStringList kSavedFiles = {"classroom.cmap", "classroom.pgm", "classroom.yaml"};
+
+TEST_F(MapConsole, SavesTheMapOffTheGuiThreadAsCmapYamlAndPgm) {
+  ASSERT_EQ(controller_->mode(), SlamMode::kMapping);
+  ASSERT_TRUE(window_->mapMenu()->saveAction()->isEnabled());
+  slam::SlamRuntime* runtime = controller_->runtime();
+  const Snapshot shown = drawn_;
+  QString ros_yaml;
+  QObject scope;
+  QObject::connect(controller_, &ConsoleController::mapSaved, &scope,
+                   [&](const QString&, const QString& y) { ros_yaml = y; });
+  ASSERT_EQ(Save(kSaved), kSaved) << window_->bannerText().toStdString();
+  EXPECT_EQ(ros_yaml, kMaps + "/classroom.yaml");
+  EXPECT_EQ(FilesIn(kMaps), kSavedFiles) << "no temporary file is left";
+  EXPECT_EQ(window_->bannerText(), QString());
+  EXPECT_EQ(window_->mapStatusText(), "Map: saved to classroom.cmap");
+  EXPECT_TRUE(window_->statusBar()->currentMessage().contains(kSaved)) << "where it was saved";
+  EXPECT_EQ(controller_->maps().file(), kSaved);
+  EXPECT_FALSE(controller_->maps().unsaved());
+  EXPECT_EQ(controller_->runtime(), runtime) << "saving replaced the engine";
+  EXPECT_EQ(controller_->mode(), SlamMode::kMapping);
+  EXPECT_EQ(RecentMaps().value(0), kSaved);
+
+  // Both files hold the map on screen: its walls are the saved map's walls.
+  const slam::LoadedMap cmap = slam::LoadMapFile(kSaved.toStdString());
+  ASSERT_NE(cmap.archive, nullptr);
+  EXPECT_GE(cmap.archive->nodes.size(), shown->global ? shown->global->nodes.size() : 1u);
+  const slam::LoadedMap yaml = slam::LoadMapFile(ros_yaml.toStdString());
+  EXPECT_EQ(yaml.archive, nullptr);
+  for (const slam::LoadedMap* m : {&cmap, &yaml}) {
+    EXPECT_GE(OccupiedCells(m->grid.get()), 300);
+    const double kept = OccupiedKept(*shown->map, *m->grid, 0.1);
+    std::printf("%.1f %% of the occupied cells shown are in the saved map\n", 100.0 * kept);
+    EXPECT_GE(kept, 0.9);
+  }
+  testing::Shoot(window_, "map_saved");
+}
+
+TEST_F(MapConsole, SaveIntoAnUnwritableDirectoryLeavesNoFileAndMappingGoesOn) {
+  ASSERT_TRUE(QDir().mkpath(kUnwritable));
+  ASSERT_TRUE(testing::SetWritable(kUnwritable, false));
+  if (testing::CanCreateFileIn(kUnwritable)) GTEST_SKIP() << "cannot make a directory unwritable here";
+  slam::SlamRuntime* runtime = controller_->runtime();
+  const QString target = kUnwritable + "/classroom.cmap";
+  EXPECT_EQ(Save(target), QString());
+  const QString banner = window_->bannerText();
+  std::printf("banner: %s\n", qPrintable(banner));
+  EXPECT_TRUE(banner.startsWith("Could not save the map: " + target)) << banner.toStdString();
+  EXPECT_EQ(FilesIn(kUnwritable), QStringList()) << "a partial file was left";
+  EXPECT_EQ(controller_->runtime(), runtime);
+  EXPECT_EQ(controller_->mode(), SlamMode::kMapping);
+  EXPECT_EQ(controller_->maps().file(), kSaved) << "a failed save moved the map's file";
+  EXPECT_TRUE(EngineGoesOn()) << "mapping stopped after the failed save";
+  testing::Shoot(window_, "map_save_error");
+  EXPECT_TRUE(testing::SetWritable(kUnwritable, true));
+  EXPECT_TRUE(QDir().rmdir(kUnwritable));
+}
+
+// A write that fails part-way (a file size limit, as a full disk would): the
+// files saved before are as they were, and nothing partial is beside them.
+TEST_F(MapConsole, SaveThatFailsHalfWayKeepsTheSavedFiles) {
+  const QByteArray cmap = ReadAll(kSaved), pgm = ReadAll(kMaps + "/classroom.pgm");
+  ASSERT_GT(cmap.size(), 8192);
+  rlimit old_limit{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old_limit), 0);
+  void (*old_handler)(int) = std::signal(SIGXFSZ, SIG_IGN);  // EFBIG instead of the signal
+  rlimit small = old_limit;
+  small.rlim_cur = 4096;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  const QString saved = Save(kSaved);
+  ::setrlimit(RLIMIT_FSIZE, &old_limit);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_EQ(saved, QString());
+  EXPECT_TRUE(window_->bannerText().startsWith("Could not save the map: " + kSaved))
+      << window_->bannerText().toStdString();
+  EXPECT_EQ(ReadAll(kSaved), cmap) << "the saved map was damaged";
+  EXPECT_EQ(ReadAll(kMaps + "/classroom.pgm"), pgm);
+  EXPECT_EQ(FilesIn(kMaps), kSavedFiles) << "a partial file was left";
+  EXPECT_EQ(controller_->mode(), SlamMode::kMapping);
+  EXPECT_TRUE(EngineGoesOn());
+}
+
+TEST_F(MapConsole, LocalizesOnTheSavedMapAndTracksTheTruePose) {
+  const Opened opened = Open(kSaved, SlamMode::kLocalization);
+  ASSERT_TRUE(opened.ok) << window_->bannerText().toStdString();
+  int other_modes = 0, engine_snapshots = 0;
+  QObject scope;
+  QObject::connect(controller_, &ConsoleController::snapshotReady, &scope, [&](const Snapshot& s) {
+    engine_snapshots += EngineSnapshot(s);
+    other_modes += s->mode != SlamMode::kLocalization;
+  });
+  PoseErrors errors;
+  WatchTruth(&scope, SlamMode::kLocalization, &errors);
+  EXPECT_EQ(controller_->mode(), SlamMode::kLocalization);
+  EXPECT_EQ(controller_->runtime()->mode(), SlamMode::kLocalization);
+  EXPECT_EQ(window_->bannerText(), QString());
+  EXPECT_EQ(window_->mapStatusText(), "Map: classroom.cmap");
+  // The frozen map is drawn at once, before the localizer's first snapshot.
+  ASSERT_FALSE(EngineSnapshot(opened.at_once));
+  EXPECT_GE(OccupiedCells(opened.at_once->map.get()), 300);
+
+  ScriptedDrive turn(controller_, {{0.0, 0.6, 40.0, {}}}, /*repeat=*/false);
+  turn.Start();
+  ASSERT_TRUE(RunUntil([] { return EngineSnapshot(drawn_) && drawn_->tracking == slam::TrackingState::kTracking; },
+                       60000))
+      << "tracking: " << (drawn_ ? slam::TrackingName(drawn_->tracking) : "no snapshot");
+  // It keeps tracking while the robot turns on: a quarter turn further on.
+  const double heading = drawn_->map_from_base.theta;
+  ASSERT_TRUE(RunUntil([&] { return std::abs(std::remainder(drawn_->map_from_base.theta - heading, 2 * M_PI)) > 1.5; },
+                       30000));
+  EXPECT_FALSE(turn.finished()) << "the robot had stopped turning";
+  EXPECT_EQ(drawn_->tracking, slam::TrackingState::kTracking);
+  turn.Stop();
+  EXPECT_GE(engine_snapshots, 10);
+  EXPECT_EQ(other_modes, 0);
+  ExpectOnTheTruth(errors, 10);
+  const QString status = window_->slamStatusText();
+  std::printf("status line: %s\n", qPrintable(status));
+  EXPECT_TRUE(status.startsWith("Localizing on classroom.cmap — tracking")) << status.toStdString();
+  EXPECT_GE(ScanOnWalls("localization_no_scan"), 0.6);
+  testing::Shoot(window_, "localization_tracking");
+}
+
+TEST_F(MapConsole, ContinuesMappingTheSavedMapWhichShowsAtOnceAndStays) {
+  const slam::LoadedMap saved = slam::LoadMapFile(kSaved.toStdString());
+  const Opened opened = Open(kSaved, SlamMode::kContinueMapping, "continue_at_once");
+  ASSERT_TRUE(opened.ok) << window_->bannerText().toStdString();
+  EXPECT_EQ(controller_->mode(), SlamMode::kContinueMapping);
+  EXPECT_EQ(controller_->runtime()->mode(), SlamMode::kContinueMapping);
+  // On screen as the mode starts: the saved map, before the engine inserted a scan.
+  ASSERT_FALSE(EngineSnapshot(opened.at_once));
+  EXPECT_EQ(opened.at_once->mode, SlamMode::kContinueMapping);
+  const int occupied = OccupiedPixels(opened.shot);
+  std::printf("continue mapping: %d occupied pixels before the first scan\n", occupied);
+  EXPECT_GE(occupied, 500);
+
+  // The robot turns; the engine maps on, and its own map holds the saved one.
+  PoseErrors errors;
+  QObject scope;
+  WatchTruth(&scope, SlamMode::kContinueMapping, &errors);
+  ScriptedDrive turn(controller_, {{0.0, -0.5, 20.0, {}}}, /*repeat=*/false);
+  turn.Start();
+  ASSERT_TRUE(RunUntil(
+      [&] {
+        return EngineSnapshot(drawn_) && drawn_->stats.nodes >= 5 && errors.n >= 10 &&
+               drawn_->map != opened.at_once->map;
+      },
+      40000));
+  turn.Stop();
+  EXPECT_EQ(drawn_->mode, SlamMode::kContinueMapping);
+  ASSERT_NE(drawn_->global, nullptr);
+  std::set<int> graph;
+  for (const auto& submap : drawn_->global->submaps) graph.insert(submap.first);
+  for (const ArchivedSubmap& s : saved.archive->submaps) EXPECT_EQ(graph.count(s.id), 1u) << "saved submap " << s.id;
+  const double kept = OccupiedKept(*saved.grid, *drawn_->map, 0.1);
+  std::printf("%.1f %% of the saved map's occupied cells are in the continued map\n", 100.0 * kept);
+  EXPECT_GE(kept, 0.9);
+  ExpectOnTheTruth(errors, 10);  // reopened, the map in use keeps the robot where it is
+  EXPECT_GE(ScanOnWalls("continue_mapping_no_scan"), 0.6);
+  const QString status = window_->slamStatusText();
+  std::printf("status line: %s\n", qPrintable(status));
+  EXPECT_TRUE(status.startsWith("Continuing classroom.cmap — ")) << status.toStdString();
+  EXPECT_EQ(window_->mapStatusText(), "Map: classroom.cmap, unsaved changes");
+
+  // Saved, the continued map holds the old graph and the new nodes.
+  const QString continued = kMaps + "/continued.cmap";
+  ASSERT_EQ(Save(continued), continued) << window_->bannerText().toStdString();
+  const MapArchive& again = *slam::LoadMapFile(continued.toStdString()).archive;
+  EXPECT_GT(again.nodes.size(), saved.archive->nodes.size());
+  EXPECT_GE(again.submaps.size(), saved.archive->submaps.size());
+}
+
+TEST_F(MapConsole, BadMapFilesShowTheBannerAndTheModeAndMapStay) {
+  const SlamMode mode = controller_->mode();
+  slam::SlamRuntime* runtime = controller_->runtime();
+  const QString file = controller_->maps().file();
+  const std::shared_ptr<const OccupancyGrid> map = drawn_->map;
+  ASSERT_NE(map, nullptr);
+  const QString truncated = kMaps + "/truncated.cmap", foreign = kMaps + "/foreign.cmap";
+  ASSERT_TRUE(QFile::copy(kSaved, truncated));
+  ASSERT_TRUE(QFile(truncated).resize(QFileInfo(kSaved).size() / 2));
+  ASSERT_TRUE(QFile::copy(kShots + "/map_saved.png", foreign));  // an image named like a map
+  struct Case {
+    QString path;
+    SlamMode mode;
+    QString says;
+  };
+  const Case cases[] = {
+      {truncated, SlamMode::kLocalization, truncated + ": byte "},
+      {truncated, SlamMode::kContinueMapping, truncated + ": byte "},
+      {foreign, SlamMode::kLocalization, foreign + ": not a Classmate map"},
+      {kWorlds + "/classroom.yaml", SlamMode::kLocalization, "classroom.yaml"},  // a world, not a map
+      {kMaps + "/classroom.yaml", SlamMode::kContinueMapping, ".cmap"},          // map_server: localize only
+      {kMaps + "/missing.cmap", SlamMode::kLocalization, "missing.cmap"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.path.toStdString());
+    EXPECT_FALSE(Open(c.path, c.mode).ok);
+    const QString banner = window_->bannerText();
+    std::printf("banner: %s\n", qPrintable(banner));
+    EXPECT_TRUE(banner.contains(c.says)) << banner.toStdString();
+    EXPECT_EQ(controller_->mode(), mode);
+    EXPECT_EQ(controller_->runtime(), runtime);
+    EXPECT_EQ(controller_->maps().file(), file);
+  }
+  EXPECT_FALSE(controller_->OpenMap(kSaved, SlamMode::kMapping)) << "mapping is New map, not a file";
+  // The map on screen stays, and the engine goes on.
+  EXPECT_TRUE(EngineGoesOn());
+  EXPECT_GE(OccupiedKept(*map, *drawn_->map, 0.1), 0.9);
+  EXPECT_GE(OccupiedPixels(testing::Shoot(window_, "map_open_error")), 500);
+}
+
+TEST_F(MapConsole, ModeToolbarSwitchesAndDisablesWhatMakesNoSense) {
+  ModeToolbar* bar = window_->modeToolbar();
+  ASSERT_EQ(controller_->mode(), SlamMode::kContinueMapping);
+  ASSERT_TRUE(RunUntil([] { return controller_->maps().hasNodes(); }, 20000));
+  slam::SlamRuntime* runtime = controller_->runtime();
+  bar->action(SlamMode::kContinueMapping)->trigger();  // the mode in use: nothing happens
+  EXPECT_EQ(controller_->runtime(), runtime);
+  EXPECT_TRUE(bar->action(SlamMode::kContinueMapping)->isChecked());
+  EXPECT_TRUE(bar->action(SlamMode::kMapping)->isEnabled());
+  EXPECT_TRUE(bar->action(SlamMode::kLocalization)->isEnabled());
+  // Localization on the map being built: exported on the spot, off the GUI thread.
+  bar->action(SlamMode::kLocalization)->trigger();
+  EXPECT_TRUE(controller_->mapBusy());
+  EXPECT_FALSE(bar->action(SlamMode::kMapping)->isEnabled()) << "switchable while exporting";
+  ASSERT_TRUE(RunUntil([] { return controller_->mode() == SlamMode::kLocalization; }, 60000))
+      << window_->bannerText().toStdString();
+  EXPECT_TRUE(bar->action(SlamMode::kLocalization)->isChecked());
+  EXPECT_TRUE(bar->action(SlamMode::kContinueMapping)->isEnabled());
+  ASSERT_TRUE(RunUntil([] { return EngineSnapshot(drawn_) && drawn_->tracking == slam::TrackingState::kTracking; },
+                       30000));
+  EXPECT_TRUE(window_->slamStatusText().startsWith("Localizing on continued.cmap — tracking"));
+  EXPECT_EQ(window_->mapStatusText(), controller_->maps().unsaved() ? "Map: continued.cmap, unsaved changes"
+                                                                     : "Map: saved to continued.cmap");
+  testing::Shoot(window_, "mode_localization_exported");
+
+  // A new map: nothing to continue, and nothing to localize on until a node is mapped.
+  ASSERT_TRUE(controller_->NewMap());
+  EXPECT_TRUE(bar->action(SlamMode::kMapping)->isChecked());
+  EXPECT_FALSE(bar->action(SlamMode::kContinueMapping)->isEnabled());
+  EXPECT_FALSE(bar->action(SlamMode::kLocalization)->isEnabled());
+  EXPECT_FALSE(controller_->maps().unsaved());
+  EXPECT_EQ(controller_->maps().file(), QString());
+  EXPECT_TRUE(RunUntil([&] { return bar->action(SlamMode::kLocalization)->isEnabled(); }, 20000));
+  EXPECT_TRUE(RunUntil([] { return window_->slamStatusText().startsWith("Mapping — "); }, 20000))
+      << window_->slamStatusText().toStdString();
+}
+
+// A map_server map has no saved pose: the localizer searches the whole map.
+TEST_F(MapConsole, LocalizesGloballyOnTheMapServerMap) {
+  ASSERT_TRUE(Open(kMaps + "/classroom.yaml", SlamMode::kLocalization).ok) << window_->bannerText().toStdString();
+  PoseErrors errors;
+  QObject scope;
+  WatchTruth(&scope, SlamMode::kLocalization, &errors);
+  QString first_status;  // what the status line said on the localizer's first snapshot
+  QObject::connect(controller_, &ConsoleController::snapshotReady, &scope, [&](const Snapshot& s) {
+    if (first_status.isEmpty() && EngineSnapshot(s)) first_status = window_->slamStatusText();
+  });
+  EXPECT_FALSE(window_->mapMenu()->saveAction()->isEnabled()) << "a map_server map has nothing to save";
+  EXPECT_FALSE(window_->modeToolbar()->action(SlamMode::kContinueMapping)->isEnabled());
+  ScriptedDrive turn(controller_, {{0.0, 0.4, 30.0, {}}}, /*repeat=*/false);
+  turn.Start();
+  ASSERT_TRUE(RunUntil([&] { return errors.n >= 20; }, 60000))
+      << "tracking: " << (drawn_ ? slam::TrackingName(drawn_->tracking) : "no snapshot");
+  turn.Stop();
+  std::printf("first: %s\n", qPrintable(first_status));
+  EXPECT_TRUE(first_status.startsWith("Localizing on classroom.yaml — initializing: looking for the robot"))
+      << first_status.toStdString();
+  ExpectOnTheTruth(errors, 20);
+  EXPECT_TRUE(window_->slamStatusText().startsWith("Localizing on classroom.yaml — tracking"))
+      << window_->slamStatusText().toStdString();
+}
+
+TEST_F(MapConsole, RecentMapsKeepsTheFiveNewestFirst) {
+  EXPECT_EQ(RecentMaps().mid(0, 3),
+            QStringList({kMaps + "/classroom.yaml", kMaps + "/continued.cmap", kSaved}));
+  for (int i = 0; i < 7; ++i) RememberMap(kMaps + QString("/recent%1.cmap").arg(i));
+  RememberMap(kMaps + "/recent3.cmap");  // again: to the front, not twice
+  const QStringList recent = RecentMaps();
+  ASSERT_EQ(recent.size(), kMaxRecentMaps);
+  EXPECT_EQ(recent[0], kMaps + "/recent3.cmap");
+  EXPECT_EQ(recent[1], kMaps + "/recent6.cmap");
+  EXPECT_EQ(recent[4], kMaps + "/recent2.cmap");
+  EXPECT_EQ(recent.count(kMaps + "/recent3.cmap"), 1);
+}
+
+// A console process of its own; the suite's robot stops first (two consoles
+// mapping at once would starve each other on two cores).
+std::unique_ptr<QProcess> RunConsole(const QStringList& args) {
+  auto console = std::make_unique<QProcess>();
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.insert("XDG_CONFIG_HOME", kMaps + "/config");  // not the user's recent maps
+  console->setProcessEnvironment(env);
+  console->start(QStringLiteral(CLASSMATE_CONSOLE_BINARY), args);
+  console->waitForFinished(120000);
+  return console;
+}
+
+TEST_F(MapConsole, CommandLineStartsLocalizedOnTheMap) {
+  controller_->Stop();
+  const QString out = kShots + "/cli_localization.png";
+  QFile::remove(out);
+  const auto console =
+      RunConsole({"--map", kSaved, "--mode", "localization", "--screenshot", out, "--after", "8", "--size", "1200x700"});
+  const QString stdout_text = QString::fromLocal8Bit(console->readAllStandardOutput());
+  EXPECT_EQ(console->exitCode(), 0) << console->readAllStandardError().toStdString();
+  std::printf("%s", qPrintable(stdout_text));
+  EXPECT_TRUE(stdout_text.contains("status: Localizing on classroom.cmap — tracking")) << stdout_text.toStdString();
+  EXPECT_TRUE(stdout_text.contains("map: Map: classroom.cmap")) << stdout_text.toStdString();
+  const QImage shot(out);
+  ASSERT_FALSE(shot.isNull());
+  const int occupied = testing::CountColour(shot, QRect(0, 0, shot.width() / 2, shot.height() - 100),
+                                            palette::kOccupied);
+  EXPECT_GE(occupied, 500) << "the saved map is not drawn";
+  EXPECT_TRUE(QFileInfo::exists(kMaps + "/config/Classmate/classmate-console.conf")) << "recent maps not kept";
+}
+
+TEST_F(MapConsole, CommandLineBadMapExitsOneWithTheMessage) {
+  QFile::remove(kShots + "/x.png");
+  const auto cut = RunConsole({"--map", kMaps + "/truncated.cmap", "--screenshot", kShots + "/x.png"});
+  EXPECT_EQ(cut->exitCode(), 1);
+  const QString cut_error = QString::fromLocal8Bit(cut->readAllStandardError());
+  EXPECT_TRUE(cut_error.contains("truncated.cmap: byte ")) << cut_error.toStdString();
+  EXPECT_FALSE(QFileInfo::exists(kShots + "/x.png"));
+  const auto ros = RunConsole({"--map", kMaps + "/classroom.yaml", "--mode", "continue"});
+  EXPECT_EQ(ros->exitCode(), 1);
+  EXPECT_TRUE(QString::fromLocal8Bit(ros->readAllStandardError()).contains(".cmap"));
+  const auto mode = RunConsole({"--map", kSaved, "--mode", "sideways"});
+  EXPECT_EQ(mode->exitCode(), 2);
+  EXPECT_TRUE(QString::fromLocal8Bit(mode->readAllStandardError()).contains("--mode"));
+}
+
+}  // namespace
+}  // namespace classmate::gui
