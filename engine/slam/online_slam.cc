@@ -308,19 +308,26 @@ struct OnlineSlam::Impl {
     if (options.lower_worker_priority) LowerCurrentThreadPriority(10);
     const auto period = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(std::max(0.0, options.map_period_seconds)));
+    // Composing a large building's map takes tens of milliseconds: waiting
+    // four times as long as the last one took keeps this worker to a fifth
+    // of a core, whatever the map's size (on one core, the sensor path and
+    // global SLAM keep the rest).
+    Clock::duration wait = period;
     std::uint64_t composed_sequence = 0;
     Clock::time_point last_release = Clock::now();
     for (;;) {
       std::shared_ptr<const SlamSnapshot> snapshot;
       {
         std::unique_lock<std::mutex> lock(map_mutex);
-        map_wake.wait_for(lock, period, [this] { return stopping; });
+        map_wake.wait_for(lock, wait, [this] { return stopping; });
         if (stopping) return;
       }
       snapshot = LatestSnapshot();
       if (!snapshot || snapshot->sequence == composed_sequence || !SubmapsChanged(*snapshot)) continue;
       composed_sequence = snapshot->sequence;
+      const Clock::time_point start = Clock::now();
       auto composed = std::make_shared<const OccupancyGrid>(ComposeSubmaps(snapshot->submaps, config.map_resolution));
+      wait = std::max(period, 4 * (Clock::now() - start));
       {
         std::lock_guard<std::mutex> lock(map_mutex);
         map = std::move(composed);
