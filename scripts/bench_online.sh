@@ -3,7 +3,7 @@
 # console runs (`classmate slam --online`), default configuration. Usage:
 #   scripts/bench_online.sh [BUILD_DIR] [OUT_DIR] [PARTS...]
 # PARTS (default all): freiburg worlds latency memory
-#   freiburg  the three Freiburg logs online on ONE core (taskset -c 0): relation
+#   freiburg  the three Freiburg logs online on ONE core (taskset -c ${CORE:-0}): relation
 #             error and speed
 #   worlds    every shipped world, 600 s with its children (seed 3): ATE, map F1
 #   latency   scan -> snapshot latency streamed at 1x on one core (corridor_rooms,
@@ -30,13 +30,13 @@ for part in $PARTS; do
   freiburg)
     echo "## Freiburg, online, one core"
     for log in intel aces mit-csail; do
-      out=$(taskset -c 0 "$CLASSMATE" slam --online --input "$DATA/$log.clf.gz" --trajectory "$OUT/$log.txt" \
+      out=$(taskset -c "${CORE:-0}" "$CLASSMATE" slam --online --input "$DATA/$log.clf.gz" --trajectory "$OUT/$log.txt" \
             --map "$OUT/$log.yaml" 2> "$OUT/$log.log" | tail -1)
       eval=$("$CLASSMATE" eval relations --trajectory "$OUT/$log.txt" --relations "$DATA/$log.relations")
       python3 - "$out" "$eval" "$log" <<'PY'
 import json, sys
 s, e = json.loads(sys.argv[1]), json.loads(sys.argv[2])
-print("| %s | %.4f ± %.4f | %.3f ± %.3f | %d/%d | %d | %d/%d | %.1f | %.1f |" % (
+print("| %s | %.4f ± %.4f | %.3f ± %.3f | %d/%d | %d/%d | %d | %.1f | %.1f |" % (
     sys.argv[3], e["trans_mean_m"], e["trans_std_m"], e["rot_mean_deg"], e["rot_std_deg"],
     s["loop_closures"], s["loop_searches"], s["global_closures"], s["global_searches"],
     s["trimmed_submaps"], s["wall_seconds"], s["realtime_factor"]))
@@ -50,8 +50,8 @@ PY
                                --no-camera --out "$session" > /dev/null
       "$CLASSMATE" slam --online --input "$session" --trajectory "$OUT/$world.txt" --map "$OUT/$world.yaml" \
         > "$OUT/$world.json" 2> "$OUT/$world.log"
-      ate=$("$CLASSMATE" eval ate --trajectory "$OUT/$world.txt" --session "$session")
-      map=$("$CLASSMATE" eval map --map "$OUT/$world.yaml" --session "$session")
+      ate=$("$CLASSMATE" eval ate --trajectory "$OUT/$world.txt" --session "$session" | tail -1)
+      map=$("$CLASSMATE" eval map --map "$OUT/$world.yaml" --session "$session" | tail -1)
       python3 - "$ate" "$map" "$world" <<'PY'
 import json, sys
 a, m = json.loads(sys.argv[1]), json.loads(sys.argv[2])
@@ -64,7 +64,7 @@ PY
     session=$OUT/corridor_rooms.cms
     [ -f "$session" ] || "$CLASSMATE" sim --world "$ROOT/resources/worlds/corridor_rooms.yaml" --duration 600 \
                              --seed 3 --no-camera --out "$session" > /dev/null
-    out=$(taskset -c 0 "$CLASSMATE" slam --online --realtime 1 --input "$session" --trajectory "$OUT/latency.txt" \
+    out=$(taskset -c "${CORE:-0}" "$CLASSMATE" slam --online --realtime 1 --input "$session" --trajectory "$OUT/latency.txt" \
           2> "$OUT/latency.log" | tail -1)
     summary "$out" scans optimizations loop_closures latency_p50_ms latency_p99_ms latency_max_ms ;;
   memory)
