@@ -8,7 +8,7 @@
 #   worlds    every shipped world, 600 s with its children (seed 3): ATE, map F1
 #   latency   scan -> snapshot latency streamed at 1x on one core (corridor_rooms,
 #             600 s, 10 Hz scans; the global optimisation runs as it does live)
-#   memory    2 simulated hours in the classroom (seed 5) streamed at 18x on both
+#   memory    2 simulated hours in the classroom (seed 5) streamed at 12x on both
 #             cores, resident memory every 60 s of data (--memory-log)
 set -euo pipefail
 BUILD=${1:-build}
@@ -68,11 +68,11 @@ PY
           2> "$OUT/latency.log" | tail -1)
     summary "$out" scans optimizations loop_closures latency_p50_ms latency_p99_ms latency_max_ms ;;
   memory)
-    echo "## Memory, 2 h classroom at 18x"
+    echo "## Memory, 2 h classroom at 12x"
     session=$OUT/classroom2h.cms
     [ -f "$session" ] || "$CLASSMATE" sim --world "$ROOT/resources/worlds/classroom.yaml" --duration 7200 \
                              --seed 5 --no-camera --out "$session" > /dev/null
-    out=$("$CLASSMATE" slam --online --realtime 18 --input "$session" --trajectory "$OUT/memory.txt" \
+    out=$("$CLASSMATE" slam --online --realtime 12 --input "$session" --trajectory "$OUT/memory.txt" \
           --memory-log "$OUT/memory.log" 2> "$OUT/memory.err" | tail -1)
     summary "$out" scans submaps trimmed_submaps loop_closures realtime_factor latency_p99_ms
     python3 - "$OUT/memory.log" <<'PY'
