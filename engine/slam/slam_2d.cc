@@ -1,5 +1,6 @@
 #include "engine/slam/slam_2d.h"
 
+#include <limits>
 #include <optional>
 
 #include "engine/slam/global_slam.h"
@@ -20,6 +21,16 @@ SlamConfig Untrimmed(SlamConfig c) {
   return c;
 }
 
+// The batch engine has no latency to bound: a scan waits for the odometry
+// reading after it however long odometry pauses, so its odometry pose is
+// interpolated, never extrapolated, as before the collator came in.
+// collator_window is the online engines' latency budget; applied here, every
+// odometry pause longer than it extrapolated the scans in it (the intel log
+// pauses over 0.3 s 3750 times, up to 3.1 s: 122 scans extrapolated,
+// trans_mean 0.0165 -> 0.022 m). Scans still waiting at the end of the data
+// are processed by Finish.
+constexpr double kBatchCollatorWindow = std::numeric_limits<double>::infinity();
+
 }  // namespace
 
 struct Slam2D::Impl {
@@ -28,7 +39,7 @@ struct Slam2D::Impl {
         local(c),
         global(Untrimmed(c), start),
         pipeline(
-            c.collator_window, [this](const OdometryReading& o) { local.AddOdometry(o); },
+            kBatchCollatorWindow, [this](const OdometryReading& o) { local.AddOdometry(o); },
             [this](const LaserScan& s, const Rigid2& base_from_laser) {
               OnLocalResult(local.AddScan(s, base_from_laser));
             }) {

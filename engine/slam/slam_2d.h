@@ -5,8 +5,11 @@
 // then a final optimisation and a scan-to-map refinement of every scan
 // (Finish). The online engine (online_slam.h) is what the console runs.
 //
-// Readings may be added per channel in stamp order, the channels slightly out
-// of order with each other: a collator orders them (SlamConfig::collator_window).
+// Readings may be added per channel in stamp order, the channels out of order
+// with each other: a collator orders them. Batch has no latency budget, so a
+// scan waits for the odometry reading after it however long odometry pauses
+// (SlamConfig::collator_window bounds the wait in the online engines only);
+// scans still waiting when the data ends are processed by Finish.
 // Frames: `map` is the optimised frame, `local` local SLAM's, `odom` the
 // wheel odometry frame; `base_from_laser` comes with each scan.
 

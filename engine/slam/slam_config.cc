@@ -108,7 +108,7 @@ const ConfigField kFields[] = {
     {"relocalization_min_score", &C::relocalization_min_score, 0.0, 1.0, "score of a global relocalization over the whole map"},
     {"relocalization_confirm_scans", &C::relocalization_confirm_scans, 0, 100000, "scans that must match after a relocalization"},
     // Sensor collation.
-    {"collator_window", &C::collator_window, 0.0, 10.0, "seconds of sensor time a reading waits for the other channels"},
+    {"collator_window", &C::collator_window, 0.0, 10.0, "seconds of sensor time a reading waits for the other channels (online engines; batch waits for odometry)"},
     // Final map.
     {"map_resolution", &C::map_resolution, 0.01, 1.0, "metres per cell of the written map"},
     {"map_log_odds_hit", &C::map_log_odds_hit, 0.01, 8.0, "log-odds added for a return"},

@@ -133,8 +133,10 @@ struct SlamConfig {
   double relocalization_min_score = 0.60;   ///< global relocalization over the whole map
   int relocalization_confirm_scans = 5;     ///< scans that must then match before it is trusted
 
-  // Sensor collation (sensor time, seconds): a reading waits at most this
-  // long for the other channels before it is processed.
+  // Sensor collation (sensor time, seconds): in the online engines a reading
+  // waits at most this long for the other channels before it is processed
+  // (a scan in a longer odometry pause is extrapolated). The batch engine
+  // (Slam2D) waits for odometry without a bound.
   double collator_window = 0.3;
 
   // Final map (log-odds occupancy grid).
