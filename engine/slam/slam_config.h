@@ -136,8 +136,12 @@ struct SlamConfig {
   // Sensor collation (sensor time, seconds): in the online engines a reading
   // waits at most this long for the other channels before it is processed
   // (a scan in a longer odometry pause is extrapolated). The batch engine
-  // (Slam2D) waits for odometry without a bound.
-  double collator_window = 0.3;
+  // (Slam2D) waits for odometry without a bound. 1 s: a robot's odometry
+  // comes at 20-100 Hz, so scans wait only while it stalls; the Freiburg
+  // logs' odometry pauses for 0.3-3 s thousands of times, and with 0.3 s the
+  // scans in those pauses were extrapolated (online intel 0.0241 m, with
+  // 1 s 0.0225 m; aces and mit-csail unchanged).
+  double collator_window = 1.0;
 
   // Final map (log-odds occupancy grid).
   double map_resolution = 0.05;
