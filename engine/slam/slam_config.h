@@ -84,7 +84,7 @@ struct SlamConfig {
   int global_search_every_n_nodes = 5;        ///< at most one verification per this many nodes
   double global_min_age_seconds = 60.0;       ///< candidate nodes at least this much older
   double global_max_descriptor_distance = 0.15;
-  double global_linear_window = 3.0;          ///< +- metres around the candidate node
+  double global_linear_window = 2.0;          ///< +- metres around the candidate node
   double global_min_score = 0.62;             ///< verified match
   int global_confirm_within_nodes = 40;       ///< a second agreeing match must come within this many nodes
   double global_confirm_separation = 1.0;     ///< metres travelled between the two (one view repeated is no confirmation)
