@@ -1,6 +1,7 @@
 #include "engine/slam/sensor_pipeline.h"
 
 #include "engine/slam/local_slam.h"
+#include "engine/slam/slam_2d.h"
 
 #include <gtest/gtest.h>
 
@@ -85,6 +86,49 @@ TEST(SensorPipeline, TheLaserMountingMovesTheScanIntoTheBaseFrame) {
   EXPECT_NEAR(nearest, 1.975, 1e-4);
   // Local SLAM tracks base_link: the wall stays put, so the base moved 0.2 m.
   EXPECT_NEAR(results.back().local_from_base.x, 0.2, 0.01);
+}
+
+// Three returns: too few to match, so a scan's pose is its odometry prediction.
+LaserScan SparseScan(double stamp) {
+  LaserScan s = WallScan(stamp, 1.0);
+  for (std::size_t i = 3; i < s.ranges.size(); ++i) s.ranges[i] = LaserScan::kNoReturn;
+  return s;
+}
+
+// Odometry that pauses for longer than the online latency window (logs do:
+// intel's pauses up to 3.1 s) while the robot has stopped.
+void FeedAPause(Slam2D* slam) {
+  OdometryReading moving = Odom(0.0, 0.0);
+  moving.linear_velocity = 0.5;
+  slam->AddOdometry(moving);
+  slam->AddScan(SparseScan(0.05));
+  moving.stamp = 0.1;
+  moving.odom_from_base = Rigid2(0.05, 0.0, 0.0);
+  slam->AddOdometry(moving);
+  slam->AddScan(SparseScan(1.0));  // in the pause
+  slam->AddScan(SparseScan(2.4));
+  OdometryReading stopped = Odom(2.5, 0.05);
+  stopped.linear_velocity = 0.0;
+  slam->AddOdometry(stopped);
+  slam->AddScan(SparseScan(2.6));
+  stopped.stamp = 2.7;
+  slam->AddOdometry(stopped);
+  slam->Finish();
+}
+
+TEST(SensorPipeline, TheBatchEngineWaitsForOdometryThroughAPauseLongerThanTheWindow) {
+  SlamConfig config;
+  ASSERT_LT(config.collator_window, 2.4) << "the pause must outlast the online window";
+  Slam2D slam(config);
+  FeedAPause(&slam);
+  const std::vector<TrajectoryPose> poses = slam.Trajectory();
+  ASSERT_EQ(poses.size(), 4u);
+  // Interpolated between the readings around the pause: the robot stood at
+  // 0.05 m (0.025 m from the first scan's pose). Extrapolated at 0.5 m/s it
+  // would have been put about 0.45 m further.
+  EXPECT_NEAR(poses[1].map_from_base.x, 0.025, 1e-6);
+  EXPECT_NEAR(poses[2].map_from_base.x, 0.025, 1e-6);
+  EXPECT_NEAR(poses[3].map_from_base.x, 0.025, 1e-6);
 }
 
 }  // namespace
