@@ -93,19 +93,9 @@ Rigid2 LocalSlam::MatchLocal(const PointCloud& filtered, const PointCloud& spars
                              double* score, bool* used_odometry) {
   const Submap& submap = *active_.front().submap;
   const Rigid2 motion = Between(last_local_, predicted);
-  const bool large_motion = motion.translation().norm() > config_.correlative_large_motion ||
-                            std::abs(motion.theta) > config_.correlative_large_rotation_deg * kDegree;
-  SearchWindow window;
-  window.linear = config_.correlative_linear_window;
-  window.angular = config_.correlative_angular_window_deg * kDegree;
-  window.angular_step = config_.correlative_angular_step_deg * kDegree;
-  window.translation_cost_weight = config_.correlative_translation_cost_weight;
-  window.rotation_cost_weight = config_.correlative_rotation_cost_weight;
-  MatchOptions options;
-  options.max_iterations = config_.matcher_iterations;
-  options.translation_weight = config_.matcher_translation_weight;
-  options.rotation_weight = config_.matcher_rotation_weight;
-  options.prior = predicted;
+  const bool large_motion = IsLargeMotion(config_, motion);
+  const SearchWindow window = RecoveryWindow(config_);
+  const MatchOptions options = ScanMatchOptions(config_, predicted);
   // Recovery seeds: the odometry prediction, constant velocity (wheels
   // slip, odometry stalls or jumps on real robots) and no motion.
   bool searched = false;
@@ -124,6 +114,30 @@ Rigid2 LocalSlam::MatchLocal(const PointCloud& filtered, const PointCloud& spars
   }
   tracking_jump_ = std::max(tracking_jump_, (result.pose.translation() - predicted.translation()).norm());
   return result.pose;
+}
+
+MatchOptions ScanMatchOptions(const SlamConfig& config, const Rigid2& prior) {
+  MatchOptions o;
+  o.max_iterations = config.matcher_iterations;
+  o.translation_weight = config.matcher_translation_weight;
+  o.rotation_weight = config.matcher_rotation_weight;
+  o.prior = prior;
+  return o;
+}
+
+SearchWindow RecoveryWindow(const SlamConfig& config) {
+  SearchWindow w;
+  w.linear = config.correlative_linear_window;
+  w.angular = config.correlative_angular_window_deg * kDegree;
+  w.angular_step = config.correlative_angular_step_deg * kDegree;
+  w.translation_cost_weight = config.correlative_translation_cost_weight;
+  w.rotation_cost_weight = config.correlative_rotation_cost_weight;
+  return w;
+}
+
+bool IsLargeMotion(const SlamConfig& config, const Rigid2& motion) {
+  return motion.translation().norm() > config.correlative_large_motion ||
+         std::abs(motion.theta) > config.correlative_large_rotation_deg * kDegree;
 }
 
 bool LocalSlam::MotionFilterPasses(double stamp, const Rigid2& local) const {

@@ -21,6 +21,7 @@
 #include "engine/common/rigid2.h"
 #include "engine/common/sensor_data.h"
 #include "engine/slam/odometry_model.h"
+#include "engine/slam/scan_matcher.h"
 #include "engine/slam/slam_config.h"
 #include "engine/slam/submap.h"
 
@@ -130,5 +131,13 @@ class LocalSlam {
 
 /// Keeps the first point of every voxel_size x voxel_size cell.
 PointCloud VoxelFilter(const PointCloud& points, double voxel_size);
+
+/// What every scan match (local SLAM, localization, the batch refinement)
+/// takes from the configuration: Gauss-Newton options pulling towards `prior`,
+/// the correlative recovery window, and whether a predicted `motion` is large
+/// enough to search at once.
+MatchOptions ScanMatchOptions(const SlamConfig& config, const Rigid2& prior);
+SearchWindow RecoveryWindow(const SlamConfig& config);
+bool IsLargeMotion(const SlamConfig& config, const Rigid2& motion);
 
 }  // namespace classmate::slam

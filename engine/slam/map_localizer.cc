@@ -136,18 +136,9 @@ struct MapLocalizer::Impl {
 
     score = -1.0;
     if (state != State::kLost && filtered.size() >= 5) {
-      MatchOptions o;
-      o.max_iterations = config.matcher_iterations;
-      o.translation_weight = config.matcher_translation_weight;
-      o.rotation_weight = config.matcher_rotation_weight;
-      SearchWindow window;
-      window.linear = config.correlative_linear_window;
-      window.angular = config.correlative_angular_window_deg * kDegree;
-      window.angular_step = config.correlative_angular_step_deg * kDegree;
-      window.translation_cost_weight = config.correlative_translation_cost_weight;
-      window.rotation_cost_weight = config.correlative_rotation_cost_weight;
-      const bool large = motion.translation().norm() > config.correlative_large_motion ||
-                         std::abs(motion.theta) > config.correlative_large_rotation_deg * kDegree;
+      const MatchOptions o = ScanMatchOptions(config, Rigid2());
+      const SearchWindow window = RecoveryWindow(config);
+      const bool large = IsLargeMotion(config, motion);
       const MatchResult r = MatchWithRecovery(levels, filtered, {predicted, previous * last_motion, previous}, o,
                                               window, config.correlative_min_score, large, nullptr, &sparse);
       score = r.score;

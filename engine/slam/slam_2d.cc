@@ -102,10 +102,7 @@ struct Slam2D::Impl {
       levels.push_back(BuildHitDensityGrid(posed, r, config.density_sigma_cells, config.density_normalise_radius,
                                            config.density_min_peak));
     }
-    MatchOptions options;
-    options.max_iterations = config.matcher_iterations;
-    options.translation_weight = config.matcher_translation_weight;
-    options.rotation_weight = config.matcher_rotation_weight;
+    MatchOptions options = ScanMatchOptions(config, Rigid2());
     options.bicubic = true;  // the density grid is smooth: place its peaks between cell centres
     for (std::size_t k = 0; k < current.size(); ++k) {
       if (scan_points[k].size() < 5) continue;
