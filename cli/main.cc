@@ -35,7 +35,7 @@ const Command kCommands[] = {
 void PrintUsage(std::ostream& out) {
   out << "usage: classmate <command> [options]\n\ncommands:\n";
   for (const Command& c : kCommands) {
-    out << "  " << std::left << std::setw(8) << c.name << c.summary << "\n";
+    out << "  " << std::left << std::setw(8) << (std::string(c.name) + " ") << c.summary << "\n";
     if (c.subcommands) out << c.subcommands;
   }
   out << "\n`classmate <command> --help` describes a command.\n";
