@@ -15,8 +15,9 @@ add_executable(classmate
   eval_command.cc
   eval_relations.cc
   eval_ate.cc
-  eval_map.cc)
+  eval_map.cc
+  plan_command.cc)
 classmate_target_defaults(classmate)
 target_link_libraries(classmate PRIVATE classmate_world)
 target_link_libraries(classmate PRIVATE classmate_sim)
-target_link_libraries(classmate PRIVATE classmate_slam classmate_io classmate_eval classmate_cli_config yaml-cpp)
+target_link_libraries(classmate PRIVATE classmate_slam classmate_io classmate_eval classmate_nav classmate_cli_config yaml-cpp)

@@ -9,5 +9,6 @@ int RunSim(int argc, char** argv);
 int RunSlam(int argc, char** argv);
 int RunSlamConfig(int argc, char** argv);
 int RunEval(int argc, char** argv);
+int RunPlan(int argc, char** argv);
 
 }  // namespace classmate::cli

@@ -30,6 +30,7 @@ const Command kCommands[] = {
      "          relations  the Freiburg relation error (Kuemmerle et al. 2009) of a trajectory\n"
      "          ate        absolute trajectory error of a trajectory against a session's ground truth\n"
      "          map        an occupancy map against the world's static solids: precision, recall, F1\n"},
+    {"plan", "global planners (A*, seed 001's GA) on a Moving AI benchmark map", classmate::cli::RunPlan},
 };
 
 void PrintUsage(std::ostream& out) {

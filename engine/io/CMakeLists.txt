@@ -16,5 +16,6 @@ classmate_library(classmate_io
     session_writer.cc
     session_reader.cc
     session_log.cc
+    movingai.cc
   PUBLIC_DEPS classmate_common
   PRIVATE_DEPS ZLIB::ZLIB BZip2::BZip2 yaml-cpp)

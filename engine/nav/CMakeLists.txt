@@ -1,0 +1,8 @@
+# Navigation: the costmap, global planners, and (coming) the local controller
+# and the navigator's behaviour. Plain C++: no Qt, no sockets.
+classmate_library(classmate_nav
+  SOURCES
+    global_planner.cc
+    astar_planner.cc
+    movingai_costmap.cc
+  PUBLIC_DEPS classmate_io classmate_common Eigen3::Eigen)

@@ -1,0 +1,47 @@
+#pragma once
+// A* on the costmap: 8-connected, no corner cutting, octile heuristic (exact
+// on free cells, admissible and consistent while step weights are >= 1), so
+// the path is optimal for the step costs of PlannerOptions. Costs are fixed
+// point (a cell step is 10^6 units) so that equal costs compare equal and
+// ties break exactly towards the goal. Buffers are kept
+// between queries and reset by a generation counter, so a query touches only
+// the cells it expands. Not thread-safe: one planner per thread.
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/nav/global_planner.h"
+
+namespace classmate::nav {
+
+class AStarPlanner : public GlobalPlanner {
+ public:
+  explicit AStarPlanner(PlannerOptions options = {}) : options_(options) {}
+  const char* name() const override { return "astar"; }
+  GridPath Plan(const Costmap& costmap, const Eigen::Array2i& start, const Eigen::Array2i& goal) override;
+
+ private:
+  struct Open {
+    std::int64_t f;
+    std::int64_t g;
+    std::int32_t index;
+  };
+  struct CellState {
+    std::int64_t g = 0;
+    std::int32_t parent = -1;
+    std::uint32_t touched = 0;  ///< generation in which g/parent were set
+    std::uint32_t closed = 0;   ///< generation in which the cell was expanded
+  };
+  void Reset(std::size_t cells);
+
+  PlannerOptions options_;
+  std::vector<CellState> cells_;
+  std::vector<Open> open_;
+  std::uint32_t generation_ = 0;
+};
+
+/// Octile distance between two cells (the cost of the shortest 8-connected
+/// path on an empty grid).
+double OctileDistance(const Eigen::Array2i& a, const Eigen::Array2i& b);
+
+}  // namespace classmate::nav

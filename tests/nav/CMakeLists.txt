@@ -1,0 +1,5 @@
+classmate_test(nav_test
+  SOURCES
+    astar_planner_test.cc
+    movingai_benchmark_test.cc
+  DEPS classmate_nav classmate_io)
