@@ -1,8 +1,18 @@
-# Navigation: the costmap, global planners, and (coming) the local controller
-# and the navigator's behaviour. Plain C++: no Qt, no sockets.
+# Navigation: the layered costmap, zones, global planners, and (coming) the
+# local controller and the navigator's behaviour. Plain C++: no Qt, no
+# sockets; OpenCV for the inflation's distance transform, yaml-cpp for the
+# zones file.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 classmate_library(classmate_nav
   SOURCES
+    polygon.cc
+    footprint.cc
+    zones.cc
+    layered_costmap.cc
+    filter_masks.cc
     global_planner.cc
     astar_planner.cc
     movingai_costmap.cc
-  PUBLIC_DEPS classmate_io classmate_common Eigen3::Eigen)
+  PUBLIC_DEPS classmate_io classmate_common Eigen3::Eigen
+  PRIVATE_DEPS opencv_core opencv_imgproc yaml-cpp)
+target_include_directories(classmate_nav SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

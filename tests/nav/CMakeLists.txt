@@ -2,4 +2,6 @@ classmate_test(nav_test
   SOURCES
     astar_planner_test.cc
     movingai_benchmark_test.cc
+    layered_costmap_test.cc
+    zones_test.cc
   DEPS classmate_nav classmate_io)
