@@ -13,6 +13,10 @@ classmate_library(classmate_nav
     global_planner.cc
     astar_planner.cc
     movingai_costmap.cc
+    obstacle_tracker.cc
+    dwa_controller.cc
+    path_smoother.cc
+    navigator.cc
   PUBLIC_DEPS classmate_io classmate_common Eigen3::Eigen
   PRIVATE_DEPS opencv_core opencv_imgproc yaml-cpp)
 target_include_directories(classmate_nav SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

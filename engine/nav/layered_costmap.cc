@@ -98,9 +98,19 @@ void LayeredCostmap::AddScan(const Rigid2& map_from_laser, const LaserScan& scan
 void LayeredCostmap::ClearObstacles() { std::fill(obstacles_.begin(), obstacles_.end(), kNoInformation); }
 
 const Costmap& LayeredCostmap::Update() {
+  Compose(true, &master_);
+  return master_;
+}
+
+const Costmap& LayeredCostmap::UpdateWithoutKeepout() {
+  Compose(false, &escape_);
+  return escape_;
+}
+
+void LayeredCostmap::Compose(bool with_keepout, Costmap* out) const {
   const MapLimits& limits = static_map_.limits;
   const std::size_t n = limits.num_cells();
-  if (n == 0) return master_;
+  if (n == 0) return;
   // Lethal cells of all layers; unknown where neither the map nor a beam knows.
   std::vector<std::uint8_t> base(n, kNoInformation);
   for (std::size_t i = 0; i < n; ++i) {
@@ -111,7 +121,7 @@ const Costmap& LayeredCostmap::Update() {
     else if (occ < 0 && config_.unknown_is_free) c = kFreeSpace;
     if (obstacles_[i] == kLethalObstacle) c = kLethalObstacle;
     else if (obstacles_[i] == kFreeSpace && c == kNoInformation) c = kFreeSpace;  // seen free, unknown in the map
-    if (keepout_[i] != 0) c = kLethalObstacle;
+    if (with_keepout && keepout_[i] != 0) c = kLethalObstacle;
     base[i] = c;
   }
   // Distance (cells) of every cell to the nearest lethal one (OpenCV's exact
@@ -121,11 +131,11 @@ const Costmap& LayeredCostmap::Update() {
   cv::Mat distance;
   cv::distanceTransform(sources, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   const double inscribed = config_.footprint.InscribedRadius();
-  master_ = Costmap(limits, kNoInformation);
+  *out = Costmap(limits, kNoInformation);
   const auto* d = reinterpret_cast<const float*>(distance.data);
   for (std::size_t i = 0; i < n; ++i) {
     if (base[i] == kLethalObstacle) {
-      master_.cost[i] = kLethalObstacle;
+      out->cost[i] = kLethalObstacle;
       continue;
     }
     const double metres = static_cast<double>(d[i]) * limits.resolution;
@@ -137,9 +147,8 @@ const Costmap& LayeredCostmap::Update() {
           (kInscribedObstacle - 1) * std::exp(-config_.cost_scaling_factor * (metres - inscribed))));
     }
     // Unknown stays unknown unless the robot would touch an obstacle there.
-    master_.cost[i] = base[i] == kNoInformation && c != kInscribedObstacle ? kNoInformation : c;
+    out->cost[i] = base[i] == kNoInformation && c != kInscribedObstacle ? kNoInformation : c;
   }
-  return master_;
 }
 
 double LayeredCostmap::SpeedLimitAt(const Eigen::Vector2d& p) const {

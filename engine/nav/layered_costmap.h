@@ -49,6 +49,10 @@ class LayeredCostmap {
   void ClearObstacles();
   /// Composes the layers and inflates; returns the master costmap.
   const Costmap& Update();
+  /// The same without the keepout layer (static and obstacles only): what a
+  /// robot found inside a no-go zone drives on to leave it. Call after Update.
+  const Costmap& UpdateWithoutKeepout();
+  const Costmap& without_keepout() const { return escape_; }
 
   const Costmap& costmap() const { return master_; }
   const MapLimits& limits() const { return master_.limits; }
@@ -65,6 +69,7 @@ class LayeredCostmap {
 
  private:
   void RasterizeZones();
+  void Compose(bool with_keepout, Costmap* out) const;
 
   CostmapConfig config_;
   OccupancyGrid static_map_;
@@ -73,6 +78,7 @@ class LayeredCostmap {
   std::vector<std::uint8_t> keepout_;
   std::vector<float> speed_;
   Costmap master_;
+  Costmap escape_;
 };
 
 }  // namespace classmate::nav

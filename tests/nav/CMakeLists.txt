@@ -4,4 +4,5 @@ classmate_test(nav_test
     movingai_benchmark_test.cc
     layered_costmap_test.cc
     zones_test.cc
+    navigator_test.cc
   DEPS classmate_nav classmate_io)
