@@ -5,4 +5,5 @@ classmate_test(nav_test
     layered_costmap_test.cc
     zones_test.cc
     navigator_test.cc
+    obstacle_tracker_test.cc
   DEPS classmate_nav classmate_io)
