@@ -17,6 +17,7 @@ classmate_library(classmate_nav
     dwa_controller.cc
     path_smoother.cc
     navigator.cc
-  PUBLIC_DEPS classmate_io classmate_common Eigen3::Eigen
+    nav_runtime.cc
+  PUBLIC_DEPS classmate_io classmate_common Eigen3::Eigen Threads::Threads
   PRIVATE_DEPS opencv_core opencv_imgproc yaml-cpp)
 target_include_directories(classmate_nav SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

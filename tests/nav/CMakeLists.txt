@@ -6,4 +6,5 @@ classmate_test(nav_test
     zones_test.cc
     navigator_test.cc
     obstacle_tracker_test.cc
+    nav_runtime_test.cc
   DEPS classmate_nav classmate_io)
