@@ -8,6 +8,7 @@ classmate_library(classmate_nav
     polygon.cc
     footprint.cc
     zones.cc
+    map_sidecar.cc
     layered_costmap.cc
     filter_masks.cc
     global_planner.cc

@@ -1,14 +1,8 @@
 #pragma once
 // The teacher's zones, vector data in the map frame stored with the map:
 // no-go polygons and virtual walls (lethal in the keepout layer) and
-// speed-limit polygons (the speed layer). File: `STEM.zones.yaml` beside the
-// map (docs/navigation.md):
-//
-//   version: 1
-//   frame: map
-//   no_go:          [{name: kitchen, polygon: [[x, y], [x, y], [x, y], ...]}]
-//   virtual_walls:  [{name: door, points: [[x, y], [x, y], ...]}]
-//   speed_limits:   [{name: reading corner, polygon: [...], max_speed: 0.2}]
+// speed-limit polygons (the speed layer). They are stored in the map's
+// sidecar file with the places and edits (map_sidecar.h).
 
 #include <string>
 #include <vector>
@@ -45,13 +39,9 @@ struct ZoneSet {
 /// is not finite, a speed that is not positive).
 std::string ValidateZones(const ZoneSet& zones);
 
-/// @throws std::runtime_error naming the file, the zone and the field; a
-/// missing file is an error too (callers decide whether that means "none").
+/// A sidecar file's zones (map_sidecar.h). @throws std::runtime_error.
 ZoneSet ReadZones(const std::string& path);
-/// Validates, then writes atomically. @throws std::runtime_error.
+/// A sidecar holding only `zones`, written atomically. @throws std::runtime_error.
 void WriteZones(const std::string& path, const ZoneSet& zones);
-
-/// `STEM.zones.yaml` for a map `STEM.yaml`, `STEM.cmap` or `STEM`.
-std::string ZonesPathFor(const std::string& map_path);
 
 }  // namespace classmate::nav

@@ -8,6 +8,7 @@
 #include "engine/io/map_reader.h"
 #include "engine/nav/filter_masks.h"
 #include "engine/nav/layered_costmap.h"
+#include "engine/nav/map_sidecar.h"
 
 namespace classmate::nav {
 namespace {
@@ -52,8 +53,8 @@ TEST(Zones, RoundTripThroughTheFile) {
   EXPECT_EQ(back.walls[0].points.size(), 3u);
   ASSERT_EQ(back.speed.size(), 1u);
   EXPECT_DOUBLE_EQ(back.speed[0].max_speed, 0.25);
-  EXPECT_EQ(ZonesPathFor("/maps/room.yaml"), "/maps/room.zones.yaml");
-  EXPECT_EQ(ZonesPathFor("/maps.d/room"), "/maps.d/room.zones.yaml");
+  EXPECT_EQ(SidecarPathFor("/maps/room.yaml"), "/maps/room.site.yaml");
+  EXPECT_EQ(SidecarPathFor("/maps.d/room"), "/maps.d/room.site.yaml");
 }
 
 TEST(Zones, BadFilesAreClearErrorsNamingTheZone) {
@@ -114,6 +115,75 @@ TEST(Nav2FilterMasks, EncodeZonesAsNav2DecodesThem) {
   const std::string info = ReadAll(stem + "_filter_info.yaml");
   EXPECT_NE(info.find("type: 2"), std::string::npos);
   EXPECT_NE(info.find("multiplier: 0.01"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace classmate::nav
+
+namespace classmate::nav {
+namespace {
+
+TEST(MapSidecar, PlacesZonesAndEditsRoundTripAndEditsPaintTheMap) {
+  MapSidecar s;
+  s.places.push_back({"craft table", Rigid2(3.0, 2.0, M_PI / 2)});
+  s.places.push_back({"door", Rigid2(3.75, 6.3, -M_PI / 2)});
+  s.zones.no_go.push_back({"reading corner", {{6.0, 4.0}, {8.0, 4.0}, {8.0, 5.5}, {6.0, 5.5}}});
+  MapEdit erase;
+  erase.paint = MapEdit::Paint::kFree;
+  erase.points = {{1.0, 1.0}, {1.5, 1.0}};
+  erase.radius = 0.1;
+  MapEdit wall;
+  wall.paint = MapEdit::Paint::kWall;
+  wall.line = true;
+  wall.points = {{0.5, 3.0}, {2.5, 3.0}};
+  wall.radius = 0.025;
+  s.edits = {erase, wall};
+  const std::string path = std::string(CLASSMATE_BINARY_DIR) + "/room.site.yaml";
+  WriteSidecar(path, s);
+  const MapSidecar back = ReadSidecar(path);
+  ASSERT_EQ(back.places.size(), 2u);
+  ASSERT_NE(back.FindPlace("door"), nullptr);
+  EXPECT_NEAR(back.FindPlace("door")->pose.theta, -M_PI / 2, 1e-6);
+  EXPECT_EQ(back.FindPlace("sandpit"), nullptr);
+  ASSERT_EQ(back.edits.size(), 2u);
+  EXPECT_TRUE(back.edits[1].line);
+  EXPECT_NEAR(back.edits[1].radius, 0.025, 1e-9);
+  EXPECT_EQ(ReadZones(path).no_go.size(), 1u);
+
+  OccupancyGrid map;
+  map.limits = MapLimits(0.05, Eigen::Vector2d(0, 0), 80, 80);
+  map.cells.assign(map.limits.num_cells(), 100);  // all wall: the eraser shows
+  ApplyEdits(back.edits, &map);
+  EXPECT_EQ(map.at(map.limits.CellOf({1.25, 1.0})), 0);   // erased along the stroke
+  EXPECT_EQ(map.at(map.limits.CellOf({1.25, 1.3})), 100); // beyond the brush
+  std::fill(map.cells.begin(), map.cells.end(), 0);
+  ApplyEdits(back.edits, &map);
+  EXPECT_EQ(map.at(map.limits.CellOf({1.5, 3.01})), 100);  // the straight wall
+  EXPECT_EQ(map.at(map.limits.CellOf({1.5, 3.2})), 0);
+}
+
+TEST(MapSidecar, DuplicateNamesAndBadEditsAreRefused) {
+  MapSidecar s;
+  s.places = {{"door", Rigid2()}, {"door", Rigid2(1, 1, 0)}};
+  EXPECT_NE(ValidateSidecar(s).find("two places are called 'door'"), std::string::npos);
+  s.places = {{"", Rigid2()}};
+  EXPECT_NE(ValidateSidecar(s).find("no name"), std::string::npos);
+  s.places.clear();
+  MapEdit e;
+  e.radius = 0.0;
+  e.points = {{0, 0}};
+  s.edits = {e};
+  EXPECT_NE(ValidateSidecar(s).find("radius"), std::string::npos);
+  const std::string path = std::string(CLASSMATE_BINARY_DIR) + "/bad.site.yaml";
+  std::ofstream(path) << "version: 1\nedits:\n  - {paint: lava, points: [[0, 0]]}\n";
+  EXPECT_THROW(ReadSidecar(path), std::runtime_error);
+  std::ofstream(path) << "version: 1\nplaces:\n  - {name: door, pose: [1, 2]}\n";
+  try {
+    ReadSidecar(path);
+    FAIL();
+  } catch (const std::exception& ex) {
+    EXPECT_NE(std::string(ex.what()).find("pose must be [x, y, yaw_deg]"), std::string::npos);
+  }
 }
 
 }  // namespace
