@@ -38,6 +38,8 @@ classmate_library(classmate_gui
     mapping_bench.cc
     guarded_application.cc
     builtin_robot.cc
+    navigation_session.cc
+    navigation_toolbar.cc
     # Headers with Q_OBJECT, for automoc:
     map_view_2d.h
     scene_view_3d.h
@@ -54,7 +56,9 @@ classmate_library(classmate_gui
     teleop.h
     scripted_drive.h
     mapping_bench.h
-  PUBLIC_DEPS classmate_world classmate_slam classmate_net Qt5::Widgets ${VTK_LIBRARIES}
+    navigation_session.h
+    navigation_toolbar.h
+  PUBLIC_DEPS classmate_world classmate_slam classmate_nav classmate_net Qt5::Widgets ${VTK_LIBRARIES}
   PRIVATE_DEPS classmate_net_sim)
 # Boost.Asio's inlined scheduler trips GCC 12's -Wnull-dereference (see net/).
 target_compile_options(classmate_gui PRIVATE -Wno-null-dereference)

@@ -1,5 +1,7 @@
 #include "gui/console_controller.h"
 
+#include "gui/navigation_session.h"
+
 #include <QFileInfo>
 #include <exception>
 #include <new>
@@ -93,6 +95,12 @@ void ConsoleController::ConnectToRobot(const net::ClientConfig& config, const Ri
 
 void ConsoleController::Attach(std::unique_ptr<RobotLink> link, const Rigid2& map_from_base_at_start) {
   link_ = std::move(link);
+  navigation_ = std::make_unique<NavigationSession>(&link_->client());
+  connect(link_.get(), &RobotLink::linkStateChanged, navigation_.get(),
+          [nav = navigation_.get()](const QString& state, const QString&) { nav->SetLinkUp(state == "connected"); });
+  connect(link_.get(), &RobotLink::statusReceived, navigation_.get(), [nav = navigation_.get()](const LiveStatus& st) {
+    nav->OnRobotStatus(st.estop_latched, st.estop_reason, st.mode == "protective stop");
+  });
   anchor_ = map_from_base_at_start;
   latest_.reset();
   snapshots_arrived_ = 0;
@@ -116,7 +124,16 @@ bool ConsoleController::SwapRuntime(const RuntimeFactory& factory, const Rigid2&
   auto bridge = std::make_unique<SnapshotBridge>();
   std::unique_ptr<slam::SlamRuntime> runtime;
   try {
-    runtime = factory(bridge->callback(), anchor);
+    // The navigator sees every snapshot on the engine's thread, before the
+    // GUI thread (which may be busy) does.
+    slam::SnapshotCallback to_gui = bridge->callback();
+    NavigationSession* nav = navigation_.get();
+    runtime = factory(
+        [to_gui, nav](const std::shared_ptr<const slam::SlamSnapshot>& snapshot) {
+          if (nav != nullptr && snapshot) nav->OnSnapshot(*snapshot);
+          to_gui(snapshot);
+        },
+        anchor);
   } catch (const std::exception& e) {  // e.g. slam::ConfigError, an empty map
     Fail(tr("The SLAM engine did not start: %1").arg(QString::fromStdString(e.what())));
     return false;
@@ -135,7 +152,7 @@ bool ConsoleController::SwapRuntime(const RuntimeFactory& factory, const Rigid2&
   maps_.RuntimeStarted();
   latest_.reset();
   throttle_->Clear();
-  feed_ = std::make_unique<RuntimeFeed>(runtime_.get());
+  feed_ = std::make_unique<RuntimeFeed>(runtime_.get(), navigation_ ? &navigation_->runtime() : nullptr);
   link_->SetSensorSink(feed_.get());
   return true;
 }
@@ -181,6 +198,7 @@ void ConsoleController::Stop() {
   const bool had_session = link_ != nullptr;
   if (link_) link_->Stop();  // joins the io thread: no more readings
   StopRuntime();
+  navigation_.reset();  // after what fed it, before the client it drives through
   link_.reset();
   builtin_.reset();  // after the link that talked to it
   throttle_->Clear();

@@ -35,6 +35,7 @@ namespace classmate::gui {
 
 class BuiltinRobot;
 class MapJob;
+class NavigationSession;
 struct MapJobResult;
 class RedrawThrottle;
 class RuntimeFeed;
@@ -119,6 +120,8 @@ class ConsoleController : public QObject {
   std::shared_ptr<const slam::SlamSnapshot> latestSnapshot() const { return latest_; }
   /// Snapshots that reached the GUI thread in this session.
   std::uint64_t snapshotsArrived() const { return snapshots_arrived_; }
+  /// The session's navigator (null without a session): goals, cancel, zones.
+  NavigationSession* navigation() const { return navigation_.get(); }
   /// The running runtime, for tests and the benchmark (widgets never call it).
   slam::SlamRuntime* runtime() const { return runtime_.get(); }
 
@@ -182,6 +185,9 @@ class ConsoleController : public QObject {
   std::unique_ptr<slam::SlamRuntime> runtime_;
   std::unique_ptr<RuntimeFeed> feed_;
   std::unique_ptr<RobotLink> link_;
+  // Fed by the feed (io thread) and the runtime's snapshots; drives through
+  // link_'s client. Stop() destroys it after the runtime, before the link.
+  std::unique_ptr<NavigationSession> navigation_;
   RedrawThrottle* throttle_ = nullptr;
   std::shared_ptr<const slam::SlamSnapshot> latest_;
   std::uint64_t snapshots_arrived_ = 0;

@@ -19,6 +19,7 @@
 #include "gui/console_controller.h"
 #include "gui/map_menu.h"
 #include "gui/map_view_2d.h"
+#include "gui/navigation_toolbar.h"
 #include "gui/mode_toolbar.h"
 #include "gui/robot_toolbar.h"
 #include "gui/scene_view_3d.h"
@@ -67,6 +68,11 @@ MainWindow::MainWindow(ConsoleController* controller, QString worlds_dir, QWidge
   BuildWorldToolbar();
   mode_toolbar_ = new ModeToolbar(controller_, map_menu_, this);
   addToolBar(mode_toolbar_);
+  navigation_toolbar_ = new NavigationToolbar(controller_, map_view_, this);
+  addToolBar(navigation_toolbar_);
+  connect(navigation_toolbar_, &NavigationToolbar::problem, this, [this](const QString& m) {
+    statusBar()->showMessage(m, 10000);
+  });
   teleop_ = new Teleop(controller_, this);
   ConnectController();
   OnWorldChanged();

@@ -18,6 +18,7 @@ class ConsoleController;
 class MapMenu;
 class MapView2D;
 class ModeToolbar;
+class NavigationToolbar;
 class SceneView3D;
 class CameraView;
 class RobotToolbar;
@@ -51,6 +52,7 @@ class MainWindow : public QMainWindow {
   QAction* groundTruthAction() const { return ground_truth_action_; }
   MapMenu* mapMenu() const { return map_menu_; }
   ModeToolbar* modeToolbar() const { return mode_toolbar_; }
+  NavigationToolbar* navigationToolbar() const { return navigation_toolbar_; }
 
  private:
   void BuildMenus();
@@ -71,6 +73,7 @@ class MainWindow : public QMainWindow {
   RobotToolbar* robot_toolbar_ = nullptr;
   MapMenu* map_menu_ = nullptr;
   ModeToolbar* mode_toolbar_ = nullptr;
+  NavigationToolbar* navigation_toolbar_ = nullptr;
   Teleop* teleop_ = nullptr;
   QLabel* banner_ = nullptr;
   QComboBox* world_picker_ = nullptr;

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/nav/navigator.h"
 #include "engine/slam/slam_snapshot.h"
 #include "engine/world/world.h"
 #include "gui/ground_truth_layer.h"
@@ -32,7 +33,7 @@ namespace classmate::gui {
 namespace {
 
 // Heights of the layers (the camera looks down the z axis).
-constexpr double kMapZ = 0.0, kOverlayZ = 0.01, kTrajectoryZ = 0.03, kScanZ = 0.04, kRobotZ = 0.05;
+constexpr double kMapZ = 0.0, kOverlayZ = 0.01, kTrajectoryZ = 0.03, kPathZ = 0.035, kScanZ = 0.04, kRobotZ = 0.05;
 
 // A triangle marking the robot in base_link, 0.37 m long; the actor places it.
 vtkSmartPointer<vtkPolyData> RobotMarker() {
@@ -67,8 +68,12 @@ struct MapView2D::Impl {
   std::unique_ptr<OccupancyLayer> map;
   std::unique_ptr<GroundTruthLayer> overlay;
   std::unique_ptr<ScaleBar> scale;
-  vtkNew<vtkPolyData> trajectory, scan;
-  vtkSmartPointer<vtkActor> trajectory_actor, scan_actor, robot_actor;
+  vtkNew<vtkPolyData> trajectory, scan, path;
+  vtkSmartPointer<vtkActor> trajectory_actor, scan_actor, robot_actor, path_actor, goal_actor;
+  MapInteractorStyle* style = nullptr;  // owned by the interactor
+  bool goal_tool = false;
+  Eigen::Vector2d goal_press = Eigen::Vector2d::Zero();  // where the goal tool went down
+  double goal_heading = 0.0;
   bool layer_visible[4] = {true, true, true, true};  // by MapLayer
   Eigen::AlignedBox2d world_bounds;                  // empty without a world
   bool has_robot = false;
@@ -100,11 +105,19 @@ MapView2D::MapView2D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   d.scan_actor->GetProperty()->SetPointSize(3.0);
   d.robot_actor = PolyActor(RobotMarker(), palette::kRobot);
   d.robot_actor->VisibilityOff();
-  for (auto* a : {d.trajectory_actor.Get(), d.scan_actor.Get(), d.robot_actor.Get()}) d.renderer->AddActor(a);
+  d.path_actor = PolyActor(d.path, palette::kPath);
+  d.path_actor->GetProperty()->SetLineWidth(3.0);
+  d.path_actor->SetPosition(0.0, 0.0, kPathZ);
+  d.goal_actor = PolyActor(RobotMarker(), palette::kPath);
+  d.goal_actor->VisibilityOff();
+  for (auto* a : {d.trajectory_actor.Get(), d.path_actor.Get(), d.goal_actor.Get(), d.scan_actor.Get(), d.robot_actor.Get()}) {
+    d.renderer->AddActor(a);
+  }
   d.scale = std::make_unique<ScaleBar>(d.renderer);
 
   vtkNew<MapInteractorStyle> style;
   style->on_reset = [this] { ResetView(); };
+  d.style = style.Get();
   d.window->GetInteractor()->SetInteractorStyle(style);
   vtkNew<vtkCallbackCommand> on_interaction;
   on_interaction->SetClientData(impl_.get());
@@ -159,11 +172,71 @@ void MapView2D::ClearSnapshot() {
   d.has_robot = false;
   d.robot_actor->VisibilityOff();
   SetPolyline(d.trajectory, {}, 0.0);
+  SetPolyline(d.path, {}, 0.0);
+  d.goal_actor->VisibilityOff();
   SetVertices(d.scan, {}, kScanZ);
   d.trajectory_of = nullptr;
   d.trajectory_recent = 0;
   if (!d.user_navigated) Fit();
   Render();
+}
+
+void MapView2D::ShowMission(const nav::MissionStatus& status, const Eigen::Vector3d& goal) {
+  Impl& d = *impl_;
+  const bool show = status.active();
+  SetPolyline(d.path, show ? status.path : std::vector<Eigen::Vector2d>{}, 0.0);
+  d.goal_actor->SetVisibility(show);
+  if (show) {
+    d.goal_actor->SetPosition(goal.x(), goal.y(), kPathZ);
+    d.goal_actor->SetOrientation(0.0, 0.0, goal.z() * 180.0 / M_PI);
+  }
+  Render();
+}
+
+void MapView2D::SetGoalTool(bool on) {
+  Impl& d = *impl_;
+  d.goal_tool = on;
+  if (!on) {
+    d.style->on_tool_press = d.style->on_tool_drag = d.style->on_tool_release = nullptr;
+    return;
+  }
+  d.style->on_tool_press = [this](double x, double y) {
+    Impl& i = *impl_;
+    i.goal_press = {x, y};
+    // Heading at first: facing away from the robot, as one walks to a place.
+    i.goal_heading = i.has_robot ? std::atan2(y - i.robot.y(), x - i.robot.x()) : 0.0;
+    i.goal_actor->SetPosition(x, y, kPathZ);
+    i.goal_actor->SetOrientation(0.0, 0.0, i.goal_heading * 180.0 / M_PI);
+    i.goal_actor->VisibilityOn();
+    Render();
+  };
+  d.style->on_tool_drag = [this](double x, double y) {
+    Impl& i = *impl_;
+    const Eigen::Vector2d drag = Eigen::Vector2d(x, y) - i.goal_press;
+    if (drag.norm() < 0.1) return;  // a click, not a drag
+    i.goal_heading = std::atan2(drag.y(), drag.x());
+    i.goal_actor->SetOrientation(0.0, 0.0, i.goal_heading * 180.0 / M_PI);
+    Render();
+  };
+  d.style->on_tool_release = [this](double x, double y) {
+    Impl& i = *impl_;
+    const Eigen::Vector2d drag = Eigen::Vector2d(x, y) - i.goal_press;
+    if (drag.norm() >= 0.1) i.goal_heading = std::atan2(drag.y(), drag.x());
+    emit goalPicked(i.goal_press.x(), i.goal_press.y(), i.goal_heading);
+  };
+}
+
+bool MapView2D::goalTool() const { return impl_->goal_tool; }
+
+Eigen::Vector2d MapView2D::WidgetToMap(const QPointF& p) const {
+  Impl& d = *impl_;
+  const double ratio = d.widget->devicePixelRatioF();
+  // Display coordinates have their origin at the bottom left, in device pixels.
+  const double display_y = (d.widget->height() - p.y()) * ratio;
+  d.renderer->SetDisplayPoint(p.x() * ratio, display_y, 0.0);
+  d.renderer->DisplayToWorld();
+  const double* w = d.renderer->GetWorldPoint();
+  return w[3] != 0.0 ? Eigen::Vector2d(w[0] / w[3], w[1] / w[3]) : Eigen::Vector2d::Zero();
 }
 
 void MapView2D::SetLayerVisible(MapLayer layer, bool visible) {

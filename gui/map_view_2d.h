@@ -19,6 +19,9 @@ struct World;
 namespace classmate::slam {
 struct SlamSnapshot;
 }
+namespace classmate::nav {
+struct MissionStatus;
+}
 
 class QVTKOpenGLNativeWidget;
 
@@ -39,6 +42,13 @@ class MapView2D : public QWidget {
   void ShowSnapshot(const slam::SlamSnapshot& snapshot);
   /// Forgets the snapshot drawn (a new session starts).
   void ClearSnapshot();
+  /// Draws the mission's planned path and goal (nothing once it ended).
+  void ShowMission(const nav::MissionStatus& status, const Eigen::Vector3d& goal);
+  /// The goal tool: while on, a left click places a goal and a drag from
+  /// there sets its heading (goalPicked on release); panning is then the
+  /// middle button.
+  void SetGoalTool(bool on);
+  bool goalTool() const;
   void SetLayerVisible(MapLayer layer, bool visible);
 
   /// The world the ground-truth overlay draws (null: none).
@@ -56,9 +66,16 @@ class MapView2D : public QWidget {
   /// The VTK widget that renders the view.
   QVTKOpenGLNativeWidget* vtkWidget() const;
 
+  /// The map-frame point under widget pixel `p` (the inverse of MapToWidget).
+  Eigen::Vector2d WidgetToMap(const QPointF& p) const;
+
   /// Snapshots drawn so far, and map images uploaded for them.
   std::uint64_t redraws() const;
   std::uint64_t mapUploads() const;
+
+ signals:
+  /// The goal tool picked a goal: map-frame position and heading (rad).
+  void goalPicked(double x, double y, double heading);
 
  protected:
   void resizeEvent(QResizeEvent* event) override;

@@ -26,6 +26,7 @@ constexpr Colour kBackground3d{46, 52, 64};
 // The SLAM map uses the floor plan's colours: unknown, free, occupied (= wall).
 constexpr Colour kOccupied = kWall;
 constexpr Colour kRobot{26, 140, 64};
+constexpr Colour kPath{140, 60, 200};       ///< the planned path and the goal
 constexpr Colour kTrajectory{40, 110, 210};
 constexpr Colour kScan{217, 26, 26};
 constexpr Colour kPlace{89, 64, 166};

@@ -3,11 +3,13 @@
 // readings straight to the runtime, whose Add* calls are thread-safe and
 // never block. It keeps the newest odometry, so that a mode switch anchors
 // the next runtime where the robot is now (the newest snapshot's
-// map_from_odom times it), not where the last snapshot had it.
+// map_from_odom times it), not where the last snapshot had it. The session's
+// navigator, when there is one, gets the same readings.
 
 #include <mutex>
 #include <optional>
 
+#include "engine/nav/nav_runtime.h"
 #include "engine/slam/slam_runtime.h"
 #include "gui/sensor_sink.h"
 
@@ -15,7 +17,8 @@ namespace classmate::gui {
 
 class RuntimeFeed final : public SensorSink {
  public:
-  explicit RuntimeFeed(slam::SlamRuntime* runtime) : runtime_(runtime) {}
+  explicit RuntimeFeed(slam::SlamRuntime* runtime, nav::NavRuntime* navigation = nullptr)
+      : runtime_(runtime), navigation_(navigation) {}
 
   void AddOdometry(const OdometryReading& reading) override {
     {
@@ -23,9 +26,11 @@ class RuntimeFeed final : public SensorSink {
       odom_from_base_ = reading.odom_from_base;
     }
     runtime_->AddOdometry(reading);
+    if (navigation_ != nullptr) navigation_->AddOdometry(reading);
   }
   void AddScan(const LaserScan& scan, const Rigid2& base_from_laser) override {
     runtime_->AddScan(scan, base_from_laser);
+    if (navigation_ != nullptr) navigation_->AddScan(scan, base_from_laser);
   }
 
   /// The newest odometry pose (none before the first reading). Thread-safe.
@@ -36,6 +41,7 @@ class RuntimeFeed final : public SensorSink {
 
  private:
   slam::SlamRuntime* runtime_;
+  nav::NavRuntime* navigation_;
   mutable std::mutex mutex_;
   std::optional<Rigid2> odom_from_base_;  // guarded by mutex_
 };

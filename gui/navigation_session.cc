@@ -1,0 +1,69 @@
+#include "gui/navigation_session.h"
+
+#include "net/client.h"
+
+namespace classmate::gui {
+
+void RegisterMissionMetaType() {
+  static const int id = qRegisterMetaType<classmate::nav::MissionStatus>();
+  (void)id;
+}
+
+NavigationSession::NavigationSession(net::RobotClient* client, nav::NavigatorConfig config, QObject* parent)
+    : QObject(parent), client_(client) {
+  RegisterMissionMetaType();
+  connect(this, &NavigationSession::published, this, &NavigationSession::missionChanged, Qt::QueuedConnection);
+  runtime_ = std::make_unique<nav::NavRuntime>(
+      std::move(config),
+      [this](const nav::Velocity2& v) { client_->SendVelocity(v.linear, v.angular, 150); },
+      [this](const nav::MissionStatus& s) { emit published(s); });
+}
+
+NavigationSession::~NavigationSession() { runtime_.reset(); }
+
+void NavigationSession::OnSnapshot(const slam::SlamSnapshot& snapshot) {
+  bool new_map = false;
+  {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    new_map = snapshot.map && snapshot.map.get() != last_map_;
+    if (new_map) last_map_ = snapshot.map.get();
+  }
+  if (new_map) {
+    runtime_->SetMap(snapshot.map, snapshot.map_from_odom);
+  } else {
+    runtime_->SetMapFromOdom(snapshot.map_from_odom);
+  }
+}
+
+nav::MissionStatus NavigationSession::GoTo(const Rigid2& goal, const QString& name) {
+  nav::Mission mission;
+  mission.kind = name.isEmpty() ? nav::Mission::Kind::kPose : nav::Mission::Kind::kPlace;
+  mission.goals.push_back({goal, name.toStdString(), 0.10, 10.0});
+  return Start(mission);
+}
+
+nav::MissionStatus NavigationSession::Start(const nav::Mission& mission) {
+  client_->AcquireLease();  // the robot takes commands from the lease holder only
+  return runtime_->Start(mission);
+}
+
+void NavigationSession::Cancel() { runtime_->Cancel(); }
+void NavigationSession::SetZones(const nav::ZoneSet& zones) { runtime_->SetZones(zones); }
+void NavigationSession::OnRobotStopped(const QString& why) { runtime_->OnRobotStopped(why.toStdString()); }
+void NavigationSession::SetLinkUp(bool up) { runtime_->SetLinkUp(up); }
+
+void NavigationSession::OnRobotStatus(bool estop, const QString& estop_reason, bool protective_stop) {
+  if (!protective_stop) protective_since_.invalidate();
+  if (!runtime_->status().active()) return;
+  if (estop) {
+    OnRobotStopped(tr("e-stop: %1").arg(estop_reason));
+    return;
+  }
+  if (!protective_stop) return;
+  if (!protective_since_.isValid()) protective_since_.start();
+  if (protective_since_.elapsed() >= static_cast<qint64>(protective_grace * 1000.0)) {
+    OnRobotStopped(tr("protective stop: something stayed too close for %1 s").arg(protective_grace, 0, 'f', 0));
+  }
+}
+
+}  // namespace classmate::gui

@@ -1,0 +1,164 @@
+// The console sending the built-in robot somewhere: the goal tool's click
+// on the map view plans a path on the SLAM map, the robot drives there
+// under the lease (its safety layer applies) and arrives; a goal in a wall
+// is refused with the reason before anything moves. The room is mapped once
+// for the suite.
+
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
+#include <cmath>
+#include <cstdio>
+
+#include "engine/nav/navigator.h"
+#include "engine/slam/slam_snapshot.h"
+#include "engine/world/world.h"
+#include "gui/builtin_robot.h"
+#include "gui/console_controller.h"
+#include "gui/main_window.h"
+#include "gui/map_view_2d.h"
+#include "gui/navigation_session.h"
+#include "gui/navigation_toolbar.h"
+#include "gui/scripted_drive.h"
+#include "gui_test_util.h"
+
+namespace classmate::gui {
+namespace {
+
+using testing::kWorlds;
+using testing::RunUntil;
+using Snapshot = std::shared_ptr<const slam::SlamSnapshot>;
+
+// Free in the SLAM map for `radius` around p.
+bool ClearAround(const OccupancyGrid& map, const Eigen::Vector2d& p, double radius) {
+  const int r = static_cast<int>(std::ceil(radius / map.limits.resolution));
+  const Eigen::Array2i c = map.limits.CellOf(p);
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const std::int8_t v = map.at({c.x() + dx, c.y() + dy});
+      if (v < 0 || v > 25) return false;
+    }
+  }
+  return true;
+}
+
+class NavigationConsole : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    controller_ = new ConsoleController;
+    window_ = new MainWindow(controller_, kWorlds);
+    window_->resize(1400, 800);
+    window_->show();
+    QObject::connect(controller_, &ConsoleController::snapshotReady, window_, [](Snapshot s) { drawn_ = s; });
+    if (!controller_->OpenWorld(kWorlds + "/classroom.yaml") || !controller_->StartBuiltinRobot(7)) {
+      error_ = controller_->lastError().toStdString();
+      return;
+    }
+    if (!RunUntil([] { return drawn_ != nullptr; }, 30000)) {
+      error_ = "no snapshot within 30 s";
+      return;
+    }
+    ScriptedDrive drive(controller_, ScriptedDrive::TurnThenForwardBack(), /*repeat=*/false);
+    drive.Start();
+    RunUntil([&] { return drive.finished(); }, 90000);
+    const std::uint64_t version = drawn_->map_version;
+    RunUntil([version] { return drawn_->map_version > version + 1; }, 10000);
+  }
+  static void TearDownTestSuite() {
+    delete window_;
+    delete controller_;
+    drawn_.reset();
+  }
+  void SetUp() override {
+    ASSERT_TRUE(error_.empty()) << error_;
+    ASSERT_NE(controller_->navigation(), nullptr);
+    ASSERT_TRUE(drawn_ && drawn_->map);
+  }
+
+  // The robot's true pose now (world frame = map frame for the built-in robot).
+  static std::optional<Rigid2> Truth() { return controller_->builtinRobot()->TrueMapFromBaseAt(drawn_->stamp); }
+
+  static ConsoleController* controller_;
+  static MainWindow* window_;
+  static Snapshot drawn_;
+  static std::string error_;
+};
+
+ConsoleController* NavigationConsole::controller_ = nullptr;
+MainWindow* NavigationConsole::window_ = nullptr;
+Snapshot NavigationConsole::drawn_;
+std::string NavigationConsole::error_;
+
+TEST_F(NavigationConsole, AGoalInAWallIsRefusedWithTheReasonAndNothingMoves) {
+  // A wall cell of the SLAM map, well mapped (occupied with its neighbours).
+  const OccupancyGrid& map = *drawn_->map;
+  Eigen::Vector2d wall(0, 0);
+  bool found = false;
+  for (int y = 1; y + 1 < map.limits.height && !found; ++y) {
+    for (int x = 1; x + 1 < map.limits.width && !found; ++x) {
+      if (map.at({x, y}) >= 90 && map.at({x + 1, y}) >= 65 && map.at({x - 1, y}) >= 65) {
+        wall = map.limits.CenterOf({x, y});
+        found = true;
+      }
+    }
+  }
+  ASSERT_TRUE(found);
+  const nav::MissionStatus s = window_->navigationToolbar()->GoTo(wall.x(), wall.y(), 0.0);
+  EXPECT_EQ(s.outcome, nav::Outcome::kUnreachable);
+  EXPECT_NE(s.reason.find("wall"), std::string::npos) << s.reason;
+  EXPECT_TRUE(window_->navigationToolbar()->statusText().startsWith("Cannot go there")) 
+      << window_->navigationToolbar()->statusText().toStdString();
+  EXPECT_FALSE(controller_->navigation()->status().active());
+}
+
+TEST_F(NavigationConsole, AGoalClickPlansAPathAndTheRobotArrives) {
+  const std::optional<Rigid2> start = Truth();
+  ASSERT_TRUE(start);
+  // A goal 1.2-2 m away on floor the map shows clear for 0.45 m round it.
+  Eigen::Vector2d goal;
+  bool found = false;
+  for (double r = 2.0; r >= 1.2 && !found; r -= 0.2) {
+    for (int k = 0; k < 24 && !found; ++k) {
+      const double a = start->theta + 2 * M_PI * k / 24;
+      goal = start->translation() + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+      found = ClearAround(*drawn_->map, goal, 0.45);
+    }
+  }
+  ASSERT_TRUE(found) << "no clear floor 1.2-2 m from the robot in the SLAM map";
+  // The goal tool, and a click where the map view draws the goal.
+  window_->navigationToolbar()->goalAction()->setChecked(true);
+  MapView2D* view = window_->mapView();
+  const QPoint pixel = view->MapToWidget(goal).toPoint();
+  const Eigen::Vector2d back = view->WidgetToMap(pixel);
+  ASSERT_LT((back - goal).norm(), 0.05);  // the two conversions agree
+  QWidget* target = view->vtkWidget();
+  QTest::mousePress(target, Qt::LeftButton, Qt::NoModifier, pixel);
+  QTest::mouseRelease(target, Qt::LeftButton, Qt::NoModifier, pixel);
+  ASSERT_TRUE(RunUntil([] { return controller_->navigation()->status().outcome != nav::Outcome::kIdle; }, 3000))
+      << "the click did not start a trip";
+  const nav::MissionStatus started = controller_->navigation()->status();
+  ASSERT_TRUE(started.active() || started.outcome == nav::Outcome::kReached) << started.reason;
+  EXPECT_FALSE(started.path.empty());
+  EXPECT_FALSE(window_->navigationToolbar()->goalAction()->isChecked());  // one goal per click
+  testing::Settle(800);
+  testing::Shoot(window_, "navigation_goal");
+
+  ASSERT_TRUE(RunUntil([] { return !controller_->navigation()->status().active(); }, 90000))
+      << "still driving after 90 s: " << window_->navigationToolbar()->statusText().toStdString();
+  const nav::MissionStatus end = controller_->navigation()->status();
+  EXPECT_EQ(end.outcome, nav::Outcome::kReached) << end.reason;
+  testing::Settle(500);  // the status reaches the toolbar through the event loop
+  EXPECT_EQ(window_->navigationToolbar()->statusText().toStdString(), "Arrived");
+  const std::optional<Rigid2> truth = Truth();
+  ASSERT_TRUE(truth);
+  // Within the goal tolerance plus the SLAM map's own error.
+  EXPECT_LT((truth->translation() - goal).norm(), 0.20);
+  std::printf("goal (%.2f, %.2f), arrived at (%.2f, %.2f) true, %d replans\n", goal.x(), goal.y(), truth->x, truth->y,
+              end.replans);
+  testing::Shoot(window_, "navigation_arrived");
+}
+
+}  // namespace
+}  // namespace classmate::gui
