@@ -54,7 +54,8 @@ bool FrameDecoder::Next(std::string* payload) {
   if (buffered() < kFrameHeaderBytes + length) return false;
   payload->assign(buffer_, read_pos_ + kFrameHeaderBytes, length);
   read_pos_ += kFrameHeaderBytes + length;
-  CheckHeader();  // the next prefix may already be buffered
+  // The next prefix, if already buffered, is checked by the next Next() or Feed(),
+  // so that a limit changed after this frame (AuthOk) applies to it.
   return true;
 }
 

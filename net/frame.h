@@ -31,7 +31,7 @@ class FrameDecoder {
   /// whole frame is buffered (or after an error).
   bool Next(std::string* payload);
 
-  /// Changes the limit (applies to frames whose header is not yet parsed).
+  /// Changes the limit; it applies to every frame not yet returned by Next().
   void set_max_payload(std::size_t max_payload) { max_payload_ = max_payload; }
   std::size_t max_payload() const { return max_payload_; }
   Status status() const { return status_; }

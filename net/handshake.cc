@@ -33,6 +33,14 @@ std::string Printable(std::string_view s, std::size_t max) {
 
 }  // namespace
 
+std::string TruncateUtf8(std::string_view s, std::size_t max_bytes) {
+  if (s.size() <= max_bytes) return std::string(s);
+  std::size_t n = max_bytes;
+  // Back up over continuation bytes (10xxxxxx) so that no character is cut in two.
+  while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xc0) == 0x80) --n;
+  return std::string(s.substr(0, n));
+}
+
 std::string ClientProof(std::string_view key, std::string_view cn, std::string_view sn,
                         std::uint32_t version) {
   return HmacSha256(key, Transcript("classmate client proof", cn, sn, version));
@@ -52,12 +60,13 @@ SessionKeys DeriveSessionKeys(std::string_view key, std::string_view cn, std::st
   return keys;
 }
 
-std::string HandshakeErrorPayload(int code, std::string_view message) {
+std::string HandshakeErrorPayload(int code, std::string_view message, std::uint32_t retry_after_ms) {
   v1::Handshake h;
   auto* e = h.mutable_error();
   e->set_code(static_cast<v1::ErrorCode>(code));
   e->set_message(std::string(message));
   e->set_fatal(true);
+  e->set_retry_after_ms(retry_after_ms);
   return Serialize(h);
 }
 
@@ -95,9 +104,18 @@ HandshakeStep ServerHandshake::OnFrame(std::string_view payload) {
     if (hello.client_nonce().size() != kNonceBytes) {
       return Fail(v1::PROTOCOL_VIOLATION, "Hello.client_nonce must be 32 bytes");
     }
+    if (hello.min_version() > hello.max_version()) {
+      return Fail(v1::PROTOCOL_VIOLATION, "Hello offers no version: min_version " +
+                                              std::to_string(hello.min_version()) + " > max_version " +
+                                              std::to_string(hello.max_version()));
+    }
+    if (hello.client_name().size() > kMaxClientNameBytes) {
+      return Fail(v1::PROTOCOL_VIOLATION, "Hello.client_name has " + std::to_string(hello.client_name().size()) +
+                                              " bytes; at most " + std::to_string(kMaxClientNameBytes));
+    }
     const std::uint32_t lo = std::max(hello.min_version(), min_version);
     const std::uint32_t hi = std::min(hello.max_version(), max_version);
-    if (hello.min_version() > hello.max_version() || lo > hi) {
+    if (lo > hi) {
       return Fail(v1::VERSION_UNSUPPORTED,
                   "protocol version mismatch: robot supports " + std::to_string(min_version) + ".." +
                       std::to_string(max_version) + ", console offered " +
@@ -106,7 +124,7 @@ HandshakeStep ServerHandshake::OnFrame(std::string_view payload) {
     }
     version_ = hi;
     client_nonce_ = hello.client_nonce();
-    client_name_ = Printable(hello.client_name(), 64);
+    client_name_ = Printable(hello.client_name(), kMaxClientNameBytes);
     state_ = State::kAwaitProof;
     v1::Handshake out;
     auto* c = out.mutable_challenge();
@@ -161,7 +179,7 @@ std::string ClientHandshake::Start() {
   h->set_min_version(min_version);
   h->set_max_version(max_version);
   h->set_client_nonce(client_nonce_);
-  h->set_client_name(client_name_.substr(0, 64));
+  h->set_client_name(TruncateUtf8(client_name_, kMaxClientNameBytes));
   return Serialize(out);
 }
 

@@ -15,6 +15,10 @@ constexpr std::uint32_t kProtocolVersion = 1;
 constexpr std::uint32_t kMinSupportedVersion = 1;
 constexpr std::size_t kMaxHandshakeFrame = 1024;  // bytes, before authentication
 constexpr std::size_t kMinPairingKeyBytes = 16;
+constexpr std::size_t kMaxClientNameBytes = 64;  // Hello.client_name; a longer one is refused
+
+/// The longest prefix of `s` of at most `max_bytes` that does not cut a UTF-8 character.
+std::string TruncateUtf8(std::string_view s, std::size_t max_bytes);
 
 /// Keys and facts of an authenticated session.
 struct SessionKeys {
@@ -98,6 +102,6 @@ class ClientHandshake {
 };
 
 /// Serialized Handshake{error}, for errors raised outside the state machines.
-std::string HandshakeErrorPayload(int code, std::string_view message);
+std::string HandshakeErrorPayload(int code, std::string_view message, std::uint32_t retry_after_ms = 0);
 
 }  // namespace classmate::net

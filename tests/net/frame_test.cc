@@ -71,5 +71,21 @@ TEST(FrameDecoder, HalfFrameStaysBuffered) {
   EXPECT_EQ(payload, "0123456789");
 }
 
+
+TEST(FrameDecoder, NewLimitAppliesToAFrameAlreadyBufferedBehindTheLastOne) {
+  // The handshake's last frame and a larger sealed record pipelined behind it
+  // arrive in one read; the limit is raised once the first frame is handled.
+  FrameDecoder decoder(10);
+  const std::string stream = EncodeFrame("proof") + EncodeFrame(std::string(50, 'r'));
+  ASSERT_EQ(decoder.Feed(stream.data(), stream.size()), FrameDecoder::Status::kOk);
+  std::string payload;
+  ASSERT_TRUE(decoder.Next(&payload));
+  EXPECT_EQ(payload, "proof");
+  decoder.set_max_payload(100);
+  ASSERT_TRUE(decoder.Next(&payload));
+  EXPECT_EQ(payload.size(), 50u);
+  EXPECT_EQ(decoder.status(), FrameDecoder::Status::kOk);
+}
+
 }  // namespace
 }  // namespace classmate::net

@@ -120,5 +120,65 @@ TEST(Handshake, ProofsDependOnBothNonces) {
   EXPECT_NE(ClientProof(kKey, a, b, 1), ClientProof(kKey, a, b, 2));
 }
 
+
+TEST(Handshake, InvertedVersionRangeIsAViolationNotAMismatch) {
+  ServerHandshake server(kKey, "robot", 1);
+  ClientHandshake client(kKey, "console");
+  client.min_version = 3;
+  client.max_version = 1;
+  const HandshakeStep s = server.OnFrame(client.Start());
+  ASSERT_EQ(s.state, HandshakeStep::State::kFailed);
+  EXPECT_EQ(s.error_code, v1::PROTOCOL_VIOLATION);
+  EXPECT_NE(s.error.find("min_version 3 > max_version 1"), std::string::npos) << s.error;
+}
+
+TEST(Handshake, ClientNameOver64BytesIsRefused) {
+  ServerHandshake server(kKey, "robot", 1);
+  v1::Handshake hello;
+  hello.mutable_hello()->set_min_version(1);
+  hello.mutable_hello()->set_max_version(1);
+  hello.mutable_hello()->set_client_nonce(std::string(32, 'n'));
+  hello.mutable_hello()->set_client_name(std::string(65, 'a'));
+  const HandshakeStep s = server.OnFrame(hello.SerializeAsString());
+  ASSERT_EQ(s.state, HandshakeStep::State::kFailed);
+  EXPECT_EQ(s.error_code, v1::PROTOCOL_VIOLATION);
+  EXPECT_NE(s.error.find("65 bytes; at most 64"), std::string::npos) << s.error;
+
+  ServerHandshake again(kKey, "robot", 2);
+  hello.mutable_hello()->set_client_name(std::string(64, 'a'));
+  EXPECT_EQ(again.OnFrame(hello.SerializeAsString()).state, HandshakeStep::State::kContinue);
+}
+
+TEST(Handshake, ConsoleCutsALongNameAtACharacterBoundary) {
+  // 63 ASCII bytes, then a two-byte character: 65 bytes; the console sends 63.
+  const std::string name = std::string(63, 'x') + "\xc3\xbc";
+  ClientHandshake client(kKey, name);
+  v1::Handshake hello;
+  ASSERT_TRUE(hello.ParseFromString(client.Start()));
+  EXPECT_EQ(hello.hello().client_name(), std::string(63, 'x'));
+  ServerHandshake server(kKey, "robot", 1);
+  EXPECT_EQ(server.OnFrame(client.Start()).state, HandshakeStep::State::kContinue);
+  EXPECT_EQ(TruncateUtf8("ab\xc3\xbc", 4), "ab\xc3\xbc");
+  EXPECT_EQ(TruncateUtf8("ab\xc3\xbc", 3), "ab");
+}
+
+TEST(Handshake, EveryRobotErrorIsFatal) {
+  ClientHandshake old(kKey, "old console");
+  old.min_version = old.max_version = 0;
+  v1::Handshake proof;
+  proof.mutable_proof()->set_client_mac(std::string(32, 'x'));
+  const std::vector<std::string> bad = {"garbage", old.Start(), proof.SerializeAsString()};
+  for (const auto& frame : bad) {
+    ServerHandshake server(kKey, "robot", 1);
+    const HandshakeStep s = server.OnFrame(frame);
+    ASSERT_EQ(s.state, HandshakeStep::State::kFailed);
+    v1::Handshake reply;
+    ASSERT_TRUE(reply.ParseFromString(s.replies.at(0)));
+    EXPECT_TRUE(reply.error().fatal());
+    // After a failure nothing more is accepted.
+    EXPECT_EQ(server.OnFrame(frame).state, HandshakeStep::State::kFailed);
+  }
+}
+
 }  // namespace
 }  // namespace classmate::net
