@@ -17,6 +17,14 @@ std::uint64_t GetBig(const char* p, int bytes) {
   return v;
 }
 
+// A record length above the limit: the file is damaged from there on.
+std::string Damaged(const std::string& path, std::uint64_t whole_records, std::uint64_t offset,
+                    std::uint64_t length) {
+  return path + " is damaged: record " + std::to_string(whole_records + 1) + " at byte " + std::to_string(offset) +
+         " announces " + std::to_string(length) + " bytes, above the limit of " + std::to_string(kMaxRecordBytes) +
+         " (the " + std::to_string(whole_records) + " records before it are whole)";
+}
+
 }  // namespace
 
 RecordingWriter::RecordingWriter(const std::string& path, std::uint32_t protocol_version,
@@ -54,7 +62,7 @@ bool RecordingWriter::Close() {
   return ok_;
 }
 
-RecordingReader::RecordingReader(const std::string& path) : in_(path, std::ios::binary) {
+RecordingReader::RecordingReader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
   char header[24];
   if (!in_) {
     error_ = "cannot open " + path;
@@ -72,6 +80,7 @@ RecordingReader::RecordingReader(const std::string& path) : in_(path, std::ios::
   }
   protocol_version_ = static_cast<std::uint32_t>(GetBig(header + 12, 4));
   start_unix_us_ = GetBig(header + 16, 8);
+  offset_ = sizeof(header);
 }
 
 std::optional<RecordedMessage> RecordingReader::Next() {
@@ -85,7 +94,7 @@ std::optional<RecordedMessage> RecordingReader::Next() {
   m.time_ns = GetBig(head, 8);
   const auto length = GetBig(head + 8, 4);
   if (length > kMaxRecordBytes) {
-    truncated_ = true;
+    error_ = Damaged(path_, records_, offset_, length);
     return std::nullopt;
   }
   m.payload.resize(length);
@@ -93,7 +102,30 @@ std::optional<RecordedMessage> RecordingReader::Next() {
     truncated_ = true;
     return std::nullopt;
   }
+  ++records_;
+  offset_ += sizeof(head) + length;
   return m;
+}
+
+std::string CheckRecording(const std::string& path) {
+  RecordingReader header(path);
+  if (!header.error().empty()) return header.error();
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uint64_t>(in.tellg());
+  std::uint64_t offset = 24, records = 0;
+  char head[12];
+  while (offset + sizeof(head) <= size) {
+    in.seekg(static_cast<std::streamoff>(offset));
+    if (!in.read(head, sizeof(head))) return path + ": cannot read at byte " + std::to_string(offset);
+    const auto length = GetBig(head + 8, 4);
+    if (length > kMaxRecordBytes) {
+      return Damaged(path, records, offset, length);
+    }
+    offset += sizeof(head) + length;
+    ++records;
+  }
+  return {};
 }
 
 }  // namespace classmate::net

@@ -46,17 +46,28 @@ class RecordingReader {
   const std::string& error() const { return error_; }
   std::uint32_t protocol_version() const { return protocol_version_; }
   std::uint64_t start_unix_us() const { return start_unix_us_; }
-  /// The next record, or nullopt at the end (also after a truncated or
-  /// oversized record: truncated() then tells).
+  /// The next record, or nullopt at the end. A file that ends inside a record
+  /// (a crash's .partial) just ends: truncated() then tells. A record whose
+  /// length is above kMaxRecordBytes means the file is damaged: error() then
+  /// names the record and its byte offset; the records before it were returned.
   std::optional<RecordedMessage> Next();
   bool truncated() const { return truncated_; }
+  /// Records returned so far.
+  std::uint64_t records() const { return records_; }
 
  private:
+  std::string path_;
   std::ifstream in_;
   std::string error_;
   std::uint32_t protocol_version_ = 0;
   std::uint64_t start_unix_us_ = 0;
+  std::uint64_t records_ = 0, offset_ = 0;
   bool truncated_ = false;
 };
+
+/// Walks every record header of `path` (seeking over the payloads): empty if the
+/// file can be served whole (a truncated last record is allowed), else the
+/// error RecordingReader would give on reaching the damage.
+std::string CheckRecording(const std::string& path);
 
 }  // namespace classmate::net

@@ -5,8 +5,8 @@
 namespace classmate::net {
 
 ReplayBackend::ReplayBackend(const std::string& path, double speed, std::size_t burst_bytes)
-    : path_(path), reader_(path), speed_(speed), burst_bytes_(burst_bytes) {
-  if (reader_.error().empty()) Fetch();
+    : path_(path), error_(CheckRecording(path)), reader_(path), speed_(speed), burst_bytes_(burst_bytes) {
+  if (error_.empty()) Fetch();
   finished_ = !next_;
 }
 
@@ -56,7 +56,18 @@ void ReplayBackend::Advance(double dt, const Twist& /*wheels: a replay cannot mo
     }
     Fetch();
   }
-  if (!next_) finished_ = true;
+  if (!next_) {
+    finished_ = true;
+    // Damaged after CheckRecording() passed (the file changed meanwhile): say so.
+    if (!reader_.error().empty()) {
+      error_ = reader_.error();
+      v1::RobotMessage m;
+      m.mutable_event()->set_severity(v1::Event::WARNING);
+      m.mutable_event()->set_code("replay_damaged");
+      m.mutable_event()->set_text(error_);
+      out->push_back(std::move(m));
+    }
+  }
 }
 
 }  // namespace classmate::net

@@ -17,8 +17,8 @@ class ReplayBackend : public RobotBackend {
   /// daemon's loop takes them (at most `burst_bytes` per Advance()).
   ReplayBackend(const std::string& path, double speed, std::size_t burst_bytes = 2 * 1024 * 1024);
 
-  /// Empty if the recording opened; otherwise why not.
-  const std::string& error() const { return reader_.error(); }
+  /// Empty if the recording opened and is whole (CheckRecording); otherwise why not.
+  const std::string& error() const { return error_; }
 
   std::string Describe() const override;
   bool CanMove() const override { return false; }
@@ -33,6 +33,7 @@ class ReplayBackend : public RobotBackend {
   void Fetch();
 
   std::string path_;
+  std::string error_;
   RecordingReader reader_;
   double speed_;
   std::size_t burst_bytes_;

@@ -64,5 +64,53 @@ TEST(Recording, RejectsOtherFiles) {
   std::remove(path.c_str());
 }
 
+
+// Overwrites the length field of the record that starts at byte `offset`.
+void SetLength(const std::string& path, std::uint64_t offset, std::uint32_t length) {
+  std::fstream f(path, std::ios::binary | std::ios::in | std::ios::out);
+  f.seekp(static_cast<std::streamoff>(offset + 8));
+  const char bytes[4] = {static_cast<char>(length >> 24), static_cast<char>(length >> 16),
+                         static_cast<char>(length >> 8), static_cast<char>(length)};
+  f.write(bytes, 4);
+}
+
+TEST(Recording, RecordLongerThanTheLimitIsAClearErrorAfterTheWholeRecords) {
+  const std::string path = TempPath("d.cmrec");
+  {
+    RecordingWriter writer(path, 1, 0);
+    writer.Write(1, "one");
+    writer.Write(2, "two");
+    writer.Write(3, "three");
+  }
+  SetLength(path, 24 + 12 + 3, 0xfffffff0u);  // the second record
+  EXPECT_NE(CheckRecording(path).find("record 2 at byte 39 announces 4294967280 bytes"), std::string::npos)
+      << CheckRecording(path);
+  RecordingReader reader(path);
+  ASSERT_EQ(reader.error(), "");
+  auto first = reader.Next();
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->payload, "one");
+  EXPECT_FALSE(reader.Next());
+  EXPECT_FALSE(reader.truncated());
+  EXPECT_NE(reader.error().find("is damaged: record 2 at byte 39"), std::string::npos) << reader.error();
+  EXPECT_NE(reader.error().find("the 1 records before it are whole"), std::string::npos) << reader.error();
+  EXPECT_FALSE(reader.Next());  // and stays so
+  std::remove(path.c_str());
+}
+
+TEST(Recording, CheckAcceptsWholeAndTruncatedFiles) {
+  const std::string path = TempPath("e.cmrec");
+  {
+    RecordingWriter writer(path, 1, 0);
+    writer.Write(1, "whole");
+    writer.Write(2, "cut off here");
+  }
+  EXPECT_EQ(CheckRecording(path), "");
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) - 4);
+  EXPECT_EQ(CheckRecording(path), "");
+  EXPECT_NE(CheckRecording(path + ".missing"), "");
+  std::remove(path.c_str());
+}
+
 }  // namespace
 }  // namespace classmate::net

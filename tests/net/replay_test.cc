@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "net/recording.h"
@@ -93,6 +94,25 @@ TEST(RecordAndReplay, AReplayedRobotRefusesToMove) {
   client.SendVelocity(0.3, 0.0);
   EXPECT_TRUE(WaitFor([&] { return inbox.HasError(v1::NOT_SUPPORTED); }, 2.0));
   EXPECT_TRUE(robot.LogContains("cannot move"));
+  std::remove(path.c_str());
+}
+
+
+TEST(RecordAndReplay, ADamagedRecordingIsRefusedWithWhereItIsDamaged) {
+  const std::string path = TempPath("damaged.cmrec");
+  {
+    RecordingWriter writer(path, 1, 0);
+    v1::RobotMessage m;
+    m.mutable_odometry()->set_stamp(1.0);
+    writer.Write(1, m.SerializeAsString());
+  }
+  {
+    std::ofstream append(path, std::ios::binary | std::ios::app);
+    append << std::string(8, '\0') << std::string("\xff\xff\xff\xff", 4) << "rest";
+  }
+  ReplayBackend backend(path, 1.0);
+  EXPECT_NE(backend.error().find("is damaged: record 2"), std::string::npos) << backend.error();
+  EXPECT_TRUE(backend.Finished());
   std::remove(path.c_str());
 }
 
