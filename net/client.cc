@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "net/connection.h"
+#include "net/console_messages.h"
 #include "net/handshake.h"
 #include "net/recording.h"
 
@@ -100,8 +101,16 @@ class RobotClient::Impl : public std::enable_shared_from_this<Impl> {
     return true;
   }
 
-  void RememberSensors(const v1::SensorConfig& sensors) {
-    asio::post(io_, [self = shared_from_this(), sensors] { self->config_.sensors = sensors; });
+  /// Merges `update` into the sensor state (unset fields: unchanged) and sends
+  /// the whole state, all five fields set, so that a 1.0 robot reads it alike.
+  bool Configure(const v1::SensorConfig& update) {
+    const bool up = state_->load() == LinkState::kConnected;
+    asio::post(io_, [self = shared_from_this(), update] {
+      if (!self->config_.sensors) self->config_.sensors = DefaultSensorConfig();
+      self->config_.sensors->MergeFrom(update);
+      self->SendSensors();
+    });
+    return up;
   }
 
   template <typename R, typename F>
@@ -265,11 +274,7 @@ class RobotClient::Impl : public std::enable_shared_from_this<Impl> {
       last_message_ = Clock::now();
     }
     SetState(LinkState::kConnected, "authenticated with '" + handshake_->robot_name() + "'");
-    if (config_.sensors) {
-      v1::ConsoleMessage m;
-      *m.mutable_sensor_config() = *config_.sensors;
-      SendNow(m);
-    }
+    if (config_.sensors) SendSensors();
     if (config_.acquire_lease) {
       v1::ConsoleMessage m;
       m.mutable_lease()->set_acquire(true);
@@ -303,6 +308,13 @@ class RobotClient::Impl : public std::enable_shared_from_this<Impl> {
     std::string bytes;
     message.SerializeToString(&bytes);
     conn_->Send(bytes);
+  }
+
+  void SendSensors() {
+    v1::ConsoleMessage m;
+    *m.mutable_sensor_config() = DefaultSensorConfig();
+    m.mutable_sensor_config()->MergeFrom(*config_.sensors);
+    SendNow(m);
   }
 
   void SendHeartbeat() {
@@ -415,10 +427,7 @@ bool RobotClient::ReleaseLease() {
 }
 
 bool RobotClient::Configure(const v1::SensorConfig& sensors) {
-  impl_->RememberSensors(sensors);  // also re-sent after reconnects
-  v1::ConsoleMessage m;
-  *m.mutable_sensor_config() = sensors;
-  return impl_->Post(std::move(m));
+  return impl_->Configure(sensors);  // also re-sent after reconnects
 }
 
 bool RobotClient::StartRecording(const std::string& path) { return started_ && !stopped_ && impl_->StartRecording(path); }

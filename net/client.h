@@ -36,7 +36,8 @@ struct ClientConfig {
   double link_timeout = 1.0;         ///< s without any message from the robot: reconnect
   std::size_t max_robot_frame = 16 * 1024 * 1024;
   std::uint32_t min_version = 1, max_version = 1;  ///< offered protocol versions
-  std::optional<v1::SensorConfig> sensors;         ///< sent after every (re)connect
+  /// Sent after every (re)connect, over DefaultSensorConfig(): unset fields stay on / unlimited.
+  std::optional<v1::SensorConfig> sensors;
 };
 
 enum class LinkState {
@@ -90,6 +91,8 @@ class RobotClient {
   bool ReleaseEstop();
   bool AcquireLease();
   bool ReleaseLease();
+  /// Changes the fields `sensors` sets (unset: unchanged) and sends the whole
+  /// subscription, every field set, so that robots of 1.0 read it the same.
   bool Configure(const v1::SensorConfig& sensors);
 
   /// Records every received RobotMessage to `path` (recording.h); replaces a
