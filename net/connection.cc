@@ -18,7 +18,8 @@ Connection::Connection(asio::ip::tcp::socket socket, Limits limits)
       decoder_(limits.max_inbound_frame) {
   error_code ec;
   const auto endpoint = socket_.remote_endpoint(ec);
-  peer_ = ec ? "?" : endpoint.address().to_string() + ":" + std::to_string(endpoint.port());
+  peer_address_ = ec ? "?" : endpoint.address().to_string();
+  peer_ = ec ? "?" : peer_address_ + ":" + std::to_string(endpoint.port());
   socket_.set_option(asio::ip::tcp::no_delay(true), ec);
 }
 

@@ -59,7 +59,8 @@ class Connection : public std::enable_shared_from_this<Connection> {
   std::size_t pending_bytes() const { return pending_bytes_; }
   std::uint64_t bytes_received() const { return bytes_received_; }
   std::uint64_t bytes_sent() const { return bytes_sent_; }
-  const std::string& peer() const { return peer_; }
+  const std::string& peer() const { return peer_; }           ///< "address:port"
+  const std::string& peer_address() const { return peer_address_; }  ///< the address alone
 
  private:
   void Read();
@@ -83,7 +84,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
   bool writing_ = false, closing_ = false, draining_ = false, read_pending_ = false, finished_ = false, reading_ = true;
   std::string close_reason_;
   std::uint64_t bytes_received_ = 0, bytes_sent_ = 0;
-  std::string peer_;
+  std::string peer_, peer_address_;
 };
 
 }  // namespace classmate::net

@@ -6,6 +6,22 @@
 
 namespace classmate::net {
 
+/// Failed authentications per source (auth_throttle.h).
+struct AuthThrottleConfig {
+  int free_failures = 5;          ///< failures a source may have before it must wait
+  double first_wait = 1.0;        ///< s, wait after the first failure beyond the free ones
+  double max_wait = 60.0;         ///< s, the wait doubles up to this
+  double forget_after = 600.0;    ///< s without a failure: the source starts afresh
+  std::size_t max_sources = 4096; ///< sources remembered; beyond, the quietest is forgotten
+};
+
+/// Log lines that peers without the key can cause (log_limiter.h).
+struct LogLimitConfig {
+  double lines_per_second = 0.2;  ///< sustained, per category (one line in 5 s)
+  double burst = 10.0;            ///< lines a category may write at once
+  double summary_after = 10.0;    ///< s: lines held back are summed up after this long
+};
+
 struct ConnectionLimits {
   std::size_t max_handshake_frame = 1024;         ///< bytes, before authentication
   std::size_t max_console_frame = 64 * 1024;      ///< bytes, console -> robot after authentication
@@ -17,6 +33,8 @@ struct ConnectionLimits {
   double handshake_timeout = 5.0;                 ///< s from accept to AuthOk
   int max_connections = 16;                       ///< authenticated or not
   int max_unauthenticated = 8;                    ///< connections still in the handshake
+  AuthThrottleConfig auth_throttle;               ///< failed authentications per source
+  LogLimitConfig unauthenticated_log;             ///< log lines before authentication
 };
 
 /// Token bucket: `rate` tokens per second, at most `burst` stored.
