@@ -38,12 +38,17 @@ classmate_library(classmate_safety
 classmate_library(classmate_net
   SOURCES
     convert.cc
+    console_messages.cc
+    auth_throttle.cc
+    log_limiter.cc
     recording.cc
     limits.cc
     lease.cc
     connection.cc
     server.cc
     server_session.cc
+    server_navigation.cc
+    navigation_router.cc
     client.cc
     replay_backend.cc
   PUBLIC_DEPS classmate_net_core classmate_safety classmate_common Boost::system Threads::Threads

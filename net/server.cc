@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "net/console_messages.h"
 #include "net/server_session.h"
 
 namespace classmate::net {
@@ -36,7 +37,10 @@ RobotServer::RobotServer(asio::io_context& io, ServerConfig config, RobotBackend
       backend_(backend),
       acceptor_(io),
       accept_retry_timer_(io),
-      safety_(config_.safety) {
+      safety_(config_.safety),
+      auth_throttle_(config_.limits.auth_throttle),
+      unauthenticated_log_(config_.limits.unauthenticated_log),
+      navigation_(config_.navigator, NavigationHooks()) {
   if (!config_.log) config_.log = DefaultLog;
 }
 
@@ -51,6 +55,12 @@ double RobotServer::Now() const {
 }
 
 void RobotServer::Log(const std::string& line) const { config_.log(line); }
+
+void RobotServer::LogUnauthenticated(const std::string& category, const std::string& line) {
+  std::uint64_t held_back = 0;
+  if (!unauthenticated_log_.Allow(category, Now(), &held_back)) return;
+  Log(held_back ? line + " (and " + std::to_string(held_back) + " more '" + category + "' lines held back)" : line);
+}
 
 void RobotServer::Start() {
   start_ = std::chrono::steady_clock::now();
@@ -88,7 +98,7 @@ void RobotServer::Accept() {
     if (ec) {
       if (ec != asio::error::operation_aborted) {
         // E.g. out of file descriptors: retry later instead of spinning.
-        Log("accept failed: " + ec.message());
+        LogUnauthenticated("accept", "accept failed: " + ec.message());
         accept_retry_timer_.expires_after(std::chrono::milliseconds(100));
         accept_retry_timer_.async_wait([this](const error_code& wait_ec) {
           if (!wait_ec && running_) Accept();
@@ -98,6 +108,14 @@ void RobotServer::Accept() {
     }
     const std::uint32_t id = next_session_id_++;
     auto session = std::make_shared<Session>(*this, std::move(socket), id);
+    // A source that failed to authenticate too often waits (§5), before it costs anyone a slot.
+    if (const double wait = auth_throttle_.WaitFor(session->source_, Now()); wait > 0.0) {
+      counters_.rejected_connections++;
+      connections_[session.get()] = session;
+      session->RejectThrottled(wait);
+      Accept();
+      return;
+    }
     // Too many connections still in the handshake: the oldest goes, so that
     // half-open connections cannot lock a console out.
     int unauthenticated = 0;
@@ -132,6 +150,7 @@ void RobotServer::OnAuthenticated(const std::shared_ptr<Session>& session) {
   lease.mutable_lease()->set_held(lease_.held());
   lease.mutable_lease()->set_holder_name(lease_.holder_name());
   session->Send(lease, false);
+  if (auto zones = navigation_.ZonesMessage()) session->Send(*zones, false);
   UpdateSnapshot();
 }
 
@@ -147,6 +166,7 @@ void RobotServer::OnSessionClosed(Session* session, const std::string& reason) {
   if (lease_.Release(session->id_)) {
     // A lost link stops the robot: the controller is gone, so is its command.
     safety_.OnControllerLost();
+    navigation_.Stop("the console holding the lease disconnected");
     Log("control lease released: its console disconnected; stopping");
     SendEvent(v1::Event::WARNING, "controller_lost", "the console holding the lease disconnected: " + reason);
     BroadcastLease();
@@ -179,6 +199,7 @@ void RobotServer::OnConsoleMessage(Session& session, const v1::ConsoleMessage& m
       const bool was = safety_.estop_latched();
       safety_.EngageEstop(reason);
       safety_.Update(now, 0.0);
+      navigation_.Stop(reason);
       Log(reason);
       if (!was) SendEvent(v1::Event::CRITICAL, "estop", reason);
       SendStatus();
@@ -195,7 +216,10 @@ void RobotServer::OnConsoleMessage(Session& session, const v1::ConsoleMessage& m
       }
       break;
     case v1::ConsoleMessage::kSensorConfig:
-      session.sensors_ = message.sensor_config();
+      // Fields left unset stay as they are (docs/protocol.md §8).
+      if (const std::string error = ApplySensorConfig(message.sensor_config(), &session.sensors_); !error.empty()) {
+        RefuseCommand(session, v1::COMMAND_INVALID, error, 0);
+      }
       break;
     case v1::ConsoleMessage::kLease:
       if (message.lease().acquire()) {
@@ -215,9 +239,15 @@ void RobotServer::OnConsoleMessage(Session& session, const v1::ConsoleMessage& m
         }
       } else if (lease_.Release(session.id_)) {
         safety_.OnControllerLost();
+        navigation_.Stop("the lease holder released the lease");
         Log("control lease released by '" + session.name_ + "'");
         BroadcastLease();
       }
+      break;
+    case v1::ConsoleMessage::kGoal:
+    case v1::ConsoleMessage::kCancelGoal:
+    case v1::ConsoleMessage::kZones:
+      OnNavigation(session, message);
       break;
     case v1::ConsoleMessage::MSG_NOT_SET:
       break;
@@ -420,9 +450,12 @@ void RobotServer::OnControlCycle(std::vector<v1::RobotMessage>& out, StopCause c
     Log("backend finished: " + backend_.Describe());
     SendEvent(v1::Event::INFO, "replay_finished", "the recording has been served completely");
   }
+  for (const auto& line : unauthenticated_log_.Summaries(now)) Log(line);
   if (now >= next_status_) {
     SendStatus();
-    next_status_ = now + config_.status_period;
+    // On a fixed schedule (10 Hz, not 10 Hz less a control cycle); after a stall, no burst.
+    next_status_ += config_.status_period;
+    if (next_status_ <= now) next_status_ = now + config_.status_period;
   }
   UpdateSnapshot();
 }

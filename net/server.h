@@ -20,8 +20,11 @@
 #include <vector>
 #include <string>
 
+#include "net/auth_throttle.h"
 #include "net/convert.h"
 #include "net/lease.h"
+#include "net/log_limiter.h"
+#include "net/navigation_router.h"
 #include "net/limits.h"
 #include "net/robot_backend.h"
 #include "net/safety.h"
@@ -41,6 +44,9 @@ struct ServerConfig {
   bool hold_backend_until_client = false;
   /// Log sink; default: stderr with a UTC timestamp.
   std::function<void(const std::string&)> log;
+  /// A navigator of the robot's own (navigator.h), not owned; null: goals and
+  /// zones are NOT_SUPPORTED (the console navigates).
+  Navigator* navigator = nullptr;
 };
 
 /// What tests and the daemon's main may read from any thread.
@@ -93,12 +99,16 @@ class RobotServer {
   void OnSessionClosed(Session* session, const std::string& reason);
   void OnConsoleMessage(Session& session, const v1::ConsoleMessage& message);
   void OnVelocity(Session& session, const v1::VelocityCommand& command);
+  void OnNavigation(Session& session, const v1::ConsoleMessage& message);  // server_navigation.cc
+  NavigationRouter::Hooks NavigationHooks();
   void RefuseCommand(Session& session, v1::ErrorCode code, const std::string& why, std::uint64_t seq);
   void Broadcast(v1::RobotMessage& message);
   void SendStatus();
   void SendEvent(v1::Event::Severity severity, const std::string& code, const std::string& text);
   void BroadcastLease();
   void Log(const std::string& line) const;
+  /// Logs what a peer without the key caused, rate-limited per category (§5).
+  void LogUnauthenticated(const std::string& category, const std::string& line);
   void UpdateSnapshot();
 
   boost::asio::io_context& io_;
@@ -127,8 +137,11 @@ class RobotServer {
   std::atomic<bool> running_{false};
   StopCause last_cause_ = StopCause::kIdle;
   ServerSnapshot counters_;  // the counter fields, updated in place
+  AuthThrottle auth_throttle_;
+  LogLimiter unauthenticated_log_;
 
   std::shared_ptr<int> alive_ = std::make_shared<int>(0);  // expires with the server
+  NavigationRouter navigation_;  // io thread; after alive_, which its hooks use
 
   mutable std::mutex snapshot_mutex_;
   ServerSnapshot snapshot_;  // guarded by snapshot_mutex_

@@ -1,7 +1,10 @@
 #include "net/server_session.h"
 
+#include "net/console_messages.h"
+
 #include <boost/asio/post.hpp>
 #include <chrono>
+#include <cmath>
 #include <utility>
 
 namespace classmate::net {
@@ -18,14 +21,6 @@ std::uint64_t UnixMicros() {
                                         .count());
 }
 
-v1::SensorConfig DefaultSensorConfig() {
-  v1::SensorConfig c;
-  c.set_odometry(true);
-  c.set_scans(true);
-  c.set_rgbd(true);
-  return c;
-}
-
 }  // namespace
 
 RobotServer::Session::Session(RobotServer& server, tcp::socket socket, std::uint32_t id)
@@ -38,6 +33,7 @@ RobotServer::Session::Session(RobotServer& server, tcp::socket socket, std::uint
       handshake_timer_(server.io_),
       bucket_(server.config_.limits.max_messages_per_second, server.config_.limits.message_burst),
       id_(id),
+      source_(AuthSource(conn_->peer_address())),
       sensors_(DefaultSensorConfig()) {
   handshake_.max_console_frame =
       static_cast<std::uint32_t>(server.config_.limits.max_console_frame);
@@ -46,6 +42,7 @@ RobotServer::Session::Session(RobotServer& server, tcp::socket socket, std::uint
 }
 
 void RobotServer::Session::Start() {
+  started_ = true;
   auto self = shared_from_this();
   conn_->Start({[self](std::string&& payload) { self->OnPayload(std::move(payload)); },
                 [self](const std::string& reason) {
@@ -71,11 +68,12 @@ void RobotServer::Session::Start() {
   });
 }
 
-void RobotServer::Session::Reject(v1::ErrorCode code, const std::string& message) {
+void RobotServer::Session::Reject(v1::ErrorCode code, const std::string& message, std::uint32_t retry_after_ms) {
+  started_ = true;
   auto self = shared_from_this();
   conn_->Start({[](std::string&&) {},
                 [self](const std::string& reason) { self->NotifyClosed(reason); }, nullptr});
-  FailHandshake(code, message);
+  FailHandshake(code, message, retry_after_ms);
 }
 
 void RobotServer::Session::NotifyClosed(const std::string& reason) {
@@ -85,10 +83,23 @@ void RobotServer::Session::NotifyClosed(const std::string& reason) {
   });
 }
 
-void RobotServer::Session::FailHandshake(v1::ErrorCode code, const std::string& message) {
-  server_.Log("closing " + conn_->peer() + " during handshake: " + message);
-  conn_->SendPlain(HandshakeErrorPayload(code, message));
+void RobotServer::Session::FailHandshake(v1::ErrorCode code, const std::string& message,
+                                         std::uint32_t retry_after_ms) {
+  server_.LogUnauthenticated(v1::ErrorCode_Name(code), "closing " + conn_->peer() + " during handshake: " + message);
+  conn_->SendPlain(HandshakeErrorPayload(code, message, retry_after_ms));
   conn_->CloseAfterFlush(message);
+}
+
+void RobotServer::Session::RejectThrottled(double wait) {
+  const auto ms = static_cast<std::uint32_t>(std::ceil(wait * 1000.0));
+  const std::string why = "too many failed authentications from " + source_ + "; try again in " +
+                          std::to_string((ms + 999) / 1000) + " s";
+  if (!started_) {
+    Reject(v1::RATE_LIMITED, why, ms);
+    return;
+  }
+  handshake_timer_.cancel();
+  FailHandshake(v1::RATE_LIMITED, why, ms);
 }
 
 void RobotServer::Session::SendError(v1::ErrorCode code, const std::string& message, bool fatal,
@@ -142,17 +153,27 @@ bool RobotServer::Session::RateAllows(float max_hz, double now, double* last) {
 
 void RobotServer::Session::OnPayload(std::string&& payload) {
   if (!authenticated_) {
+    // Checked at every handshake frame too: proofs sent on connections opened
+    // before the source had to wait count as tries.
+    if (const double wait = server_.auth_throttle_.WaitFor(source_, server_.Now()); wait > 0.0) {
+      server_.counters_.rejected_connections++;
+      RejectThrottled(wait);
+      return;
+    }
     const HandshakeStep step = handshake_.OnFrame(payload);
     for (const auto& reply : step.replies) conn_->SendPlain(reply);
     if (step.state == HandshakeStep::State::kFailed) {
       if (step.error_code == v1::AUTH_FAILED) {
         server_.counters_.auth_failures++;
+        server_.auth_throttle_.OnFailure(source_, server_.Now());
       } else {
         server_.counters_.rejected_connections++;
       }
-      server_.Log("handshake with " + conn_->peer() + " failed: " + step.error);
+      server_.LogUnauthenticated(v1::ErrorCode_Name(static_cast<v1::ErrorCode>(step.error_code)),
+                                 "handshake with " + conn_->peer() + " failed: " + step.error);
       conn_->CloseAfterFlush(step.error);
     } else if (step.state == HandshakeStep::State::kDone) {
+      server_.auth_throttle_.OnSuccess(source_);
       authenticated_ = true;
       name_ = handshake_.client_name();
       handshake_timer_.cancel();
@@ -173,12 +194,36 @@ void RobotServer::Session::OnPayload(std::string&& payload) {
     return;
   }
   v1::ConsoleMessage message;
-  if (!message.ParseFromString(payload) || message.msg_case() == v1::ConsoleMessage::MSG_NOT_SET) {
+  const bool parsed = message.ParseFromString(payload);
+  if (parsed && message.msg_case() == v1::ConsoleMessage::MSG_NOT_SET) {
+    if (const int field = UnknownMember(message)) {
+      RefuseUnknown(field);
+      return;
+    }
+  }
+  if (!parsed || message.msg_case() == v1::ConsoleMessage::MSG_NOT_SET) {
     server_.counters_.rejected_connections++;
     SendError(v1::PROTOCOL_VIOLATION, "unparsable or empty ConsoleMessage", true);
     return;
   }
   server_.OnConsoleMessage(*this, message);
+}
+
+void RobotServer::Session::RefuseUnknown(int field) {
+  // A newer console's message type (docs/protocol.md §10): not supported here,
+  // the connection stays. Logged once per type and connection: a console may
+  // send it periodically.
+  if (unknown_logged_.insert(field).second) {
+    server_.Log("session " + std::to_string(id_) + " ('" + name_ + "') sent ConsoleMessage field " +
+                std::to_string(field) + ", unknown to this robot: answered NOT_SUPPORTED (not logged again)");
+  }
+  v1::RobotMessage m;
+  auto* e = m.mutable_error();
+  e->set_code(v1::NOT_SUPPORTED);
+  e->set_message("this robot does not know ConsoleMessage field " + std::to_string(field) +
+                 " (a newer console's message); ignored");
+  e->set_ref_message(static_cast<std::uint32_t>(field));
+  Send(m, false);
 }
 
 }  // namespace classmate::net

@@ -7,6 +7,7 @@
 #include <boost/asio/steady_timer.hpp>
 #include <cstdint>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "net/connection.h"
@@ -22,10 +23,12 @@ class RobotServer::Session : public std::enable_shared_from_this<Session> {
   /// Starts reading and the handshake timeout.
   void Start();
   /// Refuses a connection before the handshake (limits): error, then close.
-  void Reject(v1::ErrorCode code, const std::string& message);
+  void Reject(v1::ErrorCode code, const std::string& message, std::uint32_t retry_after_ms = 0);
   /// Tells the server, later: a close may happen while the server iterates its sessions.
   void NotifyClosed(const std::string& reason);
-  void FailHandshake(v1::ErrorCode code, const std::string& message);
+  void FailHandshake(v1::ErrorCode code, const std::string& message, std::uint32_t retry_after_ms = 0);
+  /// Refuses a source that must wait after failed authentications (§5): RATE_LIMITED, close.
+  void RejectThrottled(double wait);
   /// Sends an error; `fatal` closes after it went out.
   void SendError(v1::ErrorCode code, const std::string& message, bool fatal,
                  std::uint64_t ref_seq = 0);
@@ -40,7 +43,8 @@ class RobotServer::Session : public std::enable_shared_from_this<Session> {
   boost::asio::steady_timer handshake_timer_;
   TokenBucket bucket_;
   std::uint32_t id_;
-  bool authenticated_ = false;
+  std::string source_;  // AuthSource() of the peer: what failed authentications count against
+  bool authenticated_ = false, started_ = false;
   std::string name_;
   v1::SensorConfig sensors_;
   double last_scan_ = -1e9, last_rgbd_ = -1e9;
@@ -49,6 +53,10 @@ class RobotServer::Session : public std::enable_shared_from_this<Session> {
  private:
   static bool RateAllows(float max_hz, double now, double* last);
   void OnPayload(std::string&& payload);
+  /// Answers a message type this robot does not know with NOT_SUPPORTED; keeps the connection.
+  void RefuseUnknown(int field);
+
+  std::set<int> unknown_logged_;  // field numbers already logged
 };
 
 }  // namespace classmate::net

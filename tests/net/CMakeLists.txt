@@ -1,8 +1,10 @@
 classmate_test(net_unit_test
   SOURCES frame_test.cc crypto_test.cc handshake_test.cc safety_test.cc convert_test.cc recording_test.cc
+          console_messages_test.cc auth_throttle_test.cc navigation_router_test.cc test_navigator.cc
   DEPS classmate_net)
 classmate_test(net_link_test
-  SOURCES link_test.cc attack_test.cc replay_test.cc test_backend.cc raw_console.cc
+  SOURCES link_test.cc attack_test.cc replay_test.cc protocol_rules_test.cc navigation_link_test.cc
+          test_backend.cc raw_console.cc test_navigator.cc
   DEPS classmate_net)
 target_compile_options(net_link_test PRIVATE -Wno-null-dereference)  # Boost.Asio, see net/CMakeLists.txt
 classmate_test(net_sim_link_test

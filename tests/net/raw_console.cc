@@ -13,8 +13,14 @@
 
 namespace classmate::net::testing {
 
-RawConsole::RawConsole(std::uint16_t port) {
+RawConsole::RawConsole(std::uint16_t port, const char* source) {
   fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+  if (source) {
+    sockaddr_in from{};
+    from.sin_family = AF_INET;
+    ::inet_pton(AF_INET, source, &from.sin_addr);
+    ::bind(fd_, reinterpret_cast<sockaddr*>(&from), sizeof(from));
+  }
   sockaddr_in addr{};
   addr.sin_family = AF_INET;
   addr.sin_port = htons(port);
@@ -100,6 +106,33 @@ bool RawConsole::Handshake(const std::string& key, const std::string& name, std:
 bool RawConsole::Send(const v1::ConsoleMessage& message) {
   if (!tx_) return false;
   return SendBytes(EncodeFrame(tx_->Seal(message.SerializeAsString())));
+}
+
+bool RawConsole::SendSealed(std::string_view plaintext) {
+  if (!tx_) return false;
+  return SendBytes(EncodeFrame(tx_->Seal(plaintext)));
+}
+
+bool RawConsole::HandshakePipelined(const std::string& key, const std::vector<std::string>& after_proof) {
+  const std::string nonce = RandomBytes(kNonceBytes);
+  ClientHandshake hs(key, "pipelining console", nonce);
+  if (!SendBytes(EncodeFrame(hs.Start()))) return false;
+  auto challenge = ReceivePayload(5.0);
+  v1::Handshake parsed;
+  if (!challenge || !parsed.ParseFromString(*challenge) || !parsed.has_challenge()) return false;
+  const HandshakeStep step = hs.OnFrame(*challenge);
+  if (step.replies.size() != 1) return false;
+  // The keys follow from the Challenge: the console need not wait for AuthOk.
+  const SessionKeys keys =
+      DeriveSessionKeys(key, nonce, parsed.challenge().server_nonce(), parsed.challenge().version());
+  tx_.emplace(keys.client_to_server, RecordCipher::kClientToServer);
+  std::string bytes = EncodeFrame(step.replies[0]);
+  for (const auto& plaintext : after_proof) bytes += EncodeFrame(tx_->Seal(plaintext));
+  if (!SendBytes(bytes)) return false;
+  auto ok = ReceivePayload(5.0);
+  if (!ok || !parsed.ParseFromString(*ok) || !parsed.has_ok()) return false;
+  rx_.emplace(keys.server_to_client, RecordCipher::kServerToClient);
+  return true;
 }
 
 bool RawConsole::WaitClosed(double timeout_s) {
