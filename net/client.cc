@@ -216,6 +216,7 @@ class RobotClient::Impl : public std::enable_shared_from_this<Impl> {
       for (const auto& reply : step.replies) conn_->SendPlain(reply);
       if (step.state == HandshakeStep::State::kFailed) {
         permanent_ = step.error_code == v1::AUTH_FAILED || step.error_code == v1::VERSION_UNSUPPORTED;
+        retry_after_ = step.retry_after_ms / 1000.0;  // a throttled source (§5) waits at least this
         conn_->Close(step.error);
       } else if (step.state == HandshakeStep::State::kDone) {
         OnAuthenticated();
@@ -296,7 +297,8 @@ class RobotClient::Impl : public std::enable_shared_from_this<Impl> {
     }
     SetState(LinkState::kBackingOff, reason);
     std::uniform_real_distribution<double> jitter(0.8, 1.2);
-    backoff_timer_.expires_after(Seconds(backoff_ * jitter(rng_)));
+    backoff_timer_.expires_after(Seconds(std::max(backoff_ * jitter(rng_), retry_after_)));
+    retry_after_ = 0.0;
     backoff_ = std::min(config_.reconnect_max, backoff_ * 2.0);
     backoff_timer_.async_wait([self = shared_from_this()](const error_code& ec) {
       if (!ec) self->Connect();
@@ -362,7 +364,7 @@ class RobotClient::Impl : public std::enable_shared_from_this<Impl> {
   std::optional<ClientHandshake> handshake_;
   bool authenticated_ = false, stopping_ = false, permanent_ = false;
   std::uint64_t generation_ = 0, velocity_seq_ = 0, heartbeat_seq_ = 0, last_seq_ = 0;
-  double backoff_;
+  double backoff_, retry_after_ = 0.0;
   std::mt19937 rng_;
   std::unique_ptr<RecordingWriter> recorder_;
   Clock::time_point record_start_;

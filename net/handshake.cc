@@ -193,7 +193,9 @@ HandshakeStep ClientHandshake::OnFrame(std::string_view payload) {
     return Fail(v1::PROTOCOL_VIOLATION, "robot sent an unparsable handshake message");
   }
   if (in.has_error()) {
-    return Fail(in.error().code(), "robot refused: " + Printable(in.error().message(), 512));
+    HandshakeStep step = Fail(in.error().code(), "robot refused: " + Printable(in.error().message(), 512));
+    step.retry_after_ms = in.error().retry_after_ms();
+    return step;
   }
   if (state_ == State::kAwaitChallenge) {
     if (!in.has_challenge()) return Fail(v1::PROTOCOL_VIOLATION, "expected Challenge");

@@ -34,6 +34,7 @@ struct HandshakeStep {
   std::vector<std::string> replies;  // payloads to send, in order (unsealed)
   int error_code = 0;                // classmate.v1.ErrorCode when kFailed
   std::string error;                 // human-readable reason when kFailed
+  std::uint32_t retry_after_ms = 0;  // client side: the robot's Error.retry_after_ms
 };
 
 /// Key derivation and proofs (§3.3), exposed for tests and other-language ports.

@@ -5,7 +5,10 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <fstream>
 #include <thread>
+
+#include "net/recording.h"
 
 #include "test_backend.h"
 
@@ -101,6 +104,22 @@ TEST(RobotDaemon, ExplainsABadWorldAndAShortKey) {
   EXPECT_EQ(short_key.Wait(), 2);
   Daemon nothing({"--port", "0"});
   EXPECT_EQ(nothing.Wait(), 2);
+}
+
+
+TEST(RobotDaemon, RefusesADamagedRecordingAtStart) {
+  const std::string path = ::testing::TempDir() + "classmate_damaged_" + std::to_string(::getpid()) + ".cmrec";
+  {
+    RecordingWriter writer(path, 1, 0);
+    writer.Write(1, "whole");
+  }
+  {
+    std::ofstream append(path, std::ios::binary | std::ios::app);
+    append << std::string(8, '\0') << std::string("\x7f\xff\xff\xff", 4) << "rest";
+  }
+  Daemon damaged({"--replay", path, "--port", "0", "--pairing-key", kTestKey});
+  EXPECT_EQ(damaged.Wait(), 1);
+  std::remove(path.c_str());
 }
 
 }  // namespace

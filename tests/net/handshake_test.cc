@@ -180,5 +180,15 @@ TEST(Handshake, EveryRobotErrorIsFatal) {
   }
 }
 
+
+TEST(Handshake, TheConsoleLearnsHowLongAThrottledSourceMustWait) {
+  ClientHandshake client(kKey, "console");
+  client.Start();
+  const HandshakeStep c = client.OnFrame(HandshakeErrorPayload(v1::RATE_LIMITED, "too many failures", 4000));
+  EXPECT_EQ(c.state, HandshakeStep::State::kFailed);
+  EXPECT_EQ(c.error_code, v1::RATE_LIMITED);
+  EXPECT_EQ(c.retry_after_ms, 4000u);
+}
+
 }  // namespace
 }  // namespace classmate::net
