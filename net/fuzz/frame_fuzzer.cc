@@ -9,17 +9,24 @@
 //                  record for the robot (almost always rejected by AES-GCM);
 //   mode % 4 == 3: after a real handshake, each decoded frame is plaintext the
 //                  console seals correctly, so ConsoleMessage parsing is reached;
-//                  velocity commands go through the robot's safety layer, and the
-//                  same bytes read as a RobotMessage feed its scans to it.
+//                  velocity commands go through the robot's safety layer, sensor
+//                  configs through ApplySensorConfig, goals, cancels and zones
+//                  through the navigation router to a navigator that checks it
+//                  gets only valid ones, and the same bytes read as a
+//                  RobotMessage feed its scans to the safety layer.
 #include <cstddef>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <vector>
 
+#include "net/console_messages.h"
 #include "net/convert.h"
 #include "net/crypto.h"
 #include "net/frame.h"
 #include "net/handshake.h"
+#include "net/navigation_router.h"
 #include "net/safety.h"
 #include "net/proto/classmate.pb.h"
 
@@ -36,6 +43,41 @@ using classmate::net::ServerHandshake;
 const std::string kKey = "fuzzing pairing key 0123456789";
 const std::string kClientNonce(32, 'c');
 const std::string kServerNonce(32, 's');
+
+// A navigator that traps on anything the router should have refused, and
+// reports on every goal so that the router's bookkeeping is exercised.
+class CheckingNavigator : public classmate::net::Navigator {
+ public:
+  void Attach(classmate::net::NavigatorReports* reports) override { reports_ = reports; }
+  void Goal(const classmate::net::NavGoal& g) override {
+    const auto& p = g.map_from_goal;
+    if (g.id == 0 || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta) ||
+        !(g.position_tolerance >= 0.0) || !(g.heading_tolerance >= 0.0) || g.place.size() > 64) {
+      __builtin_trap();
+    }
+    reports_->Progress({g.id, classmate::net::MissionState::kDriving, 1.0, std::nullopt});
+    if (g.id % 3 == 0) reports_->Outcome({g.id, classmate::net::MissionResult::kReached, p, ""});
+  }
+  void Cancel(std::uint64_t id) override {
+    reports_->Outcome({id, classmate::net::MissionResult::kCancelled, {}, "cancelled"});
+  }
+  void Stop(const std::string& reason) override {
+    reports_->Outcome({0, classmate::net::MissionResult::kStopped, {}, reason});
+  }
+  std::string SetZones(const std::vector<classmate::net::Zone>& zones) override {
+    for (const auto& z : zones) {
+      const std::size_t min = z.kind == classmate::net::ZoneKind::kVirtualWall ? 2 : 3;
+      if (z.points.size() < min) __builtin_trap();
+      for (const auto& p : z.points) {
+        if (!p.allFinite()) __builtin_trap();
+      }
+    }
+    return {};
+  }
+
+ private:
+  classmate::net::NavigatorReports* reports_ = nullptr;
+};
 
 // Runs a correct handshake in memory; returns the server side.
 ServerHandshake Authenticated(ClientHandshake* client) {
@@ -73,6 +115,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   classmate::net::SafetyLayer safety;
   double now = 0.0;
+  CheckingNavigator navigator;
+  classmate::net::NavigationRouter::Hooks hooks;
+  hooks.now = [&now] { return now; };
+  hooks.post = [](std::function<void()> fn) { fn(); };
+  hooks.broadcast = [](classmate::v1::RobotMessage& m) {
+    classmate::v1::RobotMessage back;
+    if (!back.ParseFromString(m.SerializeAsString())) __builtin_trap();  // what the robot sends parses
+  };
+  classmate::net::NavigationRouter router(&navigator, hooks);
+  classmate::v1::SensorConfig sensors = classmate::net::DefaultSensorConfig();
+  bool holder = true;
   classmate::net::Twist previous;
   FrameDecoder decoder(mode >= 2 ? 64 * 1024 : classmate::net::kMaxHandshakeFrame);
   std::string payload;
@@ -109,6 +162,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           safety.EngageEstop(msg.estop().reason());
         } else if (msg.has_release_estop()) {
           safety.ReleaseEstop();
+        } else if (msg.has_lease()) {
+          holder = msg.lease().acquire();
+          if (!holder) router.Stop("lease released");
+        } else if (msg.has_sensor_config()) {
+          const classmate::v1::SensorConfig before = sensors;
+          if (!classmate::net::ApplySensorConfig(msg.sensor_config(), &sensors).empty() &&
+              before.SerializeAsString() != sensors.SerializeAsString()) {
+            __builtin_trap();  // a refused config changes nothing
+          }
+        } else if (msg.has_goal() || msg.has_cancel_goal() || msg.has_zones()) {
+          router.OnMessage(msg, {holder, true, safety.estop_latched()});
+        } else if (msg.msg_case() == classmate::v1::ConsoleMessage::MSG_NOT_SET) {
+          classmate::net::UnknownMember(msg);
         }
         const classmate::net::Twist out = safety.Update(now, 0.01);
         const auto& c = safety.config();

@@ -74,5 +74,54 @@ int main(int argc, char** argv) {
   Write(dir, "scan_then_drive", 3, 127,
         EncodeFrame(scan.SerializeAsString()) + Console(v) + Console(es) + Console(v) + Console(release));
   Write(dir, "sealed_garbage", 2, 40, EncodeFrame(std::string(40, '\x5a')));
+
+  // Navigation (docs/protocol.md §8) and the other version 1 additions.
+  classmate::v1::ConsoleMessage goal;
+  auto* g = goal.mutable_goal();
+  g->set_goal_id(3);
+  g->mutable_map_from_goal()->set_x(2.5);
+  g->mutable_map_from_goal()->set_y(-1.0);
+  g->mutable_map_from_goal()->set_theta(1.57);
+  g->set_position_tolerance(0.1f);
+  g->set_heading_tolerance(0.2f);
+  g->set_place("reading corner");
+  classmate::v1::ConsoleMessage cancel;
+  cancel.mutable_cancel_goal()->set_goal_id(3);
+  classmate::v1::ConsoleMessage zones;
+  zones.mutable_zones()->set_revision(1);
+  auto* no_go = zones.mutable_zones()->add_zones();
+  no_go->set_kind(classmate::v1::Zone::NO_GO);
+  no_go->set_name("stairs");
+  for (int i = 0; i < 4; ++i) {
+    auto* p = no_go->add_points();
+    p->set_x(i & 1);
+    p->set_y(i >> 1);
+  }
+  auto* wall = zones.mutable_zones()->add_zones();
+  wall->set_kind(classmate::v1::Zone::VIRTUAL_WALL);
+  wall->add_points()->set_x(3);
+  wall->add_points()->set_y(3);
+  auto* slow = zones.mutable_zones()->add_zones();
+  slow->set_kind(classmate::v1::Zone::SPEED_LIMIT);
+  slow->set_max_speed(0.2f);
+  for (int i = 0; i < 3; ++i) slow->add_points()->set_x(5 + i);
+  classmate::v1::ConsoleMessage unlease;
+  unlease.mutable_lease()->set_acquire(false);
+  Write(dir, "navigation", 3, 127, Console(goal) + Console(zones) + Console(cancel) + Console(es) + Console(goal));
+  Write(dir, "navigation_lease_lost", 3, 60, Console(goal) + Console(unlease) + Console(goal) + Console(cancel));
+  classmate::v1::ConsoleMessage rate_only;
+  rate_only.mutable_sensor_config()->set_max_rgbd_rate_hz(5);
+  classmate::v1::ConsoleMessage bad_rate;
+  bad_rate.mutable_sensor_config()->set_odometry(false);
+  bad_rate.mutable_sensor_config()->set_max_scan_rate_hz(-1);
+  // A ConsoleMessage member unknown to this robot (field 99), and an empty one.
+  Write(dir, "sensors_and_unknown", 3, 31,
+        Console(rate_only) + Console(bad_rate) + EncodeFrame(std::string("\x9a\x06\x00", 3)) + EncodeFrame(""));
+  classmate::v1::Handshake inverted;
+  inverted.mutable_hello()->set_min_version(3);
+  inverted.mutable_hello()->set_max_version(1);
+  inverted.mutable_hello()->set_client_nonce(std::string(32, 'c'));
+  inverted.mutable_hello()->set_client_name(std::string(70, 'n'));
+  Write(dir, "hello_inverted_long_name", 0, 63, EncodeFrame(inverted.SerializeAsString()));
   return 0;
 }
