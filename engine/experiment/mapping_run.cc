@@ -1,0 +1,113 @@
+#include "engine/experiment/mapping_run.h"
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+
+#include "engine/experiment/free_space.h"
+#include "engine/sim/route_driver.h"
+#include "engine/slam/map_compositor.h"
+#include "engine/slam/online_slam.h"
+
+namespace classmate::experiment {
+namespace {
+
+class SlamFeed : public sim::SensorSink {
+ public:
+  SlamFeed(slam::OnlineSlam* slam, const Rigid2& base_from_laser) : slam_(slam), base_from_laser_(base_from_laser) {}
+  void OnOdometry(const OdometryReading& odom) override { slam_->AddOdometry(odom); }
+  void OnScan(const LaserScan& scan, const ScanTruth&) override {
+    slam_->AddScan(scan, base_from_laser_);
+    if (++scans % 50 == 0) slam_->Flush();  // bounded queues, whatever the speed of this machine
+  }
+  int scans = 0;
+
+ private:
+  slam::OnlineSlam* slam_;
+  Rigid2 base_from_laser_;
+};
+
+// One free place per square of the lattice (the one nearest its centre), in
+// the robot's reachable region, visited nearest first from the start.
+std::vector<Eigen::Vector2d> CoverageTour(const FreeSpace& space, const Eigen::Vector2d& start,
+                                          const MappingOptions& options) {
+  const double s = options.waypoint_spacing;
+  std::map<std::pair<int, int>, Eigen::Vector2d> best;
+  for (const Eigen::Vector2d& p : space.FreeCells(space.radius() + options.waypoint_clearance)) {
+    if (!space.Connected(p, start)) continue;
+    const std::pair<int, int> key(static_cast<int>(std::floor(p.x() / s)), static_cast<int>(std::floor(p.y() / s)));
+    const Eigen::Vector2d centre((key.first + 0.5) * s, (key.second + 0.5) * s);
+    const auto it = best.find(key);
+    if (it == best.end() || (p - centre).norm() < (it->second - centre).norm()) best[key] = p;
+  }
+  std::vector<Eigen::Vector2d> left;
+  for (const auto& entry : best) left.push_back(entry.second);
+  std::vector<Eigen::Vector2d> tour;
+  Eigen::Vector2d here = start;
+  while (!left.empty()) {
+    const auto next = std::min_element(left.begin(), left.end(), [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return (a - here).norm() < (b - here).norm();
+    });
+    here = *next;
+    tour.push_back(here);
+    left.erase(next);
+  }
+  tour.push_back(start);  // back home: the loop closes
+  return tour;
+}
+
+}  // namespace
+
+MappingResult MapWorld(const world::World& room, const sim::SimConfig& config, const slam::SlamConfig& slam_config,
+                       const MappingOptions& options) {
+  world::World world = room;
+  world.children.clear();  // mapped empty, before class
+  sim::SimConfig sim_config = config;
+  sim_config.seed = options.seed;
+  sim_config.camera_enabled = false;
+  sim::Simulator simulator(world, sim_config);
+  const double radius = sim_config.base.footprint_radius;
+  // The route driver plans 8 cm wider than the robot (route_driver.cc): so does the tour.
+  const FreeSpace space(simulator.clearance(), radius + 0.08);
+  const std::vector<Eigen::Vector2d> tour = CoverageTour(space, world.robot_start.translation(), options);
+
+  slam::OnlineSlamOptions slam_options;
+  slam_options.map_from_base_at_start = world.robot_start;
+  slam::OnlineSlam slam(slam_config, nullptr, slam_options);
+  SlamFeed feed(&slam, sim_config.base_from_laser);
+  sim::RouteDriver driver(simulator.clearance(), radius, options.speed, sim::Random(options.seed).Fork(99));
+  driver.SetRoute(tour);
+  const double control_period = 0.1;
+  simulator.AdvanceTo(0.0, &feed);
+  while (driver.goals_reached() < static_cast<int>(tour.size()) && simulator.now() < options.max_duration) {
+    sim::Steer(&driver, &simulator);
+    simulator.AdvanceTo(simulator.now() + control_period, &feed);
+  }
+  simulator.SetVelocityCommand(0.0, 0.0);
+  simulator.AdvanceTo(simulator.now() + 1.0, &feed);  // come to rest; the last scans see the start again
+
+  MappingResult result;
+  auto archive = std::make_shared<MapArchive>(slam.ExportMap());
+  result.grid = std::make_shared<const OccupancyGrid>(slam::ComposeArchive(*archive, archive->resolution));
+  result.archive = std::move(archive);
+  if (result.grid->empty()) throw std::runtime_error("the mapping drive left an empty map");
+  result.sim_seconds = simulator.now();
+  result.scans = feed.scans;
+  result.waypoints = static_cast<int>(tour.size());
+  result.waypoints_reached = std::min(driver.goals_reached(), result.waypoints);
+  return result;
+}
+
+double MapCoverage(const OccupancyGrid& map, const world::World& world, double radius, double body_height) {
+  const sim::ClearanceMap clearance(world, 0.05, 0.04, body_height);
+  const FreeSpace space(clearance, radius);
+  std::size_t free = 0, known = 0;
+  for (const Eigen::Vector2d& p : space.FreeCells(radius)) {
+    ++free;
+    const std::int8_t v = map.at(map.limits.CellOf(p));
+    known += v >= 0 && v <= 25;
+  }
+  return free == 0 ? 0.0 : static_cast<double>(known) / static_cast<double>(free);
+}
+
+}  // namespace classmate::experiment

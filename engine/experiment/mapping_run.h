@@ -1,0 +1,49 @@
+#pragma once
+// The mapping phase of a navigation experiment: the map the navigator uses
+// comes from SLAM, never from the world file. The simulated robot drives a
+// tour of coverage waypoints (every `waypoint_spacing` metres of free
+// space, nearest first, then back to the start) with the simulator's route
+// driver (a test driver that plans on ground truth: it only explores),
+// while OnlineSlam, anchored at the world's start pose so that the map frame
+// is the world's, maps. The room is mapped empty (no children), as before
+// class. Deterministic: the drive does not depend on SLAM, and OnlineSlam
+// ends where it would streamed live (docs/slam.md).
+
+#include <cstdint>
+#include <memory>
+
+#include "engine/common/grid.h"
+#include "engine/common/map_archive.h"
+#include "engine/sim/simulator.h"
+#include "engine/slam/slam_config.h"
+#include "engine/world/world.h"
+
+namespace classmate::experiment {
+
+struct MappingOptions {
+  std::uint64_t seed = 1;         ///< the simulator's seed while mapping
+  double waypoint_spacing = 1.5;  ///< m between coverage waypoints
+  double waypoint_clearance = 0.3;  ///< m beyond the robot's radius that a waypoint keeps from obstacles
+  double speed = 0.3;             ///< m/s of the route driver
+  double max_duration = 900.0;    ///< s of simulated driving at most
+};
+
+struct MappingResult {
+  std::shared_ptr<const MapArchive> archive;
+  std::shared_ptr<const OccupancyGrid> grid;  ///< the archive composed (slam::ComposeArchive)
+  double sim_seconds = 0.0;
+  int scans = 0;
+  int waypoints = 0;
+  int waypoints_reached = 0;
+  bool from_cache = false;
+};
+
+/// @throws std::runtime_error when the map comes out empty.
+MappingResult MapWorld(const world::World& world, const sim::SimConfig& config, const slam::SlamConfig& slam,
+                       const MappingOptions& options);
+
+/// Known-free cells of `map` (<= 25 %) among the cells ground truth holds
+/// free for a disc of `radius`, as a fraction (how much of the room the map covers).
+double MapCoverage(const OccupancyGrid& map, const world::World& world, double radius, double body_height);
+
+}  // namespace classmate::experiment

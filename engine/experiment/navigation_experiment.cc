@@ -1,0 +1,112 @@
+#include "engine/experiment/navigation_experiment.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "engine/experiment/geometry.h"
+#include "engine/slam/map_files.h"
+#include "engine/slam/map_localizer.h"
+
+namespace classmate::experiment {
+namespace {
+
+// Bump when the mapping drive or the map it leaves changes: old cache files are then not reused.
+constexpr const char* kMapCacheVersion = "classmate navigation experiment map v1";
+
+std::uint64_t Fnv1a(const std::string& text, std::uint64_t hash = 1469598103934665603ull) {
+  for (const unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
+  return hash;
+}
+
+MappingResult CachedOrNewMap(const NavigationExperiment& e, const LogCallback& log) {
+  const std::string path = e.cache_dir.empty() ? std::string() : MapCachePath(e);
+  if (!path.empty() && std::filesystem::exists(path)) {
+    try {
+      const slam::LoadedMap loaded = slam::LoadMapFile(path);
+      MappingResult result;
+      result.archive = loaded.archive;
+      result.grid = loaded.grid;
+      result.from_cache = true;
+      if (log) log("map from the cache: " + path);
+      return result;
+    } catch (const std::exception& ex) {
+      if (log) log(std::string("the cached map cannot be used (") + ex.what() + "); mapping again");
+    }
+  }
+  if (log) log("mapping " + e.world.name + " with SLAM...");
+  MappingResult result = MapWorld(e.world, e.sim, e.slam, e.mapping);
+  if (!path.empty()) {
+    std::filesystem::create_directories(e.cache_dir);
+    slam::SaveMapFiles(*result.archive, path);
+    if (log) log("map cached in " + path);
+  }
+  return result;
+}
+
+}  // namespace
+
+NavigationExperiment DefaultNavigationExperiment(const world::World& world, int trials, std::uint64_t seed) {
+  NavigationExperiment e;
+  e.world = world;
+  e.footprint = PolygonAroundCircle(e.sim.base.footprint_radius);
+  e.navigator.costmap.footprint.polygon = e.footprint;
+  e.sampler.trials = trials;
+  e.sampler.seed = seed;
+  e.sampler.robot_radius = e.navigator.costmap.footprint.CircumscribedRadius();
+  e.sampler.nominal_speed = 0.45;
+  e.mapping.seed = seed;
+  return e;
+}
+
+std::string MapCachePath(const NavigationExperiment& e) {
+  const MappingOptions& m = e.mapping;
+  char key[256];
+  std::snprintf(key, sizeof key, "|seed %llu|spacing %.6g|clearance %.6g|speed %.6g|max %.6g|radius %.6g",
+                static_cast<unsigned long long>(m.seed), m.waypoint_spacing, m.waypoint_clearance, m.speed,
+                m.max_duration, e.sim.base.footprint_radius);
+  char name[32];
+  std::snprintf(name, sizeof name, "map-%016llx.cmap",
+                static_cast<unsigned long long>(Fnv1a(kMapCacheVersion + e.world_key + key)));
+  return (std::filesystem::path(e.cache_dir) / name).string();
+}
+
+NavigationReport RunNavigationExperiment(const NavigationExperiment& e, const NavigatorFactory& navigators,
+                                         const GuardFactory& guards, const TrialCallback& on_trial,
+                                         const LogCallback& log) {
+  NavigationReport report;
+  // 1. The trials, on ground truth.
+  const sim::ClearanceMap clearance(e.world, 0.05, 0.04, e.sim.base.body_height);
+  report.specs = SampleTrials(clearance, e.world, e.sampler);
+
+  // 2. The map, from SLAM.
+  report.mapping = CachedOrNewMap(e, log);
+  report.map_coverage = MapCoverage(*report.mapping.grid, e.world, e.sampler.robot_radius, e.sim.base.body_height);
+
+  // 3. The trials, localized on that map.
+  TrialContext context;
+  context.world = e.world;
+  context.sim = e.sim;
+  context.navigator = e.navigator;
+  context.footprint = e.footprint;
+  context.map = report.mapping.grid;
+  context.options = e.runner;
+  const slam::SlamConfig slam_config = e.slam;
+  const std::shared_ptr<const OccupancyGrid> map = report.mapping.grid;
+  context.pose_source = [slam_config, map](const Rigid2& start) -> std::unique_ptr<slam::SlamRuntime> {
+    slam::LocalizerOptions options;
+    options.initial_map_from_base = start;  // the teacher's "the robot is here"
+    return std::make_unique<slam::MapLocalizer>(slam_config, map, nullptr, options);
+  };
+  const TrialRunner runner(std::move(context), navigators, guards);
+  int successes = 0;
+  for (const TrialSpec& spec : report.specs) {
+    report.results.push_back(runner.Run(spec));
+    successes += report.results.back().success;
+    if (on_trial) on_trial(spec, report.results.back());
+  }
+  report.success_rate = report.specs.empty() ? 0.0 : static_cast<double>(successes) / report.specs.size();
+  return report;
+}
+
+}  // namespace classmate::experiment

@@ -1,0 +1,202 @@
+#include "engine/experiment/trial_runner.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace classmate::experiment {
+namespace {
+
+// The robot's readings, handed on as the robot and the console would.
+class Feed : public sim::SensorSink {
+ public:
+  Feed(slam::SlamRuntime* poses, NavigatorUnderTest* navigator, BaseGuard* guard, const Rigid2& base_from_laser,
+       const Rigid2& start)
+      : poses_(poses), navigator_(navigator), guard_(guard), base_from_laser_(base_from_laser), map_from_odom_(start) {}
+
+  void OnOdometry(const OdometryReading& odom) override {
+    poses_->AddOdometry(odom);
+    odom_ = odom;
+  }
+  void OnScan(const LaserScan& scan, const ScanTruth&) override {
+    guard_->OnScan(scan.stamp, scan, base_from_laser_);
+    poses_->AddScan(scan, base_from_laser_);
+    poses_->Flush();  // this scan's pose before the next control cycle
+    if (const auto snapshot = poses_->LatestSnapshot()) {
+      map_from_odom_ = snapshot->map_from_odom;
+      navigator_->AddScan(scan.stamp, snapshot->map_from_laser, scan);
+    }
+  }
+  /// Where the localization says the robot is now.
+  Rigid2 Pose() const { return map_from_odom_ * odom_.odom_from_base; }
+  nav::Velocity2 Measured() const { return {odom_.linear_velocity, odom_.angular_velocity}; }
+
+ private:
+  slam::SlamRuntime* poses_;
+  NavigatorUnderTest* navigator_;
+  BaseGuard* guard_;
+  Rigid2 base_from_laser_;
+  Rigid2 map_from_odom_;
+  OdometryReading odom_;  // odom starts at the robot's start: identity
+};
+
+}  // namespace
+
+TrialOutcome OutcomeOf(nav::Outcome outcome) {
+  switch (outcome) {
+    case nav::Outcome::kReached: return TrialOutcome::kReached;
+    case nav::Outcome::kBlocked: return TrialOutcome::kBlocked;
+    case nav::Outcome::kUnreachable: return TrialOutcome::kUnreachable;
+    case nav::Outcome::kStopped: return TrialOutcome::kStopped;
+    case nav::Outcome::kCancelled:
+    case nav::Outcome::kIdle:
+    case nav::Outcome::kActive: break;
+  }
+  return TrialOutcome::kCancelled;
+}
+
+TrialRunner::TrialRunner(TrialContext context, NavigatorFactory navigators, GuardFactory guards)
+    : context_(std::move(context)),
+      navigators_(std::move(navigators)),
+      guards_(std::move(guards)),
+      obstacles_(context_.world, 0.04, context_.sim.base.body_height) {
+  if (!navigators_ || !context_.pose_source || !context_.map) {
+    throw std::invalid_argument("a trial needs a navigator, a pose source and a map");
+  }
+}
+
+TrialResult TrialRunner::Run(const TrialSpec& spec) const {
+  const RunnerOptions& options = context_.options;
+  world::World world = context_.world;
+  world.robot_start = spec.start;
+  sim::SimConfig sim_config = context_.sim;
+  sim_config.seed = spec.seed;
+  sim_config.camera_enabled = false;  // nothing consumes depth yet; rendering would dominate the run
+  sim::Simulator simulator(world, sim_config);
+  const std::unique_ptr<slam::SlamRuntime> poses = context_.pose_source(spec.start);
+  const std::unique_ptr<NavigatorUnderTest> navigator = navigators_(context_.navigator);
+  const std::unique_ptr<BaseGuard> guard = guards_ ? guards_() : std::make_unique<DirectDrive>();
+  navigator->SetMap(*context_.map);
+  navigator->SetZones(spec.zones);
+  TrialMonitor monitor(obstacles_, context_.footprint, spec, options.monitor);
+  Feed feed(poses.get(), navigator.get(), guard.get(), sim_config.base_from_laser, spec.start);
+
+  simulator.AdvanceTo(0.0, &feed);  // the readings at t = 0
+  monitor.Observe(simulator.State(), {});
+  nav::Mission mission;
+  mission.goals.push_back({spec.goal, "", spec.xy_tolerance, spec.yaw_tolerance_deg});
+
+  TrialResult result;
+  double end_time = 0.0;
+  const nav::MissionStatus started = navigator->Start(mission, feed.Pose());
+  bool done = !started.active();
+  if (done) {
+    result.outcome = OutcomeOf(started.outcome);
+    result.reason = started.reason;
+  }
+  const int substeps = std::max(1, static_cast<int>(std::lround(options.control_period / options.robot_period)));
+  RobotStop held;  // the stop holding the robot (one that lapses for less than a control cycle goes on)
+  double held_since = 0.0, held_seen = 0.0;
+  bool reported = false;
+  for (long k = 0; !done; ++k) {
+    const double t = static_cast<double>(k) * options.control_period;
+    end_time = t;
+    const double elapsed = options.clock_from_first_motion && monitor.first_motion_time() >= 0.0
+                               ? t - monitor.first_motion_time()
+                               : t;
+    if (elapsed >= spec.time_limit) {
+      navigator->Cancel();
+      result.outcome = TrialOutcome::kTimeout;
+      result.reason = "the time limit passed";
+      break;
+    }
+    const nav::Velocity2 command = navigator->Step(t, feed.Pose(), feed.Measured());
+    if (!navigator->status().active()) {
+      result.outcome = OutcomeOf(navigator->status().outcome);
+      result.reason = navigator->status().reason;
+      break;
+    }
+    guard->OnCommand(t, command);
+    for (int j = 0; j < substeps && !done; ++j) {
+      const double now = t + j * options.robot_period;
+      const nav::Velocity2 wheels = guard->Update(now, options.robot_period);
+      simulator.SetVelocityCommand(wheels.linear, wheels.angular);
+      simulator.AdvanceTo(now + options.robot_period, &feed);
+      monitor.Observe(simulator.State(), wheels);
+      // The robot's own stops, reported to the navigator as the link would (RunnerOptions).
+      const RobotStop stop = guard->Stop();
+      using Kind = RobotStop::Kind;
+      if (stop.kind != Kind::kNone) {
+        if (held.kind == Kind::kNone || (stop.kind == Kind::kEstop && held.kind != Kind::kEstop)) {
+          held = stop;
+          held_since = now;
+          reported = false;
+          result.protective_stops += stop.kind == Kind::kProtective;
+        }
+        held_seen = now;
+      } else if (held.kind != Kind::kNone && now - held_seen >= options.control_period) {
+        held = {};
+      }
+      const double report_after = held.kind == Kind::kEstop ? 0.0 : options.protective_stop_report_after;
+      if (held.kind != Kind::kNone && !reported && now + options.robot_period - held_since >= report_after) {
+        navigator->OnRobotStopped(held.why);
+        reported = true;
+      }
+      if (options.end_on_collision && monitor.collisions() > 0) {
+        result.outcome = TrialOutcome::kStopped;
+        result.reason = "collision";
+        done = true;
+      } else if (options.referee_goal_radius > 0.0 &&
+                 (monitor.pose().translation() - spec.goal.translation()).norm() <= options.referee_goal_radius) {
+        result.outcome = TrialOutcome::kReached;
+        result.reason = "within the referee's radius of the goal";
+        done = true;
+      }
+      end_time = now + options.robot_period;
+    }
+    if (done) navigator->Cancel();
+  }
+
+  // Come to rest (zero commands through the guard), still watched by ground truth.
+  for (double s = 0.0; s < options.settle_time; s += options.robot_period) {
+    const double now = end_time + s;
+    guard->OnCommand(now, {});
+    const nav::Velocity2 wheels = guard->Update(now, options.robot_period);
+    simulator.SetVelocityCommand(wheels.linear, wheels.angular);
+    simulator.AdvanceTo(now + options.robot_period, &feed);
+    const WorldState state = simulator.State();
+    monitor.Observe(state, wheels);
+    if (std::abs(state.linear_velocity) < 1e-3 && std::abs(state.angular_velocity) < 1e-3 && wheels.linear == 0.0 &&
+        wheels.angular == 0.0) {
+      break;
+    }
+  }
+
+  monitor.Fill(&result);
+  const Rigid2& final_pose = monitor.pose();
+  result.time_s = end_time;
+  if (options.clock_from_first_motion) {
+    result.time_s = monitor.first_motion_time() < 0.0 ? 0.0 : end_time - monitor.first_motion_time();
+  }
+  result.goal_distance = (final_pose.translation() - spec.goal.translation()).norm();
+  result.goal_yaw_error_deg = std::abs(NormalizeAngle(final_pose.theta - spec.goal.theta)) * 180.0 / M_PI;
+  result.within_tolerance =
+      result.goal_distance <= spec.xy_tolerance && result.goal_yaw_error_deg <= spec.yaw_tolerance_deg;
+  result.success = result.outcome == TrialOutcome::kReached && result.within_tolerance &&
+                   result.time_s <= spec.time_limit && result.child_collisions == 0 &&
+                   result.furniture_collisions == 0 && result.zone_entries == 0;
+  return result;
+}
+
+const char* ToString(TrialOutcome outcome) {
+  switch (outcome) {
+    case TrialOutcome::kReached: return "reached";
+    case TrialOutcome::kCancelled: return "cancelled";
+    case TrialOutcome::kBlocked: return "blocked";
+    case TrialOutcome::kUnreachable: return "unreachable";
+    case TrialOutcome::kStopped: return "stopped";
+    case TrialOutcome::kTimeout: return "timeout";
+  }
+  return "?";
+}
+
+}  // namespace classmate::experiment

@@ -1,0 +1,76 @@
+#pragma once
+// Runs one trial in simulated time, as the robot would live it: the
+// simulator steps the robot's 100 Hz control cycle (the guard's output to
+// the wheels, BaseGuard), the pose source (the localizer on SLAM's map, or
+// live SLAM) takes every reading, and the navigator runs at 20 Hz on the
+// localized pose (map_from_odom of the newest snapshot times the newest
+// odometry, as the console computes it) with the measured velocity, its scans
+// placed at the snapshot's map_from_laser. Ground truth (TrialMonitor) scores
+// it. Deterministic for a TrialSpec: every scan is flushed through the pose
+// source before the next control cycle, so the localizer's computing time is
+// not simulated (docs/experiments.md).
+
+#include <functional>
+#include <memory>
+
+#include "engine/common/grid.h"
+#include "engine/experiment/base_guard.h"
+#include "engine/experiment/navigator_under_test.h"
+#include "engine/experiment/static_obstacles.h"
+#include "engine/experiment/trial.h"
+#include "engine/experiment/trial_monitor.h"
+#include "engine/sim/simulator.h"
+#include "engine/slam/slam_runtime.h"
+#include "engine/world/world.h"
+
+namespace classmate::experiment {
+
+struct RunnerOptions {
+  double control_period = 0.05;  ///< s: the navigator's cycle (20 Hz)
+  double robot_period = 0.01;    ///< s: the robot's control cycle (safety layer to wheels)
+  double settle_time = 0.5;      ///< s the robot may take to come to rest after the mission ended
+  bool end_on_collision = false;     ///< BARN: a collision ends the run
+  /// > 0: the run ends, reached, when the true position is this close to the
+  /// goal, whatever the navigator says (BARN's referee).
+  double referee_goal_radius = 0.0;
+  bool clock_from_first_motion = false;  ///< BARN: time_s counts from the first 0.1 m driven
+  /// The robot's e-stop ends the mission at once (Navigator::OnRobotStopped).
+  /// A protective stop is the safety layer refusing motion towards an
+  /// obstacle while it is there; it is reported to the navigator once it has
+  /// held the robot this long (s). A briefer one (a spurious LiDAR return,
+  /// cleared by the next scan) is only counted. 0: report every one.
+  double protective_stop_report_after = 1.0;
+  MonitorOptions monitor;
+};
+
+/// Makes the pose source of a trial whose robot starts at `start`.
+using PoseSourceFactory = std::function<std::unique_ptr<slam::SlamRuntime>(const Rigid2& start)>;
+
+struct TrialContext {
+  world::World world;          ///< the room with its children; robot_start is set per trial
+  sim::SimConfig sim;          ///< seed is set per trial; the camera is switched off
+  nav::NavigatorConfig navigator;
+  nav::Polygon2 footprint;     ///< the robot's body in base_link (ground truth)
+  std::shared_ptr<const OccupancyGrid> map;  ///< the navigator's static layer
+  PoseSourceFactory pose_source;
+  RunnerOptions options;
+};
+
+class TrialRunner {
+ public:
+  /// `guards` may be empty: DirectDrive.
+  TrialRunner(TrialContext context, NavigatorFactory navigators, GuardFactory guards);
+  TrialResult Run(const TrialSpec& spec) const;
+  const TrialContext& context() const { return context_; }
+
+ private:
+  TrialContext context_;
+  NavigatorFactory navigators_;
+  GuardFactory guards_;
+  StaticObstacles obstacles_;
+};
+
+/// The trial outcome for a navigator status that is no longer active.
+TrialOutcome OutcomeOf(nav::Outcome outcome);
+
+}  // namespace classmate::experiment
