@@ -21,3 +21,23 @@ classmate_target_defaults(classmate)
 target_link_libraries(classmate PRIVATE classmate_world)
 target_link_libraries(classmate PRIVATE classmate_sim)
 target_link_libraries(classmate PRIVATE classmate_slam classmate_io classmate_eval classmate_nav classmate_cli_config yaml-cpp)
+
+# `classmate experiment`: its arguments and output, with any navigator
+# (tests give one of their own), and the robot's safety layer as the guard
+# between navigator and wheels (classmate_safety: plain C++, no sockets).
+classmate_library(classmate_cli_experiment
+  SOURCES experiment.cc experiment_navigation.cc experiment_barn.cc safety_guard.cc
+  PUBLIC_DEPS classmate_experiment classmate_safety
+  PRIVATE_DEPS classmate_io classmate_world)
+
+# The tool runs the real navigator, so the command is built only once
+# engine/nav has the navigator's implementation (until then Navigator's
+# methods are declared, not defined; the harness is built and tested anyway).
+get_target_property(CLASSMATE_NAV_SOURCES classmate_nav SOURCES)
+if("navigator.cc" IN_LIST CLASSMATE_NAV_SOURCES)
+  target_sources(classmate PRIVATE experiment_main.cc)
+  target_link_libraries(classmate PRIVATE classmate_cli_experiment)
+  target_compile_definitions(classmate PRIVATE CLASSMATE_HAVE_NAVIGATOR)
+else()
+  message(STATUS "engine/nav has no navigator.cc yet: `classmate experiment` is not in the tool")
+endif()

@@ -31,6 +31,11 @@ const Command kCommands[] = {
      "          ate        absolute trajectory error of a trajectory against a session's ground truth\n"
      "          map        an occupancy map against the world's static solids: precision, recall, F1\n"},
     {"plan", "global planners (A*, seed 001's GA) on a Moving AI benchmark map", classmate::cli::RunPlan},
+#ifdef CLASSMATE_HAVE_NAVIGATOR
+    {"experiment", "the navigator scored headless in the simulator (docs/experiments.md):", classmate::cli::RunExperiment,
+     "          navigation  random reachable trials in a room mapped by SLAM: success, collisions, zones\n"
+     "          barn        a BARN obstacle course with the challenge's robot, rules and metric\n"},
+#endif
 };
 
 void PrintUsage(std::ostream& out) {
