@@ -2,6 +2,7 @@
 // simulated room, mapped by SLAM first (engine/experiment, docs/experiments.md).
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -126,9 +127,11 @@ int RunNavigationExperiment(int argc, char** argv, const experiment::NavigatorFa
 
     const experiment::NavigationSummary s = experiment::Summarize(report);
     const experiment::MappingResult& m = report.mapping;
-    std::printf("map: %s, %.0f s of driving, %d scans, %d/%d waypoints; it covers %.1f %% of the free space\n",
+    std::printf("map: %s, %.0f s of driving, %d scans, %d/%d waypoints; it covers %.1f %% of the free space; "
+                "in the world at (%.3f m, %.3f m, %.2f deg), nodes %.3f m RMS off after that\n",
                 m.from_cache ? "from the cache" : "mapped", m.sim_seconds, m.scans, m.waypoints_reached, m.waypoints,
-                100.0 * report.map_coverage);
+                100.0 * report.map_coverage, m.world_from_map.x, m.world_from_map.y, m.world_from_map.theta * 180.0 / M_PI,
+                m.alignment_rms);
     std::printf("%s: success %d/%d (%.1f %%); %s; collisions: %d with children, %d with furniture; zone entries %d "
                 "in %d trials with zones",
                 w.name.c_str(), s.successes, s.trials, 100.0 * report.success_rate, s.outcomes.c_str(),

@@ -1,9 +1,11 @@
 #include "engine/experiment/mapping_run.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
+#include "engine/eval/trajectory_error.h"
 #include "engine/experiment/free_space.h"
 #include "engine/sim/route_driver.h"
 #include "engine/slam/map_compositor.h"
@@ -16,11 +18,13 @@ class SlamFeed : public sim::SensorSink {
  public:
   SlamFeed(slam::OnlineSlam* slam, const Rigid2& base_from_laser) : slam_(slam), base_from_laser_(base_from_laser) {}
   void OnOdometry(const OdometryReading& odom) override { slam_->AddOdometry(odom); }
-  void OnScan(const LaserScan& scan, const ScanTruth&) override {
+  void OnScan(const LaserScan& scan, const ScanTruth& truth) override {
+    truths[scan.stamp] = truth.map_from_base;
     slam_->AddScan(scan, base_from_laser_);
     if (++scans % 50 == 0) slam_->Flush();  // bounded queues, whatever the speed of this machine
   }
   int scans = 0;
+  std::map<double, Rigid2> truths;  // the true pose at every scan stamp
 
  private:
   slam::OnlineSlam* slam_;
@@ -89,8 +93,21 @@ MappingResult MapWorld(const world::World& room, const sim::SimConfig& config, c
   MappingResult result;
   auto archive = std::make_shared<MapArchive>(slam.ExportMap());
   result.grid = std::make_shared<const OccupancyGrid>(slam::ComposeArchive(*archive, archive->resolution));
-  result.archive = std::move(archive);
   if (result.grid->empty()) throw std::runtime_error("the mapping drive left an empty map");
+  std::vector<Rigid2> in_map, in_world;
+  for (const ArchivedNode& node : archive->nodes) {
+    const auto truth = feed.truths.find(node.stamp);
+    if (truth == feed.truths.end()) continue;
+    in_map.push_back(node.map_from_base);
+    in_world.push_back(truth->second);
+  }
+  result.world_from_map = eval::AlignRigid(in_map, in_world);
+  double squares = 0.0;
+  for (std::size_t i = 0; i < in_map.size(); ++i) {
+    squares += ((result.world_from_map * in_map[i]).translation() - in_world[i].translation()).squaredNorm();
+  }
+  result.alignment_rms = in_map.empty() ? 0.0 : std::sqrt(squares / static_cast<double>(in_map.size()));
+  result.archive = std::move(archive);
   result.sim_seconds = simulator.now();
   result.scans = feed.scans;
   result.waypoints = static_cast<int>(tour.size());

@@ -31,6 +31,13 @@ struct MappingOptions {
 struct MappingResult {
   std::shared_ptr<const MapArchive> archive;
   std::shared_ptr<const OccupancyGrid> grid;  ///< the archive composed (slam::ComposeArchive)
+  /// The map frame in the world: the rigid motion that best aligns the map's
+  /// nodes to the robot's true poses at their stamps (eval::AlignRigid). The
+  /// map is anchored at the world's start pose, so this is close to the
+  /// identity; what is left is SLAM's error, which the trials set aside by
+  /// giving the navigator its goals where the map has them.
+  Rigid2 world_from_map;
+  double alignment_rms = 0.0;  ///< m: the nodes' position error after the alignment
   double sim_seconds = 0.0;
   int scans = 0;
   int waypoints = 0;

@@ -2,9 +2,12 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "engine/experiment/geometry.h"
+#include "engine/io/trajectory_io.h"
 #include "engine/slam/map_files.h"
 #include "engine/slam/map_localizer.h"
 
@@ -19,12 +22,41 @@ std::uint64_t Fnv1a(const std::string& text, std::uint64_t hash = 14695981039346
   return hash;
 }
 
+// The map's alignment to the world, kept beside the cached map (the .cmap has no place for it).
+std::string AlignmentPath(const std::string& map_path) {
+  return map_path.substr(0, map_path.size() - std::string(".cmap").size()) + ".alignment.json";
+}
+
+void WriteAlignment(const std::string& path, const MappingResult& m) {
+  const nlohmann::json j = {{"world_from_map", {m.world_from_map.x, m.world_from_map.y, m.world_from_map.theta}},
+                            {"alignment_rms_m", m.alignment_rms},
+                            {"sim_seconds", m.sim_seconds},
+                            {"scans", m.scans},
+                            {"waypoints", m.waypoints},
+                            {"waypoints_reached", m.waypoints_reached}};
+  io::WriteFileAtomically(path, j.dump(1) + "\n");
+}
+
+void ReadAlignment(const std::string& path, MappingResult* m) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot be read");
+  const nlohmann::json j = nlohmann::json::parse(in);  // throws on bad JSON
+  const auto& w = j.at("world_from_map");
+  m->world_from_map = Rigid2(w.at(0).get<double>(), w.at(1).get<double>(), w.at(2).get<double>());
+  m->alignment_rms = j.at("alignment_rms_m").get<double>();
+  m->sim_seconds = j.at("sim_seconds").get<double>();
+  m->scans = j.at("scans").get<int>();
+  m->waypoints = j.at("waypoints").get<int>();
+  m->waypoints_reached = j.at("waypoints_reached").get<int>();
+}
+
 MappingResult CachedOrNewMap(const NavigationExperiment& e, const LogCallback& log) {
   const std::string path = e.cache_dir.empty() ? std::string() : MapCachePath(e);
   if (!path.empty() && std::filesystem::exists(path)) {
     try {
       const slam::LoadedMap loaded = slam::LoadMapFile(path);
       MappingResult result;
+      ReadAlignment(AlignmentPath(path), &result);
       result.archive = loaded.archive;
       result.grid = loaded.grid;
       result.from_cache = true;
@@ -39,6 +71,7 @@ MappingResult CachedOrNewMap(const NavigationExperiment& e, const LogCallback& l
   if (!path.empty()) {
     std::filesystem::create_directories(e.cache_dir);
     slam::SaveMapFiles(*result.archive, path);
+    WriteAlignment(AlignmentPath(path), result);
     if (log) log("map cached in " + path);
   }
   return result;
@@ -90,6 +123,7 @@ NavigationReport RunNavigationExperiment(const NavigationExperiment& e, const Na
   context.navigator = e.navigator;
   context.footprint = e.footprint;
   context.map = report.mapping.grid;
+  context.map_from_world = report.mapping.world_from_map.inverse();
   context.options = e.runner;
   const slam::SlamConfig slam_config = e.slam;
   const std::shared_ptr<const OccupancyGrid> map = report.mapping.grid;

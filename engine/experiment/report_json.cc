@@ -26,6 +26,7 @@ Json TrialObject(const TrialSpec& spec, const TrialResult& r) {
   j["min_child_clearance_m"] = r.min_child_clearance ? Json(Round(*r.min_child_clearance)) : Json(nullptr);
   // Added fields.
   j["index"] = spec.index;
+  j["bumper_only_collisions"] = r.bumper_only_collisions;
   j["success"] = r.success;
   j["reason"] = r.reason;
   j["start"] = Pose(spec.start);
@@ -36,6 +37,7 @@ Json TrialObject(const TrialSpec& spec, const TrialResult& r) {
   j["goal_distance_m"] = Round(r.goal_distance);
   j["goal_yaw_error_deg"] = Round(r.goal_yaw_error_deg, 0.01);
   j["within_tolerance"] = r.within_tolerance;
+  j["localization_error_m"] = Round(r.localization_error);
   j["min_furniture_clearance_m"] = Round(r.min_furniture_clearance);
   j["protective_stops"] = r.protective_stops;
   j["no_go_zones"] = spec.zones.no_go.size();
@@ -81,7 +83,9 @@ std::string NavigationJson(const NavigationReport& report, const std::string& he
                   {"scans", report.mapping.scans},
                   {"waypoints", report.mapping.waypoints},
                   {"waypoints_reached", report.mapping.waypoints_reached},
-                  {"map_coverage", Round(report.map_coverage)}};
+                  {"map_coverage", Round(report.map_coverage)},
+                  {"world_from_map", Pose(report.mapping.world_from_map)},
+                  {"alignment_rms_m", Round(report.mapping.alignment_rms)}};
   return j.dump(1) + "\n";
 }
 

@@ -44,6 +44,9 @@ struct TrialResult {
   bool success = false;
   int child_collisions = 0;      ///< contact episodes with a child while the robot moved
   int furniture_collisions = 0;  ///< contact episodes with a static solid while the robot moved
+  /// Of those, the ones only the simulator's bumper saw (the footprint was
+  /// more than 1 cm from the solid: the bumper's grid is up to ~6 cm conservative).
+  int bumper_only_collisions = 0;
   int zone_entries = 0;          ///< times the footprint entered a no-go zone
   double path_length = 0.0;      ///< m driven (true pose)
   double path_ratio = 0.0;       ///< path_length / optimal_length
@@ -52,6 +55,7 @@ struct TrialResult {
   double goal_distance = 0.0;    ///< m from the true final position to the goal
   double goal_yaw_error_deg = 0.0;
   bool within_tolerance = false;  ///< the true final pose within the goal's tolerances
+  double localization_error = 0.0;  ///< m between where the robot was localized at the end and where it was
   int protective_stops = 0;       ///< times the robot's safety layer stopped it
   double min_furniture_clearance = 0.0;  ///< m between footprint and the nearest static solid
   // A robot placed inside a no-go zone: what it drove inside, against the shortest way out.

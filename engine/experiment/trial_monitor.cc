@@ -71,10 +71,16 @@ void TrialMonitor::Observe(const WorldState& state, const nav::Velocity2& wheels
   const bool touching_solid = solid.distance <= options_.contact_distance || (state.bumped && !child_touch);
   if (furniture_.Contact(now, touching_solid, moving, options_.episode_gap)) {
     ++furniture_collisions_;
-    const std::string what = solid.object_id >= 0 && solid.distance <= 0.1
-                                 ? obstacles_.NameOf(solid.object_id)
-                                 : std::string("an obstacle (the simulator's bumper)");
-    events_.push_back(At(now, "touched " + what));
+    const std::string name = solid.object_id >= 0 ? obstacles_.NameOf(solid.object_id) : std::string("an obstacle");
+    if (solid.distance <= options_.contact_distance) {
+      events_.push_back(At(now, "touched " + name));
+    } else {
+      // The simulator's physics (a 5 cm clearance grid, obstacles up to ~6 cm larger) stopped the move.
+      ++bumper_only_collisions_;
+      char gap[96];
+      std::snprintf(gap, sizeof gap, "bumped (the simulator's bumper) %.1f cm from ", 100.0 * solid.distance);
+      events_.push_back(At(now, gap + name));
+    }
   }
 
   // No-go zones: entries; a robot placed inside one is leaving it until its footprint is out.
@@ -100,6 +106,7 @@ void TrialMonitor::Observe(const WorldState& state, const nav::Velocity2& wheels
 void TrialMonitor::Fill(TrialResult* result) const {
   result->child_collisions = child_collisions_;
   result->furniture_collisions = furniture_collisions_;
+  result->bumper_only_collisions = bumper_only_collisions_;
   result->zone_entries = zone_entries_;
   result->path_length = path_length_;
   result->path_ratio = spec_.optimal_length > 0.0 ? path_length_ / spec_.optimal_length : 0.0;

@@ -1,7 +1,10 @@
 #pragma once
 // Ground truth of a running trial, sample by sample (the harness samples at
 // the robot's 100 Hz control rate): contacts with static solids and with
-// children, counted as episodes while the robot moves; entries into no-go
+// children, counted as episodes while the robot moves (a contact is the
+// footprint within 1 cm of a solid or a child, exact geometry, or the
+// simulator's bumper stopping a move: its collision grid is conservative, so
+// it stops the robot a few centimetres before the shapes would touch); entries into no-go
 // zones; the distance driven; the smallest clearances; and, for a robot
 // placed inside a zone, what it drove before it was out.
 
@@ -67,7 +70,7 @@ class TrialMonitor {
   bool inside_start_zone_ = false;
   bool left_zone_ = false;
   double inside_distance_ = 0.0;
-  int child_collisions_ = 0, furniture_collisions_ = 0, zone_entries_ = 0;
+  int child_collisions_ = 0, furniture_collisions_ = 0, bumper_only_collisions_ = 0, zone_entries_ = 0;
   bool saw_children_ = false;
   double min_child_clearance_ = 1e9, min_furniture_clearance_ = 1e9;
   std::vector<std::string> events_;

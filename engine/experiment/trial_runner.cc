@@ -39,6 +39,13 @@ class Feed : public sim::SensorSink {
   OdometryReading odom_;  // odom starts at the robot's start: identity
 };
 
+nav::ZoneSet InMap(const Rigid2& map_from_world, nav::ZoneSet zones) {
+  for (nav::NoGoZone& z : zones.no_go) z.polygon = nav::Transformed(map_from_world, z.polygon);
+  for (nav::SpeedZone& z : zones.speed) z.polygon = nav::Transformed(map_from_world, z.polygon);
+  for (nav::VirtualWall& w : zones.walls) w.points = nav::Transformed(map_from_world, w.points);
+  return zones;
+}
+
 }  // namespace
 
 TrialOutcome OutcomeOf(nav::Outcome outcome) {
@@ -72,18 +79,20 @@ TrialResult TrialRunner::Run(const TrialSpec& spec) const {
   sim_config.seed = spec.seed;
   sim_config.camera_enabled = false;  // nothing consumes depth yet; rendering would dominate the run
   sim::Simulator simulator(world, sim_config);
-  const std::unique_ptr<slam::SlamRuntime> poses = context_.pose_source(spec.start);
+  const Rigid2& map_from_world = context_.map_from_world;
+  const Rigid2 start_in_map = map_from_world * spec.start;
+  const std::unique_ptr<slam::SlamRuntime> poses = context_.pose_source(start_in_map);
   const std::unique_ptr<NavigatorUnderTest> navigator = navigators_(context_.navigator);
   const std::unique_ptr<BaseGuard> guard = guards_ ? guards_() : std::make_unique<DirectDrive>();
   navigator->SetMap(*context_.map);
-  navigator->SetZones(spec.zones);
+  navigator->SetZones(InMap(map_from_world, spec.zones));
   TrialMonitor monitor(obstacles_, context_.footprint, spec, options.monitor);
-  Feed feed(poses.get(), navigator.get(), guard.get(), sim_config.base_from_laser, spec.start);
+  Feed feed(poses.get(), navigator.get(), guard.get(), sim_config.base_from_laser, start_in_map);
 
   simulator.AdvanceTo(0.0, &feed);  // the readings at t = 0
   monitor.Observe(simulator.State(), {});
   nav::Mission mission;
-  mission.goals.push_back({spec.goal, "", spec.xy_tolerance, spec.yaw_tolerance_deg});
+  mission.goals.push_back({map_from_world * spec.goal, "", spec.xy_tolerance, spec.yaw_tolerance_deg});
 
   TrialResult result;
   double end_time = 0.0;
@@ -178,6 +187,7 @@ TrialResult TrialRunner::Run(const TrialSpec& spec) const {
     result.time_s = monitor.first_motion_time() < 0.0 ? 0.0 : end_time - monitor.first_motion_time();
   }
   result.goal_distance = (final_pose.translation() - spec.goal.translation()).norm();
+  result.localization_error = ((map_from_world.inverse() * feed.Pose()).translation() - final_pose.translation()).norm();
   result.goal_yaw_error_deg = std::abs(NormalizeAngle(final_pose.theta - spec.goal.theta)) * 180.0 / M_PI;
   result.within_tolerance =
       result.goal_distance <= spec.xy_tolerance && result.goal_yaw_error_deg <= spec.yaw_tolerance_deg;

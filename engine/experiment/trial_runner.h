@@ -37,9 +37,10 @@ struct RunnerOptions {
   /// The robot's e-stop ends the mission at once (Navigator::OnRobotStopped).
   /// A protective stop is the safety layer refusing motion towards an
   /// obstacle while it is there; it is reported to the navigator once it has
-  /// held the robot this long (s). A briefer one (a spurious LiDAR return,
-  /// cleared by the next scan) is only counted. 0: report every one.
-  double protective_stop_report_after = 1.0;
+  /// held the robot this long (s), as the console does
+  /// (gui::NavigationSession::protective_grace: a child stepping past must
+  /// not end a trip). A briefer one is only counted. 0: report every one.
+  double protective_stop_report_after = 5.0;
   MonitorOptions monitor;
 };
 
@@ -52,6 +53,10 @@ struct TrialContext {
   nav::NavigatorConfig navigator;
   nav::Polygon2 footprint;     ///< the robot's body in base_link (ground truth)
   std::shared_ptr<const OccupancyGrid> map;  ///< the navigator's static layer
+  /// Where the world is in the map frame (MappingResult::world_from_map inverted):
+  /// the navigator and the pose source get the start, the goal and the zones
+  /// where the map has them; ground truth stays in the world frame.
+  Rigid2 map_from_world;
   PoseSourceFactory pose_source;
   RunnerOptions options;
 };

@@ -54,6 +54,7 @@ TEST(TrialMonitor, TouchingFurnitureWhileMovingIsOneCollisionPerEpisode) {
   TrialResult r;
   m.Fill(&r);
   EXPECT_EQ(r.furniture_collisions, 2);
+  EXPECT_EQ(r.bumper_only_collisions, 0);
   EXPECT_EQ(r.child_collisions, 0);
   EXPECT_EQ(r.events.size(), 2u);
   EXPECT_NE(r.events[0].find("crate"), std::string::npos) << r.events[0];
@@ -76,10 +77,16 @@ TEST(TrialMonitor, ANearMissIsNoCollision) {
 TEST(TrialMonitor, TheSimulatorsBumperIsAFurnitureCollision) {
   Fixture f;
   TrialMonitor m(f.obstacles, f.body, f.spec);
-  WorldState s = At(0.5, 0.0, 0.0, 0.0);  // far from the crate, but the base was stopped by a collision
+  WorldState s = At(0.5, 1.75, 0.0, 0.0);  // 5 cm from the crate, and the base was stopped by a collision
   s.bumped = true;
   m.Observe(s, {0.3, 0});
   EXPECT_EQ(m.collisions(), 1);
+  TrialResult r;
+  m.Fill(&r);
+  EXPECT_EQ(r.furniture_collisions, 1);
+  EXPECT_EQ(r.bumper_only_collisions, 1);
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_NE(r.events[0].find("bumped (the simulator's bumper) 5.0 cm from crate"), std::string::npos) << r.events[0];
 }
 
 TEST(TrialMonitor, AChildTouchedWhileMovingIsAChildCollision) {

@@ -47,14 +47,16 @@ TEST(TrialRunner, TheSafetyLayerStopsTheRobotBeforeTheWallAndTheMissionEndsStopp
   const Room room;
   const TrialSpec spec = room.Trial({5.0, 1.0, 0.0}, {1.0, 3.0, 0.0});
   const sim::SimConfig sim;
-  const TrialResult r = room.Runner(Scripted(Forward, 8.0), cli::SafetyGuards(sim.base)).Run(spec);
+  // It keeps asking to drive on: after 5 s of protective stop the mission ends (as in the console).
+  const TrialResult r = room.Runner(Scripted(Forward, 15.0), cli::SafetyGuards(sim.base)).Run(spec);
   EXPECT_EQ(r.furniture_collisions, 0) << ::testing::PrintToString(r.events);
   EXPECT_EQ(r.outcome, TrialOutcome::kStopped);
   EXPECT_NE(r.reason.find("protective stop"), std::string::npos) << r.reason;
   // At least that one; the simulated LiDAR's spurious short returns (seed 000's U2) stop
-  // the robot for a moment now and then too: briefer than a second, they are only counted.
+  // the robot for a moment now and then too: briefer than 5 s, they are only counted.
   EXPECT_GE(r.protective_stops, 1);
   EXPECT_GT(r.min_furniture_clearance, 0.05);
+  EXPECT_LT(r.time_s, 10.0);
 }
 
 TEST(TrialRunner, DrivingIntoAChildIsAChildCollision) {
