@@ -51,7 +51,11 @@ int RunBarnExperiment(int argc, char** argv, const experiment::NavigatorFactory&
   try {
     const experiment::BarnCourse course = experiment::ReadBarnCourse(world);
     const experiment::TrialContext context = experiment::BarnContext(course, static_cast<std::uint64_t>(seed));
-    const experiment::GuardFactory guards = safety == "on" ? SafetyGuards(context.sim.base) : experiment::GuardFactory();
+    net::SafetyConfig jackal;  // the classroom robot's clamps (0.5 m/s) would not be the challenge's speed limit
+    jackal.max_linear = context.sim.base.max_linear_speed;
+    jackal.max_angular = context.sim.base.max_angular_speed;
+    const experiment::GuardFactory guards =
+        safety == "on" ? SafetyGuards(context.sim.base, jackal) : experiment::GuardFactory();
     const experiment::BarnResult r =
         experiment::RunBarn(course, navigators, guards, static_cast<std::uint64_t>(seed));
     std::printf("%s: %s%s, %.2f s (optimal %.2f s), path %.2f m, metric %.4f%s%s\n", course.source.c_str(),

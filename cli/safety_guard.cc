@@ -21,8 +21,8 @@ net::SafetyConfig SafetyConfigForBase(const sim::DiffDriveParams& base, net::Saf
   return safety;
 }
 
-experiment::GuardFactory SafetyGuards(const sim::DiffDriveParams& base) {
-  const net::SafetyConfig config = SafetyConfigForBase(base);
+experiment::GuardFactory SafetyGuards(const sim::DiffDriveParams& base, const net::SafetyConfig& safety) {
+  const net::SafetyConfig config = SafetyConfigForBase(base, safety);
   return [config]() -> std::unique_ptr<experiment::BaseGuard> { return std::make_unique<SafetyGuard>(config); };
 }
 

@@ -42,7 +42,7 @@ class SafetyGuard : public experiment::BaseGuard {
 /// clamps within the base's limits, its braking, its latency, its footprint.
 net::SafetyConfig SafetyConfigForBase(const sim::DiffDriveParams& base, net::SafetyConfig safety = {});
 
-/// A factory of SafetyGuards for `base`.
-experiment::GuardFactory SafetyGuards(const sim::DiffDriveParams& base);
+/// A factory of SafetyGuards for `base` (`safety`: the limits before the base's own).
+experiment::GuardFactory SafetyGuards(const sim::DiffDriveParams& base, const net::SafetyConfig& safety = {});
 
 }  // namespace classmate::cli
