@@ -6,7 +6,31 @@
 
 namespace classmate::experiment {
 
-TrialContext BarnContext(const BarnCourse& course, std::uint64_t seed, const slam::SlamConfig& slam_config) {
+namespace {
+
+// `base` with every cell `map` knows (nearest cell) copied in: the grid keeps
+// its extent, so the goal never falls off the map while SLAM's grows.
+OccupancyGrid Pasted(const OccupancyGrid& base, const OccupancyGrid& map) {
+  OccupancyGrid out = base;
+  if (map.empty()) return out;
+  for (int y = 0; y < out.limits.height; ++y) {
+    for (int x = 0; x < out.limits.width; ++x) {
+      const std::int8_t v = map.at(map.limits.CellOf(out.limits.CenterOf({x, y})));
+      if (v != OccupancyGrid::kUnknown) out.cells[out.limits.Index({x, y})] = v;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+const char* ToString(BarnMap map) {
+  return map == BarnMap::kUnknown ? "unknown grid (unknown is free) and the obstacle layer"
+                                  : "live SLAM's map, every second, and the obstacle layer";
+}
+
+TrialContext BarnContext(const BarnCourse& course, std::uint64_t seed, const slam::SlamConfig& slam_config,
+                         BarnMap map) {
   TrialContext c;
   c.world = BarnWorld(course);
   // A Clearpath Jackal (jackal_control's limits) with our LiDAR (sim::LidarProfile::RplidarA1).
@@ -33,7 +57,14 @@ TrialContext BarnContext(const BarnCourse& course, std::uint64_t seed, const sla
   unknown->limits = MapLimits(resolution, floor.min(), static_cast<int>(std::ceil(floor.sizes().x() / resolution)),
                               static_cast<int>(std::ceil(floor.sizes().y() / resolution)));
   unknown->cells.assign(unknown->limits.num_cells(), OccupancyGrid::kUnknown);
-  c.map = std::move(unknown);
+  c.map = unknown;
+  if (map == BarnMap::kLiveSlam) {
+    c.live_map = [unknown](slam::SlamRuntime& poses) {
+      const auto* slam = dynamic_cast<const slam::OnlineSlam*>(&poses);
+      return slam ? Pasted(*unknown, slam->BuildMap()) : *unknown;
+    };
+    c.live_map_period = 1.0;
+  }
   c.pose_source = [slam_config](const Rigid2& start) -> std::unique_ptr<slam::SlamRuntime> {
     slam::OnlineSlamOptions options;
     options.map_from_base_at_start = start;
@@ -60,9 +91,10 @@ TrialSpec BarnTrial(const BarnCourse& course, std::uint64_t seed) {
 }
 
 BarnResult RunBarn(const BarnCourse& course, const NavigatorFactory& navigators, const GuardFactory& guards,
-                   std::uint64_t seed, const slam::SlamConfig& slam) {
-  const TrialRunner runner(BarnContext(course, seed, slam), navigators, guards);
+                   std::uint64_t seed, const slam::SlamConfig& slam, BarnMap map) {
+  const TrialRunner runner(BarnContext(course, seed, slam, map), navigators, guards);
   BarnResult r;
+  r.map = map;
   r.source = course.source;
   r.trial = runner.Run(BarnTrial(course, seed));
   r.collision = r.trial.furniture_collisions + r.trial.child_collisions > 0;

@@ -5,13 +5,12 @@
 // the time counted from the robot's first 0.1 m, and the challenge's metric.
 //
 // BARN is unknown terrain: the navigator gets no prior map. Its static layer
-// is an unknown grid over the course (CostmapConfig::unknown_is_free) and
-// its obstacle layer, marked and cleared by every scan, is the map it
-// navigates on; the pose comes from live SLAM (OnlineSlam, anchored at the
-// start). Why not SetMap with OnlineSlam's snapshots: the composed grid is
-// rebuilt on SLAM's wall-clock schedule (so a run would not be repeatable),
-// it lags the scans, and what it adds over the obstacle layer on a single
-// pass through a field of 7.5 cm cylinders is little (docs/experiments.md).
+// is an unknown grid over the course (CostmapConfig::unknown_is_free); by
+// default (BarnMap::kLiveSlam) live SLAM's map is pasted into that grid
+// every second of simulated time, so cylinders seen once stay in the static
+// layer and the tracker's map test knows them; with kUnknown only the
+// obstacle layer, marked and cleared by every scan, holds them. The pose
+// comes from live SLAM (OnlineSlam, anchored at the start, flushed per scan).
 
 #include <cstdint>
 #include <string>
@@ -25,6 +24,13 @@
 
 namespace classmate::experiment {
 
+/// What the navigator's static layer holds (it has no prior map either way).
+enum class BarnMap {
+  kUnknown,   ///< an unknown grid over the course (unknown is free); the obstacle layer does the rest
+  kLiveSlam,  ///< that grid with live SLAM's map pasted in, every second of simulated time
+};
+const char* ToString(BarnMap map);
+
 struct BarnResult {
   std::string source;
   bool success = false;
@@ -33,16 +39,18 @@ struct BarnResult {
   double metric = 0.0;
   double optimal_time = 0.0;
   double reference_path_length = 0.0;
+  BarnMap map = BarnMap::kLiveSlam;
   TrialResult trial;
 };
 
 /// The Jackal in `course`: the simulator's base, the navigator's
 /// configuration and the runner's rules as BARN has them.
-TrialContext BarnContext(const BarnCourse& course, std::uint64_t seed, const slam::SlamConfig& slam = {});
+TrialContext BarnContext(const BarnCourse& course, std::uint64_t seed, const slam::SlamConfig& slam = {},
+                         BarnMap map = BarnMap::kLiveSlam);
 /// The trial BARN asks for: from the start to within 0.3 m of the goal in 100 s.
 TrialSpec BarnTrial(const BarnCourse& course, std::uint64_t seed);
 
 BarnResult RunBarn(const BarnCourse& course, const NavigatorFactory& navigators, const GuardFactory& guards,
-                   std::uint64_t seed = 1, const slam::SlamConfig& slam = {});
+                   std::uint64_t seed = 1, const slam::SlamConfig& slam = {}, BarnMap map = BarnMap::kLiveSlam);
 
 }  // namespace classmate::experiment

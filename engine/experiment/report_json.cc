@@ -134,7 +134,7 @@ std::string BarnJson(const BarnResult& b) {
   j["goal_distance_m"] = Round(b.trial.goal_distance);
   j["min_obstacle_clearance_m"] = Round(b.trial.min_furniture_clearance);
   j["protective_stops"] = b.trial.protective_stops;
-  j["map"] = "none: an unknown grid (unknown is free) and the obstacle layer from live scans; pose from live SLAM";
+  j["map"] = std::string("no prior map: ") + ToString(b.map) + "; the pose from live SLAM";
   j["events"] = b.trial.events;
   return j.dump(1) + "\n";
 }

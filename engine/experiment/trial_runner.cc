@@ -106,6 +106,7 @@ TrialResult TrialRunner::Run(const TrialSpec& spec) const {
   RobotStop held;  // the stop holding the robot (one that lapses for less than a control cycle goes on)
   double held_since = 0.0, held_seen = 0.0;
   bool reported = false;
+  double next_map = context_.live_map_period;
   for (long k = 0; !done; ++k) {
     const double t = static_cast<double>(k) * options.control_period;
     end_time = t;
@@ -123,6 +124,10 @@ TrialResult TrialRunner::Run(const TrialSpec& spec) const {
       result.outcome = OutcomeOf(navigator->status().outcome);
       result.reason = navigator->status().reason;
       break;
+    }
+    if (context_.live_map && t >= next_map) {
+      next_map = t + context_.live_map_period;
+      navigator->SetMap(context_.live_map(*poses));
     }
     guard->OnCommand(t, command);
     for (int j = 0; j < substeps && !done; ++j) {

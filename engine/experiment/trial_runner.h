@@ -58,6 +58,11 @@ struct TrialContext {
   /// where the map has them; ground truth stays in the world frame.
   Rigid2 map_from_world;
   PoseSourceFactory pose_source;
+  /// When set, the navigator's static layer is replaced every
+  /// `live_map_period` seconds of simulated time by what this makes of the
+  /// pose source (BARN: the map live SLAM has built so far).
+  std::function<OccupancyGrid(slam::SlamRuntime& poses)> live_map;
+  double live_map_period = 1.0;
   RunnerOptions options;
 };
 
