@@ -32,7 +32,7 @@ classmate_library(classmate_net_core
 
 # The robot's safety layer: plain C++, no sockets, no protobuf.
 classmate_library(classmate_safety
-  SOURCES safety.cc
+  SOURCES safety.cc safety_config.cc corridor_returns.cc
   PUBLIC_DEPS classmate_common)
 
 classmate_library(classmate_net

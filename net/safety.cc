@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace classmate::net {
 namespace {
@@ -12,7 +13,20 @@ double Approach(double current, double target, double max_step) {
   return std::max(target, current - max_step);
 }
 
+// What a creeping robot still needs ahead of it.
+constexpr double kCreepSpeed = 0.05;  // m/s
+
 }  // namespace
+
+SafetyLayer::SafetyLayer(SafetyConfig config) : config_(std::move(config)) {
+  Validate(config_);
+  box_ = BoundingBox(config_.footprint);
+  half_width_ = box_.half_width + config_.corridor_side_margin;
+  // Beyond the stopping distance at top speed (and a metre for the widened
+  // search of CorridorReturns) nothing in a scan matters.
+  const double reach = std::max(box_.front, box_.back) + StoppingDistance(config_.max_linear) + 1.0;
+  returns_ = std::make_unique<CorridorReturns>(config_, half_width_, reach);
+}
 
 const char* ToString(CommandVerdict verdict) {
   switch (verdict) {
@@ -85,26 +99,25 @@ void SafetyLayer::ReleaseEstop() {
   command_expiry_ = -1e9;
 }
 
-void SafetyLayer::OnScan(double now, const LaserScan& scan, const Rigid2& base_from_laser) {
+bool SafetyLayer::OnScan(double now, const LaserScan& scan, const Rigid2& base_from_laser) {
+  if (!returns_->Add(now, scan, base_from_laser, odom_from_base_, output_.linear, output_.angular)) {
+    ++rejected_scans_;
+    return false;
+  }
   double ahead = std::numeric_limits<double>::infinity();
   double behind = ahead;
-  const double half_width = config_.robot_half_width + config_.stop_margin / 2;
-  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    if (!scan.IsValid(i)) continue;
-    const double a = scan.AngleOf(i);
-    const double r = scan.ranges[i];
-    const Eigen::Vector2d p = base_from_laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
-    if (std::abs(p.y()) > half_width) continue;  // outside the swept corridor
+  for (const Eigen::Vector2d& p : returns_->confirmed()) {
     if (p.x() >= 0.0) {
-      ahead = std::min(ahead, p.x() - config_.robot_front);
+      ahead = std::min(ahead, p.x() - box_.front);
     } else {
-      behind = std::min(behind, -p.x() - config_.robot_back);
+      behind = std::min(behind, -p.x() - box_.back);
     }
   }
   free_ahead_ = ahead;
   free_behind_ = behind;
   scan_stamp_ = now;
   have_scan_ = true;
+  return true;
 }
 
 double SafetyLayer::StoppingDistance(double v) const {
@@ -112,6 +125,8 @@ double SafetyLayer::StoppingDistance(double v) const {
   return s * config_.reaction_time + s * s / (2.0 * std::min(config_.brake_deceleration, config_.base_deceleration)) +
          config_.stop_margin;
 }
+
+double SafetyLayer::CorridorLength(double v) const { return StoppingDistance(std::max(std::abs(v), kCreepSpeed)); }
 
 double SafetyLayer::FreeDistance(double direction) const {
   // No scan or a stale one: nothing proves the path is clear, but the robot
@@ -124,7 +139,7 @@ double SafetyLayer::FreeDistance(double direction) const {
 
 bool SafetyLayer::PathBlocked(double v) const {
   // A slow creep still needs at least the margin plus what one reaction time covers.
-  return FreeDistance(v) < StoppingDistance(std::max(std::abs(v), 0.05));
+  return FreeDistance(v) < CorridorLength(v);
 }
 
 Twist SafetyLayer::Update(double now, double dt) {
@@ -167,10 +182,21 @@ Twist SafetyLayer::Update(double now, double dt) {
       output_.linear == 0.0 && output_.angular == 0.0) {
     cause = StopCause::kIdle;
   }
-  const double lin_rate = braking ? config_.brake_deceleration : config_.max_linear_acceleration;
-  const double ang_rate = braking ? config_.brake_angular_deceleration : config_.max_angular_acceleration;
+  // A stop brakes hard, and so does a command that asks for zero: the way
+  // §7 tells a console to stop must not be the slowest one.
+  const bool lin_brake = braking || goal.linear == 0.0;
+  const bool ang_brake = braking || goal.angular == 0.0;
+  const double lin_rate = lin_brake ? config_.brake_deceleration : config_.max_linear_acceleration;
+  const double ang_rate = ang_brake ? config_.brake_angular_deceleration : config_.max_angular_acceleration;
+  const Twist before = output_;
   output_.linear = Approach(output_.linear, goal.linear, lin_rate * dt);
   output_.angular = Approach(output_.angular, goal.angular, ang_rate * dt);
+  // The robot's own motion, for matching returns from scan to scan (the
+  // mean of the cycle's speeds: the ramp is linear).
+  const double v = 0.5 * (before.linear + output_.linear), w = 0.5 * (before.angular + output_.angular);
+  const double heading = odom_from_base_.theta + 0.5 * w * dt;
+  odom_from_base_ = Rigid2(odom_from_base_.x + v * dt * std::cos(heading), odom_from_base_.y + v * dt * std::sin(heading),
+                           NormalizeAngle(odom_from_base_.theta + w * dt));
   cause_ = cause;
   return output_;
 }

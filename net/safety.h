@@ -10,39 +10,25 @@
 //    `brake_deceleration`; from top speed the robot is still within 300 ms;
 //  - clamping: |v| <= max_linear, |w| <= max_angular, and the change per
 //    second <= max_linear_acceleration / max_angular_acceleration;
+//  - braking: every stop, and every command that asks for zero speed, ramps
+//    the speed down at brake_deceleration, not at the normal acceleration;
 //  - protective stop: an obstacle seen by the robot's LiDAR inside the
 //    stopping distance in the direction of motion -> brake; forward/backward
-//    motion towards it is refused until the path is clear;
+//    motion towards it is refused until the path is clear. Only returns that
+//    persist across neighbouring beams or consecutive scans count
+//    (net/corridor_returns.h);
 //  - e-stop: latched until released explicitly; latching brakes at once.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "engine/common/rigid2.h"
 #include "engine/common/sensor_data.h"
+#include "net/corridor_returns.h"
+#include "net/safety_config.h"
 
 namespace classmate::net {
-
-struct SafetyConfig {
-  double watchdog_timeout = 0.15;        ///< s without command/heartbeat -> stop
-  double max_command_ttl = 0.15;         ///< s, cap on VelocityCommand.ttl
-  double max_linear = 0.5;               ///< m/s
-  double max_angular = 1.5;              ///< rad/s
-  double max_linear_acceleration = 0.8;  ///< m/s^2 for normal driving
-  double max_angular_acceleration = 4.0; ///< rad/s^2
-  double brake_deceleration = 5.0;       ///< m/s^2, ramp of the commanded speed in stops (watchdog, e-stop, protective)
-  /// m/s^2 the base really achieves when commanded to stop; sets the
-  /// stopping distance of the protective stop (a base that brakes slower than
-  /// it is commanded to needs more room).
-  double base_deceleration = 5.0;
-  double brake_angular_deceleration = 15.0;  ///< rad/s^2 for stops
-  double robot_half_width = 0.18;        ///< m, footprint half width (y)
-  double robot_front = 0.18;             ///< m, base_link to front edge (x)
-  double robot_back = 0.18;              ///< m, base_link to rear edge (-x)
-  double stop_margin = 0.10;             ///< m, kept free beyond the stopping distance
-  double reaction_time = 0.1;            ///< s, assumed scan age + control latency + base latency
-  double scan_max_age = 0.5;             ///< s; an older scan does not clear the path
-};
 
 struct Twist {
   double linear = 0.0;   ///< m/s
@@ -64,7 +50,8 @@ const char* ToString(StopCause cause);
 
 class SafetyLayer {
  public:
-  explicit SafetyLayer(SafetyConfig config = {}) : config_(config) {}
+  /// @throws std::invalid_argument when the configuration is out of range.
+  explicit SafetyLayer(SafetyConfig config = {});
 
   /// A velocity command from the lease holder, received at `now`.
   CommandVerdict OnCommand(double now, std::uint64_t seq, double linear, double angular,
@@ -77,8 +64,10 @@ class SafetyLayer {
   void EngageEstop(const std::string& reason);
   /// Releases the e-stop; the robot stays still until a new command arrives.
   void ReleaseEstop();
-  /// The robot's own LiDAR, mounted at base_from_laser; `now` on the same clock.
-  void OnScan(double now, const LaserScan& scan, const Rigid2& base_from_laser);
+  /// The robot's own LiDAR, mounted at base_from_laser; `now` on the same
+  /// clock. A malformed scan is not used (false): it does not clear the path,
+  /// so once scans are all malformed for scan_max_age the robot stops.
+  bool OnScan(double now, const LaserScan& scan, const Rigid2& base_from_laser);
 
   /// Advances by dt and returns the twist to send to the wheels.
   Twist Update(double now, double dt);
@@ -88,15 +77,30 @@ class SafetyLayer {
   bool protective_stop() const { return protective_; }
   StopCause stop_cause() const { return cause_; }
   const Twist& output() const { return output_; }
+  /// The accepted command being followed (clamped; zero when none is valid).
+  const Twist& target() const { return target_; }
   std::uint64_t last_seq() const { return last_seq_; }
+  /// When the lease holder's last valid command or heartbeat arrived (-1e9: never).
+  double last_input() const { return last_feed_; }
   const SafetyConfig& config() const { return config_; }
+  const FootprintBox& footprint_box() const { return box_; }
+  /// Half width of the corridor checked for obstacles (m).
+  double corridor_half_width() const { return half_width_; }
 
-  /// Stopping distance from speed |v|: reaction + braking (m).
+  /// Stopping distance from speed |v|: reaction + braking + margin (m).
   double StoppingDistance(double v) const;
+  /// Free distance from the footprint edge in the direction of `direction`'s
+  /// sign (m; +inf: nothing in reach; 0 with a stale scan).
+  double FreeDistance(double direction) const;
+  /// What the corridor check needs ahead of the footprint at speed v (m):
+  /// the stopping distance at |v|, or at a creep of 0.05 m/s.
+  double CorridorLength(double v) const;
+  /// Returns in the corridor that did not count (isolated: no neighbour, not
+  /// seen in the scans before), and scans refused as malformed.
+  std::uint64_t ignored_returns() const { return returns_->ignored(); }
+  std::uint64_t rejected_scans() const { return rejected_scans_; }
 
  private:
-  /// Free distance along the direction of `sign(v)` from the footprint edge.
-  double FreeDistance(double direction) const;
   bool PathBlocked(double v) const;
 
   SafetyConfig config_;
@@ -112,9 +116,14 @@ class SafetyLayer {
   StopCause cause_ = StopCause::kIdle;
   double now_ = 0.0;
   // Latest scan as free distances ahead/behind the footprint.
+  FootprintBox box_;
+  double half_width_ = 0.0;
+  std::unique_ptr<CorridorReturns> returns_;
+  Rigid2 odom_from_base_;  // the commanded motion integrated: for scan-to-scan persistence
   double scan_stamp_ = -1e9;
   double free_ahead_ = 0.0, free_behind_ = 0.0;
   bool have_scan_ = false;
+  std::uint64_t rejected_scans_ = 0;
 };
 
 }  // namespace classmate::net

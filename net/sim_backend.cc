@@ -2,16 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace classmate::net {
 
+BaseDescription DescribeBase(const sim::DiffDriveParams& base) {
+  BaseDescription d;
+  d.footprint = DiscFootprint(base.footprint_radius);
+  d.max_linear_speed = base.max_linear_speed;
+  d.max_angular_speed = base.max_angular_speed;
+  d.max_linear_decel = base.max_linear_decel;
+  d.command_latency = base.command_latency;
+  return d;
+}
+
 SafetyConfig SafetyConfigFor(const sim::DiffDriveParams& base, SafetyConfig safety) {
-  safety.max_linear = std::min(safety.max_linear, base.max_linear_speed);
-  safety.max_angular = std::min(safety.max_angular, base.max_angular_speed);
-  safety.base_deceleration = base.max_linear_decel;
-  safety.reaction_time += base.command_latency;
-  safety.robot_half_width = safety.robot_front = safety.robot_back = base.footprint_radius;
-  return safety;
+  return SafetyConfigFor(DescribeBase(base), std::move(safety));
 }
 
 SimBackend::SimBackend(const world::World& world, const sim::SimConfig& config, RgbdEncoding encoding)

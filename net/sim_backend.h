@@ -14,9 +14,10 @@
 
 namespace classmate::net {
 
-/// The safety layer adapted to a simulated base: its top speeds, how hard it
-/// really brakes and its command latency (for the protective stop's stopping
-/// distance), and its footprint.
+/// The simulated base as the safety layer sees it: top speeds, how hard it
+/// really brakes, its command latency and its (disc) footprint.
+BaseDescription DescribeBase(const sim::DiffDriveParams& base);
+/// The safety layer adapted to a simulated base (SafetyConfigFor(DescribeBase(base))).
 SafetyConfig SafetyConfigFor(const sim::DiffDriveParams& base, SafetyConfig safety = {});
 
 class SimBackend : public RobotBackend, private sim::SensorSink {

@@ -1,5 +1,6 @@
 classmate_test(net_unit_test
-  SOURCES frame_test.cc crypto_test.cc handshake_test.cc safety_test.cc convert_test.cc recording_test.cc
+  SOURCES frame_test.cc crypto_test.cc handshake_test.cc safety_test.cc safety_config_test.cc
+          protective_stop_test.cc scan_world.cc convert_test.cc recording_test.cc
   DEPS classmate_net)
 classmate_test(net_link_test
   SOURCES link_test.cc attack_test.cc replay_test.cc test_backend.cc raw_console.cc

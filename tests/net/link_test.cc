@@ -255,7 +255,7 @@ TEST(RobotLink, ProtectiveStopBeforeAWallSeenByTheRobotsLidar) {
   ASSERT_TRUE(WaitFor([&] { return robot.Snapshot().lease_held; }, 5.0));
   Drive(client, 0.5, 4.0);  // would reach x = 2 without the protective stop
   EXPECT_EQ(backend.Wheels().linear, 0.0);
-  const double front = backend.Pose().x + SafetyConfig{}.robot_front;
+  const double front = backend.Pose().x + BoundingBox(SafetyConfig{}.footprint).front;
   EXPECT_LT(front, 1.2);
   EXPECT_GT(front, 0.6);
   EXPECT_TRUE(inbox.HasError(v1::PROTECTIVE_STOP));

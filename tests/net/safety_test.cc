@@ -116,12 +116,13 @@ TEST(SafetyLayer, ProtectiveStopBeforeAWallAhead) {
   }
   EXPECT_EQ(safety.output().linear, 0.0);
   EXPECT_TRUE(safety.protective_stop() || safety.stop_cause() == StopCause::kProtective);
-  const double gap = wall - position - 0.05 - safety.config().robot_front;  // front edge to wall
-  EXPECT_GT(gap, 0.0);
-  EXPECT_LT(gap, 0.6);
+  // The laser is 5 cm ahead of base_link, the front edge robot_front ahead of it.
+  const double gap = wall - position + 0.05 - safety.footprint_box().front;  // front edge to wall
+  EXPECT_GE(gap, safety.config().stop_margin);  // the margin is kept: no creeping on
+  EXPECT_LT(gap, 0.3);
   // Moving away and turning stay allowed.
   EXPECT_NE(safety.OnCommand(t, ++seq, -0.2, 0.0, 0.15), CommandVerdict::kRejectedObstacle);
-  EXPECT_EQ(safety.OnCommand(t, ++seq, 0.3, 0.5, 0.15), CommandVerdict::kRejectedObstacle);
+  EXPECT_EQ(safety.OnCommand(t, ++seq, 0.5, 0.5, 0.15), CommandVerdict::kRejectedObstacle);
   safety.Update(t + kDt, kDt);
   EXPECT_GT(safety.output().angular, 0.0);
   EXPECT_EQ(safety.output().linear, 0.0);
@@ -133,6 +134,64 @@ TEST(SafetyLayer, ObstacleBehindDoesNotBlockForward) {
   safety.OnScan(0.0, WallAhead(0.3), Rigid2(0.0, 0.0, M_PI));
   EXPECT_EQ(safety.OnCommand(0.0, 1, 0.3, 0.0, 0.15), CommandVerdict::kAccepted);
   EXPECT_EQ(safety.OnCommand(0.0, 2, -0.3, 0.0, 0.15), CommandVerdict::kRejectedObstacle);
+}
+
+// Time from `t` until the output's linear speed is zero, updating every 10 ms
+// and, while `command` holds, sending it at 20 Hz.
+double TimeToStandstill(SafetyLayer* safety, double t, std::uint64_t* seq, bool command_zero) {
+  const double start = t;
+  while (safety->output().linear != 0.0 && t < start + 2.0) {
+    if (command_zero && std::fmod(t + 1e-9, 0.05) < kDt) safety->OnCommand(t, ++*seq, 0.0, 0.0, 0.15);
+    t += kDt;
+    safety->Update(t, kDt);
+  }
+  return t - start;
+}
+
+TEST(SafetyLayer, AnExplicitZeroCommandBrakesAsHardAsTheEstop) {
+  SafetyLayer by_command, by_estop;
+  std::uint64_t seq_a = 0, seq_b = 0;
+  const double t = DriveUntil(&by_command, 0.0, 2.0, 0.5, &seq_a);
+  DriveUntil(&by_estop, 0.0, 2.0, 0.5, &seq_b);
+  ASSERT_DOUBLE_EQ(by_command.output().linear, 0.5);
+  by_command.OnCommand(t, ++seq_a, 0.0, 0.0, 0.15);
+  by_estop.EngageEstop("button");
+  const double zero_command = TimeToStandstill(&by_command, t, &seq_a, true);
+  const double estop = TimeToStandstill(&by_estop, t, &seq_b, false);
+  EXPECT_LE(zero_command, estop + 1e-9);
+  // 0.5 m/s at 5 m/s^2: 0.1 s (at the normal 0.8 m/s^2 it was 0.625 s).
+  EXPECT_LE(zero_command, 0.5 / by_command.config().brake_deceleration + kDt + 1e-9);
+}
+
+TEST(SafetyLayer, SlowingDownWithoutStoppingKeepsTheNormalRate) {
+  SafetyLayer safety;
+  std::uint64_t seq = 0;
+  double t = DriveUntil(&safety, 0.0, 2.0, 0.5, &seq);
+  safety.OnCommand(t, ++seq, 0.2, 0.0, 0.15);
+  t += kDt;
+  safety.Update(t, kDt);
+  EXPECT_NEAR(safety.output().linear, 0.5 - safety.config().max_linear_acceleration * kDt, 1e-12);
+}
+
+TEST(SafetyLayer, MalformedScansAreRefusedAndDoNotClearThePath) {
+  SafetyLayer safety;
+  ASSERT_TRUE(safety.OnScan(0.0, WallAhead(10.0), Rigid2()));
+  LaserScan blind = WallAhead(10.0);
+  blind.range_max = std::nanf("");  // every reading would be "invalid": a blind scan
+  LaserScan zero_step = WallAhead(10.0);
+  zero_step.angle_increment = 0.0f;
+  LaserScan empty = WallAhead(10.0);
+  empty.ranges.clear();
+  LaserScan two_turns = WallAhead(10.0);
+  two_turns.angle_increment *= 2.0f;
+  double t = 0.0;
+  for (const LaserScan* bad : {&blind, &zero_step, &empty, &two_turns}) {
+    t += 0.2;
+    EXPECT_FALSE(safety.OnScan(t, *bad, Rigid2()));
+  }
+  EXPECT_EQ(safety.rejected_scans(), 4u);
+  safety.Update(t, kDt);  // 0.8 s after the last good scan
+  EXPECT_EQ(safety.OnCommand(t, 1, 0.3, 0.0, 0.15), CommandVerdict::kRejectedObstacle);
 }
 
 TEST(SafetyLayer, StaleScanDoesNotClearThePath) {

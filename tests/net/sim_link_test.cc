@@ -1,6 +1,7 @@
 // classmate-robot --world: the simulator behind the link.
 #include <gtest/gtest.h>
 
+#include <mutex>
 #include <thread>
 
 #include "engine/world/world_loader.h"
@@ -53,7 +54,7 @@ TEST(SimulatedRobotLink, StreamsSimulatedSensorsAndDrives) {
   EXPECT_EQ(robot.Snapshot().wheels.linear, 0.0);  // and stopped once commands ceased
 }
 
-TEST(SimulatedRobotLink, ProtectiveStopKeepsTheSimulatedBaseOffTheFurniture) {
+TEST(SimulatedRobotLink, ProtectiveStopKeepsTheSimulatedBaseOffTheWall) {
   const world::World world = world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml");
   sim::SimConfig config;
   config.seed = 3;
@@ -61,13 +62,28 @@ TEST(SimulatedRobotLink, ProtectiveStopKeepsTheSimulatedBaseOffTheFurniture) {
   SimBackend backend(world, config);
   TestRobot robot(backend, 0, [&](ServerConfig& c) { c.safety = SafetyConfigFor(config.base); });
   std::atomic<int> collisions{0};
+  std::mutex mutex;
+  double heading = 0.0, last_scan = -1.0;
   RobotClient client(TestClientConfig(robot.port(), "teacher", true));  // after what its handler uses
   client.SetMessageHandler([&](const v1::RobotMessage& m) {
     if (m.has_event() && m.event().code() == "collision") collisions++;
+    std::lock_guard<std::mutex> lock(mutex);
+    if (m.has_odometry()) heading = m.odometry().odom_from_base().theta();
+    if (m.has_scan()) last_scan = m.scan().stamp();
   });
   client.Start();
   ASSERT_TRUE(WaitFor([&] { return robot.Snapshot().lease_held; }, 5.0));
-  // Straight ahead from the charging dock (1, 1) towards the craft table.
+  // From the charging dock (1, 1) turn round to face the wall at x = 0,
+  // 0.8 m from the footprint's edge, then drive at it.
+  auto facing_wall = [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return std::abs(heading) > 3.0;
+  };
+  for (int i = 0; i < 200 && !facing_wall(); ++i) {
+    client.SendVelocity(0.0, 1.0);
+    std::this_thread::sleep_for(20ms);
+  }
+  ASSERT_TRUE(facing_wall());
   bool protective = false;
   for (int i = 0; i < 100 && !protective; ++i) {
     client.SendVelocity(0.5, 0.0);
@@ -81,6 +97,11 @@ TEST(SimulatedRobotLink, ProtectiveStopKeepsTheSimulatedBaseOffTheFurniture) {
   EXPECT_TRUE(protective);
   EXPECT_TRUE(robot.LogContains("protective stop"));
   EXPECT_EQ(collisions.load(), 0);
+  std::lock_guard<std::mutex> lock(mutex);
+  const auto truth = backend.TrueMapFromBaseAt(last_scan);
+  ASSERT_TRUE(truth.has_value());
+  EXPECT_GT(truth->x - 0.2, 0.05);  // the footprint's edge stayed off the wall
+  EXPECT_LT(truth->x - 0.2, 0.5);   // and it drove up to it
 }
 
 }  // namespace
