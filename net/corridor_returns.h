@@ -6,8 +6,10 @@
 // "multiple sampling"), which rejects dust, sparks and the isolated spurious
 // returns every LiDAR gives (seed 000's U2 and U4). This class applies both
 // rules; the thresholds are SafetyConfig's (net/safety_config.h). A return
-// inside the footprint is the robot itself and never counts. Part of
-// SafetyLayer; plain C++.
+// next to one that counted in the scan before counts too (a dark surface,
+// which returns one beam in ten, stays an obstacle). A return inside the
+// footprint is the robot itself and never counts. Part of SafetyLayer; plain
+// C++.
 
 #include <cstdint>
 #include <deque>
@@ -33,6 +35,9 @@ class CorridorReturns {
   bool Add(double now, const LaserScan& scan, const Rigid2& base_from_laser, const Rigid2& odom_from_base,
            double linear, double angular);
 
+  /// Drops the scans kept for matching (their poses are in another frame).
+  void ForgetPast() { past_.clear(); }
+
   /// The latest scan's returns that count and lie in the corridor (base_link, m).
   const std::vector<Eigen::Vector2d>& confirmed() const { return confirmed_; }
   /// Returns in the corridor that did not count, over all scans.
@@ -44,7 +49,12 @@ class CorridorReturns {
     Rigid2 odom_from_base;
     double linear, angular;               // commanded then
     std::vector<Eigen::Vector2d> points;  // its base_link, in the widened corridor
+    std::vector<bool> confirmed;          // per point: it counted
   };
+  /// How far a return of `then` may lie from p and still be the same thing.
+  double Gate(const Past& now, const Past& then, const Eigen::Vector2d& p) const;
+  /// A return of `then` (one that counted, if `confirmed_only`) near p, after the motion since.
+  bool Near(const Past& now, const Past& then, const Eigen::Vector2d& p, bool confirmed_only) const;
   bool SeenBefore(const Past& now, const Eigen::Vector2d& p) const;
 
   SafetyConfig config_;

@@ -100,7 +100,14 @@ void SafetyLayer::ReleaseEstop() {
 }
 
 bool SafetyLayer::OnScan(double now, const LaserScan& scan, const Rigid2& base_from_laser) {
-  if (!returns_->Add(now, scan, base_from_laser, odom_from_base_, output_.linear, output_.angular)) {
+  // Match from scan to scan in the odometry frame while odometry comes (it
+  // is what the base did), else in the commanded motion; never across both.
+  constexpr double kOdometryMaxAge = 0.2;  // s
+  const bool on_odometry = now - odometry_time_ <= kOdometryMaxAge;
+  if (on_odometry != scans_on_odometry_) returns_->ForgetPast();
+  scans_on_odometry_ = on_odometry;
+  const Rigid2& pose = on_odometry ? odometry_pose_ : commanded_pose_;
+  if (!returns_->Add(now, scan, base_from_laser, pose, output_.linear, output_.angular)) {
     ++rejected_scans_;
     return false;
   }
@@ -118,6 +125,11 @@ bool SafetyLayer::OnScan(double now, const LaserScan& scan, const Rigid2& base_f
   scan_stamp_ = now;
   have_scan_ = true;
   return true;
+}
+
+void SafetyLayer::OnOdometry(double now, const OdometryReading& odometry) {
+  odometry_pose_ = odometry.odom_from_base;
+  odometry_time_ = now;
 }
 
 double SafetyLayer::StoppingDistance(double v) const {
@@ -194,9 +206,9 @@ Twist SafetyLayer::Update(double now, double dt) {
   // The robot's own motion, for matching returns from scan to scan (the
   // mean of the cycle's speeds: the ramp is linear).
   const double v = 0.5 * (before.linear + output_.linear), w = 0.5 * (before.angular + output_.angular);
-  const double heading = odom_from_base_.theta + 0.5 * w * dt;
-  odom_from_base_ = Rigid2(odom_from_base_.x + v * dt * std::cos(heading), odom_from_base_.y + v * dt * std::sin(heading),
-                           NormalizeAngle(odom_from_base_.theta + w * dt));
+  const double heading = commanded_pose_.theta + 0.5 * w * dt;
+  commanded_pose_ = Rigid2(commanded_pose_.x + v * dt * std::cos(heading), commanded_pose_.y + v * dt * std::sin(heading),
+                           NormalizeAngle(commanded_pose_.theta + w * dt));
   cause_ = cause;
   return output_;
 }

@@ -68,6 +68,10 @@ class SafetyLayer {
   /// clock. A malformed scan is not used (false): it does not clear the path,
   /// so once scans are all malformed for scan_max_age the robot stops.
   bool OnScan(double now, const LaserScan& scan, const Rigid2& base_from_laser);
+  /// The base's wheel odometry, received at `now`: how the robot really moved
+  /// between scans (a blocked or slipping base does not follow its commands).
+  /// Without recent odometry the commanded motion is used instead.
+  void OnOdometry(double now, const OdometryReading& odometry);
 
   /// Advances by dt and returns the twist to send to the wheels.
   Twist Update(double now, double dt);
@@ -119,7 +123,10 @@ class SafetyLayer {
   FootprintBox box_;
   double half_width_ = 0.0;
   std::unique_ptr<CorridorReturns> returns_;
-  Rigid2 odom_from_base_;  // the commanded motion integrated: for scan-to-scan persistence
+  Rigid2 commanded_pose_;  // the commanded motion integrated: for scan-to-scan persistence
+  Rigid2 odometry_pose_;   // the latest odometry, preferred while recent
+  double odometry_time_ = -1e9;
+  bool scans_on_odometry_ = false;  // which of the two the scans so far were matched in
   double scan_stamp_ = -1e9;
   double free_ahead_ = 0.0, free_behind_ = 0.0;
   bool have_scan_ = false;

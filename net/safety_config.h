@@ -56,17 +56,18 @@ struct SafetyConfig {
 
   // Which returns count (a certified safety scanner's minimum object size
   // and "multiple evaluation"): a return counts when a neighbouring beam of
-  // the same scan has a return within neighbour_gap of it (an object of two
-  // beams or more), or when each of the confirm_scans - 1 scans before had a
+  // the same scan has a return within neighbour_gap, or three beam spacings
+  // at its range if that is more, of it (an object of two beams or more),
+  // or when each of the confirm_scans - 1 scans before had a
   // return near it after the robot's own motion: within persistence_gap +
   // max_thin_obstacle_speed * (time since that scan) + motion_lag * (the
   // change of the commanded speed since, with the angular part times the
   // return's distance: how far the base's motion can differ from the
   // commands it lags). An isolated return that does not come back (seed
   // 000's U2 and U4) does not count.
-  double neighbour_gap = 0.10;           ///< m
+  double neighbour_gap = 0.03;           ///< m, at least
   int confirm_scans = 3;                 ///< consecutive scans, >= 1 (1: every return counts)
-  double persistence_gap = 0.03;         ///< m: range noise and what the motion estimate misses
+  double persistence_gap = 0.02;         ///< m: range noise and what the motion estimate misses
   double max_thin_obstacle_speed = 0.2;  ///< m/s of a thin object that one beam sees
   double motion_lag = 0.05;              ///< s the base lags its commands (its command latency)
 };
