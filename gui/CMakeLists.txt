@@ -37,7 +37,6 @@ classmate_library(classmate_gui
     thread_cpu.cc
     mapping_bench.cc
     guarded_application.cc
-    builtin_robot.cc
     # Headers with Q_OBJECT, for automoc:
     map_view_2d.h
     scene_view_3d.h
@@ -56,8 +55,6 @@ classmate_library(classmate_gui
     mapping_bench.h
   PUBLIC_DEPS classmate_world classmate_slam classmate_net Qt5::Widgets ${VTK_LIBRARIES}
   PRIVATE_DEPS classmate_net_sim)
-# Boost.Asio's inlined scheduler trips GCC 12's -Wnull-dereference (see net/).
-target_compile_options(classmate_gui PRIVATE -Wno-null-dereference)
 vtk_module_autoinit(TARGETS classmate_gui MODULES ${VTK_LIBRARIES})
 
 add_executable(classmate-console main.cc)

@@ -6,10 +6,10 @@
 
 #include "engine/world/world.h"
 #include "engine/world/world_loader.h"
-#include "gui/builtin_robot.h"
 #include "gui/map_job.h"
 #include "gui/redraw_throttle.h"
 #include "gui/runtime_feed.h"
+#include "net/builtin_robot.h"
 
 namespace classmate::gui {
 
@@ -67,9 +67,9 @@ bool ConsoleController::StartBuiltinRobot(std::uint64_t seed) {
     return false;
   }
   builtin_seed_ = seed;
-  std::unique_ptr<BuiltinRobot> robot;
+  std::unique_ptr<net::BuiltinRobot> robot;
   try {
-    robot = std::make_unique<BuiltinRobot>(*world_, seed);
+    robot = std::make_unique<net::BuiltinRobot>(*world_, seed);
   } catch (const std::exception& e) {
     Fail(tr("The built-in robot did not start: %1").arg(QString::fromStdString(e.what())));
     return false;

@@ -31,9 +31,12 @@ namespace classmate::world {
 struct World;
 }
 
+namespace classmate::net {
+class BuiltinRobot;
+}
+
 namespace classmate::gui {
 
-class BuiltinRobot;
 class MapJob;
 struct MapJobResult;
 class RedrawThrottle;
@@ -112,7 +115,7 @@ class ConsoleController : public QObject {
   bool hasSession() const { return link_ != nullptr; }
   bool builtinRobotRunning() const { return builtin_ != nullptr; }
   /// The built-in robot (null without one): its ground truth, for tests.
-  const BuiltinRobot* builtinRobot() const { return builtin_.get(); }
+  const net::BuiltinRobot* builtinRobot() const { return builtin_.get(); }
   /// Null without a session. Commands through link()->client() are thread-safe.
   RobotLink* link() const { return link_.get(); }
   /// The newest snapshot that reached the GUI thread (null before the first).
@@ -177,7 +180,7 @@ class ConsoleController : public QObject {
   // Declared so that they are destroyed (as Stop() stops them) link first,
   // then the feed and the runtime its io thread called, then the bridge the
   // runtime's thread emitted on, then the robot the link talked to.
-  std::unique_ptr<BuiltinRobot> builtin_;
+  std::unique_ptr<net::BuiltinRobot> builtin_;
   std::unique_ptr<SnapshotBridge> bridge_;
   std::unique_ptr<slam::SlamRuntime> runtime_;
   std::unique_ptr<RuntimeFeed> feed_;

@@ -46,6 +46,9 @@ classmate_library(classmate_net
     server_session.cc
     client.cc
     replay_backend.cc
+    image_coder.cc
+    realtime.cc
+    robot_host.cc
   PUBLIC_DEPS classmate_net_core classmate_safety classmate_common Boost::system Threads::Threads
   PRIVATE_DEPS opencv_core opencv_imgcodecs)
 target_include_directories(classmate_net SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
@@ -56,7 +59,7 @@ target_compile_options(classmate_net PRIVATE ${CLASSMATE_ASIO_WARNING_FIX})
 
 # The simulator as a backend of the daemon (kept apart: classmate_net does not need the simulator).
 classmate_library(classmate_net_sim
-  SOURCES sim_backend.cc
+  SOURCES sim_backend.cc builtin_robot.cc
   PUBLIC_DEPS classmate_net classmate_sim)
 
 add_executable(classmate-robot robot_main.cc)
@@ -85,3 +88,4 @@ endif()
 add_executable(classmate_fuzz_corpus fuzz/make_corpus.cc)
 classmate_target_defaults(classmate_fuzz_corpus)
 target_link_libraries(classmate_fuzz_corpus PRIVATE classmate_net_core)
+

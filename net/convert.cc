@@ -92,24 +92,18 @@ Eigen::Isometry3d FromProto(const v1::Transform3& t) {
   return out;
 }
 
-std::optional<v1::RgbdFrame> EncodeRgbd(const RgbdFrame& frame, const Eigen::Isometry3d& laser_from_camera,
-                                        const RgbdEncoding& encoding) {
+std::optional<EncodedCameraReading> EncodeCamera(const CameraReading& reading, const RgbdEncoding& encoding) {
+  const RgbdFrame& frame = reading.frame;
   const int w = frame.intrinsics.width, h = frame.intrinsics.height;
   const auto pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   if (w <= 0 || h <= 0 || frame.rgb.size() != pixels * 3 || frame.depth.size() != pixels) {
     return std::nullopt;
   }
-  v1::RgbdFrame m;
-  m.set_stamp(frame.stamp);
-  auto* k = m.mutable_intrinsics();
-  k->set_width(static_cast<std::uint32_t>(w));
-  k->set_height(static_cast<std::uint32_t>(h));
-  k->set_fx(frame.intrinsics.fx);
-  k->set_fy(frame.intrinsics.fy);
-  k->set_cx(frame.intrinsics.cx);
-  k->set_cy(frame.intrinsics.cy);
-  m.set_depth_scale(frame.depth_scale);
-  *m.mutable_laser_from_camera() = ToProto(laser_from_camera);
+  EncodedCameraReading m;
+  m.stamp = frame.stamp;
+  m.intrinsics = frame.intrinsics;
+  m.depth_scale = frame.depth_scale;
+  m.laser_from_camera = reading.laser_from_camera;
 
   // OpenCV wants BGR; wrap the caller's buffers without copying, convert once.
   const cv::Mat rgb(h, w, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
@@ -127,14 +121,74 @@ std::optional<v1::RgbdFrame> EncodeRgbd(const RgbdFrame& frame, const Eigen::Iso
   if (!cv::imencode(".jpg", bgr, buffer, {cv::IMWRITE_JPEG_QUALITY, encoding.jpeg_quality})) {
     return std::nullopt;
   }
-  m.set_color_jpeg(buffer.data(), buffer.size());
+  m.color_jpeg.assign(buffer.begin(), buffer.end());
   const cv::Mat depth(h, w, CV_16UC1, const_cast<std::uint16_t*>(frame.depth.data()));
   buffer.clear();
   if (!cv::imencode(".png", depth, buffer, {cv::IMWRITE_PNG_COMPRESSION, encoding.png_compression})) {
     return std::nullopt;
   }
-  m.set_depth_png(buffer.data(), buffer.size());
+  m.depth_png.assign(buffer.begin(), buffer.end());
   return m;
+}
+
+std::optional<v1::RgbdFrame> EncodeRgbd(const RgbdFrame& frame, const Eigen::Isometry3d& laser_from_camera,
+                                        const RgbdEncoding& encoding) {
+  auto encoded = EncodeCamera(CameraReading{frame, laser_from_camera}, encoding);
+  if (!encoded) return std::nullopt;
+  return ToProto(*encoded);
+}
+
+v1::RgbdFrame ToProto(const EncodedCameraReading& frame) {
+  v1::RgbdFrame m;
+  m.set_stamp(frame.stamp);
+  auto* k = m.mutable_intrinsics();
+  k->set_width(static_cast<std::uint32_t>(std::max(frame.intrinsics.width, 0)));
+  k->set_height(static_cast<std::uint32_t>(std::max(frame.intrinsics.height, 0)));
+  k->set_fx(frame.intrinsics.fx);
+  k->set_fy(frame.intrinsics.fy);
+  k->set_cx(frame.intrinsics.cx);
+  k->set_cy(frame.intrinsics.cy);
+  m.set_depth_scale(frame.depth_scale);
+  *m.mutable_laser_from_camera() = ToProto(frame.laser_from_camera);
+  m.set_color_jpeg(frame.color_jpeg);
+  m.set_depth_png(frame.depth_png);
+  return m;
+}
+
+EncodedCameraReading EncodedFromProto(const v1::RgbdFrame& m) {
+  EncodedCameraReading f;
+  f.stamp = m.stamp();
+  // Sizes beyond int are not images (DecodeRgbd refuses them too).
+  f.intrinsics = {static_cast<int>(std::min<std::uint32_t>(m.intrinsics().width(), 1u << 30)),
+                  static_cast<int>(std::min<std::uint32_t>(m.intrinsics().height(), 1u << 30)),
+                  m.intrinsics().fx(), m.intrinsics().fy(), m.intrinsics().cx(), m.intrinsics().cy()};
+  f.color_jpeg = m.color_jpeg();
+  f.depth_png = m.depth_png();
+  f.depth_scale = m.depth_scale();
+  f.laser_from_camera = FromProto(m.laser_from_camera());
+  return f;
+}
+
+v1::Event ToProto(const RobotEvent& event) {
+  v1::Event e;
+  e.set_stamp(event.stamp);
+  e.set_severity(event.severity == EventSeverity::kCritical  ? v1::Event::CRITICAL
+                 : event.severity == EventSeverity::kWarning ? v1::Event::WARNING
+                                                             : v1::Event::INFO);
+  e.set_code(event.code);
+  e.set_text(event.text);
+  return e;
+}
+
+RobotEvent FromProto(const v1::Event& e) {
+  RobotEvent event;
+  event.stamp = e.stamp();
+  event.severity = e.severity() == v1::Event::CRITICAL  ? EventSeverity::kCritical
+                   : e.severity() == v1::Event::WARNING ? EventSeverity::kWarning
+                                                        : EventSeverity::kInfo;
+  event.code = e.code();
+  event.text = e.text();
+  return event;
 }
 
 std::optional<RgbdFrame> DecodeRgbd(const v1::RgbdFrame& m) {

@@ -8,6 +8,7 @@
 #include "engine/common/rigid2.h"
 #include "engine/common/sensor_data.h"
 #include "net/proto/classmate.pb.h"
+#include "net/robot_backend.h"
 
 namespace classmate::net {
 
@@ -29,8 +30,15 @@ struct RgbdEncoding {
 
 /// Compresses a frame. Returns nullopt if the frame's buffers do not match its
 /// intrinsics or encoding fails.
+std::optional<EncodedCameraReading> EncodeCamera(const CameraReading& reading, const RgbdEncoding& encoding = {});
 std::optional<v1::RgbdFrame> EncodeRgbd(const RgbdFrame& frame, const Eigen::Isometry3d& laser_from_camera,
                                         const RgbdEncoding& encoding = {});
+/// A compressed frame as the wire message, and back (the images are not decoded).
+v1::RgbdFrame ToProto(const EncodedCameraReading& frame);
+EncodedCameraReading EncodedFromProto(const v1::RgbdFrame& frame);
+
+v1::Event ToProto(const RobotEvent& event);
+RobotEvent FromProto(const v1::Event& event);
 /// Decompresses a frame. Returns nullopt if either image is corrupt or its size
 /// differs from the intrinsics.
 std::optional<RgbdFrame> DecodeRgbd(const v1::RgbdFrame& message);

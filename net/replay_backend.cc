@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "net/convert.h"
+
 namespace classmate::net {
 
 ReplayBackend::ReplayBackend(const std::string& path, double speed, std::size_t burst_bytes)
@@ -24,7 +26,7 @@ std::string ReplayBackend::Describe() const {
 void ReplayBackend::Fetch() { next_ = reader_.Next(); }
 
 void ReplayBackend::Advance(double dt, const Twist& /*wheels: a replay cannot move*/,
-                            std::vector<v1::RobotMessage>* out) {
+                            BackendOutput* out) {
   if (finished_) return;
   clock_ += dt * speed_;
   std::size_t bytes = 0;
@@ -36,12 +38,23 @@ void ReplayBackend::Advance(double dt, const Twist& /*wheels: a replay cannot mo
     } else {
       switch (m.msg_case()) {
         case v1::RobotMessage::kOdometry:
+          out->odometry.push_back(FromProto(m.odometry()));
+          ++served_;
+          break;
         case v1::RobotMessage::kScan:
+          if (auto scan = FromProto(m.scan())) {
+            out->scans.push_back({std::move(*scan), FromProto(m.scan().base_from_laser())});
+            ++served_;
+          } else {
+            ++skipped_;  // inconsistent scan in the file
+          }
+          break;
         case v1::RobotMessage::kRgbd:
+          out->encoded_frames.push_back(EncodedFromProto(m.rgbd()));
+          ++served_;
+          break;
         case v1::RobotMessage::kEvent:
-          m.clear_seq();
-          m.clear_sent_unix_us();
-          out->push_back(std::move(m));
+          out->events.push_back(FromProto(m.event()));
           ++served_;
           break;
         case v1::RobotMessage::kStatus:

@@ -1,6 +1,7 @@
 #pragma once
 // Serves a recording (recording.h) as a robot: sensor messages come out at the
 // recorded pace, or `speed` times faster. The replayed robot cannot move.
+// Recorded camera frames are served as recorded (already compressed).
 
 #include <memory>
 #include <optional>
@@ -22,7 +23,7 @@ class ReplayBackend : public RobotBackend {
 
   std::string Describe() const override;
   bool CanMove() const override { return false; }
-  void Advance(double dt, const Twist& wheels, std::vector<v1::RobotMessage>* out) override;
+  void Advance(double dt, const Twist& wheels, BackendOutput* out) override;
   BackendState State() const override { return state_; }
   bool Finished() const override { return finished_; }
 

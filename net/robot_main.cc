@@ -1,41 +1,22 @@
 // classmate-robot: the robot daemon. Serves a simulated robot (--world) or a
-// recording (--replay) over the Classmate link (docs/protocol.md).
+// recording (--replay) over the Classmate link (docs/protocol.md). The
+// simulated robot is built as the console's built-in one is
+// (net/builtin_robot.h) and served by the same RobotHost.
 #include <CLI/CLI.hpp>
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/signal_set.hpp>
 
-#include <algorithm>
+#include <csignal>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
 
-#include "net/crypto.h"
+#include "engine/world/world_loader.h"
+#include "net/builtin_robot.h"
 #include "net/handshake.h"
 #include "net/replay_backend.h"
-#include "net/server.h"
+#include "net/robot_host.h"
 #include "net/sim_backend.h"
-#include "engine/world/world_loader.h"
 
 #include <google/protobuf/stubs/logging.h>
-
-namespace {
-
-std::unique_ptr<classmate::net::RobotBackend> MakeWorldBackend(const std::string& path, std::uint64_t seed,
-                                                               classmate::net::SafetyConfig* safety,
-                                                               std::string* error) {
-  try {
-    const classmate::world::World world = classmate::world::LoadWorldFile(path);
-    classmate::sim::SimConfig config;
-    config.seed = seed;
-    *safety = classmate::net::SafetyConfigFor(config.base, *safety);
-    return std::make_unique<classmate::net::SimBackend>(world, config);
-  } catch (const std::exception& e) {  // WorldFormatError, or a bad simulator configuration
-    *error = e.what();
-    return nullptr;
-  }
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace classmate::net;
@@ -66,7 +47,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::unique_ptr<RobotBackend> backend;
-  SafetyConfig safety;
   bool hold = false;
   if (!replay.empty()) {
     auto r = std::make_unique<ReplayBackend>(replay, replay_speed);
@@ -77,10 +57,10 @@ int main(int argc, char** argv) {
     backend = std::move(r);
     hold = true;  // start the recording when the first console is there
   } else {
-    std::string error;
-    backend = MakeWorldBackend(world, seed, &safety, &error);
-    if (!backend) {
-      std::cerr << "classmate-robot: " << error << "\n";
+    try {
+      backend = MakeSimulatedRobot(classmate::world::LoadWorldFile(world), seed);
+    } catch (const std::exception& e) {  // WorldFormatError, or a bad simulator configuration
+      std::cerr << "classmate-robot: " << e.what() << "\n";
       return 2;
     }
   }
@@ -88,42 +68,47 @@ int main(int argc, char** argv) {
   if (key.empty()) {
     if (const char* env = std::getenv("CLASSMATE_PAIRING_KEY")) key = env;
   }
-  if (key.empty()) {
-    key = ToHex(RandomBytes(16));
-    std::cout << "pairing key: " << key << std::endl;
-  }
-  if (key.size() < kMinPairingKeyBytes) {
+  const bool generated = key.empty();
+  if (!generated && key.size() < kMinPairingKeyBytes) {
     std::cerr << "classmate-robot: the pairing key must have at least " << kMinPairingKeyBytes
               << " characters\n";
     return 2;
   }
 
-  boost::asio::io_context io;
+  // SIGINT and SIGTERM are taken by sigwait below: block them before any
+  // thread starts, so that every thread inherits the mask.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
   ServerConfig config;
   config.bind_address = bind;
   config.port = static_cast<std::uint16_t>(port);
-  config.pairing_key = key;
+  config.pairing_key = key;  // empty: RobotHost makes a random one
   config.robot_name = name;
   config.hold_backend_until_client = hold;
-  config.safety = safety;
-  RobotServer server(io, config, *backend);
+  const double control_period = config.control_period;
+  std::unique_ptr<RobotHost> host;
   try {
-    server.Start();
+    host = std::make_unique<RobotHost>(std::move(backend), std::move(config));
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "classmate-robot: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "classmate-robot: cannot listen on " << bind << ":" << port << ": " << e.what() << "\n";
     return 1;
   }
-  std::cout << "listening on " << bind << ":" << server.port() << std::endl;
-  boost::asio::signal_set signals(io, SIGINT, SIGTERM);
-  signals.async_wait([&](const boost::system::error_code&, int) {
-    server.Stop();
-    io.stop();
-  });
-  io.run();
-  const ServerSnapshot s = server.Snapshot();
+  if (generated) std::cout << "pairing key: " << host->pairing_key() << std::endl;
+  std::cout << "listening on " << bind << ":" << host->port() << std::endl;
+  int signal = 0;
+  sigwait(&signals, &signal);
+  const ServerSnapshot s = host->Snapshot();
+  host.reset();
   std::cerr << "classmate-robot: control loop ran " << s.control_cycles << " cycles, longest "
             << s.max_control_cycle * 1000.0 << " ms, " << s.control_overruns << " longer than "
-            << config.control_period * 1000.0 << " ms; " << s.refused_commands << " commands refused, "
+            << control_period * 1000.0 << " ms; " << s.refused_commands << " commands refused, "
             << s.auth_failures << " failed authentications\n";
   return 0;
 }

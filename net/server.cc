@@ -1,6 +1,8 @@
 #include "net/server.h"
 
 #include <boost/asio/post.hpp>
+#include <sys/eventfd.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +21,12 @@ using boost::system::error_code;
 
 namespace {
 
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
 void DefaultLog(const std::string& line) {
   const std::time_t t = std::time(nullptr);
   char stamp[32];
@@ -26,6 +34,16 @@ void DefaultLog(const std::string& line) {
   gmtime_r(&t, &tm);
   std::strftime(stamp, sizeof(stamp), "%Y-%m-%dT%H:%M:%SZ", &tm);
   std::cerr << stamp << " classmate-robot: " << line << std::endl;
+}
+
+// The one place where a robot's safety configuration is made: the policy
+// adapted to the backend's base (docs/protocol.md §7).
+SafetyConfig SafetyFor(const ServerConfig& config, const RobotBackend& backend) {
+  SafetyConfig policy = config.safety;
+  policy.control_period = config.control_period;
+  if (const auto base = backend.Base()) return SafetyConfigFor(*base, policy);
+  Validate(policy);
+  return policy;
 }
 
 }  // namespace
@@ -36,14 +54,20 @@ RobotServer::RobotServer(asio::io_context& io, ServerConfig config, RobotBackend
       backend_(backend),
       acceptor_(io),
       accept_retry_timer_(io),
-      safety_(config_.safety) {
+      wake_(io),
+      safety_(SafetyFor(config_, backend)) {
   if (!config_.log) config_.log = DefaultLog;
+  if (!config_.image_encoder) {
+    config_.image_encoder = [](const CameraReading& reading) { return EncodeCamera(reading); };
+  }
 }
 
 RobotServer::~RobotServer() {
-  // Stop() should have run on the io thread; never leave the control thread behind.
+  // Stop() should have run on the io thread; never leave a thread behind.
   control_running_ = false;
   if (control_thread_.joinable()) control_thread_.join();
+  backend_.SetCameraSink(nullptr);
+  images_.reset();
 }
 
 double RobotServer::Now() const {
@@ -63,6 +87,24 @@ void RobotServer::Start() {
   running_ = true;
   Log("serving " + backend_.Describe() + " on " + config_.bind_address + ":" + std::to_string(port_));
   Accept();
+  wake_fd_ = eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+  if (wake_fd_ < 0) throw boost::system::system_error(error_code(errno, boost::system::system_category()), "eventfd");
+  wake_.assign(wake_fd_);
+  WaitForBatches();
+  std::weak_ptr<int> alive = alive_;
+  images_ = std::make_unique<ImageCoder>(config_.image_encoder, [this, alive](EncodedCameraReading frame) {
+    if (frames_in_flight_ > 2) {  // the io thread is behind: this frame goes
+      ++control_dropped_;
+      return;
+    }
+    ++frames_in_flight_;
+    asio::post(io_, [this, alive, frame = std::move(frame)] {
+      if (!alive.lock()) return;
+      --frames_in_flight_;
+      if (running_) OnCodedFrame(frame);
+    });
+  });
+  backend_.SetCameraSink(images_.get());
   control_running_ = true;
   control_thread_ = std::thread([this] { ControlLoop(); });
   UpdateSnapshot();
@@ -76,6 +118,9 @@ void RobotServer::Stop() {
   accept_retry_timer_.cancel();
   control_running_ = false;
   if (control_thread_.joinable()) control_thread_.join();
+  backend_.SetCameraSink(nullptr);
+  if (images_) images_->Stop();
+  wake_.close(ec);  // also closes wake_fd_
   auto connections = connections_;
   for (auto& [ptr, session] : connections) session->conn_->Close("robot shutting down");
   connections_.clear();
@@ -132,11 +177,26 @@ void RobotServer::OnAuthenticated(const std::shared_ptr<Session>& session) {
   lease.mutable_lease()->set_held(lease_.held());
   lease.mutable_lease()->set_holder_name(lease_.holder_name());
   session->Send(lease, false);
+  UpdateCameraWanted();
   UpdateSnapshot();
 }
 
+void RobotServer::UpdateCameraWanted() {
+  bool wanted = false;
+  for (const auto& [ptr, session] : connections_) {
+    wanted = wanted || (session->authenticated_ && session->conn_->open() && session->sensors_.rgbd());
+  }
+  if (images_) images_->SetWanted(wanted);
+}
+
+void RobotServer::OnCodedFrame(const EncodedCameraReading& frame) {
+  v1::RobotMessage m;
+  *m.mutable_rgbd() = ToProto(frame);
+  Broadcast(m);
+}
+
 void RobotServer::OnSessionClosed(Session* session, const std::string& reason) {
-  std::lock_guard<std::recursive_mutex> control_lock(control_mutex_);
+  std::lock_guard<PriorityInheritingMutex> control_lock(control_mutex_);
   auto it = connections_.find(session);
   if (it == connections_.end()) return;
   auto keep = it->second;
@@ -151,11 +211,12 @@ void RobotServer::OnSessionClosed(Session* session, const std::string& reason) {
     SendEvent(v1::Event::WARNING, "controller_lost", "the console holding the lease disconnected: " + reason);
     BroadcastLease();
   }
+  UpdateCameraWanted();
   UpdateSnapshot();
 }
 
 void RobotServer::OnConsoleMessage(Session& session, const v1::ConsoleMessage& message) {
-  std::lock_guard<std::recursive_mutex> control_lock(control_mutex_);
+  std::lock_guard<PriorityInheritingMutex> control_lock(control_mutex_);
   const double now = Now();
   switch (message.msg_case()) {
     case v1::ConsoleMessage::kVelocity:
@@ -196,6 +257,7 @@ void RobotServer::OnConsoleMessage(Session& session, const v1::ConsoleMessage& m
       break;
     case v1::ConsoleMessage::kSensorConfig:
       session.sensors_ = message.sensor_config();
+      UpdateCameraWanted();
       break;
     case v1::ConsoleMessage::kLease:
       if (message.lease().acquire()) {
@@ -226,7 +288,7 @@ void RobotServer::OnConsoleMessage(Session& session, const v1::ConsoleMessage& m
 }
 
 void RobotServer::OnVelocity(Session& session, const v1::VelocityCommand& command) {
-  std::lock_guard<std::recursive_mutex> control_lock(control_mutex_);
+  std::lock_guard<PriorityInheritingMutex> control_lock(control_mutex_);
   const std::uint64_t seq = command.seq();
   if (!lease_.HeldBy(session.id_)) {
     RefuseCommand(session, v1::NOT_LEASE_HOLDER, "this console does not hold the control lease", seq);
@@ -301,7 +363,7 @@ void RobotServer::BroadcastLease() {
 }
 
 void RobotServer::SendStatus() {
-  std::lock_guard<std::recursive_mutex> control_lock(control_mutex_);
+  std::lock_guard<PriorityInheritingMutex> control_lock(control_mutex_);
   const BackendState state = backend_state_;
   v1::RobotMessage m;
   auto* s = m.mutable_status();
@@ -335,7 +397,13 @@ void RobotServer::SendStatus() {
 void RobotServer::ControlLoop() {
   // The control loop runs on its own thread so that neither socket I/O nor a
   // slow console can delay the safety layer, and neither rendering nor image
-  // encoding in the backend can delay the I/O.
+  // encoding in the backend can delay the I/O. It asks for a real-time
+  // scheduling class: its work is well under a millisecond a cycle, but on a
+  // busy machine a normal thread waits for a core for tens of milliseconds.
+  if (config_.realtime_control) {
+    const std::string refused = MakeCurrentThreadRealtime(config_.realtime_priority);
+    if (!refused.empty()) Log("control loop runs without a real-time priority: " + refused);
+  }
   const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(config_.control_period));
   auto next = std::chrono::steady_clock::now();
@@ -348,6 +416,7 @@ void RobotServer::ControlLoop() {
     if (next < wake) next = wake;  // fell behind: run again at once, do not catch up
     std::this_thread::sleep_until(next);
     const double now = Now();
+    const double cpu_start = ThreadCpuSeconds();
     const double dt = std::min(std::max(now - last, 0.0), 0.1);
     last = now;
 
@@ -355,7 +424,7 @@ void RobotServer::ControlLoop() {
     Twist wheels;
     StopCause cause;
     {
-      std::lock_guard<std::recursive_mutex> lock(control_mutex_);
+      std::lock_guard<PriorityInheritingMutex> lock(control_mutex_);
       wheels = safety_.Update(now, dt);
       if (wheels.linear == 0.0 && wheels.angular == 0.0) {
         if (stopped_since_ < 0.0) stopped_since_ = now;
@@ -365,45 +434,68 @@ void RobotServer::ControlLoop() {
       cause = safety_.stop_cause();
     }
 
-    // Then the robot: drive and collect its sensors.
-    std::vector<v1::RobotMessage> out;
+    // Then the robot: drive and collect its sensors (engine types; the io
+    // thread serialises them, the image thread codes camera frames).
+    BackendOutput out;
     started = started || console_authenticated_;
     bool finished = false;
     if (started) {
       backend_.Advance(dt, wheels, &out);
       const BackendState state = backend_.State();
-      std::lock_guard<std::recursive_mutex> lock(control_mutex_);
+      std::lock_guard<PriorityInheritingMutex> lock(control_mutex_);
       backend_state_ = state;
-      for (const auto& m : out) {
-        if (!m.has_scan()) continue;
-        if (auto scan = FromProto(m.scan())) safety_.OnScan(now, *scan, FromProto(m.scan().base_from_laser()));
-      }
+      for (const OdometryReading& odometry : out.odometry) safety_.OnOdometry(now, odometry);
+      for (const ScanReading& reading : out.scans) safety_.OnScan(now, reading.scan, reading.base_from_laser);
       finished = backend_.Finished() && !finished_reported;
       finished_reported = finished_reported || finished;
     }
 
     // Hand the output to the I/O thread. If it is behind, sensor data goes
     // first: bounded memory, and odometry/events still get through.
-    if (batches_in_flight_ > 8) {
-      const auto before = out.size();
-      out.erase(std::remove_if(out.begin(), out.end(),
-                               [](const v1::RobotMessage& m) { return m.has_rgbd() || m.has_scan(); }),
-                out.end());
-      control_dropped_ += before - out.size();
+    if (batches_in_flight_ > 8) {  // about 80 ms behind
+      control_dropped_ += out.scans.size() + out.encoded_frames.size();
+      out.scans.clear();
+      out.encoded_frames.clear();
     }
+    // Wall time (what the safety layer waits for, preemption included) and
+    // the thread's own CPU time (the cycle's work).
     const double cycle = Now() - now;
+    const double cycle_cpu = ThreadCpuSeconds() - cpu_start;
     ++control_cycles_;
     if (cycle > config_.control_period) ++control_overruns_;
     if (cycle > max_cycle_.load()) max_cycle_ = cycle;
-    ++batches_in_flight_;
-    asio::post(io_, [this, out = std::move(out), cause, finished, now]() mutable {
-      --batches_in_flight_;
-      if (running_) OnControlCycle(out, cause, finished, now);
-    });
+    if (cycle_cpu > max_cycle_cpu_.load()) max_cycle_cpu_ = cycle_cpu;
+    ++cycle_histogram_[std::min<std::size_t>(static_cast<std::size_t>(cycle * 1e3), kCycleHistogramBins - 1)];
+    // No asio::post here: it takes the io_context's lock, which a preempted
+    // io thread may hold for a scheduler slice. A queue under a lock with
+    // priority inheritance, and a write to an eventfd, never wait for long.
+    {
+      std::lock_guard<PriorityInheritingMutex> lock(batches_mutex_);
+      batches_.push_back({std::move(out), cause, finished, now});
+      ++batches_in_flight_;
+    }
+    const std::uint64_t one = 1;
+    if (::write(wake_fd_, &one, sizeof(one)) < 0) {
+      // EAGAIN: the counter is full, the io thread has been woken already.
+    }
   }
 }
 
-void RobotServer::OnControlCycle(std::vector<v1::RobotMessage>& out, StopCause cause, bool finished, double now) {
+void RobotServer::WaitForBatches() {
+  wake_.async_read_some(asio::buffer(&wake_count_, sizeof(wake_count_)), [this](const error_code& ec, std::size_t) {
+    if (ec || !running_) return;
+    std::deque<Batch> batches;
+    {
+      std::lock_guard<PriorityInheritingMutex> lock(batches_mutex_);
+      batches.swap(batches_);
+      batches_in_flight_ -= static_cast<int>(batches.size());
+    }
+    for (Batch& b : batches) OnControlCycle(b.out, b.cause, b.finished, b.now);
+    WaitForBatches();
+  });
+}
+
+void RobotServer::OnControlCycle(BackendOutput& out, StopCause cause, bool finished, double now) {
   if (cause != last_cause_) {
     if (cause == StopCause::kWatchdog) {
       Log("watchdog: no valid command or heartbeat in time; stopping");
@@ -414,7 +506,24 @@ void RobotServer::OnControlCycle(std::vector<v1::RobotMessage>& out, StopCause c
     }
     last_cause_ = cause;
   }
-  for (auto& m : out) Broadcast(m);
+  // Serialised here, on the io thread: events, then odometry before the scans
+  // that a console interpolates with it, then frames a recording brought.
+  for (const RobotEvent& event : out.events) {
+    v1::RobotMessage m;
+    *m.mutable_event() = ToProto(event);
+    Broadcast(m);
+  }
+  for (const OdometryReading& odometry : out.odometry) {
+    v1::RobotMessage m;
+    *m.mutable_odometry() = ToProto(odometry);
+    Broadcast(m);
+  }
+  for (const ScanReading& reading : out.scans) {
+    v1::RobotMessage m;
+    *m.mutable_scan() = ToProto(reading.scan, reading.base_from_laser);
+    Broadcast(m);
+  }
+  for (const EncodedCameraReading& frame : out.encoded_frames) OnCodedFrame(frame);
   if (finished) {
     counters_.backend_finished = true;
     Log("backend finished: " + backend_.Describe());
@@ -428,12 +537,22 @@ void RobotServer::OnControlCycle(std::vector<v1::RobotMessage>& out, StopCause c
 }
 
 void RobotServer::UpdateSnapshot() {
-  std::lock_guard<std::recursive_mutex> control_lock(control_mutex_);
+  std::lock_guard<PriorityInheritingMutex> control_lock(control_mutex_);
   ServerSnapshot s = counters_;
   s.dropped_messages += control_dropped_;
   s.control_cycles = control_cycles_;
   s.control_overruns = control_overruns_;
   s.max_control_cycle = max_cycle_;
+  s.max_control_cycle_cpu = max_cycle_cpu_;
+  for (std::size_t i = 0; i < kCycleHistogramBins; ++i) s.control_cycle_ms[i] = cycle_histogram_[i];
+  s.ignored_returns = safety_.ignored_returns();
+  s.rejected_scans = safety_.rejected_scans();
+  if (images_) {
+    const ImageCoder::Counts images = images_->counts();
+    s.images_coded = images.coded;
+    s.images_skipped = images.skipped;
+    s.images_failed = images.failed;
+  }
   s.now = Now();
   s.wheels = safety_.output();
   s.estop_latched = safety_.estop_latched();

@@ -1,15 +1,20 @@
 #pragma once
 // The robot side of the link: accepts consoles, authenticates them, runs the
-// control loop (backend + safety layer) and streams sensors. Two threads: the
-// io_context's thread runs every connection; a control thread of its own runs
-// the loop every control_period. Start() and Stop() run on the io thread;
-// Snapshot() may be called from any thread.
+// control loop (backend + safety layer) and streams sensors. Three threads:
+// the io_context's thread runs every connection and serialises what goes
+// out; a control thread of its own runs the loop every control_period and
+// carries only control (safety layer, backend physics, LiDAR); an image
+// thread compresses camera frames (net/image_coder.h). Start() and Stop() run
+// on the io thread; Snapshot() may be called from any thread.
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/posix/stream_descriptor.hpp>
 #include <boost/asio/steady_timer.hpp>
 
+#include <array>
 #include <chrono>
+#include <deque>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -21,53 +26,20 @@
 #include <string>
 
 #include "net/convert.h"
+#include "net/image_coder.h"
 #include "net/lease.h"
 #include "net/limits.h"
+#include "net/realtime.h"
 #include "net/robot_backend.h"
 #include "net/safety.h"
+#include "net/server_config.h"
 
 namespace classmate::net {
 
-struct ServerConfig {
-  std::string bind_address = "0.0.0.0";
-  std::uint16_t port = 0;  ///< 0: an ephemeral port (see RobotServer::port())
-  std::string pairing_key;
-  std::string robot_name = "classmate-robot";
-  ConnectionLimits limits;
-  SafetyConfig safety;
-  double control_period = 0.01;  ///< s, control loop
-  double status_period = 0.1;    ///< s, RobotStatus to every console
-  /// Do not advance the backend before the first console authenticated (replay).
-  bool hold_backend_until_client = false;
-  /// Log sink; default: stderr with a UTC timestamp.
-  std::function<void(const std::string&)> log;
-};
-
-/// What tests and the daemon's main may read from any thread.
-struct ServerSnapshot {
-  double now = 0.0;              ///< s, robot clock (monotonic since Start)
-  Twist wheels;                  ///< last output of the safety layer
-  bool estop_latched = false;
-  bool protective_stop = false;
-  bool lease_held = false;
-  std::string lease_holder;
-  int sessions = 0;              ///< authenticated
-  int connections = 0;           ///< all
-  double last_controller_input = -1.0;  ///< s, last accepted command/heartbeat of the holder
-  double stopped_since = -1.0;          ///< s, wheels at zero since (-1 while moving)
-  std::uint64_t accepted_commands = 0;
-  std::uint64_t refused_commands = 0;
-  std::uint64_t auth_failures = 0;
-  std::uint64_t rejected_connections = 0;  ///< protocol errors, limits, timeouts
-  std::uint64_t dropped_messages = 0;      ///< sensor messages skipped for slow consoles
-  bool backend_finished = false;
-  std::uint64_t control_cycles = 0;    ///< control loop cycles run
-  std::uint64_t control_overruns = 0;  ///< cycles longer than control_period
-  double max_control_cycle = 0.0;      ///< s, longest cycle (safety + backend)
-};
-
 class RobotServer {
  public:
+  /// @throws std::invalid_argument when the safety configuration for the
+  /// backend's base is out of range.
   RobotServer(boost::asio::io_context& io, ServerConfig config, RobotBackend& backend);
   ~RobotServer();
   RobotServer(const RobotServer&) = delete;
@@ -80,6 +52,8 @@ class RobotServer {
   /// The bound port (after Start()).
   std::uint16_t port() const { return port_; }
   ServerSnapshot Snapshot() const;
+  /// The safety layer's configuration: the policy adapted to the backend's base.
+  const SafetyConfig& safety_config() const { return safety_.config(); }
 
  private:
   class Session;
@@ -88,7 +62,10 @@ class RobotServer {
   double Now() const;
   void Accept();
   void ControlLoop();
-  void OnControlCycle(std::vector<v1::RobotMessage>& out, StopCause cause, bool finished, double now);
+  void WaitForBatches();
+  void OnControlCycle(BackendOutput& out, StopCause cause, bool finished, double now);
+  void OnCodedFrame(const EncodedCameraReading& frame);
+  void UpdateCameraWanted();
   void OnAuthenticated(const std::shared_ptr<Session>& session);
   void OnSessionClosed(Session* session, const std::string& reason);
   void OnConsoleMessage(Session& session, const v1::ConsoleMessage& message);
@@ -106,18 +83,33 @@ class RobotServer {
   RobotBackend& backend_;
   boost::asio::ip::tcp::acceptor acceptor_;
   boost::asio::steady_timer accept_retry_timer_;
+  // The control thread hands each cycle's output over through batches_ and
+  // wakes the io thread with an eventfd (wake_fd_, read by wake_).
+  boost::asio::posix::stream_descriptor wake_;
+  int wake_fd_ = -1;
+  std::uint64_t wake_count_ = 0;
+  struct Batch {
+    BackendOutput out;
+    StopCause cause;
+    bool finished;
+    double now;
+  };
+  PriorityInheritingMutex batches_mutex_;
+  std::deque<Batch> batches_;  // guarded by batches_mutex_
   std::chrono::steady_clock::time_point start_;
   std::uint16_t port_ = 0;
   // The control thread and the io thread share these, under control_mutex_.
-  std::recursive_mutex control_mutex_;
+  PriorityInheritingMutex control_mutex_;
   SafetyLayer safety_;                 // guarded by control_mutex_
   BackendState backend_state_;         // guarded by control_mutex_
   double last_controller_input_ = -1.0, stopped_since_ = 0.0;  // guarded by control_mutex_
+  std::unique_ptr<ImageCoder> images_;
   std::thread control_thread_;
   std::atomic<bool> control_running_{false}, console_authenticated_{false};
-  std::atomic<int> batches_in_flight_{0};
+  std::atomic<int> batches_in_flight_{0}, frames_in_flight_{0};
   std::atomic<std::uint64_t> control_dropped_{0}, control_cycles_{0}, control_overruns_{0};
-  std::atomic<double> max_cycle_{0.0};
+  std::atomic<double> max_cycle_{0.0}, max_cycle_cpu_{0.0};
+  std::array<std::atomic<std::uint64_t>, kCycleHistogramBins> cycle_histogram_{};
 
   // The rest belongs to the io thread.
   LeaseManager lease_;

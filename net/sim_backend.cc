@@ -4,7 +4,17 @@
 #include <cmath>
 #include <utility>
 
+#include "engine/common/thread_util.h"
+
 namespace classmate::net {
+namespace {
+
+sim::SimConfig Deferred(sim::SimConfig config) {
+  config.defer_camera = true;  // rendering stays off the control thread
+  return config;
+}
+
+}  // namespace
 
 BaseDescription DescribeBase(const sim::DiffDriveParams& base) {
   BaseDescription d;
@@ -16,18 +26,25 @@ BaseDescription DescribeBase(const sim::DiffDriveParams& base) {
   return d;
 }
 
-SafetyConfig SafetyConfigFor(const sim::DiffDriveParams& base, SafetyConfig safety) {
-  return SafetyConfigFor(DescribeBase(base), std::move(safety));
+SimBackend::SimBackend(const world::World& world, const sim::SimConfig& config)
+    : sim_(world, Deferred(config)) {
+  if (config.camera_enabled) render_thread_ = std::thread([this] { RenderLoop(); });
 }
 
-SimBackend::SimBackend(const world::World& world, const sim::SimConfig& config, RgbdEncoding encoding)
-    : sim_(world, config), encoding_(encoding) {}
+SimBackend::~SimBackend() {
+  {
+    std::lock_guard<PriorityInheritingMutex> lock(render_mutex_);
+    render_stop_ = true;
+  }
+  render_wake_.notify_all();
+  if (render_thread_.joinable()) render_thread_.join();
+}
 
 std::string SimBackend::Describe() const {
   return "simulated robot in world '" + sim_.world().name + "' (seed " + std::to_string(sim_.config().seed) + ")";
 }
 
-void SimBackend::Advance(double dt, const Twist& wheels, std::vector<v1::RobotMessage>* out) {
+void SimBackend::Advance(double dt, const Twist& wheels, BackendOutput* out) {
   sim_.SetVelocityCommand(wheels.linear, wheels.angular);
   out_ = out;
   sim_.Advance(dt, this);
@@ -36,15 +53,14 @@ void SimBackend::Advance(double dt, const Twist& wheels, std::vector<v1::RobotMe
       static_cast<float>(std::clamp(1.0 - sim_.now() / (battery_hours * 3600.0), 0.0, 1.0));
 }
 
+void SimBackend::SetCameraSink(CameraSink* sink) {
+  std::lock_guard<PriorityInheritingMutex> lock(sink_mutex_);
+  sink_ = sink;
+}
+
 void SimBackend::OnState(const WorldState& state) {
   if (state.bumped && !bumped_) {
-    v1::RobotMessage m;
-    auto* e = m.mutable_event();
-    e->set_stamp(state.stamp);
-    e->set_severity(v1::Event::CRITICAL);
-    e->set_code("collision");
-    e->set_text("the base touched an obstacle");
-    out_->push_back(std::move(m));
+    out_->events.push_back({state.stamp, EventSeverity::kCritical, "collision", "the base touched an obstacle"});
   }
   bumped_ = state.bumped;
 }
@@ -53,7 +69,7 @@ void SimBackend::OnOdometry(const OdometryReading& odometry) {
   // Measured velocity is what the wheels report, not the simulator's truth.
   state_.linear_velocity = odometry.linear_velocity;
   state_.angular_velocity = odometry.angular_velocity;
-  *out_->emplace_back().mutable_odometry() = ToProto(odometry);
+  out_->odometry.push_back(odometry);
 }
 
 void SimBackend::OnScan(const LaserScan& scan, const ScanTruth& truth) {
@@ -62,16 +78,46 @@ void SimBackend::OnScan(const LaserScan& scan, const ScanTruth& truth) {
     scan_truth_.emplace_back(scan.stamp, truth.map_from_base);
     if (scan_truth_.size() > kTruthHistory) scan_truth_.pop_front();
   }
-  *out_->emplace_back().mutable_scan() = ToProto(scan, sim_.config().base_from_laser);
+  out_->scans.push_back({scan, sim_.config().base_from_laser});
 }
 
-void SimBackend::OnRgbd(const RgbdFrame& frame, const FrameTruth& /*truth*/) {
-  auto encoded = EncodeRgbd(frame, sim_.LidarFromCamera(), encoding_);
-  if (!encoded) {
-    ++encode_failures_;
-    return;
+void SimBackend::OnCameraShot(const sim::CameraShot& shot) {
+  {
+    std::lock_guard<PriorityInheritingMutex> lock(sink_mutex_);
+    if (!sink_ || !sink_->Wanted()) return;  // nobody watches: nothing to render
   }
-  *out_->emplace_back().mutable_rgbd() = std::move(*encoded);
+  {
+    std::lock_guard<PriorityInheritingMutex> lock(render_mutex_);
+    if (pending_) ++skipped_shots_;
+    pending_ = shot;
+  }
+  render_wake_.notify_one();
+}
+
+void SimBackend::RenderLoop() {
+  NameCurrentThread("sim-camera");
+  LowerCurrentThreadPriority(5);  // images are best effort; control goes first
+  RgbdFrame frame;
+  FrameTruth truth;
+  for (;;) {
+    sim::CameraShot shot;
+    {
+      std::unique_lock<PriorityInheritingMutex> lock(render_mutex_);
+      render_wake_.wait(lock, [this] { return render_stop_ || pending_.has_value(); });
+      if (render_stop_) return;
+      shot = std::move(*pending_);
+      pending_.reset();
+    }
+    if (!sim_.RenderShot(shot, &frame, &truth)) continue;
+    CameraReading reading{frame, sim_.LidarFromCamera()};  // the copy outside the lock
+    std::lock_guard<PriorityInheritingMutex> lock(sink_mutex_);
+    if (sink_) sink_->OnFrame(std::move(reading));
+  }
+}
+
+std::uint64_t SimBackend::skipped_shots() const {
+  std::lock_guard<PriorityInheritingMutex> lock(render_mutex_);
+  return skipped_shots_;
 }
 
 std::optional<Rigid2> SimBackend::TrueMapFromBaseAt(double stamp) const {

@@ -154,10 +154,21 @@ void Simulator::EmitSensors(std::int64_t t_ns, SensorSink* sink) {
     Eigen::Isometry3d map_from_laser3 = Eigen::Isometry3d::Identity();
     map_from_laser3.linear() = Eigen::AngleAxisd(map_from_laser.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     map_from_laser3.translation() = Eigen::Vector3d(map_from_laser.x, map_from_laser.y, config_.lidar_height);
-    camera_->Render(stamp, map_from_laser3 * LidarFromCamera(), bodies, &frame_, &frame_truth_);
-    frame_truth_.map_from_base = state.map_from_base;
-    if (sink) sink->OnRgbd(frame_, frame_truth_);
+    CameraShot shot{stamp, map_from_laser3 * LidarFromCamera(), std::move(bodies), state.map_from_base};
+    if (config_.defer_camera) {
+      if (sink) sink->OnCameraShot(shot);
+    } else {
+      RenderShot(shot, &frame_, &frame_truth_);
+      if (sink) sink->OnRgbd(frame_, frame_truth_);
+    }
   }
+}
+
+bool Simulator::RenderShot(const CameraShot& shot, RgbdFrame* frame, FrameTruth* truth) {
+  if (!camera_) return false;
+  camera_->Render(shot.stamp, shot.map_from_camera, shot.children, frame, truth);
+  truth->map_from_base = shot.map_from_base;
+  return true;
 }
 
 void Simulator::AdvanceTo(double t, SensorSink* sink) {

@@ -42,6 +42,19 @@ struct SimConfig {
   CameraProfile camera = CameraProfile::RealsenseD455();
   bool camera_enabled = true;
   CameraMount camera_mount;        ///< lidar_from_camera (seed 001: delta, epsilon)
+  /// False: AdvanceTo() renders each camera frame itself (OnRgbd). True: it
+  /// only hands the sink what to render (OnCameraShot) and RenderShot()
+  /// renders it, on another thread if the caller likes (a real-time daemon
+  /// keeps its control loop free of rendering).
+  bool defer_camera = false;
+};
+
+/// What the camera sees at one stamp: enough to render the frame later.
+struct CameraShot {
+  double stamp = 0.0;
+  Eigen::Isometry3d map_from_camera = Eigen::Isometry3d::Identity();
+  std::vector<ChildBody> children;
+  Rigid2 map_from_base;  ///< ground truth, copied into the frame's truth
 };
 
 /// Receives the simulator's output. Calls come in stamp order; for one stamp
@@ -53,6 +66,8 @@ class SensorSink {
   virtual void OnOdometry(const OdometryReading& odom) { (void)odom; }
   virtual void OnScan(const LaserScan& scan, const ScanTruth& truth) { (void)scan; (void)truth; }
   virtual void OnRgbd(const RgbdFrame& frame, const FrameTruth& truth) { (void)frame; (void)truth; }
+  /// With SimConfig::defer_camera, instead of OnRgbd.
+  virtual void OnCameraShot(const CameraShot& shot) { (void)shot; }
 };
 
 class Simulator {
@@ -67,6 +82,12 @@ class Simulator {
   /// Runs physics and sensors up to time t (seconds since start).
   void AdvanceTo(double t, SensorSink* sink);
   void Advance(double dt, SensorSink* sink) { AdvanceTo(now() + dt, sink); }
+  /// Renders a deferred shot (SimConfig::defer_camera). Shots render in the
+  /// order given (the camera's noise stream follows them). May run on one
+  /// other thread at a time, concurrently with AdvanceTo: it touches only the
+  /// camera and the world, which AdvanceTo does not change. Without a camera
+  /// it does nothing and returns false.
+  bool RenderShot(const CameraShot& shot, RgbdFrame* frame, FrameTruth* truth);
 
   double now() const { return static_cast<double>(now_ns_) * 1e-9; }
   /// Ground truth at the current time.

@@ -51,7 +51,9 @@ std::uint64_t UnixMicros() {
 
 /// Synthetic sensors at fixed rates: a textured, moving colour image, a depth
 /// ramp with noise, a 720-beam scan, odometry. Labelled synthetic: this is a
-/// load generator for the benchmark, not a robot.
+/// load generator for the benchmark, not a robot. As a real camera driver,
+/// it renders frames on a thread of its own and hands them to the daemon's
+/// image coder (the control loop carries only control).
 class SyntheticBackend : public RobotBackend {
  public:
   SyntheticBackend(int width, int height, double rgbd_hz, double scan_hz, double odom_hz)
@@ -62,19 +64,32 @@ class SyntheticBackend : public RobotBackend {
     noise_.resize(frame_.depth.size());
     std::normal_distribution<double> n(0.0, 6.0);
     for (auto& v : noise_) v = static_cast<std::int16_t>(n(rng_));
+    camera_ = std::thread([this] { CameraLoop(); });
+  }
+  ~SyntheticBackend() override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    camera_.join();
   }
   std::string Describe() const override { return "synthetic benchmark sensors"; }
   bool CanMove() const override { return true; }
   BackendState State() const override { return {}; }
+  void SetCameraSink(CameraSink* sink) override {
+    std::lock_guard<std::mutex> lock(sink_mutex_);
+    sink_ = sink;
+  }
 
-  void Advance(double dt, const Twist&, std::vector<v1::RobotMessage>* out) override {
+  void Advance(double dt, const Twist&, BackendOutput* out) override {
     t_ += dt;
     while (t_ >= next_odom_) {  // every reading that fell due, even after a slow cycle
       next_odom_ += 1.0 / odom_hz_;
       OdometryReading o;
       o.stamp = next_odom_ - 1.0 / odom_hz_;
       o.odom_from_base = Rigid2(0.1 * t_, 0.0, 0.0);
-      *out->emplace_back().mutable_odometry() = ToProto(o);
+      out->odometry.push_back(o);
     }
     while (t_ >= next_scan_) {
       next_scan_ += 1.0 / scan_hz_;
@@ -86,30 +101,48 @@ class SyntheticBackend : public RobotBackend {
       s.range_min = 0.15f;
       s.range_max = 12.0f;
       for (int i = 0; i < 720; ++i) s.ranges.push_back(static_cast<float>(2.0 + std::sin(i * 0.05 + t_)));
-      *out->emplace_back().mutable_scan() = ToProto(s, Rigid2(0.05, 0.0, 0.0));
+      out->scans.push_back({std::move(s), Rigid2(0.05, 0.0, 0.0)});
     }
     if (t_ >= next_rgbd_) {
       next_rgbd_ += 1.0 / rgbd_hz_;
-      const auto r0 = std::chrono::steady_clock::now();
-      Render();
-      const auto t0 = std::chrono::steady_clock::now();
-      render_ms_.push_back(std::chrono::duration<double, std::milli>(t0 - r0).count());
-      auto m = EncodeRgbd(frame_, Eigen::Isometry3d::Identity());
-      encode_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      if (m) {
-        bytes_ += m->color_jpeg().size() + m->depth_png().size();
-        *out->emplace_back().mutable_rgbd() = std::move(*m);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        due_ = t_;
       }
+      wake_.notify_one();
     }
   }
 
-  std::vector<double> encode_ms_, render_ms_;
-  std::size_t bytes_ = 0;
+  std::vector<double> RenderMs() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return render_ms_;
+  }
 
  private:
-  void Render() {
-    frame_.stamp = t_;
-    const int shift = static_cast<int>(t_ * 60.0);
+  void CameraLoop() {
+    for (;;) {
+      double stamp = 0.0;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, [this] { return stop_ || due_ >= 0.0; });
+        if (stop_) return;
+        stamp = due_;
+        due_ = -1.0;
+      }
+      const auto r0 = std::chrono::steady_clock::now();
+      Render(stamp);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        render_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r0).count());
+      }
+      std::lock_guard<std::mutex> lock(sink_mutex_);
+      if (sink_) sink_->OnFrame(CameraReading{frame_, Eigen::Isometry3d::Identity()});
+    }
+  }
+
+  void Render(double t) {
+    frame_.stamp = t;
+    const int shift = static_cast<int>(t * 60.0);
     for (int y = 0; y < h_; ++y) {
       for (int x = 0; x < w_; ++x) {
         const std::size_t i = static_cast<std::size_t>(y) * w_ + x;
@@ -125,9 +158,24 @@ class SyntheticBackend : public RobotBackend {
   int w_, h_;
   double rgbd_hz_, scan_hz_, odom_hz_;
   std::mt19937 rng_;
-  RgbdFrame frame_;
+  RgbdFrame frame_;  // the camera thread's
   std::vector<std::int16_t> noise_;
   double t_ = 0.0, next_odom_ = 0.0, next_scan_ = 0.0, next_rgbd_ = 0.0;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  double due_ = -1.0;  // guarded by mutex_: stamp of the frame to render
+  std::vector<double> render_ms_;  // guarded by mutex_
+  bool stop_ = false;  // guarded by mutex_
+  std::mutex sink_mutex_;
+  CameraSink* sink_ = nullptr;  // guarded by sink_mutex_
+  std::thread camera_;
+};
+
+/// Times the daemon's image coding (on its image thread).
+struct EncodeTimes {
+  std::mutex mutex;
+  std::vector<double> ms;
+  std::size_t bytes = 0;
 };
 
 double Percentile(std::vector<double> v, double p) {
@@ -172,11 +220,21 @@ int main(int argc, char** argv) {
     child = fork();
     if (child == 0) {  // the robot
       SyntheticBackend backend(width, height, rgbd_hz, scan_hz, odom_hz);
+      EncodeTimes encode;
       boost::asio::io_context io;
       ServerConfig config;
       config.bind_address = "127.0.0.1";
       config.pairing_key = key;
       config.log = [](const std::string&) {};
+      config.image_encoder = [&encode](const CameraReading& reading) {
+        const auto t0 = std::chrono::steady_clock::now();
+        auto coded = EncodeCamera(reading);
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        std::lock_guard<std::mutex> lock(encode.mutex);
+        encode.ms.push_back(ms);
+        if (coded) encode.bytes += coded->color_jpeg.size() + coded->depth_png.size();
+        return coded;
+      };
       RobotServer server(io, config, backend);
       server.Start();
       port = server.port();
@@ -194,11 +252,12 @@ int main(int argc, char** argv) {
       const double cpu = CpuSeconds(RUSAGE_SELF) - cpu0;
       const ServerSnapshot s = server.Snapshot();
       char line[256];
-      const int n = std::snprintf(line, sizeof(line), "%.3f %.3f %.3f %zu %llu %.3f\n", cpu / (seconds + 1.5),
-                                  Percentile(backend.encode_ms_, 0.5), Percentile(backend.encode_ms_, 0.99),
-                                  backend.encode_ms_.empty() ? 0 : backend.bytes_ / backend.encode_ms_.size(),
+      std::lock_guard<std::mutex> lock(encode.mutex);
+      const int n = std::snprintf(line, sizeof(line), "%.3f %.3f %.3f %zu %llu %.3f %.3f\n", cpu / (seconds + 1.5),
+                                  Percentile(encode.ms, 0.5), Percentile(encode.ms, 0.99),
+                                  encode.ms.empty() ? 0 : encode.bytes / encode.ms.size(),
                                   static_cast<unsigned long long>(s.dropped_messages),
-                                  Percentile(backend.render_ms_, 0.5) * rgbd_hz / 10.0);
+                                  Percentile(backend.RenderMs(), 0.5) * rgbd_hz / 10.0, s.max_control_cycle * 1e3);
       if (write(stats_pipe[1], line, static_cast<std::size_t>(n)) != n) _exit(1);
       _exit(0);
     }
@@ -332,13 +391,14 @@ int main(int argc, char** argv) {
     double robot_cpu = 0, enc50 = 0, enc99 = 0;
     std::size_t frame_bytes = 0;
     unsigned long long robot_dropped = 0;
-    double render_percent = 0;
-    if (n > 0 && std::sscanf(line, "%lf %lf %lf %zu %llu %lf", &robot_cpu, &enc50, &enc99, &frame_bytes, &robot_dropped,
-                             &render_percent) == 6) {
+    double render_percent = 0, max_cycle_ms = 0;
+    if (n > 0 && std::sscanf(line, "%lf %lf %lf %zu %llu %lf %lf", &robot_cpu, &enc50, &enc99, &frame_bytes,
+                             &robot_dropped, &render_percent, &max_cycle_ms) == 7) {
       std::printf("CPU robot side (render synthetic frames, encode, seal, send): %.0f %% of one core, of which ~%.0f %% rendering\n",
                   100.0 * robot_cpu, render_percent);
       std::printf("robot: encode JPEG+PNG p50 %.2f ms, p99 %.2f ms, %.0f kB per RGB-D frame, %llu messages dropped\n",
                   enc50, enc99, static_cast<double>(frame_bytes) / 1e3, robot_dropped);
+      std::printf("robot: longest control cycle %.2f ms (rendering and coding run on other threads)\n", max_cycle_ms);
     }
   }
   return 0;

@@ -95,6 +95,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             safety.OnScan(now, *scan, classmate::net::FromProto(robot.scan().base_from_laser()));
           }
         }
+        if (robot.has_odometry()) safety.OnOdometry(now, classmate::net::FromProto(robot.odometry()));
         classmate::v1::ConsoleMessage msg;
         if (!msg.ParseFromString(*plain)) return 0;
         std::string again;

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <optional>
 
-#include "gui/builtin_robot.h"
+#include "net/builtin_robot.h"
 #include "gui/console_controller.h"
 #include "gui/main_window.h"
 #include "gui/map_menu.h"

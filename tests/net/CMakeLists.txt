@@ -3,7 +3,7 @@ classmate_test(net_unit_test
           protective_stop_test.cc scan_world.cc convert_test.cc recording_test.cc
   DEPS classmate_net)
 classmate_test(net_link_test
-  SOURCES link_test.cc attack_test.cc replay_test.cc test_backend.cc raw_console.cc
+  SOURCES link_test.cc attack_test.cc replay_test.cc control_loop_test.cc test_backend.cc raw_console.cc
   DEPS classmate_net)
 target_compile_options(net_link_test PRIVATE -Wno-null-dereference)  # Boost.Asio, see net/CMakeLists.txt
 classmate_test(net_sim_link_test

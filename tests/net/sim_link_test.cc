@@ -60,7 +60,7 @@ TEST(SimulatedRobotLink, ProtectiveStopKeepsTheSimulatedBaseOffTheWall) {
   config.seed = 3;
   config.camera_enabled = false;
   SimBackend backend(world, config);
-  TestRobot robot(backend, 0, [&](ServerConfig& c) { c.safety = SafetyConfigFor(config.base); });
+  TestRobot robot(backend);  // the server adapts its safety layer to the simulated base
   std::atomic<int> collisions{0};
   std::mutex mutex;
   double heading = 0.0, last_scan = -1.0;

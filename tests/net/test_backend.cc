@@ -6,7 +6,7 @@
 
 namespace classmate::net::testing {
 
-void KinematicBackend::Advance(double dt, const Twist& wheels, std::vector<v1::RobotMessage>* out) {
+void KinematicBackend::Advance(double dt, const Twist& wheels, BackendOutput* out) {
   std::lock_guard<std::mutex> lock(mutex_);
   time_ += dt;
   wheels_ = wheels;
@@ -21,7 +21,7 @@ void KinematicBackend::Advance(double dt, const Twist& wheels, std::vector<v1::R
     odometry.odom_from_base = pose_;
     odometry.linear_velocity = wheels.linear;
     odometry.angular_velocity = wheels.angular;
-    *out->emplace_back().mutable_odometry() = ToProto(odometry);
+    out->odometry.push_back(odometry);
   }
   while (options_.wall_x && time_ >= next_scan_) {
     next_scan_ += 1.0 / options_.scan_rate;
@@ -38,8 +38,23 @@ void KinematicBackend::Advance(double dt, const Twist& wheels, std::vector<v1::R
       const double r = c > 1e-3 ? (*options_.wall_x - pose_.x) / c : -1.0;
       scan.ranges.push_back(r > 0.0 && r < 12.0 ? static_cast<float>(r) : LaserScan::kNoReturn);
     }
-    *out->emplace_back().mutable_scan() = ToProto(scan, Rigid2());
+    out->scans.push_back({scan, Rigid2()});
   }
+  // A camera that hands its frames over at once (the sink only queues them).
+  while (options_.camera_rate > 0.0 && sink_ && time_ >= next_frame_) {
+    next_frame_ += 1.0 / options_.camera_rate;
+    CameraReading reading;
+    reading.frame.stamp = time_;
+    reading.frame.intrinsics = {64, 48, 60.0, 60.0, 32.0, 24.0};
+    reading.frame.rgb.assign(64 * 48 * 3, 128);
+    reading.frame.depth.assign(64 * 48, 1000);
+    if (sink_->Wanted()) sink_->OnFrame(std::move(reading));
+  }
+}
+
+void KinematicBackend::SetCameraSink(CameraSink* sink) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  sink_ = sink;
 }
 
 BackendState KinematicBackend::State() const {

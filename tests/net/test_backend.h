@@ -19,14 +19,18 @@ class KinematicBackend : public RobotBackend {
     double odometry_rate = 50.0;
     double scan_rate = 10.0;
     std::optional<double> wall_x;  ///< world x of a wall perpendicular to x; none: no scans
+    double camera_rate = 0.0;      ///< Hz of 64x48 camera frames handed to the camera sink; 0: none
+    std::optional<BaseDescription> base;  ///< what Base() says; none: SafetyConfig's defaults
   };
   explicit KinematicBackend(Options options) : options_(options) {}
   KinematicBackend() : KinematicBackend(Options{}) {}
 
   std::string Describe() const override { return "kinematic test robot"; }
   bool CanMove() const override { return true; }
-  void Advance(double dt, const Twist& wheels, std::vector<v1::RobotMessage>* out) override;
+  void Advance(double dt, const Twist& wheels, BackendOutput* out) override;
   BackendState State() const override;
+  void SetCameraSink(CameraSink* sink) override;
+  std::optional<BaseDescription> Base() const override { return options_.base; }
 
   bool EverMoved() const;
   Rigid2 Pose() const;
@@ -35,7 +39,8 @@ class KinematicBackend : public RobotBackend {
  private:
   Options options_;
   mutable std::mutex mutex_;
-  double time_ = 0.0, next_odometry_ = 0.0, next_scan_ = 0.0;
+  double time_ = 0.0, next_odometry_ = 0.0, next_scan_ = 0.0, next_frame_ = 0.0;
+  CameraSink* sink_ = nullptr;  // guarded by mutex_
   Rigid2 pose_;
   Twist wheels_;
   bool ever_moved_ = false;

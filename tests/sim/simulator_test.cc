@@ -39,6 +39,44 @@ TEST(Simulator, OutputDoesNotDependOnHowTimeIsSliced) {
   EXPECT_DOUBLE_EQ(a.states.back().map_from_base.x, b.states.back().map_from_base.x);
 }
 
+// A real-time daemon renders the camera on another thread: a deferred shot,
+// rendered later, is the frame the simulator would have rendered at once.
+TEST(Simulator, ADeferredCameraShotRendersTheFrameOfItsStamp) {
+  const world::World w = Classroom();
+  SimConfig c;
+  c.seed = 5;
+  SimConfig deferred_config = c;
+  deferred_config.defer_camera = true;
+  Simulator inline_sim(w, c), deferred(w, deferred_config);
+  testing::Capture a;
+  struct Shots : SensorSink {
+    std::vector<CameraShot> shots;
+    std::vector<LaserScan> scans;
+    void OnScan(const LaserScan& scan, const ScanTruth&) override { scans.push_back(scan); }
+    void OnRgbd(const RgbdFrame&, const FrameTruth&) override { ADD_FAILURE() << "rendered inline"; }
+    void OnCameraShot(const CameraShot& shot) override { shots.push_back(shot); }
+  } b;
+  inline_sim.SetVelocityCommand(0.3, 0.4);
+  deferred.SetVelocityCommand(0.3, 0.4);
+  inline_sim.AdvanceTo(2.0, &a);
+  deferred.AdvanceTo(2.0, &b);
+  ASSERT_EQ(a.frames.size(), b.shots.size());
+  ASSERT_GT(b.shots.size(), 20u);
+  for (std::size_t i = 0; i < b.shots.size(); ++i) {
+    RgbdFrame frame;
+    FrameTruth truth;
+    ASSERT_TRUE(deferred.RenderShot(b.shots[i], &frame, &truth));
+    EXPECT_EQ(frame.stamp, a.frames[i].stamp);
+    EXPECT_TRUE(frame.depth == a.frames[i].depth) << i;
+    EXPECT_TRUE(frame.rgb == a.frames[i].rgb) << i;
+  }
+  // The rest of the output is the same as without deferring.
+  ASSERT_EQ(a.scans.size(), b.scans.size());
+  EXPECT_EQ(std::memcmp(a.scans.back().ranges.data(), b.scans.back().ranges.data(),
+                        a.scans.back().ranges.size() * sizeof(float)),
+            0);
+}
+
 TEST(Simulator, SensorsFireAtTheirRatesWithTruthAtEveryStamp) {
   const world::World w = Classroom();
   SimConfig c;
