@@ -63,6 +63,7 @@ CommandVerdict SafetyLayer::OnCommand(double now, std::uint64_t seq, double line
   const double v = std::clamp(linear, -config_.max_linear, config_.max_linear);
   const double w = std::clamp(angular, -config_.max_angular, config_.max_angular);
   last_feed_ = now;
+  requested_ = {v, w};
   if (v != 0.0 && PathBlocked(v)) {
     // Turning on the spot stays allowed: it is how the robot gets out.
     target_ = {0.0, w};
@@ -81,6 +82,7 @@ void SafetyLayer::OnControllerLost() {
   have_seq_ = false;
   last_seq_ = 0;
   target_ = {};
+  requested_ = {};
   command_expiry_ = -1e9;
   last_feed_ = -1e9;
 }
@@ -89,6 +91,7 @@ void SafetyLayer::EngageEstop(const std::string& reason) {
   if (!estop_) estop_reason_ = reason;
   estop_ = true;
   target_ = {};
+  requested_ = {};
   command_expiry_ = -1e9;
 }
 
@@ -96,6 +99,7 @@ void SafetyLayer::ReleaseEstop() {
   estop_ = false;
   estop_reason_.clear();
   target_ = {};
+  requested_ = {};
   command_expiry_ = -1e9;
 }
 
@@ -169,6 +173,7 @@ Twist SafetyLayer::Update(double now, double dt) {
     const bool moving = output_.linear != 0.0 || output_.angular != 0.0;
     goal = {};
     target_ = {};
+    requested_ = {};
     cause = moving ? StopCause::kWatchdog : StopCause::kIdle;
     braking = true;
   }

@@ -83,6 +83,9 @@ class SafetyLayer {
   const Twist& output() const { return output_; }
   /// The accepted command being followed (clamped; zero when none is valid).
   const Twist& target() const { return target_; }
+  /// What the holder's valid command asks for (clamped), even where the
+  /// protective stop refuses its linear part; zero when none is valid.
+  const Twist& requested() const { return requested_; }
   std::uint64_t last_seq() const { return last_seq_; }
   /// When the lease holder's last valid command or heartbeat arrived (-1e9: never).
   double last_input() const { return last_feed_; }
@@ -108,7 +111,7 @@ class SafetyLayer {
   bool PathBlocked(double v) const;
 
   SafetyConfig config_;
-  Twist target_, output_;
+  Twist target_, output_, requested_;
   double last_feed_ = -1e9;
   double command_expiry_ = -1e9;
   double refused_for_obstacle_until_ = -1e9;

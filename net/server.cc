@@ -46,6 +46,23 @@ SafetyConfig SafetyFor(const ServerConfig& config, const RobotBackend& backend) 
   return policy;
 }
 
+v1::StopCause ToProto(StopCause cause) {
+  switch (cause) {
+    case StopCause::kNone: return v1::STOP_CAUSE_NONE;
+    case StopCause::kIdle: return v1::STOP_CAUSE_IDLE;
+    case StopCause::kWatchdog: return v1::STOP_CAUSE_WATCHDOG;
+    case StopCause::kEstop: return v1::STOP_CAUSE_ESTOP;
+    case StopCause::kProtective: return v1::STOP_CAUSE_PROTECTIVE;
+  }
+  return v1::STOP_CAUSE_UNSPECIFIED;
+}
+
+void AddPoint(google::protobuf::RepeatedPtrField<v1::Point2>* polygon, double x, double y) {
+  v1::Point2* p = polygon->Add();
+  p->set_x(x);
+  p->set_y(y);
+}
+
 }  // namespace
 
 RobotServer::RobotServer(asio::io_context& io, ServerConfig config, RobotBackend& backend)
@@ -177,8 +194,38 @@ void RobotServer::OnAuthenticated(const std::shared_ptr<Session>& session) {
   lease.mutable_lease()->set_held(lease_.held());
   lease.mutable_lease()->set_holder_name(lease_.holder_name());
   session->Send(lease, false);
+  SendSafetyProfile(*session);
   UpdateCameraWanted();
   UpdateSnapshot();
+}
+
+void RobotServer::SendSafetyProfile(Session& session) {
+  const SafetyConfig& c = safety_.config();
+  v1::RobotMessage m;
+  auto* p = m.mutable_safety_profile();
+  for (const auto& point : c.footprint) AddPoint(p->mutable_footprint(), point.x(), point.y());
+  p->set_corridor_half_width(safety_.corridor_half_width());
+  p->set_corridor_front(safety_.footprint_box().front);
+  p->set_corridor_back(safety_.footprint_box().back);
+  p->set_stop_margin(c.stop_margin);
+  p->set_reaction_time(c.reaction_time);
+  p->set_deceleration(std::min(c.brake_deceleration, c.base_deceleration));
+  p->set_max_linear(c.max_linear);
+  p->set_max_angular(c.max_angular);
+  p->set_max_linear_acceleration(c.max_linear_acceleration);
+  p->set_max_angular_acceleration(c.max_angular_acceleration);
+  p->set_brake_deceleration(c.brake_deceleration);
+  p->set_brake_angular_deceleration(c.brake_angular_deceleration);
+  p->set_watchdog_timeout(c.watchdog_timeout);
+  p->set_max_command_ttl(c.max_command_ttl);
+  p->set_control_period(c.control_period);
+  p->set_watchdog_stop_bound(WatchdogStopBound(c));
+  p->set_scan_max_age(c.scan_max_age);
+  p->set_confirm_scans(static_cast<std::uint32_t>(c.confirm_scans));
+  p->set_neighbour_gap(c.neighbour_gap);
+  p->set_persistence_gap(c.persistence_gap);
+  p->set_max_thin_obstacle_speed(c.max_thin_obstacle_speed);
+  session.Send(m, false);
 }
 
 void RobotServer::UpdateCameraWanted() {
@@ -387,6 +434,30 @@ void RobotServer::SendStatus() {
   } else {
     s->set_mode(v1::MODE_IDLE);
   }
+  // Added within version 1 (§7, §8): what the safety layer commands and
+  // why; the corridor is drawn for the faster of the commanded and the
+  // requested speed, in its direction.
+  const Twist& requested = safety_.requested();
+  s->set_commanded_linear_velocity(out.linear);
+  s->set_commanded_angular_velocity(out.angular);
+  s->set_target_linear_velocity(requested.linear);
+  s->set_target_angular_velocity(requested.angular);
+  s->set_stop_cause(ToProto(safety_.stop_cause()));
+  s->set_free_distance_ahead(safety_.FreeDistance(1.0));
+  s->set_free_distance_behind(safety_.FreeDistance(-1.0));
+  const double v = std::abs(out.linear) >= std::abs(requested.linear) ? out.linear : requested.linear;
+  const double length = safety_.CorridorLength(v);
+  s->set_stopping_distance(length);
+  const double w = safety_.corridor_half_width();
+  const double start = v >= 0.0 ? safety_.footprint_box().front : -safety_.footprint_box().back;
+  const double end = v >= 0.0 ? start + length : start - length;
+  const double x0 = std::min(start, end), x1 = std::max(start, end);
+  AddPoint(s->mutable_corridor(), x0, -w);
+  AddPoint(s->mutable_corridor(), x1, -w);
+  AddPoint(s->mutable_corridor(), x1, w);
+  AddPoint(s->mutable_corridor(), x0, w);
+  s->set_last_input_stamp(std::max(0.0, safety_.last_input()));
+  s->set_stopped_since(std::max(0.0, stopped_since_));
   for (auto& [ptr, session] : connections_) {
     if (!session->authenticated_ || !session->conn_->open()) continue;
     s->set_lease_held_by_you(lease_.HeldBy(session->id_));

@@ -73,6 +73,7 @@ class RobotServer {
   void RefuseCommand(Session& session, v1::ErrorCode code, const std::string& why, std::uint64_t seq);
   void Broadcast(v1::RobotMessage& message);
   void SendStatus();
+  void SendSafetyProfile(Session& session);
   void SendEvent(v1::Event::Severity severity, const std::string& code, const std::string& text);
   void BroadcastLease();
   void Log(const std::string& line) const;

@@ -73,6 +73,34 @@ int main(int argc, char** argv) {
   release.mutable_release_estop();
   Write(dir, "scan_then_drive", 3, 127,
         EncodeFrame(scan.SerializeAsString()) + Console(v) + Console(es) + Console(v) + Console(release));
+  // Odometry between three scans: the safety layer's scan-to-scan matching.
+  classmate::v1::RobotMessage odometry;
+  odometry.mutable_odometry()->mutable_odom_from_base()->set_x(0.01);
+  odometry.mutable_odometry()->set_linear_velocity(0.2);
+  const std::string scan_frame = EncodeFrame(scan.SerializeAsString());
+  const std::string odometry_frame = EncodeFrame(odometry.SerializeAsString());
+  Write(dir, "odometry_scans_drive", 3, 127,
+        scan_frame + odometry_frame + Console(v) + scan_frame + odometry_frame + scan_frame + Console(v));
+  // The messages added within version 1 (issue 10): SafetyProfile, RobotStatus's new fields.
+  classmate::v1::RobotMessage profile;
+  auto* p = profile.mutable_safety_profile();
+  for (int i = 0; i < 4; ++i) {
+    auto* point = p->add_footprint();
+    point->set_x(i < 2 ? 0.2 : -0.2);
+    point->set_y(i % 3 == 0 ? 0.2 : -0.2);
+  }
+  p->set_corridor_half_width(0.25);
+  p->set_watchdog_stop_bound(0.27);
+  p->set_confirm_scans(3);
+  classmate::v1::RobotMessage status;
+  auto* st = status.mutable_status();
+  st->set_stop_cause(classmate::v1::STOP_CAUSE_PROTECTIVE);
+  st->set_free_distance_ahead(0.12);
+  st->set_stopping_distance(0.2);
+  st->add_corridor()->set_x(0.2);
+  st->set_last_input_stamp(12.5);
+  Write(dir, "safety_profile_status", 3, 127,
+        EncodeFrame(profile.SerializeAsString()) + EncodeFrame(status.SerializeAsString()) + Console(v));
   Write(dir, "sealed_garbage", 2, 40, EncodeFrame(std::string(40, '\x5a')));
   return 0;
 }

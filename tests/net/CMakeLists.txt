@@ -3,7 +3,8 @@ classmate_test(net_unit_test
           protective_stop_test.cc scan_world.cc convert_test.cc recording_test.cc
   DEPS classmate_net)
 classmate_test(net_link_test
-  SOURCES link_test.cc attack_test.cc replay_test.cc control_loop_test.cc test_backend.cc raw_console.cc
+  SOURCES link_test.cc attack_test.cc replay_test.cc control_loop_test.cc safety_report_test.cc test_backend.cc
+          raw_console.cc
   DEPS classmate_net)
 target_compile_options(net_link_test PRIVATE -Wno-null-dereference)  # Boost.Asio, see net/CMakeLists.txt
 classmate_test(net_sim_link_test
@@ -11,7 +12,7 @@ classmate_test(net_sim_link_test
   DEPS classmate_net_sim classmate_world)
 target_compile_options(net_sim_link_test PRIVATE -Wno-null-dereference)
 classmate_test(net_daemon_test
-  SOURCES daemon_test.cc test_backend.cc
-  DEPS classmate_net)
+  SOURCES daemon_test.cc test_backend.cc raw_console.cc
+  DEPS classmate_net_sim classmate_world)
 target_compile_options(net_daemon_test PRIVATE -Wno-null-dereference)
 add_dependencies(net_daemon_test classmate-robot)

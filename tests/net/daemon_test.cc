@@ -7,6 +7,9 @@
 #include <cstdio>
 #include <thread>
 
+#include "engine/world/world_loader.h"
+#include "net/builtin_robot.h"
+#include "raw_console.h"
 #include "test_backend.h"
 
 namespace classmate::net::testing {
@@ -92,6 +95,34 @@ TEST(RobotDaemon, ServesTheSimulatorAndTheClientReconnectsAfterARestart) {
   ASSERT_EQ(daemon->port(), port) << daemon->output();
   ASSERT_TRUE(WaitFor([&] { return client.state() == LinkState::kConnected && client.Stats().connects == 2; }, 10.0));
   ASSERT_TRUE(WaitFor([&] { auto l = inbox.LastLease(); return l && l->held_by_you(); }, 5.0));
+}
+
+v1::SafetyProfile ProfileOf(std::uint16_t port, const std::string& key) {
+  RawConsole raw(port);
+  EXPECT_TRUE(raw.Handshake(key));
+  for (int i = 0; i < 200; ++i) {  // the profile follows AuthOk and LeaseState
+    auto m = raw.Receive(0.05);
+    if (m && m->has_safety_profile()) return m->safety_profile();
+  }
+  ADD_FAILURE() << "no SafetyProfile from port " << port;
+  return {};
+}
+
+TEST(RobotDaemon, TheDaemonAndTheConsolesBuiltinRobotGetTheSameSafetyConfiguration) {
+  Daemon daemon({"--world", kWorld, "--bind", "127.0.0.1", "--port", "0", "--pairing-key", kTestKey});
+  ASSERT_NE(daemon.port(), 0) << daemon.output();
+  const world::World world = world::LoadWorldFile(kWorld);
+  BuiltinRobot builtin(world, 1);  // as gui::ConsoleController starts it
+  const v1::SafetyProfile from_daemon = ProfileOf(daemon.port(), kTestKey);
+  const v1::SafetyProfile from_builtin = ProfileOf(builtin.port(), builtin.pairing_key());
+  EXPECT_EQ(from_daemon.SerializeAsString(), from_builtin.SerializeAsString())
+      << "daemon:\n" << from_daemon.DebugString() << "built-in:\n" << from_builtin.DebugString();
+  // And it is the simulated base's: a 0.2 m disc, 0.1 s + its 50 ms latency.
+  EXPECT_EQ(from_builtin.footprint_size(), 16);
+  EXPECT_NEAR(from_builtin.corridor_front(), 0.2, 1e-12);
+  EXPECT_NEAR(from_builtin.corridor_half_width(), 0.25, 1e-12);
+  EXPECT_NEAR(from_builtin.reaction_time(), 0.15, 1e-12);
+  EXPECT_NEAR(builtin.safety_config().reaction_time, 0.15, 1e-12);
 }
 
 TEST(RobotDaemon, ExplainsABadWorldAndAShortKey) {
