@@ -1,5 +1,7 @@
 #include "gui/robot_link.h"
 
+#include <algorithm>
+
 #include "net/convert.h"
 
 namespace classmate::gui {
@@ -15,6 +17,17 @@ QString ModeName(v1::RobotMode mode) {
     case v1::MODE_REPLAY: return QObject::tr("replay");
     default: return QObject::tr("unknown");
   }
+}
+
+// The safety layer's reason, in the robot's own numbers (§7, §8).
+QString StopReason(const v1::RobotStatus& s) {
+  if (s.stop_cause() == v1::STOP_CAUSE_WATCHDOG) return QObject::tr("no command in time (watchdog)");
+  if (s.stop_cause() != v1::STOP_CAUSE_PROTECTIVE) return {};
+  const bool behind = s.target_linear_velocity() < 0.0 || s.commanded_linear_velocity() < 0.0;
+  const double free = behind ? s.free_distance_behind() : s.free_distance_ahead();
+  return (behind ? QObject::tr("obstacle %1 m behind, %2 m needed") : QObject::tr("obstacle %1 m ahead, %2 m needed"))
+      .arg(std::max(free, 0.0), 0, 'f', 2)
+      .arg(s.stopping_distance(), 0, 'f', 2);
 }
 
 void RegisterMetaTypes() {
@@ -134,6 +147,7 @@ void RobotLink::OnMessage(const v1::RobotMessage& m) {
       status.battery_fraction = s.battery_fraction();
       status.lease_held_by_me = s.lease_held_by_you();
       status.lease_held = s.lease_held();
+      status.stop_reason = StopReason(s);
       emit statusReceived(status);
       break;
     }

@@ -40,6 +40,10 @@ struct LiveStatus {
   float battery_fraction = 1.0f;
   bool lease_held_by_me = false;
   bool lease_held = false;
+  /// Why the robot stands though asked to drive, from the robot's own
+  /// report (docs/protocol.md §7): empty when it is not stopped by its
+  /// safety layer, or the robot does not say.
+  QString stop_reason;
 };
 
 class RobotLink : public QObject {

@@ -48,6 +48,7 @@ void RobotToolbar::ShowStatus(const LiveStatus& s) {
                      .arg(s.linear_velocity, 0, 'f', 2)
                      .arg(qRound(100 * s.battery_fraction));
   if (s.estop_latched) text += tr(" — STOPPED: %1").arg(s.estop_reason);
+  if (!s.stop_reason.isEmpty()) text += tr(" — %1").arg(s.stop_reason);
   text += s.lease_held_by_me ? tr(" — you drive (arrow keys)")
           : s.lease_held      ? tr(" — another console drives")
                               : tr(" — nobody drives");
