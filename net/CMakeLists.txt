@@ -89,3 +89,7 @@ add_executable(classmate_fuzz_corpus fuzz/make_corpus.cc)
 classmate_target_defaults(classmate_fuzz_corpus)
 target_link_libraries(classmate_fuzz_corpus PRIVATE classmate_net_core)
 
+# The safety layer on the simulator: protective stops, stop times, control cycles (docs/benchmarks.md).
+add_executable(classmate_safety_bench bench/safety_bench.cc)
+classmate_target_defaults(classmate_safety_bench)
+target_link_libraries(classmate_safety_bench PRIVATE classmate_net classmate_net_sim classmate_world CLI11::CLI11)
