@@ -47,14 +47,6 @@ class StuckEncoder {
   bool released_ = false;
 };
 
-v1::ConsoleMessage Velocity(std::uint64_t seq, double linear) {
-  v1::ConsoleMessage v;
-  v.mutable_velocity()->set_seq(seq);
-  v.mutable_velocity()->set_linear(linear);
-  v.mutable_velocity()->set_ttl_ms(150);
-  return v;
-}
-
 TEST(ControlLoop, AFrameThatNeverFinishesCodingHoldsUpNeitherOdometryNorTheWatchdog) {
   StuckEncoder encoder;
   KinematicBackend::Options options;
@@ -67,11 +59,9 @@ TEST(ControlLoop, AFrameThatNeverFinishesCodingHoldsUpNeitherOdometryNorTheWatch
     RawConsole raw(robot.port());
     ASSERT_TRUE(raw.Handshake(kTestKey));  // wants RGB-D by default
     ASSERT_TRUE(encoder.WaitEntered(5.0));  // the image thread is now stuck
-    v1::ConsoleMessage lease;
-    lease.mutable_lease()->set_acquire(true);
-    ASSERT_TRUE(raw.Send(lease));
+    ASSERT_TRUE(raw.Send(LeaseMessage()));
     for (std::uint64_t seq = 1; seq <= 20; ++seq) {  // 1 s at 20 Hz
-      ASSERT_TRUE(raw.Send(Velocity(seq, 0.5)));
+      ASSERT_TRUE(raw.Send(VelocityMessage(seq, 0.5)));
       std::this_thread::sleep_for(50ms);
     }
     ASSERT_GT(backend.Wheels().linear, 0.4);

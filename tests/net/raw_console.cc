@@ -115,4 +115,18 @@ bool RawConsole::WaitClosed(double timeout_s) {
   return peer_closed_;
 }
 
+v1::ConsoleMessage LeaseMessage() {
+  v1::ConsoleMessage m;
+  m.mutable_lease()->set_acquire(true);
+  return m;
+}
+
+v1::ConsoleMessage VelocityMessage(std::uint64_t seq, double linear) {
+  v1::ConsoleMessage v;
+  v.mutable_velocity()->set_seq(seq);
+  v.mutable_velocity()->set_linear(linear);
+  v.mutable_velocity()->set_ttl_ms(150);
+  return v;
+}
+
 }  // namespace classmate::net::testing

@@ -43,6 +43,11 @@ class RawConsole {
   bool peer_closed_ = false;
 };
 
+/// A LeaseRequest{acquire: true}.
+v1::ConsoleMessage LeaseMessage();
+/// A VelocityCommand at `linear` m/s, valid for 150 ms.
+v1::ConsoleMessage VelocityMessage(std::uint64_t seq, double linear);
+
 template <typename Pred>
 std::optional<v1::RobotMessage> RawConsole::ReceiveUntil(double timeout_s, Pred pred) {
   const double step = 0.05;

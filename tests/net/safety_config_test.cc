@@ -6,19 +6,12 @@
 #include <stdexcept>
 
 #include "net/safety.h"
+#include "scan_world.h"
 
 namespace classmate::net {
 namespace {
 
-BaseDescription SimulatedBase() {
-  BaseDescription base;
-  base.footprint = DiscFootprint(0.2);
-  base.max_linear_speed = 0.6;
-  base.max_angular_speed = 2.0;
-  base.max_linear_decel = 5.0;
-  base.command_latency = 0.05;
-  return base;
-}
+using testing::SimulatedBase;
 
 std::string ErrorOf(const BaseDescription& base) {
   try {

@@ -30,20 +30,6 @@ std::optional<v1::RobotMessage> First(RawConsole& raw, double seconds,
   return std::nullopt;
 }
 
-v1::ConsoleMessage Lease() {
-  v1::ConsoleMessage m;
-  m.mutable_lease()->set_acquire(true);
-  return m;
-}
-
-v1::ConsoleMessage Velocity(std::uint64_t seq, double linear) {
-  v1::ConsoleMessage v;
-  v.mutable_velocity()->set_seq(seq);
-  v.mutable_velocity()->set_linear(linear);
-  v.mutable_velocity()->set_ttl_ms(150);
-  return v;
-}
-
 TEST(SafetyReport, TheProfileAfterAuthOkDescribesTheSafetyLayer) {
   KinematicBackend backend;  // no base description: SafetyConfig's defaults
   TestRobot robot(backend);
@@ -72,10 +58,10 @@ TEST(SafetyReport, StatusSaysWhatTheRobotCommandsAndWhyItStopped) {
   TestRobot robot(backend);
   RawConsole raw(robot.port());
   ASSERT_TRUE(raw.Handshake(kTestKey));
-  ASSERT_TRUE(raw.Send(Lease()));
+  ASSERT_TRUE(raw.Send(LeaseMessage()));
   std::optional<v1::RobotStatus> driving, stopped;
   for (std::uint64_t seq = 1; seq <= 100 && !stopped; ++seq) {  // up to 5 s at 20 Hz
-    ASSERT_TRUE(raw.Send(Velocity(seq, 0.4)));
+    ASSERT_TRUE(raw.Send(VelocityMessage(seq, 0.4)));
     const auto deadline = std::chrono::steady_clock::now() + 50ms;
     while (std::chrono::steady_clock::now() < deadline) {
       const auto m = raw.Receive(0.01);
@@ -114,9 +100,9 @@ TEST(SafetyReport, AConsoleCanCheckTheWatchdogBoundFromOutside) {
   ASSERT_TRUE(raw.Handshake(kTestKey));
   const auto profile = First(raw, 3.0, [](const v1::RobotMessage& r) { return r.has_safety_profile(); });
   ASSERT_TRUE(profile.has_value());
-  ASSERT_TRUE(raw.Send(Lease()));
+  ASSERT_TRUE(raw.Send(LeaseMessage()));
   for (std::uint64_t seq = 1; seq <= 30; ++seq) {  // 1.5 s at 20 Hz: top speed
-    ASSERT_TRUE(raw.Send(Velocity(seq, 0.5)));
+    ASSERT_TRUE(raw.Send(VelocityMessage(seq, 0.5)));
     std::this_thread::sleep_for(50ms);
   }
   // Silence. The status says when the last input came and since when the

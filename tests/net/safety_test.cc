@@ -116,7 +116,7 @@ TEST(SafetyLayer, ProtectiveStopBeforeAWallAhead) {
   }
   EXPECT_EQ(safety.output().linear, 0.0);
   EXPECT_TRUE(safety.protective_stop() || safety.stop_cause() == StopCause::kProtective);
-  // The laser is 5 cm ahead of base_link, the front edge robot_front ahead of it.
+  // The laser is 5 cm ahead of base_link, the footprint's front edge 0.18 m ahead of it.
   const double gap = wall - position + 0.05 - safety.footprint_box().front;  // front edge to wall
   EXPECT_GE(gap, safety.config().stop_margin);  // the margin is kept: no creeping on
   EXPECT_LT(gap, 0.3);

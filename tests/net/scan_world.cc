@@ -38,15 +38,17 @@ LaserScan CastScan(const Rigid2& world_from_laser, const std::vector<Disc>& disc
   return scan;
 }
 
-SafetyConfig SimulatedBaseSafety(SafetyConfig policy) {
+BaseDescription SimulatedBase() {
   BaseDescription base;
   base.footprint = DiscFootprint(0.2);
   base.max_linear_speed = 0.6;
   base.max_angular_speed = 2.0;
   base.max_linear_decel = 5.0;
   base.command_latency = 0.05;
-  return SafetyConfigFor(base, policy);
+  return base;
 }
+
+SafetyConfig SimulatedBaseSafety(SafetyConfig policy) { return SafetyConfigFor(SimulatedBase(), policy); }
 
 DriveResult DriveStraight(SafetyLayer* safety, double speed, double seconds, int beams,
                           const std::function<std::vector<Disc>(double t)>& world,

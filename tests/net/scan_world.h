@@ -29,8 +29,10 @@ struct FalseReturn {
 LaserScan CastScan(const Rigid2& world_from_laser, const std::vector<Disc>& discs, int beams,
                    std::mt19937* rng, const std::vector<FalseReturn>& false_returns = {});
 
-/// A safety configuration for the simulated base: a disc of 0.2 m, braking at
-/// 5 m/s^2, 50 ms command latency (what SafetyConfigFor gives the simulator).
+/// The simulated base of engine/sim as a driver would describe it: a disc of
+/// 0.2 m, 0.6 m/s, 2 rad/s, braking at 5 m/s^2, 50 ms command latency.
+BaseDescription SimulatedBase();
+/// Its safety configuration (SafetyConfigFor(SimulatedBase(), policy)).
 SafetyConfig SimulatedBaseSafety(SafetyConfig policy = {});
 
 struct DriveResult {
