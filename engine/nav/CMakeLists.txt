@@ -4,5 +4,6 @@ classmate_library(classmate_nav
   SOURCES
     global_planner.cc
     astar_planner.cc
+    segment_check.cc
     movingai_costmap.cc
   PUBLIC_DEPS classmate_io classmate_common Eigen3::Eigen)

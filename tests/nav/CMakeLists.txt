@@ -2,4 +2,5 @@ classmate_test(nav_test
   SOURCES
     astar_planner_test.cc
     movingai_benchmark_test.cc
+    segment_check_test.cc
   DEPS classmate_nav classmate_io)

@@ -3,62 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
-#include <queue>
 #include <random>
+
+#include "tests/nav/nav_test_util.h"
 
 namespace classmate::nav {
 namespace {
 
-Costmap FreeMap(int width, int height) {
-  return Costmap(MapLimits(0.05, Eigen::Vector2d::Zero(), width, height), kFreeSpace);
-}
+using testing::DijkstraLength;
+using testing::FreeMap;
 
-// Reference: Dijkstra with the same moves (8-connected, no corner cutting)
-// in doubles, written independently of the planner.
-double DijkstraLength(const Costmap& map, const Eigen::Array2i& s, const Eigen::Array2i& g) {
-  const int w = map.limits.width, h = map.limits.height;
-  const auto free = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && map.at({x, y}) == kFreeSpace; };
-  std::vector<double> dist(static_cast<std::size_t>(w) * h, std::numeric_limits<double>::infinity());
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  dist[s.y() * w + s.x()] = 0.0;
-  queue.push({0.0, s.y() * w + s.x()});
-  while (!queue.empty()) {
-    const auto [d, i] = queue.top();
-    queue.pop();
-    if (d > dist[i]) continue;
-    const int x = i % w, y = i / w;
-    for (int dx = -1; dx <= 1; ++dx) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        if ((dx == 0 && dy == 0) || !free(x + dx, y + dy)) continue;
-        if (dx != 0 && dy != 0 && (!free(x + dx, y) || !free(x, y + dy))) continue;
-        const double nd = d + ((dx != 0 && dy != 0) ? std::sqrt(2.0) : 1.0);
-        const int n = (y + dy) * w + (x + dx);
-        if (nd < dist[n]) {
-          dist[n] = nd;
-          queue.push({nd, n});
-        }
-      }
-    }
-  }
-  return dist[g.y() * w + g.x()];
-}
-
-void ExpectConnected(const GridPath& path, const Costmap& map) {
-  for (std::size_t i = 0; i < path.cells.size(); ++i) {
-    EXPECT_EQ(map.at(path.cells[i]), kFreeSpace) << "step " << i;
-    if (i == 0) continue;
-    const Eigen::Array2i d = path.cells[i] - path.cells[i - 1];
-    EXPECT_LE(std::abs(d.x()), 1);
-    EXPECT_LE(std::abs(d.y()), 1);
-    EXPECT_FALSE(d.x() == 0 && d.y() == 0);
-    if (d.x() != 0 && d.y() != 0) {  // no corner cut
-      EXPECT_EQ(map.at({path.cells[i - 1].x() + d.x(), path.cells[i - 1].y()}), kFreeSpace);
-      EXPECT_EQ(map.at({path.cells[i - 1].x(), path.cells[i - 1].y() + d.y()}), kFreeSpace);
-    }
-  }
-}
+void ExpectConnected(const GridPath& path, const Costmap& map) { testing::ExpectConnected(path.cells, map); }
 
 TEST(AStarPlanner, OnAnEmptyGridThePathIsOctile) {
   const Costmap map = FreeMap(30, 20);
@@ -89,13 +44,9 @@ TEST(AStarPlanner, MatchesDijkstraOnRandomGrids) {
   AStarPlanner planner;
   int found = 0, unreachable = 0;
   for (int trial = 0; trial < 60; ++trial) {
-    Costmap map = FreeMap(40, 30);
-    std::bernoulli_distribution blocked(0.3);
-    for (auto& c : map.cost) c = blocked(rng) ? kLethalObstacle : kFreeSpace;
-    std::uniform_int_distribution<int> ux(0, 39), uy(0, 29);
-    Eigen::Array2i s(ux(rng), uy(rng)), g(ux(rng), uy(rng));
-    map.set(s, kFreeSpace);
-    map.set(g, kFreeSpace);
+    const testing::RandomQuery query = testing::RandomGridQuery(&rng, 40, 30, 0.3);
+    const Costmap& map = query.map;
+    const Eigen::Array2i &s = query.start, &g = query.goal;
     const double expected = DijkstraLength(map, s, g);
     const GridPath path = planner.Plan(map, s, g);
     if (std::isinf(expected)) {
