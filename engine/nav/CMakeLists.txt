@@ -5,5 +5,7 @@ classmate_library(classmate_nav
     global_planner.cc
     astar_planner.cc
     segment_check.cc
+    random_tree.cc
+    random_walk.cc
     movingai_costmap.cc
   PUBLIC_DEPS classmate_io classmate_common Eigen3::Eigen)

@@ -3,4 +3,5 @@ classmate_test(nav_test
     astar_planner_test.cc
     movingai_benchmark_test.cc
     segment_check_test.cc
+    random_seeds_test.cc
   DEPS classmate_nav classmate_io)
