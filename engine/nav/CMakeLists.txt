@@ -7,5 +7,6 @@ classmate_library(classmate_nav
     segment_check.cc
     random_tree.cc
     random_walk.cc
+    genetic_planner.cc
     movingai_costmap.cc
   PUBLIC_DEPS classmate_io classmate_common Eigen3::Eigen)

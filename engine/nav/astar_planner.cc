@@ -46,18 +46,8 @@ void AStarPlanner::Reset(std::size_t cells) {
 GridPath AStarPlanner::Plan(const Costmap& costmap, const Eigen::Array2i& start, const Eigen::Array2i& goal) {
   GridPath path;
   const MapLimits& limits = costmap.limits;
-  if (!limits.Contains(start) || !limits.Contains(goal)) {
-    path.status = PlanStatus::kOutsideMap;
-    return path;
-  }
-  if (!Passable(costmap, start, options_)) {
-    path.status = PlanStatus::kStartBlocked;
-    return path;
-  }
-  if (!Passable(costmap, goal, options_)) {
-    path.status = PlanStatus::kGoalBlocked;
-    return path;
-  }
+  path.status = CheckEnds(costmap, start, goal, options_);
+  if (path.status != PlanStatus::kFound) return path;
   Reset(limits.num_cells());
   // Step costs by cell cost, in fixed point; 0 marks an impassable cell.
   std::int64_t cardinal[256], diagonal[256];
@@ -126,6 +116,7 @@ GridPath AStarPlanner::Plan(const Costmap& costmap, const Eigen::Array2i& start,
   path.status = PlanStatus::kFound;
   path.cost = static_cast<double>(cells[goal_index].g) / static_cast<double>(kUnit);
   path.length = PathLength(path.cells);
+  path.grid_length = path.length;
   return path;
 }
 

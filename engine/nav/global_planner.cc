@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/nav/astar_planner.h"
+#include "engine/nav/genetic_planner.h"
 
 namespace classmate::nav {
 
@@ -19,7 +20,20 @@ const char* ToString(PlanStatus status) {
 
 std::unique_ptr<GlobalPlanner> MakePlanner(const std::string& name, const PlannerOptions& options) {
   if (name == "astar") return std::make_unique<AStarPlanner>(options);
+  if (name == "ga") {
+    GeneticPlannerOptions ga;
+    ga.planner = options;
+    return std::make_unique<GeneticPlanner>(ga);
+  }
   return nullptr;
+}
+
+PlanStatus CheckEnds(const Costmap& costmap, const Eigen::Array2i& start, const Eigen::Array2i& goal,
+                     const PlannerOptions& options) {
+  if (!costmap.limits.Contains(start) || !costmap.limits.Contains(goal)) return PlanStatus::kOutsideMap;
+  if (!Passable(costmap, start, options)) return PlanStatus::kStartBlocked;
+  if (!Passable(costmap, goal, options)) return PlanStatus::kGoalBlocked;
+  return PlanStatus::kFound;
 }
 
 bool Passable(const Costmap& costmap, const Eigen::Array2i& cell, const PlannerOptions& options) {

@@ -9,6 +9,7 @@
 // corner (both orthogonal neighbours must be passable), the Moving AI
 // benchmark's rule.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@ struct PlannerOptions {
   /// Each step costs its length x (1 + cost_weight x cost / 252): 0 plans the
   /// shortest path; larger values keep away from costly cells.
   double cost_weight = 0.0;
+  /// Seed of a randomised planner (the GA): the same seed, the same plan.
+  /// Deterministic planners ignore it.
+  std::uint64_t seed = 1;
 };
 
 enum class PlanStatus { kFound, kStartBlocked, kGoalBlocked, kOutsideMap, kNoPath };
@@ -37,6 +41,11 @@ struct GridPath {
   /// returns straight segments between waypoints, these are the waypoints.
   std::vector<Eigen::Array2i> cells;
   double length = 0.0;    ///< in cells (a diagonal step is sqrt 2)
+  /// The same path as 8-connected moves without corner cutting, in cells:
+  /// = length for a planner that moves on the grid; for straight segments
+  /// between waypoints, the length of GridMovesAlong (segment_check.h). The
+  /// figure to compare with an 8-connected optimum.
+  double grid_length = 0.0;
   double cost = 0.0;      ///< what the planner minimised
   long expansions = 0;    ///< nodes expanded (or fitness evaluations)
   bool found() const { return status == PlanStatus::kFound; }
@@ -60,6 +69,10 @@ inline bool PassableCost(int c, const PlannerOptions& options) {
 inline double CostWeight(int c, const PlannerOptions& options) {
   return c == kNoInformation ? 1.0 : 1.0 + options.cost_weight * c / kMaxNonObstacle;
 }
+/// kFound when start and goal are passable cells inside the costmap, else
+/// why not: what every planner checks first.
+PlanStatus CheckEnds(const Costmap& costmap, const Eigen::Array2i& start, const Eigen::Array2i& goal,
+                     const PlannerOptions& options);
 /// Whether the planner may stand on `cell`.
 bool Passable(const Costmap& costmap, const Eigen::Array2i& cell, const PlannerOptions& options);
 /// The multiplier a step onto `cell` pays (1 on free cells).

@@ -4,4 +4,5 @@ classmate_test(nav_test
     movingai_benchmark_test.cc
     segment_check_test.cc
     random_seeds_test.cc
+    genetic_planner_test.cc
   DEPS classmate_nav classmate_io)
