@@ -5,4 +5,7 @@ classmate_test(nav_test
     segment_check_test.cc
     random_seeds_test.cc
     genetic_planner_test.cc
+    plan_cli_test.cc
   DEPS classmate_nav classmate_io)
+# plan_cli_test runs the classmate executable.
+add_dependencies(nav_test classmate)
