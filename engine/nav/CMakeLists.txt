@@ -7,6 +7,8 @@ classmate_library(classmate_nav
     segment_check.cc
     random_tree.cc
     random_walk.cc
+    chain_seeds.cc
+    chain_evolution.cc
     genetic_planner.cc
     movingai_costmap.cc
   PUBLIC_DEPS classmate_io classmate_common Eigen3::Eigen)

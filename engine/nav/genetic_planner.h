@@ -12,12 +12,14 @@
 // beats one that collides. The result is never a colliding path: when no
 // chain in the budget is collision free, Plan reports kNoPath.
 //
-// The population starts from the direct segment, random walks
-// (random_walk.h) and RRT-Connect chains (random_tree.h); each generation keeps the elites, picks parents by
-// tournament, crosses them over where their chains come closest and
-// mutates the children (move, insert or delete a via-point). No grid search
-// is used. Deterministic for a seed unless the time budget cuts a run short.
-// docs/navigation.md says why these choices.
+// The population starts from the direct segment and from random walks and
+// RRT-Connect chains (chain_seeds.h); each generation keeps the elites,
+// picks parents by tournament, crosses them over where their chains come
+// closest and mutates the children: move, insert or delete a via-point,
+// and now and again replace a stretch of the chain by a random walk (a way
+// through another door). No shortest-path search is used. Deterministic for
+// a seed unless the time budget cuts a run short. docs/navigation.md says
+// why these choices.
 //
 // The returned GridPath's cells are the chain (straight segments between
 // them); length is the polyline's; grid_length the same path as 8-connected
@@ -28,8 +30,7 @@
 #include <vector>
 
 #include "engine/nav/global_planner.h"
-#include "engine/nav/random_tree.h"
-#include "engine/nav/random_walk.h"
+#include "engine/nav/chain_seeds.h"
 
 namespace classmate::nav {
 
@@ -43,12 +44,12 @@ struct GeneticPlannerOptions {
   int max_generations = 400;
   int stall_generations = 60;  ///< stop after this many generations without a better chromosome
   double time_budget_ms = 0.0;  ///< stop after this long (0: no limit; a limit hit makes runs differ)
-  int max_via_points = 256;     ///< longest chromosome
-  int seed_walks = 4;           ///< random walks in the initial population (random_walk.h)
-  double walk_noise = 2.0;      ///< cells of noise on the distances that steer a walk
-  long max_walk_steps = 0;      ///< per walk; 0: four times the costmap's cells
-  int seed_trees = 4;           ///< RRT-Connect chains in the initial population
-  RandomTreeOptions random_tree;
+  /// Longest chromosome mutation and crossover make (an initial chain may be
+  /// longer: a maze needs a via-point at every turn).
+  int max_via_points = 256;
+  /// Share of mutations that replace a stretch of the chain by a random walk.
+  double reroute_rate = 0.1;
+  ChainSeedOptions seeding;  ///< the initial chains
 
   /// Empty when the options are usable, else what is wrong with them.
   std::string Validate() const;
@@ -64,9 +65,9 @@ class GeneticPlanner : public GlobalPlanner {
   /// What the last Plan did (for benchmarks and tests).
   struct Stats {
     int generations = 0;
-    int seed_walks_found = 0;   ///< random walks that reached the goal
-    int seed_trees_found = 0;   ///< RRT-Connect chains that joined start and goal
-    long segment_checks = 0;    ///< by the random trees
+    int seed_walks_found = 0;     ///< random walks that reached the goal
+    int seed_trees_found = 0;     ///< RRT-Connect chains that joined start and goal
+    long segment_checks = 0;      ///< by the random trees
     bool no_path_proved = false;  ///< a walk searched the start's whole region
     bool time_budget_hit = false;
   };

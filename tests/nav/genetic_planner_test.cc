@@ -179,16 +179,16 @@ TEST(GeneticPlanner, ReportsFailureWhenThereIsNoPathWithinItsBudget) {
   ASSERT_FALSE(std::isinf(DijkstraLength(serpentine, s, g)));
   // A budget too small for the way that exists.
   GeneticPlannerOptions tiny = Seeded(1);
-  tiny.random_tree.max_samples = 5;
-  tiny.max_walk_steps = 5;
+  tiny.seeding.random_tree.max_samples = 5;
+  tiny.seeding.max_walk_steps = 5;
   tiny.max_generations = 2;
   const GridPath starved = GeneticPlanner(tiny).Plan(serpentine, s, g);
   EXPECT_EQ(starved.status, PlanStatus::kNoPath);
   EXPECT_TRUE(starved.cells.empty());
   // A time budget that is over before the first generation.
   GeneticPlannerOptions hurried = Seeded(1);
-  hurried.seed_walks = 0;
-  hurried.seed_trees = 0;
+  hurried.seeding.walks = 0;
+  hurried.seeding.trees = 0;
   hurried.time_budget_ms = 1e-6;
   GeneticPlanner hurried_planner(hurried);
   EXPECT_EQ(hurried_planner.Plan(serpentine, s, g).status, PlanStatus::kNoPath);
@@ -223,6 +223,17 @@ TEST(GlobalPlanner, EveryPlannerSaysWhyItCannotStart) {
   }
 }
 
+// A maze needs a via-point at every turn: initial chains longer than
+// max_via_points are kept whole (only mutation and crossover are capped).
+TEST(GeneticPlanner, KeepsAnInitialChainLongerThanTheViaPointCap) {
+  const Costmap serpentine = SerpentineMap();
+  GeneticPlannerOptions capped = Seeded(1);
+  capped.max_via_points = 3;
+  const GridPath path = GeneticPlanner(capped).Plan(serpentine, {1, 10}, {42, 10});
+  ExpectValid(path, serpentine, {1, 10}, {42, 10});
+  EXPECT_GT(path.cells.size(), 3u + 2u);
+}
+
 TEST(GeneticPlanner, RejectsBadOptionsWithAReason) {
   const auto error = [](GeneticPlannerOptions options) {
     try {
@@ -246,7 +257,7 @@ TEST(GeneticPlanner, RejectsBadOptionsWithAReason) {
   o.time_budget_ms = -1.0;
   EXPECT_NE(error(o).find("time_budget_ms"), std::string::npos);
   o = {};
-  o.random_tree.max_step = 0;
+  o.seeding.random_tree.max_step = 0;
   EXPECT_NE(error(o).find("max_step"), std::string::npos);
 }
 
