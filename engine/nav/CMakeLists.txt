@@ -13,6 +13,12 @@ classmate_library(classmate_nav
     filter_masks.cc
     global_planner.cc
     astar_planner.cc
+    segment_check.cc
+    random_tree.cc
+    random_walk.cc
+    chain_seeds.cc
+    chain_evolution.cc
+    genetic_planner.cc
     movingai_costmap.cc
     obstacle_tracker.cc
     dwa_controller.cc
