@@ -12,4 +12,11 @@ bool TokenBucket::Take(double now) {
   return true;
 }
 
+bool TickDue(double now, double period, double* next) {
+  if (now < *next) return false;
+  *next += period;
+  if (*next <= now) *next = now + period;
+  return true;
+}
+
 }  // namespace classmate::net

@@ -49,4 +49,9 @@ class TokenBucket {
   double last_ = -1.0;
 };
 
+/// A fixed schedule of ticks `period` apart: true at the first `now` at or after
+/// the tick `*next`, which then advances by one period; a `now` a whole period
+/// or more late restarts the schedule from `now` (no burst to catch up).
+bool TickDue(double now, double period, double* next);
+
 }  // namespace classmate::net

@@ -451,12 +451,8 @@ void RobotServer::OnControlCycle(std::vector<v1::RobotMessage>& out, StopCause c
     SendEvent(v1::Event::INFO, "replay_finished", "the recording has been served completely");
   }
   for (const auto& line : unauthenticated_log_.Summaries(now)) Log(line);
-  if (now >= next_status_) {
-    SendStatus();
-    // On a fixed schedule (10 Hz, not 10 Hz less a control cycle); after a stall, no burst.
-    next_status_ += config_.status_period;
-    if (next_status_ <= now) next_status_ = now + config_.status_period;
-  }
+  // On a fixed schedule: 10 Hz, not 10 Hz less up to a control cycle each time.
+  if (TickDue(now, config_.status_period, &next_status_)) SendStatus();
   UpdateSnapshot();
 }
 

@@ -1,4 +1,5 @@
 #include "net/frame.h"
+#include "net/limits.h"
 
 #include <gtest/gtest.h>
 
@@ -85,6 +86,22 @@ TEST(FrameDecoder, NewLimitAppliesToAFrameAlreadyBufferedBehindTheLastOne) {
   ASSERT_TRUE(decoder.Next(&payload));
   EXPECT_EQ(payload.size(), 50u);
   EXPECT_EQ(decoder.status(), FrameDecoder::Status::kOk);
+}
+
+
+TEST(TickDue, KeepsAFixedScheduleWhenCallsComeLateAndSkipsAfterAStall) {
+  // Called every 10 ms, 1 to 7 ms late (a control loop's wake-up jitter): one
+  // tick per 100 ms. Scheduling from the call's time instead (next = now +
+  // period) gives a tick 110 ms after the last whenever the jitter shrinks.
+  double next = 0.0;
+  int ticks = 0;
+  for (int i = 0; i <= 1000; ++i) ticks += TickDue(i * 0.01 + 0.001 + (i % 3) * 0.003, 0.1, &next) ? 1 : 0;
+  EXPECT_EQ(ticks, 101);  // 0, 0.1, ..., 10.0
+  // A stall of 0.35 s: one tick, then the schedule restarts there (no burst of three).
+  EXPECT_TRUE(TickDue(10.4, 0.1, &next));
+  EXPECT_FALSE(TickDue(10.41, 0.1, &next));
+  EXPECT_FALSE(TickDue(10.49, 0.1, &next));
+  EXPECT_TRUE(TickDue(10.51, 0.1, &next));
 }
 
 }  // namespace
