@@ -14,7 +14,7 @@ RandomWalk WalkTowards(const Costmap& costmap, const Eigen::Array2i& start, cons
   RandomWalk walk;
   const MapLimits& limits = costmap.limits;
   std::vector<std::uint8_t> visited(limits.num_cells(), 0);
-  const auto free = [&](int x, int y) { return Passable(costmap, Eigen::Array2i(x, y), options); };
+  const auto passable = [&](int x, int y) { return Passable(costmap, Eigen::Array2i(x, y), options); };
   std::vector<Eigen::Array2i>& path = walk.cells;
   path.push_back(start);
   visited[limits.Index(start)] = 1;
@@ -25,8 +25,8 @@ RandomWalk WalkTowards(const Costmap& costmap, const Eigen::Array2i& start, cons
     double best_score = 0.0;
     for (int k = 0; k < 8; ++k) {
       const int nx = here.x() + kDx[k], ny = here.y() + kDy[k];
-      if (!free(nx, ny) || visited[limits.Index({nx, ny})] != 0) continue;
-      if (k >= 4 && (!free(nx, here.y()) || !free(here.x(), ny))) continue;  // no corner cutting
+      if (!passable(nx, ny) || visited[limits.Index({nx, ny})] != 0) continue;
+      if (k >= 4 && (!passable(nx, here.y()) || !passable(here.x(), ny))) continue;  // no corner cutting
       const double score = std::hypot(target.x() - nx, target.y() - ny) + noise * random->Uniform();
       if (best < 0 || score < best_score) {
         best = k;
