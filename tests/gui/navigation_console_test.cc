@@ -31,14 +31,16 @@ using testing::kWorlds;
 using testing::RunUntil;
 using Snapshot = std::shared_ptr<const slam::SlamSnapshot>;
 
-// Free in the SLAM map for `radius` around p.
+// Known free in the SLAM map at p, and nothing occupied within `radius`
+// (cells not yet seen are allowed around it: the map is young).
 bool ClearAround(const OccupancyGrid& map, const Eigen::Vector2d& p, double radius) {
-  const int r = static_cast<int>(std::ceil(radius / map.limits.resolution));
   const Eigen::Array2i c = map.limits.CellOf(p);
+  const std::int8_t here = map.at(c);
+  if (here < 0 || here > 25) return false;
+  const int r = static_cast<int>(std::ceil(radius / map.limits.resolution));
   for (int dy = -r; dy <= r; ++dy) {
     for (int dx = -r; dx <= r; ++dx) {
-      const std::int8_t v = map.at({c.x() + dx, c.y() + dy});
-      if (v < 0 || v > 25) return false;
+      if (map.at({c.x() + dx, c.y() + dy}) >= 50) return false;
     }
   }
   return true;
@@ -116,17 +118,20 @@ TEST_F(NavigationConsole, AGoalInAWallIsRefusedWithTheReasonAndNothingMoves) {
 TEST_F(NavigationConsole, AGoalClickPlansAPathAndTheRobotArrives) {
   const std::optional<Rigid2> start = Truth();
   ASSERT_TRUE(start);
-  // A goal 1.2-2 m away on floor the map shows clear for 0.45 m round it.
+  // A goal 1-2.5 m away on floor the map shows free, with no wall within
+  // 0.45 m; the map may need a few more seconds to show one.
   Eigen::Vector2d goal;
-  bool found = false;
-  for (double r = 2.0; r >= 1.2 && !found; r -= 0.2) {
-    for (int k = 0; k < 24 && !found; ++k) {
-      const double a = start->theta + 2 * M_PI * k / 24;
-      goal = start->translation() + r * Eigen::Vector2d(std::cos(a), std::sin(a));
-      found = ClearAround(*drawn_->map, goal, 0.45);
+  const auto pick = [&] {
+    for (double r = 2.0; r >= 1.0; r -= 0.25) {
+      for (int k = 0; k < 36; ++k) {
+        const double a = start->theta + 2 * M_PI * k / 36;
+        goal = start->translation() + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+        if (ClearAround(*drawn_->map, goal, 0.45)) return true;
+      }
     }
-  }
-  ASSERT_TRUE(found) << "no clear floor 1.2-2 m from the robot in the SLAM map";
+    return false;
+  };
+  ASSERT_TRUE(RunUntil(pick, 20000)) << "no clear floor 1-2 m from the robot in the SLAM map";
   // The goal tool, and a click where the map view draws the goal.
   window_->navigationToolbar()->goalAction()->setChecked(true);
   MapView2D* view = window_->mapView();
