@@ -118,31 +118,42 @@ TEST_F(NavigationConsole, AGoalInAWallIsRefusedWithTheReasonAndNothingMoves) {
 TEST_F(NavigationConsole, AGoalClickPlansAPathAndTheRobotArrives) {
   const std::optional<Rigid2> start = Truth();
   ASSERT_TRUE(start);
-  // A goal 1-2.5 m away on floor the map shows free, with no wall within
-  // 0.45 m; the map may need a few more seconds to show one.
-  Eigen::Vector2d goal;
+  // Goals 1-2 m away on floor the map shows free, with no wall within
+  // 0.45 m (the map may need a few more seconds to show one).
+  std::vector<Eigen::Vector2d> candidates;
   const auto pick = [&] {
+    candidates.clear();
     for (double r = 2.0; r >= 1.0; r -= 0.25) {
       for (int k = 0; k < 36; ++k) {
         const double a = start->theta + 2 * M_PI * k / 36;
-        goal = start->translation() + r * Eigen::Vector2d(std::cos(a), std::sin(a));
-        if (ClearAround(*drawn_->map, goal, 0.45)) return true;
+        const Eigen::Vector2d g = start->translation() + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+        if (ClearAround(*drawn_->map, g, 0.45)) candidates.push_back(g);
       }
     }
-    return false;
+    return !candidates.empty();
   };
   ASSERT_TRUE(RunUntil(pick, 20000)) << "no clear floor 1-2 m from the robot in the SLAM map";
-  // The goal tool, and a click where the map view draws the goal.
-  window_->navigationToolbar()->goalAction()->setChecked(true);
+  // The goal tool, and a click where the map view draws the goal. A child
+  // standing there makes the navigator refuse it (the obstacle layer): the
+  // next candidate then, as a teacher would click elsewhere.
   MapView2D* view = window_->mapView();
-  const QPoint pixel = view->MapToWidget(goal).toPoint();
-  const Eigen::Vector2d back = view->WidgetToMap(pixel);
-  ASSERT_LT((back - goal).norm(), 0.05);  // the two conversions agree
   QWidget* target = view->vtkWidget();
-  QTest::mousePress(target, Qt::LeftButton, Qt::NoModifier, pixel);
-  QTest::mouseRelease(target, Qt::LeftButton, Qt::NoModifier, pixel);
-  ASSERT_TRUE(RunUntil([] { return controller_->navigation()->status().outcome != nav::Outcome::kIdle; }, 3000))
-      << "the click did not start a trip";
+  Eigen::Vector2d goal;
+  bool accepted = false;
+  for (std::size_t i = 0; i < candidates.size() && i < 12 && !accepted; i += 3) {
+    goal = candidates[i];
+    window_->navigationToolbar()->goalAction()->setChecked(true);
+    const QPoint pixel = view->MapToWidget(goal).toPoint();
+    ASSERT_LT((view->WidgetToMap(pixel) - goal).norm(), 0.05);  // the two conversions agree
+    QTest::mousePress(target, Qt::LeftButton, Qt::NoModifier, pixel);
+    QTest::mouseRelease(target, Qt::LeftButton, Qt::NoModifier, pixel);
+    ASSERT_TRUE(RunUntil([] { return controller_->navigation()->status().outcome != nav::Outcome::kIdle; }, 3000))
+        << "the click did not start a trip";
+    const nav::MissionStatus s = controller_->navigation()->status();
+    accepted = s.outcome != nav::Outcome::kUnreachable;
+    if (!accepted) std::printf("goal (%.2f, %.2f) refused: %s\n", goal.x(), goal.y(), s.reason.c_str());
+  }
+  ASSERT_TRUE(accepted) << "every candidate goal was refused";
   const nav::MissionStatus started = controller_->navigation()->status();
   ASSERT_TRUE(started.active() || started.outcome == nav::Outcome::kReached) << started.reason;
   EXPECT_FALSE(started.path.empty());
