@@ -37,6 +37,8 @@ classmate_library(classmate_gui
     thread_cpu.cc
     mapping_bench.cc
     guarded_application.cc
+    navigation_session.cc
+    navigation_toolbar.cc
     # Headers with Q_OBJECT, for automoc:
     map_view_2d.h
     scene_view_3d.h
@@ -53,7 +55,9 @@ classmate_library(classmate_gui
     teleop.h
     scripted_drive.h
     mapping_bench.h
-  PUBLIC_DEPS classmate_world classmate_slam classmate_net Qt5::Widgets ${VTK_LIBRARIES}
+    navigation_session.h
+    navigation_toolbar.h
+  PUBLIC_DEPS classmate_world classmate_slam classmate_nav classmate_net Qt5::Widgets ${VTK_LIBRARIES}
   PRIVATE_DEPS classmate_net_sim)
 vtk_module_autoinit(TARGETS classmate_gui MODULES ${VTK_LIBRARIES})
 

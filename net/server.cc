@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "net/console_messages.h"
 #include "net/server_session.h"
 
 namespace classmate::net {
@@ -72,7 +73,10 @@ RobotServer::RobotServer(asio::io_context& io, ServerConfig config, RobotBackend
       acceptor_(io),
       accept_retry_timer_(io),
       wake_(io),
-      safety_(SafetyFor(config_, backend)) {
+      safety_(SafetyFor(config_, backend)),
+      auth_throttle_(config_.limits.auth_throttle),
+      unauthenticated_log_(config_.limits.unauthenticated_log),
+      navigation_(config_.navigator, NavigationHooks()) {
   if (!config_.log) config_.log = DefaultLog;
   if (!config_.image_encoder) {
     config_.image_encoder = [](const CameraReading& reading) { return EncodeCamera(reading); };
@@ -92,6 +96,12 @@ double RobotServer::Now() const {
 }
 
 void RobotServer::Log(const std::string& line) const { config_.log(line); }
+
+void RobotServer::LogUnauthenticated(const std::string& category, const std::string& line) {
+  std::uint64_t held_back = 0;
+  if (!unauthenticated_log_.Allow(category, Now(), &held_back)) return;
+  Log(held_back ? line + " (and " + std::to_string(held_back) + " more '" + category + "' lines held back)" : line);
+}
 
 void RobotServer::Start() {
   start_ = std::chrono::steady_clock::now();
@@ -150,7 +160,7 @@ void RobotServer::Accept() {
     if (ec) {
       if (ec != asio::error::operation_aborted) {
         // E.g. out of file descriptors: retry later instead of spinning.
-        Log("accept failed: " + ec.message());
+        LogUnauthenticated("accept", "accept failed: " + ec.message());
         accept_retry_timer_.expires_after(std::chrono::milliseconds(100));
         accept_retry_timer_.async_wait([this](const error_code& wait_ec) {
           if (!wait_ec && running_) Accept();
@@ -160,6 +170,14 @@ void RobotServer::Accept() {
     }
     const std::uint32_t id = next_session_id_++;
     auto session = std::make_shared<Session>(*this, std::move(socket), id);
+    // A source that failed to authenticate too often waits (§5), before it costs anyone a slot.
+    if (const double wait = auth_throttle_.WaitFor(session->source_, Now()); wait > 0.0) {
+      counters_.rejected_connections++;
+      connections_[session.get()] = session;
+      session->RejectThrottled(wait);
+      Accept();
+      return;
+    }
     // Too many connections still in the handshake: the oldest goes, so that
     // half-open connections cannot lock a console out.
     int unauthenticated = 0;
@@ -195,6 +213,7 @@ void RobotServer::OnAuthenticated(const std::shared_ptr<Session>& session) {
   lease.mutable_lease()->set_holder_name(lease_.holder_name());
   session->Send(lease, false);
   SendSafetyProfile(*session);
+  if (auto zones = navigation_.ZonesMessage()) session->Send(*zones, false);
   UpdateCameraWanted();
   UpdateSnapshot();
 }
@@ -254,6 +273,7 @@ void RobotServer::OnSessionClosed(Session* session, const std::string& reason) {
   if (lease_.Release(session->id_)) {
     // A lost link stops the robot: the controller is gone, so is its command.
     safety_.OnControllerLost();
+    navigation_.Stop("the console holding the lease disconnected");
     Log("control lease released: its console disconnected; stopping");
     SendEvent(v1::Event::WARNING, "controller_lost", "the console holding the lease disconnected: " + reason);
     BroadcastLease();
@@ -287,6 +307,7 @@ void RobotServer::OnConsoleMessage(Session& session, const v1::ConsoleMessage& m
       const bool was = safety_.estop_latched();
       safety_.EngageEstop(reason);
       safety_.Update(now, 0.0);
+      navigation_.Stop(reason);
       Log(reason);
       if (!was) SendEvent(v1::Event::CRITICAL, "estop", reason);
       SendStatus();
@@ -303,7 +324,10 @@ void RobotServer::OnConsoleMessage(Session& session, const v1::ConsoleMessage& m
       }
       break;
     case v1::ConsoleMessage::kSensorConfig:
-      session.sensors_ = message.sensor_config();
+      // Fields left unset stay as they are (docs/protocol.md §8).
+      if (const std::string error = ApplySensorConfig(message.sensor_config(), &session.sensors_); !error.empty()) {
+        RefuseCommand(session, v1::COMMAND_INVALID, error, 0);
+      }
       UpdateCameraWanted();
       break;
     case v1::ConsoleMessage::kLease:
@@ -324,9 +348,15 @@ void RobotServer::OnConsoleMessage(Session& session, const v1::ConsoleMessage& m
         }
       } else if (lease_.Release(session.id_)) {
         safety_.OnControllerLost();
+        navigation_.Stop("the lease holder released the lease");
         Log("control lease released by '" + session.name_ + "'");
         BroadcastLease();
       }
+      break;
+    case v1::ConsoleMessage::kGoal:
+    case v1::ConsoleMessage::kCancelGoal:
+    case v1::ConsoleMessage::kZones:
+      OnNavigation(session, message);
       break;
     case v1::ConsoleMessage::MSG_NOT_SET:
       break;
@@ -600,10 +630,9 @@ void RobotServer::OnControlCycle(BackendOutput& out, StopCause cause, bool finis
     Log("backend finished: " + backend_.Describe());
     SendEvent(v1::Event::INFO, "replay_finished", "the recording has been served completely");
   }
-  if (now >= next_status_) {
-    SendStatus();
-    next_status_ = now + config_.status_period;
-  }
+  for (const auto& line : unauthenticated_log_.Summaries(now)) Log(line);
+  // On a fixed schedule: 10 Hz, not 10 Hz less up to a control cycle each time.
+  if (TickDue(now, config_.status_period, &next_status_)) SendStatus();
   UpdateSnapshot();
 }
 

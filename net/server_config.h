@@ -11,6 +11,7 @@
 
 #include "net/image_coder.h"
 #include "net/limits.h"
+#include "net/navigator.h"
 #include "net/safety.h"
 
 namespace classmate::net {
@@ -38,6 +39,9 @@ struct ServerConfig {
   ImageCoder::Encoder image_encoder;
   /// Log sink; default: stderr with a UTC timestamp.
   std::function<void(const std::string&)> log;
+  /// A navigator of the robot's own (navigator.h), not owned; null: goals and
+  /// zones are NOT_SUPPORTED (the console navigates).
+  Navigator* navigator = nullptr;
 };
 
 /// The control loop's cycle times in 1 ms bins; the last bin holds the rest.
