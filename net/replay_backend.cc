@@ -74,11 +74,12 @@ void ReplayBackend::Advance(double dt, const Twist& /*wheels: a replay cannot mo
     // Damaged after CheckRecording() passed (the file changed meanwhile): say so.
     if (!reader_.error().empty()) {
       error_ = reader_.error();
-      v1::RobotMessage m;
-      m.mutable_event()->set_severity(v1::Event::WARNING);
-      m.mutable_event()->set_code("replay_damaged");
-      m.mutable_event()->set_text(error_);
-      out->push_back(std::move(m));
+      RobotEvent damaged;
+      damaged.stamp = clock_;
+      damaged.severity = EventSeverity::kWarning;
+      damaged.code = "replay_damaged";
+      damaged.text = error_;
+      out->events.push_back(std::move(damaged));
     }
   }
 }

@@ -83,15 +83,15 @@ int main(int argc, char** argv) {
         scan_frame + odometry_frame + Console(v) + scan_frame + odometry_frame + scan_frame + Console(v));
   // The messages added within version 1 (issue 10): SafetyProfile, RobotStatus's new fields.
   classmate::v1::RobotMessage profile;
-  auto* p = profile.mutable_safety_profile();
+  auto* sp = profile.mutable_safety_profile();
   for (int i = 0; i < 4; ++i) {
-    auto* point = p->add_footprint();
+    auto* point = sp->add_footprint();
     point->set_x(i < 2 ? 0.2 : -0.2);
     point->set_y(i % 3 == 0 ? 0.2 : -0.2);
   }
-  p->set_corridor_half_width(0.25);
-  p->set_watchdog_stop_bound(0.27);
-  p->set_confirm_scans(3);
+  sp->set_corridor_half_width(0.25);
+  sp->set_watchdog_stop_bound(0.27);
+  sp->set_confirm_scans(3);
   classmate::v1::RobotMessage status;
   auto* st = status.mutable_status();
   st->set_stop_cause(classmate::v1::STOP_CAUSE_PROTECTIVE);
