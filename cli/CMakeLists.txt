@@ -27,7 +27,7 @@ target_link_libraries(classmate PRIVATE classmate_slam classmate_io classmate_ev
 # between navigator and wheels (classmate_safety: plain C++, no sockets).
 classmate_library(classmate_cli_experiment
   SOURCES experiment.cc experiment_navigation.cc experiment_barn.cc safety_guard.cc
-  PUBLIC_DEPS classmate_experiment classmate_safety
+  PUBLIC_DEPS classmate_experiment classmate_safety classmate_safety_sim
   PRIVATE_DEPS classmate_io classmate_world)
 
 # The tool runs the real navigator, so the command is built only once

@@ -9,6 +9,7 @@
 #include "cli/args.h"
 #include "cli/experiment.h"
 #include "cli/safety_guard.h"
+#include "net/sim_base.h"
 #include "engine/experiment/barn_run.h"
 #include "engine/experiment/report_json.h"
 #include "engine/io/trajectory_io.h"
@@ -56,11 +57,14 @@ int RunBarnExperiment(int argc, char** argv, const experiment::NavigatorFactory&
     const experiment::BarnCourse course = experiment::ReadBarnCourse(world);
     const experiment::BarnMap barn_map = map == "live" ? experiment::BarnMap::kLiveSlam : experiment::BarnMap::kUnknown;
     const experiment::TrialContext context = experiment::BarnContext(course, static_cast<std::uint64_t>(seed), {}, barn_map);
-    net::SafetyConfig jackal;  // the classroom robot's clamps (0.5 m/s) would not be the challenge's speed limit
-    jackal.max_linear = context.sim.base.max_linear_speed;
-    jackal.max_angular = context.sim.base.max_angular_speed;
+    // The Jackal as the safety layer sees it: the simulated base's limits and its rectangle.
+    net::BaseDescription jackal = net::DescribeBase(context.sim.base);
+    jackal.footprint = context.footprint;
+    net::SafetyConfig policy;  // the classroom robot's clamps (0.5 m/s) would not be the challenge's speed limit
+    policy.max_linear = jackal.max_linear_speed;
+    policy.max_angular = jackal.max_angular_speed;
     const experiment::GuardFactory guards =
-        safety == "on" ? SafetyGuards(context.sim.base, jackal) : experiment::GuardFactory();
+        safety == "on" ? SafetyGuards(jackal, policy) : experiment::GuardFactory();
     const experiment::BarnResult r =
         experiment::RunBarn(course, navigators, guards, static_cast<std::uint64_t>(seed), {}, barn_map);
     std::printf("%s: %s%s, %.2f s (optimal %.2f s), path %.2f m, metric %.4f%s%s\n", course.source.c_str(),

@@ -14,6 +14,7 @@
 #include "cli/args.h"
 #include "cli/experiment.h"
 #include "cli/safety_guard.h"
+#include "net/sim_base.h"
 #include "engine/experiment/navigation_experiment.h"
 #include "engine/experiment/report_json.h"
 #include "engine/io/trajectory_io.h"
@@ -114,7 +115,7 @@ int RunNavigationExperiment(int argc, char** argv, const experiment::NavigatorFa
     text << std::ifstream(o.world, std::ios::binary).rdbuf();
     e.world_key = text.str();
     e.cache_dir = o.cache;
-    const experiment::GuardFactory guards = o.safety == "on" ? SafetyGuards(e.sim.base) : experiment::GuardFactory();
+    const experiment::GuardFactory guards = o.safety == "on" ? SafetyGuards(net::DescribeBase(e.sim.base)) : experiment::GuardFactory();
 
     const auto wall0 = std::chrono::steady_clock::now();
     const std::clock_t cpu0 = std::clock();

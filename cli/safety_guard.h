@@ -9,8 +9,8 @@
 #include <string>
 
 #include "engine/experiment/base_guard.h"
-#include "engine/sim/diff_drive.h"
 #include "net/safety.h"
+#include "net/safety_config.h"
 
 namespace classmate::cli {
 
@@ -37,12 +37,11 @@ class SafetyGuard : public experiment::BaseGuard {
   std::uint64_t sequence_ = 0;
 };
 
-/// The safety configuration the robot daemon gives a simulated base
-/// (net/sim_backend.cc SafetyConfigFor, which lives with the sockets):
-/// clamps within the base's limits, its braking, its latency, its footprint.
-net::SafetyConfig SafetyConfigForBase(const sim::DiffDriveParams& base, net::SafetyConfig safety = {});
-
-/// A factory of SafetyGuards for `base` (`safety`: the limits before the base's own).
-experiment::GuardFactory SafetyGuards(const sim::DiffDriveParams& base, const net::SafetyConfig& safety = {});
+/// A factory of SafetyGuards for `base`, configured as the robot daemon
+/// configures its safety layer: net::SafetyConfigFor(base, policy), the one
+/// factory (net/safety_config.h). For the simulated base,
+/// net::DescribeBase(sim base) (net/sim_base.h) describes it as the daemon's
+/// SimBackend does.
+experiment::GuardFactory SafetyGuards(const net::BaseDescription& base, const net::SafetyConfig& policy = {});
 
 }  // namespace classmate::cli

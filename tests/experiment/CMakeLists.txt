@@ -9,7 +9,8 @@ classmate_test(experiment_test
     navigation_experiment_test.cc
     barn_test.cc
     experiment_cli_test.cc
-  DEPS classmate_experiment classmate_cli_experiment classmate_world)
+    safety_guard_test.cc
+  DEPS classmate_experiment classmate_cli_experiment classmate_net_sim classmate_world)
 
 # The real navigator through the tool, once engine/nav has it (as cli/CMakeLists.txt decides).
 get_target_property(CLASSMATE_NAV_SOURCES classmate_nav SOURCES)

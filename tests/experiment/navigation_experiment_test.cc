@@ -8,6 +8,7 @@
 
 #include "cli/safety_guard.h"
 #include "engine/experiment/report_json.h"
+#include "net/sim_base.h"
 #include "tests/experiment/experiment_test_util.h"
 
 namespace classmate::experiment {
@@ -23,7 +24,7 @@ TEST(NavigationExperiment, TheSmallRoomEndToEndWithTheTestNavigator) {
   NavigationExperiment e = DefaultNavigationExperiment(SmallRoom(), 4, 11);
   e.world_key = SmallRoomYaml();
   e.sampler.zones = ZoneMode::kRandom;
-  const NavigationReport report = RunNavigationExperiment(e, TinyNavigators(), cli::SafetyGuards(e.sim.base));
+  const NavigationReport report = RunNavigationExperiment(e, TinyNavigators(), cli::SafetyGuards(net::DescribeBase(e.sim.base)));
   EXPECT_FALSE(report.mapping.from_cache);
   EXPECT_EQ(report.mapping.waypoints_reached, report.mapping.waypoints);
   EXPECT_GT(report.map_coverage, 0.9);

@@ -6,6 +6,7 @@
 
 #include "cli/safety_guard.h"
 #include "engine/experiment/trial_sampler.h"
+#include "net/sim_base.h"
 #include "tests/experiment/experiment_test_util.h"
 
 namespace classmate::experiment {
@@ -48,7 +49,7 @@ TEST(TrialRunner, TheSafetyLayerStopsTheRobotBeforeTheWallAndTheMissionEndsStopp
   const TrialSpec spec = room.Trial({5.0, 1.0, 0.0}, {1.0, 3.0, 0.0});
   const sim::SimConfig sim;
   // It keeps asking to drive on: after 5 s of protective stop the mission ends (as in the console).
-  const TrialResult r = room.Runner(Scripted(Forward, 15.0), cli::SafetyGuards(sim.base)).Run(spec);
+  const TrialResult r = room.Runner(Scripted(Forward, 15.0), cli::SafetyGuards(net::DescribeBase(sim.base))).Run(spec);
   EXPECT_EQ(r.furniture_collisions, 0) << ::testing::PrintToString(r.events);
   EXPECT_EQ(r.outcome, TrialOutcome::kStopped);
   EXPECT_NE(r.reason.find("protective stop"), std::string::npos) << r.reason;
@@ -118,7 +119,7 @@ TEST(TrialRunner, TheTestNavigatorReachesAGoalBehindTheShelfRepeatably) {
   const Room room;
   const TrialSpec spec = room.Trial({1.0, 1.0, 0.0}, {5.0, 1.0, M_PI / 2});
   const sim::SimConfig sim;
-  const TrialRunner runner = room.Runner(testing::TinyNavigators(), cli::SafetyGuards(sim.base));
+  const TrialRunner runner = room.Runner(testing::TinyNavigators(), cli::SafetyGuards(net::DescribeBase(sim.base)));
   const TrialResult r = runner.Run(spec);
   EXPECT_TRUE(r.success) << ToString(r.outcome) << " " << r.reason << " " << ::testing::PrintToString(r.events)
                          << " at " << r.goal_distance << " m, " << r.goal_yaw_error_deg << " deg";

@@ -15,7 +15,7 @@
 #include "engine/nav/navigator.h"
 #include "engine/slam/slam_snapshot.h"
 #include "engine/world/world.h"
-#include "gui/builtin_robot.h"
+#include "net/builtin_robot.h"
 #include "gui/console_controller.h"
 #include "gui/main_window.h"
 #include "gui/map_view_2d.h"
@@ -31,14 +31,16 @@ using testing::kWorlds;
 using testing::RunUntil;
 using Snapshot = std::shared_ptr<const slam::SlamSnapshot>;
 
-// Free in the SLAM map for `radius` around p.
+// Known free in the SLAM map at p, and nothing occupied within `radius`
+// (cells not yet seen are allowed around it: the map is young).
 bool ClearAround(const OccupancyGrid& map, const Eigen::Vector2d& p, double radius) {
-  const int r = static_cast<int>(std::ceil(radius / map.limits.resolution));
   const Eigen::Array2i c = map.limits.CellOf(p);
+  const std::int8_t here = map.at(c);
+  if (here < 0 || here > 25) return false;
+  const int r = static_cast<int>(std::ceil(radius / map.limits.resolution));
   for (int dy = -r; dy <= r; ++dy) {
     for (int dx = -r; dx <= r; ++dx) {
-      const std::int8_t v = map.at({c.x() + dx, c.y() + dy});
-      if (v < 0 || v > 25) return false;
+      if (map.at({c.x() + dx, c.y() + dy}) >= 50) return false;
     }
   }
   return true;
@@ -116,28 +118,42 @@ TEST_F(NavigationConsole, AGoalInAWallIsRefusedWithTheReasonAndNothingMoves) {
 TEST_F(NavigationConsole, AGoalClickPlansAPathAndTheRobotArrives) {
   const std::optional<Rigid2> start = Truth();
   ASSERT_TRUE(start);
-  // A goal 1.2-2 m away on floor the map shows clear for 0.45 m round it.
-  Eigen::Vector2d goal;
-  bool found = false;
-  for (double r = 2.0; r >= 1.2 && !found; r -= 0.2) {
-    for (int k = 0; k < 24 && !found; ++k) {
-      const double a = start->theta + 2 * M_PI * k / 24;
-      goal = start->translation() + r * Eigen::Vector2d(std::cos(a), std::sin(a));
-      found = ClearAround(*drawn_->map, goal, 0.45);
+  // Goals 1-2 m away on floor the map shows free, with no wall within
+  // 0.45 m (the map may need a few more seconds to show one).
+  std::vector<Eigen::Vector2d> candidates;
+  const auto pick = [&] {
+    candidates.clear();
+    for (double r = 2.0; r >= 1.0; r -= 0.25) {
+      for (int k = 0; k < 36; ++k) {
+        const double a = start->theta + 2 * M_PI * k / 36;
+        const Eigen::Vector2d g = start->translation() + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+        if (ClearAround(*drawn_->map, g, 0.45)) candidates.push_back(g);
+      }
     }
-  }
-  ASSERT_TRUE(found) << "no clear floor 1.2-2 m from the robot in the SLAM map";
-  // The goal tool, and a click where the map view draws the goal.
-  window_->navigationToolbar()->goalAction()->setChecked(true);
+    return !candidates.empty();
+  };
+  ASSERT_TRUE(RunUntil(pick, 20000)) << "no clear floor 1-2 m from the robot in the SLAM map";
+  // The goal tool, and a click where the map view draws the goal. A child
+  // standing there makes the navigator refuse it (the obstacle layer): the
+  // next candidate then, as a teacher would click elsewhere.
   MapView2D* view = window_->mapView();
-  const QPoint pixel = view->MapToWidget(goal).toPoint();
-  const Eigen::Vector2d back = view->WidgetToMap(pixel);
-  ASSERT_LT((back - goal).norm(), 0.05);  // the two conversions agree
   QWidget* target = view->vtkWidget();
-  QTest::mousePress(target, Qt::LeftButton, Qt::NoModifier, pixel);
-  QTest::mouseRelease(target, Qt::LeftButton, Qt::NoModifier, pixel);
-  ASSERT_TRUE(RunUntil([] { return controller_->navigation()->status().outcome != nav::Outcome::kIdle; }, 3000))
-      << "the click did not start a trip";
+  Eigen::Vector2d goal;
+  bool accepted = false;
+  for (std::size_t i = 0; i < candidates.size() && i < 12 && !accepted; i += 3) {
+    goal = candidates[i];
+    window_->navigationToolbar()->goalAction()->setChecked(true);
+    const QPoint pixel = view->MapToWidget(goal).toPoint();
+    ASSERT_LT((view->WidgetToMap(pixel) - goal).norm(), 0.05);  // the two conversions agree
+    QTest::mousePress(target, Qt::LeftButton, Qt::NoModifier, pixel);
+    QTest::mouseRelease(target, Qt::LeftButton, Qt::NoModifier, pixel);
+    ASSERT_TRUE(RunUntil([] { return controller_->navigation()->status().outcome != nav::Outcome::kIdle; }, 3000))
+        << "the click did not start a trip";
+    const nav::MissionStatus s = controller_->navigation()->status();
+    accepted = s.outcome != nav::Outcome::kUnreachable;
+    if (!accepted) std::printf("goal (%.2f, %.2f) refused: %s\n", goal.x(), goal.y(), s.reason.c_str());
+  }
+  ASSERT_TRUE(accepted) << "every candidate goal was refused";
   const nav::MissionStatus started = controller_->navigation()->status();
   ASSERT_TRUE(started.active() || started.outcome == nav::Outcome::kReached) << started.reason;
   EXPECT_FALSE(started.path.empty());

@@ -7,4 +7,10 @@ classmate_test(nav_test
     navigator_test.cc
     obstacle_tracker_test.cc
     nav_runtime_test.cc
+    segment_check_test.cc
+    random_seeds_test.cc
+    genetic_planner_test.cc
+    plan_cli_test.cc
   DEPS classmate_nav classmate_io)
+# plan_cli_test runs the classmate executable.
+add_dependencies(nav_test classmate)
