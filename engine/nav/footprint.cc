@@ -35,8 +35,7 @@ bool FootprintCollides(const Costmap& costmap, const Rigid2& map_from_base, cons
   const Polygon2 polygon = Transformed(map_from_base, footprint.polygon);
   const auto hits = [&](const Eigen::Array2i& cell) {
     if (!limits.Contains(cell)) return true;
-    const int c = costmap.at(cell);
-    return c != kNoInformation && c >= threshold;
+    return costmap.at(cell) >= threshold;  // unknown (255) too: the footprint stays on known ground
   };
   // The outline, cell by cell, then the cells whose centres are inside.
   for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {

@@ -24,7 +24,8 @@ struct Footprint {
 };
 
 /// Whether the footprint at `map_from_base` covers a cell whose cost is at
-/// least `threshold` (default: lethal), or leaves the grid.
+/// least `threshold` (default: lethal; unknown, 255, always counts), or
+/// leaves the grid: the footprint stays on known ground.
 bool FootprintCollides(const Costmap& costmap, const Rigid2& map_from_base, const Footprint& footprint,
                        int threshold = kLethalObstacle);
 

@@ -75,20 +75,21 @@ void LayeredCostmap::AddScan(const Rigid2& map_from_laser, const LaserScan& scan
   const Eigen::Vector2d origin = map_from_laser.translation();
   // Clear along every beam first, then mark every return (as Nav2's
   // obstacle layer does): a neighbouring beam that passes the corner of a
-  // return's cell must not erase it.
+  // return's cell must not erase it. A beam without a return says nothing
+  // (Nav2's inf_is_valid: false): glass and dark surfaces return nothing, so
+  // clearing along it would open the unknown strip SLAM leaves where a glass
+  // wall stands, and the planner would drive through the glass.
   std::vector<Eigen::Array2i> hits;
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    if (!scan.IsValid(i)) continue;
     const double r = scan.ranges[i];
-    const bool no_return = std::isinf(r) && r > 0;
-    if (!no_return && !scan.IsValid(i)) continue;
     const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
     const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
-    const double clear_to = std::min(no_return ? config_.raytrace_max_range : r, config_.raytrace_max_range);
-    const Eigen::Vector2d end = map_from_laser * Eigen::Vector2d(clear_to * dir);
+    const Eigen::Vector2d end = map_from_laser * Eigen::Vector2d(std::min(r, config_.raytrace_max_range) * dir);
     TraverseRay(limits, origin, end, [&](const Eigen::Array2i& cell) {
       if (limits.Contains(cell)) obstacles_[limits.Index(cell)] = kFreeSpace;
     });
-    if (!no_return && r <= config_.obstacle_max_range) hits.push_back(limits.CellOf(map_from_laser * Eigen::Vector2d(r * dir)));
+    if (r <= config_.obstacle_max_range) hits.push_back(limits.CellOf(map_from_laser * Eigen::Vector2d(r * dir)));
   }
   for (const Eigen::Array2i& hit : hits) {
     if (limits.Contains(hit)) obstacles_[limits.Index(hit)] = kLethalObstacle;
@@ -124,10 +125,15 @@ void LayeredCostmap::Compose(bool with_keepout, Costmap* out) const {
     if (with_keepout && keepout_[i] != 0) c = kLethalObstacle;
     base[i] = c;
   }
-  // Distance (cells) of every cell to the nearest lethal one (OpenCV's exact
+  // Distance (cells) of every cell to the nearest lethal (or unknown) one (OpenCV's exact
   // Euclidean transform; zero pixels are the sources).
+  // Unknown space is a source too (Nav2's inflate_unknown): what SLAM never
+  // saw — a glass pane, which returns nothing — is kept off like a wall.
   cv::Mat sources(limits.height, limits.width, CV_8UC1);
-  for (std::size_t i = 0; i < n; ++i) sources.data[i] = base[i] == kLethalObstacle ? 0 : 255;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool source = base[i] == kLethalObstacle || (base[i] == kNoInformation && config_.inflate_unknown);
+    sources.data[i] = source ? 0 : 255;
+  }
   cv::Mat distance;
   cv::distanceTransform(sources, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   const double inscribed = config_.footprint.InscribedRadius();
@@ -146,8 +152,8 @@ void LayeredCostmap::Compose(bool with_keepout, Costmap* out) const {
       c = static_cast<std::uint8_t>(std::lround(
           (kInscribedObstacle - 1) * std::exp(-config_.cost_scaling_factor * (metres - inscribed))));
     }
-    // Unknown stays unknown unless the robot would touch an obstacle there.
-    out->cost[i] = base[i] == kNoInformation && c != kInscribedObstacle ? kNoInformation : c;
+    // Unknown stays unknown: not passable, and "unmapped" in what the navigator says.
+    out->cost[i] = base[i] == kNoInformation ? kNoInformation : c;
   }
 }
 

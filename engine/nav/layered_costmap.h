@@ -4,8 +4,9 @@
 //                   <= free_threshold % free, unknown no-information;
 //   obstacle layer  live scans mark their returns and clear the cells their
 //                   beams cross (a child who walks away is cleared again);
+//                   a beam without a return (glass, dark) clears nothing;
 //   keepout layer   no-go polygons and virtual walls, lethal;
-//   inflation       distance to the nearest lethal cell: 253 within the
+//   inflation       distance to the nearest lethal (or unknown) cell: 253 within the
 //                   footprint's inscribed radius, then Nav2's exponential
 //                   decay 252·exp(−k·(d − r_inscribed)) to inflation_radius;
 //   speed layer     the lowest speed limit of the speed zones over a cell
@@ -32,8 +33,13 @@ struct CostmapConfig {
   int occupied_threshold = 65;        ///< % and above: lethal
   int free_threshold = 25;            ///< % and below: free
   bool unknown_is_free = false;       ///< Nav2's track_unknown_space = false
+  /// Unknown cells are inflated like lethal ones (Nav2's inflate_unknown), so
+  /// the footprint keeps off space SLAM never saw: a glass pane returns
+  /// nothing and stays an unknown line in the map. (No unknown cells remain
+  /// with unknown_is_free.)
+  bool inflate_unknown = true;
   double obstacle_max_range = 4.0;    ///< m; farther returns do not mark
-  double raytrace_max_range = 5.0;    ///< m; beams clear at most this far (no-return beams too)
+  double raytrace_max_range = 5.0;    ///< m; beams clear at most this far (a beam without a return clears nothing)
 };
 
 class LayeredCostmap {

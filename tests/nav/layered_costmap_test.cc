@@ -130,11 +130,59 @@ TEST(LayeredCostmap, UnknownSpaceIsNotFreeUnlessConfigured) {
   untracked.SetStaticMap(map);
   untracked.Update();
   EXPECT_EQ(CostAt(untracked, 4.5, 2.0), kFreeSpace);
-  // A beam through unknown space makes it known free.
-  LaserScan scan = RingScan(std::numeric_limits<float>::infinity());
+  // Beams with a return beyond it make unknown space known free.
+  LaserScan scan = RingScan(3.95, 3600);
   tracked.AddScan(Rigid2(2.0, 2.0, 0.0), scan);
   tracked.Update();
   EXPECT_EQ(CostAt(tracked, 4.5, 2.0), kFreeSpace);
+}
+
+TEST(LayeredCostmap, ABeamWithoutAReturnClearsNothingSoAGlassWallStaysClosed) {
+  // A wall across the room at x = 3 with a 1 m glass pane in it: SLAM maps
+  // the wall and both halves of the room, and leaves the pane unknown (the
+  // laser gets no return from glass).
+  OccupancyGrid map = Room();
+  for (int y = 1; y < 79; ++y) map.cells[map.limits.Index({60, y})] = y >= 30 && y < 50 ? -1 : 100;
+  LayeredCostmap costmap;
+  costmap.SetStaticMap(map);
+  // The robot faces the pane from 1 m: the beams that hit the glass return nothing.
+  LaserScan scan = RingScan(std::numeric_limits<float>::infinity());
+  scan.ranges[180] = std::numeric_limits<float>::infinity();
+  costmap.AddScan(Rigid2(2.0, 2.0, 0.0), scan);
+  costmap.Update();
+  EXPECT_EQ(CostAt(costmap, 3.02, 2.0), kNoInformation);
+  AStarPlanner planner;  // unknown is not passable: no way through the pane
+  EXPECT_EQ(planner.Plan(costmap.costmap(), costmap.limits().CellOf({2.0, 2.0}), costmap.limits().CellOf({4.0, 2.0})).status,
+            PlanStatus::kNoPath);
+}
+
+TEST(LayeredCostmap, UnknownSpaceIsInflatedSoNoGapOpensBesideAGlassPane) {
+  // What SLAM leaves of a glass pane in a wall at x = 3: one unknown cell per
+  // row, stepping sideways (a diagonal line), and free floor on both sides.
+  OccupancyGrid map = Room();
+  for (int y = 1; y < 79; ++y) {
+    const bool pane = y >= 30 && y < 50;
+    map.cells[map.limits.Index({60, y})] = pane ? std::int8_t{0} : std::int8_t{100};
+    if (pane) map.cells[map.limits.Index({60 + (y / 2) % 2, y})] = -1;
+  }
+  LayeredCostmap costmap;  // the robot's 0.2 m square
+  costmap.SetStaticMap(map);
+  costmap.Update();
+  // Beside the pane the footprint would touch it: inscribed, as beside a wall.
+  EXPECT_EQ(CostAt(costmap, 3.17, 2.0), kInscribedObstacle);
+  EXPECT_EQ(CostAt(costmap, 2.88, 2.0), kInscribedObstacle);
+  EXPECT_EQ(CostAt(costmap, 3.02, 2.0) == kNoInformation || CostAt(costmap, 3.07, 2.0) == kNoInformation, true);
+  AStarPlanner planner;  // no diagonal slips between the pane's cells
+  EXPECT_EQ(planner.Plan(costmap.costmap(), costmap.limits().CellOf({2.0, 2.0}), costmap.limits().CellOf({4.0, 2.0})).status,
+            PlanStatus::kNoPath);
+  // The footprint may not cover unknown space either.
+  EXPECT_TRUE(FootprintCollides(costmap.costmap(), Rigid2(3.0, 2.0, 0.0), costmap.config().footprint));
+  CostmapConfig off;
+  off.inflate_unknown = false;
+  LayeredCostmap before(off);
+  before.SetStaticMap(map);
+  before.Update();
+  EXPECT_LT(CostAt(before, 3.17, 2.0), kInscribedObstacle);
 }
 
 TEST(LayeredCostmap, KeepsObstaclesWhenTheMapGrows) {
