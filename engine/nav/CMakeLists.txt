@@ -9,6 +9,7 @@ classmate_library(classmate_nav
     footprint.cc
     zones.cc
     map_sidecar.cc
+    depth_obstacle_layer.cc
     layered_costmap.cc
     filter_masks.cc
     global_planner.cc

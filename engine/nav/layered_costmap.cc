@@ -13,7 +13,7 @@ constexpr float kNoLimit = std::numeric_limits<float>::infinity();
 
 }  // namespace
 
-LayeredCostmap::LayeredCostmap(CostmapConfig config) : config_(std::move(config)) {}
+LayeredCostmap::LayeredCostmap(CostmapConfig config) : config_(std::move(config)), depth_(config_.depth) {}
 
 void LayeredCostmap::SetStaticMap(const OccupancyGrid& map) {
   const MapLimits old = static_map_.limits;
@@ -31,6 +31,7 @@ void LayeredCostmap::SetStaticMap(const OccupancyGrid& map) {
       }
     }
   }
+  depth_.SetLimits(limits);
   master_ = Costmap(limits, kNoInformation);
   RasterizeZones();
 }
@@ -87,7 +88,9 @@ void LayeredCostmap::AddScan(const Rigid2& map_from_laser, const LaserScan& scan
     const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
     const Eigen::Vector2d end = map_from_laser * Eigen::Vector2d(std::min(r, config_.raytrace_max_range) * dir);
     TraverseRay(limits, origin, end, [&](const Eigen::Array2i& cell) {
-      if (limits.Contains(cell)) obstacles_[limits.Index(cell)] = kFreeSpace;
+      if (!limits.Contains(cell)) return;
+      obstacles_[limits.Index(cell)] = kFreeSpace;
+      depth_.OnLaserCrossed(cell);
     });
     if (r <= config_.obstacle_max_range) hits.push_back(limits.CellOf(map_from_laser * Eigen::Vector2d(r * dir)));
   }
@@ -96,7 +99,15 @@ void LayeredCostmap::AddScan(const Rigid2& map_from_laser, const LaserScan& scan
   }
 }
 
-void LayeredCostmap::ClearObstacles() { std::fill(obstacles_.begin(), obstacles_.end(), kNoInformation); }
+void LayeredCostmap::AddDepth(const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame,
+                              const std::vector<DepthExclusion>& exclude) {
+  depth_.AddFrame(map_from_camera, frame, exclude);
+}
+
+void LayeredCostmap::ClearObstacles() {
+  std::fill(obstacles_.begin(), obstacles_.end(), kNoInformation);
+  depth_.Clear();
+}
 
 const Costmap& LayeredCostmap::Update() {
   Compose(true, &master_);
@@ -120,7 +131,7 @@ void LayeredCostmap::Compose(bool with_keepout, Costmap* out) const {
     if (occ >= config_.occupied_threshold) c = kLethalObstacle;
     else if (occ >= 0 && occ <= config_.free_threshold) c = kFreeSpace;
     else if (occ < 0 && config_.unknown_is_free) c = kFreeSpace;
-    if (obstacles_[i] == kLethalObstacle) c = kLethalObstacle;
+    if (obstacles_[i] == kLethalObstacle || depth_.Marked(i)) c = kLethalObstacle;
     else if (obstacles_[i] == kFreeSpace && c == kNoInformation) c = kFreeSpace;  // seen free, unknown in the map
     if (with_keepout && keepout_[i] != 0) c = kLethalObstacle;
     base[i] = c;

@@ -5,6 +5,8 @@
 //   obstacle layer  live scans mark their returns and clear the cells their
 //                   beams cross (a child who walks away is cleared again);
 //                   a beam without a return (glass, dark) clears nothing;
+//   depth layer     what the RGB-D camera sees above or below the laser's
+//                   plane and within the body's height (depth_obstacle_layer.h);
 //   keepout layer   no-go polygons and virtual walls, lethal;
 //   inflation       distance to the nearest lethal (or unknown) cell: 253 within the
 //                   footprint's inscribed radius, then Nav2's exponential
@@ -21,6 +23,7 @@
 #include "engine/common/rigid2.h"
 #include "engine/common/sensor_data.h"
 #include "engine/nav/costmap.h"
+#include "engine/nav/depth_obstacle_layer.h"
 #include "engine/nav/footprint.h"
 #include "engine/nav/zones.h"
 
@@ -39,6 +42,7 @@ struct CostmapConfig {
   /// with unknown_is_free.)
   bool inflate_unknown = true;
   double obstacle_max_range = 4.0;    ///< m; farther returns do not mark
+  DepthConfig depth;                  ///< the depth layer
   double raytrace_max_range = 5.0;    ///< m; beams clear at most this far (a beam without a return clears nothing)
 };
 
@@ -52,6 +56,10 @@ class LayeredCostmap {
   void SetZones(const ZoneSet& zones);
   /// Marks and clears with one scan taken at `map_from_laser`.
   void AddScan(const Rigid2& map_from_laser, const LaserScan& scan);
+  /// Marks and clears the depth layer with one RGB-D frame taken at
+  /// `map_from_camera` (optical frame; z up from the floor), leaving `exclude` alone.
+  void AddDepth(const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame,
+                const std::vector<DepthExclusion>& exclude = {});
   void ClearObstacles();
   /// Composes the layers and inflates; returns the master costmap.
   const Costmap& Update();
@@ -72,6 +80,7 @@ class LayeredCostmap {
   const NoGoZone* NoGoZoneAt(const Eigen::Vector2d& p) const;
   /// Speed layer, one value per cell (+inf: no limit).
   const std::vector<float>& speed_limits() const { return speed_; }
+  const DepthObstacleLayer& depth() const { return depth_; }
 
  private:
   void RasterizeZones();
@@ -81,6 +90,7 @@ class LayeredCostmap {
   OccupancyGrid static_map_;
   ZoneSet zones_;
   std::vector<std::uint8_t> obstacles_;  ///< kLethalObstacle, kFreeSpace (cleared) or kNoInformation
+  DepthObstacleLayer depth_;
   std::vector<std::uint8_t> keepout_;
   std::vector<float> speed_;
   Costmap master_;

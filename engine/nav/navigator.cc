@@ -14,6 +14,9 @@ namespace classmate::nav {
 namespace {
 
 constexpr double kDegree = M_PI / 180.0;
+// m round a tracked person that the depth layer leaves to the tracker (a
+// child's arms and the track's lag).
+constexpr double kPersonDepthMargin = 0.2;
 
 double NormalizeAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
@@ -306,6 +309,17 @@ void Navigator::AddScan(double stamp, const Rigid2& map_from_laser, const LaserS
   if (!impl_->have_map) return;
   impl_->costmap.AddScan(map_from_laser, scan);
   impl_->tracker.Update(stamp, map_from_laser, scan);
+  impl_->costmap_dirty = true;
+}
+
+void Navigator::AddDepth(double stamp, const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame) {
+  (void)stamp;
+  if (!impl_->have_map) return;
+  std::vector<DepthExclusion> people;
+  for (const TrackedObstacle& o : impl_->tracker.tracks()) {
+    if (PersonLike(o)) people.push_back({o.position, o.radius + kPersonDepthMargin});
+  }
+  impl_->costmap.AddDepth(map_from_camera, frame, people);
   impl_->costmap_dirty = true;
 }
 

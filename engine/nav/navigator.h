@@ -111,6 +111,10 @@ class Navigator {
   void SetZones(const ZoneSet& zones);
   /// A scan for the obstacle layer and the tracker.
   void AddScan(double stamp, const Rigid2& map_from_laser, const LaserScan& scan);
+  /// An RGB-D frame for the depth layer (table tops, seats and toys the laser
+  /// passes over or under), taken at `map_from_camera` (optical frame in the
+  /// map, z up from the floor). Points by the people the tracker follows are left out.
+  void AddDepth(double stamp, const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame);
 
   /// Starts a mission, replacing any. Returns its status: kUnreachable with
   /// the reason (goal in a wall or a no-go zone, outside the map, no path)

@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "tests/nav/depth_test_util.h"
+
 namespace classmate::nav {
 namespace {
 
@@ -35,6 +37,11 @@ class RoomSim {
   }
   const OccupancyGrid& map() const { return map_; }
   std::vector<Person> people;
+  /// What the laser does not see (a table top, a toy) and the depth camera
+  /// does; when there is any, the robot's camera sends a frame every 0.1 s.
+  std::vector<testing::Box3> unseen;
+  /// Smallest distance from the robot's centre to an unseen box's outline on the floor.
+  double min_unseen_distance = 1e9;
 
   LaserScan Scan(const Rigid2& laser) const {
     LaserScan scan;
@@ -68,6 +75,15 @@ class RoomSim {
     const double dt = 0.05;
     for (double t = 0.0; t < limit && nav->status().active(); t += dt) {
       if (static_cast<int>(std::lround(t / dt)) % 2 == 0) nav->AddScan(t, pose, Scan(pose));
+      if (!unseen.empty() && static_cast<int>(std::lround(t / dt)) % 2 == 1) {
+        const Eigen::Isometry3d camera = testing::CameraOnRobot(pose);
+        nav->AddDepth(t, camera, testing::RenderDepth(camera, unseen));
+      }
+      for (const testing::Box3& b : unseen) {
+        const Eigen::Vector2d p = pose.translation();
+        const Eigen::Vector2d q = p.cwiseMax(b.lo.head<2>()).cwiseMin(b.hi.head<2>());
+        min_unseen_distance = std::min(min_unseen_distance, (p - q).norm());
+      }
       const Velocity2 cmd = nav->Step(t, pose, v);
       // The base follows the command within its acceleration limits.
       v.linear += std::clamp(cmd.linear - v.linear, -0.8 * dt, 0.8 * dt);
@@ -104,6 +120,22 @@ TEST(Navigator, DrivesThroughTheDoorToTheGoal) {
   EXPECT_EQ(nav.status().outcome, Outcome::kReached) << nav.status().reason;
   EXPECT_LT((end.translation() - Eigen::Vector2d(6.5, 1.0)).norm(), 0.10);
   EXPECT_LT(std::abs(std::remainder(end.theta - M_PI / 2, 2 * M_PI)), 10.0 * M_PI / 180);
+}
+
+TEST(Navigator, GoesRoundATableTopAndAToyThatOnlyTheDepthCameraSees) {
+  // Legless for the laser: a table top (0.52-0.55 m) across the straight
+  // way, then a toy (0.1 m) on it; the laser at 0.2 m sees neither.
+  RoomSim sim;
+  sim.unseen = {{{1.6, 0.6, 0.52}, {2.4, 2.2, 0.55}}, {{3.0, 1.3, 0.0}, {3.3, 1.7, 0.1}}};
+  Navigator nav;
+  nav.SetMap(sim.map());
+  const Rigid2 start(0.6, 1.5, 0.0);
+  ASSERT_EQ(nav.Start(GoTo(3.7, 1.5, 0.0), start).outcome, Outcome::kActive);
+  const Rigid2 end = sim.Run(&nav, start, 60.0);
+  EXPECT_EQ(nav.status().outcome, Outcome::kReached) << nav.status().reason;
+  EXPECT_LT((end.translation() - Eigen::Vector2d(3.7, 1.5)).norm(), 0.10);
+  // The 0.4 m square body never came over either of them.
+  EXPECT_GT(sim.min_unseen_distance, 0.2);
 }
 
 TEST(Navigator, RefusesGoalsInWallsZonesAndOutsideTheMapWithAReason) {

@@ -1,0 +1,82 @@
+#pragma once
+// The costmap's depth layer: what the RGB-D camera sees between the floor
+// and the robot's body height and the LiDAR's plane does not hold — a table
+// top above the laser, a chair seat, toys below it (docs/worlds.md: the
+// laser passes under the one and over the other; the body does not).
+//
+// Marking: every `stride`-th pixel with a depth within `max_range` becomes a
+// map point; one between `min_height` and `max_height` above the floor marks
+// its cell (remembering the heights it held), unless it lies by a person the
+// tracker follows (moving children are the tracker's and the controller's).
+// Marks are kept when they leave the camera's view: a low toy disappears
+// below the image as the robot comes close to it.
+//
+// Clearing, because one 2D ray cannot tell a table top from the floor under
+// it (Nav2's voxel layer needs 3D for the same reason):
+//   - seen through: a marked cell in view whose point the camera now sees
+//     past, by `see_through_margin`, or along whose ray it sees the floor,
+//     in `clear_after` frames (a frame that sees the obstacle again restores it);
+//   - by the laser: a beam with a return that crosses a mark reaching
+//     across the laser's plane (a child who stood there, a wall point
+//     misplaced by a localization error). Table tops, seats and toys do not
+//     reach across it and stay.
+// Plain data on the costmap's limits; not thread-safe.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <vector>
+
+#include "engine/common/grid.h"
+#include "engine/common/sensor_data.h"
+
+namespace classmate::nav {
+
+struct DepthConfig {
+  double min_height = 0.04;  ///< m above the floor; lower is driven over (mats, books)
+  double max_height = 0.7;   ///< m: the robot's body height; higher passes over it
+  double max_range = 3.0;    ///< m along the optical axis (the D455's noise, 0.005 z^2, is 4.5 cm at 3 m)
+  int stride = 4;            ///< every stride-th pixel in each direction
+  double see_through_margin = 0.15;  ///< m beyond a marked point that the camera must see
+  int clear_after = 2;       ///< frames running that see through a mark before it goes
+  double laser_height = 0.2; ///< m: the LiDAR's plane (the simulator's and the robots' 0.2 m)
+  double laser_band = 0.05;  ///< m either side of it that a mark must span for the laser to clear it
+};
+
+/// A disc the depth layer leaves alone (a person the tracker follows).
+struct DepthExclusion {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+};
+
+class DepthObstacleLayer {
+ public:
+  explicit DepthObstacleLayer(DepthConfig config = {}) : config_(config) {}
+
+  /// New limits (the static map's); marks are kept where the new grid covers them.
+  void SetLimits(const MapLimits& limits);
+  /// Clears what the frame sees through, then marks what it sees.
+  /// `map_from_camera`: the optical frame (z forward, x right, y down) in the
+  /// map, z up from the floor.
+  void AddFrame(const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame,
+                const std::vector<DepthExclusion>& exclude = {});
+  /// A laser beam with a return crossed `cell` (not its return's cell).
+  void OnLaserCrossed(const Eigen::Array2i& cell);
+  void Clear();
+
+  bool Marked(std::size_t index) const { return evidence_[index] > 0; }
+  std::size_t CountMarked() const;
+  const MapLimits& limits() const { return limits_; }
+  const DepthConfig& config() const { return config_; }
+
+ private:
+  void ClearSeenThrough(const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame);
+  void Reset(std::size_t i);
+
+  DepthConfig config_;
+  MapLimits limits_;
+  std::vector<std::uint8_t> evidence_;  // 0: no mark; clear_after + 1 when seen, minus one per see-through
+  std::vector<float> z_lo_, z_hi_;      // heights the mark's points held, m
+};
+
+}  // namespace classmate::nav

@@ -1,0 +1,88 @@
+#include "engine/nav/depth_obstacle_layer.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/nav/depth_test_util.h"
+
+namespace classmate::nav {
+namespace {
+
+using testing::Box3;
+using testing::CameraOnRobot;
+using testing::RenderDepth;
+
+// A table top (0.52-0.55 m) 1.5-2.3 m ahead, a toy (0.1 m) beside the way,
+// and a child (1 m tall) further on; the camera on a robot at the origin.
+const Box3 kTableTop{{1.5, -0.4, 0.52}, {2.3, 0.4, 0.55}};
+const Box3 kToy{{1.2, 0.5, 0.0}, {1.4, 0.7, 0.1}};
+const Box3 kChild{{2.6, -0.9, 0.0}, {2.9, -0.6, 1.0}};
+
+MapLimits Limits() { return MapLimits(0.05, Eigen::Vector2d(-1.0, -2.0), 100, 80); }
+
+bool MarkedAt(const DepthObstacleLayer& layer, double x, double y) {
+  const Eigen::Array2i cell = layer.limits().CellOf({x, y});
+  return layer.Marked(layer.limits().Index(cell));
+}
+
+TEST(DepthObstacleLayer, MarksATableTopAboveTheLaserAndAToyBelowItButNotTheFloor) {
+  DepthObstacleLayer layer;
+  layer.SetLimits(Limits());
+  const Eigen::Isometry3d camera = CameraOnRobot(Rigid2(0, 0, 0));
+  layer.AddFrame(camera, RenderDepth(camera, {kTableTop, kToy, kChild}));
+  EXPECT_TRUE(MarkedAt(layer, 1.52, 0.0));   // the table top's near edge
+  EXPECT_TRUE(MarkedAt(layer, 1.52, 0.3));
+  EXPECT_TRUE(MarkedAt(layer, 1.22, 0.6));  // the toy
+  EXPECT_TRUE(MarkedAt(layer, 2.62, -0.75));
+  EXPECT_FALSE(MarkedAt(layer, 1.0, 0.0));  // floor
+  EXPECT_FALSE(MarkedAt(layer, 1.0, -0.6));
+  EXPECT_FALSE(MarkedAt(layer, 2.0, 1.2));
+}
+
+TEST(DepthObstacleLayer, AMarkOutOfViewStaysAndOneSeenThroughGoes) {
+  DepthObstacleLayer layer;
+  layer.SetLimits(Limits());
+  const Eigen::Isometry3d camera = CameraOnRobot(Rigid2(0, 0, 0));
+  layer.AddFrame(camera, RenderDepth(camera, {kTableTop, kToy}));
+  ASSERT_TRUE(MarkedAt(layer, 1.22, 0.6));
+  // Turned away, and close to the toy (below the image): the marks stay.
+  for (const Rigid2& pose : {Rigid2(0, 0, M_PI), Rigid2(1.0, 0.6, 0.0)}) {
+    const Eigen::Isometry3d away = CameraOnRobot(pose);
+    layer.AddFrame(away, RenderDepth(away, {kTableTop}));
+    EXPECT_TRUE(MarkedAt(layer, 1.22, 0.6));
+  }
+  // Someone picked the toy up: the camera sees the floor where it stood.
+  for (int frame = 0; frame < layer.config().clear_after; ++frame) {
+    layer.AddFrame(camera, RenderDepth(camera, {kTableTop}));
+  }
+  EXPECT_FALSE(MarkedAt(layer, 1.22, 0.6));
+  EXPECT_TRUE(MarkedAt(layer, 1.52, 0.0));  // the table is still there
+}
+
+TEST(DepthObstacleLayer, TheLaserClearsOnlyMarksThatReachAcrossItsPlane) {
+  DepthObstacleLayer layer;
+  layer.SetLimits(Limits());
+  const Eigen::Isometry3d camera = CameraOnRobot(Rigid2(0, 0, 0));
+  layer.AddFrame(camera, RenderDepth(camera, {kTableTop, kToy, kChild}));
+  const MapLimits& limits = layer.limits();
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(1.52, 0.0), Eigen::Vector2d(1.22, 0.6), Eigen::Vector2d(2.62, -0.75)}) {
+    layer.OnLaserCrossed(limits.CellOf(p));
+  }
+  EXPECT_TRUE(MarkedAt(layer, 1.52, 0.0));     // above the plane
+  EXPECT_TRUE(MarkedAt(layer, 1.22, 0.6));    // below it
+  EXPECT_FALSE(MarkedAt(layer, 2.62, -0.75));  // the child has gone: the beam passes
+}
+
+TEST(DepthObstacleLayer, LeavesOutThePeopleTheTrackerFollowsAndKeepsMarksWhenTheMapGrows) {
+  DepthObstacleLayer layer;
+  layer.SetLimits(Limits());
+  const Eigen::Isometry3d camera = CameraOnRobot(Rigid2(0, 0, 0));
+  layer.AddFrame(camera, RenderDepth(camera, {kToy, kChild}), {{Eigen::Vector2d(2.75, -0.75), 0.4}});
+  EXPECT_FALSE(MarkedAt(layer, 2.62, -0.75));
+  EXPECT_TRUE(MarkedAt(layer, 1.22, 0.6));
+  layer.SetLimits(MapLimits(0.05, Eigen::Vector2d(-3.0, -3.0), 200, 150));
+  EXPECT_TRUE(MarkedAt(layer, 1.22, 0.6));
+  EXPECT_FALSE(MarkedAt(layer, 1.0, 0.0));
+}
+
+}  // namespace
+}  // namespace classmate::nav
