@@ -73,6 +73,7 @@ TrialContext BarnContext(const BarnCourse& course, std::uint64_t seed, const sla
   c.options.end_on_collision = true;
   c.options.referee_goal_radius = kBarnGoalRadius;
   c.options.clock_from_first_motion = true;
+  c.options.camera = false;  // the challenge's Jackal has a laser only
   c.options.settle_time = 0.0;  // the run ends at the goal
   return c;
 }

@@ -18,6 +18,8 @@ class NavigatorUnderTest {
   virtual void SetMap(const OccupancyGrid& map) = 0;
   virtual void SetZones(const nav::ZoneSet& zones) = 0;
   virtual void AddScan(double stamp, const Rigid2& map_from_laser, const LaserScan& scan) = 0;
+  /// An RGB-D frame; `map_from_camera` is its optical frame in the map (z up from the floor).
+  virtual void AddDepth(double stamp, const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame) = 0;
   virtual nav::MissionStatus Start(const nav::Mission& mission, const Rigid2& map_from_base) = 0;
   virtual void Cancel() = 0;
   virtual void OnRobotStopped(const std::string& why) = 0;
@@ -37,6 +39,9 @@ class NavigatorAdapter : public NavigatorUnderTest {
   void SetZones(const nav::ZoneSet& zones) override { navigator_.SetZones(zones); }
   void AddScan(double stamp, const Rigid2& map_from_laser, const LaserScan& scan) override {
     navigator_.AddScan(stamp, map_from_laser, scan);
+  }
+  void AddDepth(double stamp, const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame) override {
+    navigator_.AddDepth(stamp, map_from_camera, frame);
   }
   nav::MissionStatus Start(const nav::Mission& mission, const Rigid2& map_from_base) override {
     return navigator_.Start(mission, map_from_base);

@@ -9,9 +9,14 @@ namespace {
 // The robot's readings, handed on as the robot and the console would.
 class Feed : public sim::SensorSink {
  public:
-  Feed(slam::SlamRuntime* poses, NavigatorUnderTest* navigator, BaseGuard* guard, const Rigid2& base_from_laser,
+  Feed(slam::SlamRuntime* poses, NavigatorUnderTest* navigator, BaseGuard* guard, const sim::SimConfig& sim,
        const Rigid2& start)
-      : poses_(poses), navigator_(navigator), guard_(guard), base_from_laser_(base_from_laser), map_from_odom_(start) {}
+      : poses_(poses),
+        navigator_(navigator),
+        guard_(guard),
+        base_from_laser_(sim.base_from_laser),
+        base_from_camera_(BaseFromCamera(sim)),
+        map_from_odom_(start) {}
 
   void OnOdometry(const OdometryReading& odom) override {
     poses_->AddOdometry(odom);
@@ -26,6 +31,15 @@ class Feed : public sim::SensorSink {
       navigator_->AddScan(scan.stamp, snapshot->map_from_laser, scan);
     }
   }
+  // The camera's frame goes to the navigator at the pose localized now (the
+  // odometry of the frame's stamp: readings come in stamp order).
+  void OnRgbd(const RgbdFrame& frame, const FrameTruth&) override {
+    const Rigid2 base = Pose();
+    Eigen::Isometry3d map_from_base = Eigen::Isometry3d::Identity();
+    map_from_base.translation() = Eigen::Vector3d(base.x, base.y, 0.0);
+    map_from_base.linear() = Eigen::AngleAxisd(base.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    navigator_->AddDepth(frame.stamp, map_from_base * base_from_camera_, frame);
+  }
   /// Where the localization says the robot is now.
   Rigid2 Pose() const { return map_from_odom_ * odom_.odom_from_base; }
   nav::Velocity2 Measured() const { return {odom_.linear_velocity, odom_.angular_velocity}; }
@@ -34,7 +48,15 @@ class Feed : public sim::SensorSink {
   slam::SlamRuntime* poses_;
   NavigatorUnderTest* navigator_;
   BaseGuard* guard_;
+  static Eigen::Isometry3d BaseFromCamera(const sim::SimConfig& sim) {
+    Eigen::Isometry3d base_from_laser = Eigen::Isometry3d::Identity();
+    base_from_laser.translation() = Eigen::Vector3d(sim.base_from_laser.x, sim.base_from_laser.y, sim.lidar_height);
+    base_from_laser.linear() = Eigen::AngleAxisd(sim.base_from_laser.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return base_from_laser * sim.camera_mount.LidarFromCamera();
+  }
+
   Rigid2 base_from_laser_;
+  Eigen::Isometry3d base_from_camera_;
   Rigid2 map_from_odom_;
   OdometryReading odom_;  // odom starts at the robot's start: identity
 };
@@ -77,7 +99,8 @@ TrialResult TrialRunner::Run(const TrialSpec& spec) const {
   world.robot_start = spec.start;
   sim::SimConfig sim_config = context_.sim;
   sim_config.seed = spec.seed;
-  sim_config.camera_enabled = false;  // nothing consumes depth yet; rendering would dominate the run
+  sim_config.camera_enabled = options.camera;
+  sim_config.defer_camera = false;  // frames rendered in step, in simulated time
   sim::Simulator simulator(world, sim_config);
   const Rigid2& map_from_world = context_.map_from_world;
   const Rigid2 start_in_map = map_from_world * spec.start;
@@ -87,7 +110,7 @@ TrialResult TrialRunner::Run(const TrialSpec& spec) const {
   navigator->SetMap(*context_.map);
   navigator->SetZones(InMap(map_from_world, spec.zones));
   TrialMonitor monitor(obstacles_, context_.footprint, spec, options.monitor);
-  Feed feed(poses.get(), navigator.get(), guard.get(), sim_config.base_from_laser, start_in_map);
+  Feed feed(poses.get(), navigator.get(), guard.get(), sim_config, start_in_map);
 
   simulator.AdvanceTo(0.0, &feed);  // the readings at t = 0
   monitor.Observe(simulator.State(), {});

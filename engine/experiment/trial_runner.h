@@ -34,6 +34,9 @@ struct RunnerOptions {
   /// goal, whatever the navigator says (BARN's referee).
   double referee_goal_radius = 0.0;
   bool clock_from_first_motion = false;  ///< BARN: time_s counts from the first 0.1 m driven
+  /// The robot's RGB-D camera runs (its frames go to the navigator's depth
+  /// layer); BARN's Jackal has a laser only.
+  bool camera = true;
   /// The robot's e-stop ends the mission at once (Navigator::OnRobotStopped).
   /// A protective stop is the safety layer refusing motion towards an
   /// obstacle while it is there; it is reported to the navigator once it has

@@ -71,6 +71,11 @@ class ScriptedNavigator : public NavigatorUnderTest {
   void SetMap(const OccupancyGrid&) override {}
   void SetZones(const nav::ZoneSet&) override {}
   void AddScan(double, const Rigid2&, const LaserScan&) override { ++scans; }
+  void AddDepth(double, const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame) override {
+    ++frames;
+    last_camera = map_from_camera;
+    last_frame_pixels = frame.depth.size();
+  }
   nav::MissionStatus Start(const nav::Mission&, const Rigid2&) override {
     status_.outcome = refuse_.empty() ? nav::Outcome::kActive : nav::Outcome::kUnreachable;
     status_.reason = refuse_;
@@ -88,6 +93,9 @@ class ScriptedNavigator : public NavigatorUnderTest {
   }
   const nav::MissionStatus& status() const override { return status_; }
   int scans = 0;
+  int frames = 0;
+  Eigen::Isometry3d last_camera = Eigen::Isometry3d::Identity();
+  std::size_t last_frame_pixels = 0;
 
  private:
   void End(nav::Outcome o, const std::string& why) {

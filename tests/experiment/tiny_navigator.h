@@ -21,6 +21,9 @@ class TinyNavigator {
   void SetMap(const OccupancyGrid& map) { costmap_.SetStaticMap(map); }
   void SetZones(const nav::ZoneSet& zones) { costmap_.SetZones(zones); }
   void AddScan(double, const Rigid2& map_from_laser, const LaserScan& scan) { costmap_.AddScan(map_from_laser, scan); }
+  void AddDepth(double, const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame) {
+    costmap_.AddDepth(map_from_camera, frame);
+  }
   nav::MissionStatus Start(const nav::Mission& mission, const Rigid2& map_from_base);
   void Cancel() { End(nav::Outcome::kCancelled, "cancelled"); }
   void OnRobotStopped(const std::string& why) { End(nav::Outcome::kStopped, why); }

@@ -115,6 +115,43 @@ TEST(TrialRunner, AClaimOfReachedFarFromTheGoalIsNoSuccess) {
   EXPECT_NEAR(r.goal_distance, 4.0, 0.01);
 }
 
+TEST(TrialRunner, TheCamerasFramesReachTheNavigatorAtTheCamerasPose) {
+  struct Seen {
+    int frames = 0;
+    std::size_t pixels = 0;
+    Eigen::Isometry3d camera = Eigen::Isometry3d::Identity();
+    Rigid2 base;
+  };
+  struct Watcher : testing::ScriptedNavigator {
+    explicit Watcher(std::shared_ptr<Seen> s) : ScriptedNavigator(Forward, 2.0), seen(std::move(s)) {}
+    void AddDepth(double, const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame) override {
+      ++seen->frames;
+      seen->pixels = frame.depth.size();
+      seen->camera = map_from_camera;
+    }
+    nav::Velocity2 Step(double stamp, const Rigid2& pose, const nav::Velocity2& v) override {
+      seen->base = pose;
+      return ScriptedNavigator::Step(stamp, pose, v);
+    }
+    std::shared_ptr<Seen> seen;
+  };
+  const Room room;
+  auto seen = std::make_shared<Seen>();
+  const NavigatorFactory watchers = [seen](const nav::NavigatorConfig&) -> std::unique_ptr<NavigatorUnderTest> {
+    return std::make_unique<Watcher>(seen);
+  };
+  room.Runner(watchers).Run(room.Trial({1.0, 2.0, 0.0}, {5.0, 2.0, 0.0}));
+  const sim::SimConfig sim;
+  EXPECT_NEAR(seen->frames, 2.0 * sim.camera.rate_hz, 3);  // 15 Hz for the 2 s it drove (and a little settling)
+  EXPECT_EQ(seen->pixels, static_cast<std::size_t>(sim.camera.width * sim.camera.height));
+  // The optical axis looks ahead along the robot's heading, 5 degrees down,
+  // from 0.65 m above the floor (LiDAR 0.2 m + mount 0.45 m).
+  const Eigen::Vector3d axis = seen->camera.linear() * Eigen::Vector3d::UnitZ();
+  EXPECT_NEAR(seen->camera.translation().z(), sim.lidar_height + sim.camera_mount.epsilon.z(), 1e-9);
+  EXPECT_NEAR(std::atan2(axis.y(), axis.x()), seen->base.theta, 0.05);
+  EXPECT_NEAR(std::asin(-axis.z()), 5.0 * M_PI / 180.0, 1e-6);
+}
+
 TEST(TrialRunner, TheTestNavigatorReachesAGoalBehindTheShelfRepeatably) {
   const Room room;
   const TrialSpec spec = room.Trial({1.0, 1.0, 0.0}, {5.0, 1.0, M_PI / 2});
