@@ -80,23 +80,48 @@ void LayeredCostmap::AddScan(const Rigid2& map_from_laser, const LaserScan& scan
   // (Nav2's inf_is_valid: false): glass and dark surfaces return nothing, so
   // clearing along it would open the unknown strip SLAM leaves where a glass
   // wall stands, and the planner would drive through the glass.
-  std::vector<Eigen::Array2i> hits;
+  std::vector<Eigen::Vector2d> points(scan.ranges.size());
+  std::vector<bool> valid(scan.ranges.size(), false);
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     if (!scan.IsValid(i)) continue;
+    valid[i] = true;
     const double r = scan.ranges[i];
     const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
     const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+    points[i] = map_from_laser * Eigen::Vector2d(r * dir);
     const Eigen::Vector2d end = map_from_laser * Eigen::Vector2d(std::min(r, config_.raytrace_max_range) * dir);
     TraverseRay(limits, origin, end, [&](const Eigen::Array2i& cell) {
       if (!limits.Contains(cell)) return;
       obstacles_[limits.Index(cell)] = kFreeSpace;
       depth_.OnLaserCrossed(cell);
     });
-    if (r <= config_.obstacle_max_range) hits.push_back(limits.CellOf(map_from_laser * Eigen::Vector2d(r * dir)));
   }
-  for (const Eigen::Array2i& hit : hits) {
-    if (limits.Contains(hit)) obstacles_[limits.Index(hit)] = kLethalObstacle;
+  // Mark the returns an object of two beams or more explains, or that came
+  // again where a lone one was in the scan before.
+  const std::size_t n = scan.ranges.size();
+  const auto near_neighbour = [&](std::size_t i) {
+    const double gap = std::max(config_.neighbour_gap, 3.0 * std::abs(scan.angle_increment) * scan.ranges[i]);
+    for (const std::size_t j : {(i + n - 1) % n, (i + 1) % n}) {
+      if (j != i && valid[j] && (points[j] - points[i]).norm() <= gap) return true;
+    }
+    return false;
+  };
+  const auto came_again = [&](const Eigen::Array2i& cell) {
+    return std::any_of(lone_hits_.begin(), lone_hits_.end(),
+                       [&](const Eigen::Array2i& c) { return (c - cell).abs().maxCoeff() <= 1; });
+  };
+  std::vector<Eigen::Array2i> lone;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!valid[i] || scan.ranges[i] > config_.obstacle_max_range) continue;
+    const Eigen::Array2i hit = limits.CellOf(points[i]);
+    if (!limits.Contains(hit)) continue;
+    if (near_neighbour(i) || came_again(hit)) {
+      obstacles_[limits.Index(hit)] = kLethalObstacle;
+    } else {
+      lone.push_back(hit);
+    }
   }
+  lone_hits_ = std::move(lone);
 }
 
 void LayeredCostmap::AddDepth(const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame,

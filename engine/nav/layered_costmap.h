@@ -2,8 +2,9 @@
 // Nav2's layered costmap on the map that SLAM (or localization) publishes:
 //   static layer    the occupancy map: >= occupied_threshold % lethal,
 //                   <= free_threshold % free, unknown no-information;
-//   obstacle layer  live scans mark their returns and clear the cells their
-//                   beams cross (a child who walks away is cleared again);
+//   obstacle layer  live scans mark their returns (a lone one only when it
+//                   comes again) and clear the cells their beams cross (a
+//                   child who walks away is cleared again);
 //                   a beam without a return (glass, dark) clears nothing;
 //   depth layer     what the RGB-D camera sees above or below the laser's
 //                   plane and within the body's height (depth_obstacle_layer.h);
@@ -42,6 +43,12 @@ struct CostmapConfig {
   /// with unknown_is_free.)
   bool inflate_unknown = true;
   double obstacle_max_range = 4.0;    ///< m; farther returns do not mark
+  /// A return marks when a neighbouring beam's return lies within this (or
+  /// three beam spacings at its range, if more) of it, or when the scan
+  /// before had a return that marked nothing in the same cell or next to it:
+  /// a lone return that does not come back (seed 000's short readings,
+  /// 0.2 % of the beams) marks nothing, as in the robot's safety layer.
+  double neighbour_gap = 0.05;        ///< m
   DepthConfig depth;                  ///< the depth layer
   double raytrace_max_range = 5.0;    ///< m; beams clear at most this far (a beam without a return clears nothing)
 };
@@ -90,6 +97,7 @@ class LayeredCostmap {
   OccupancyGrid static_map_;
   ZoneSet zones_;
   std::vector<std::uint8_t> obstacles_;  ///< kLethalObstacle, kFreeSpace (cleared) or kNoInformation
+  std::vector<Eigen::Array2i> lone_hits_;  ///< the last scan's returns that marked nothing
   DepthObstacleLayer depth_;
   std::vector<std::uint8_t> keepout_;
   std::vector<float> speed_;

@@ -56,20 +56,41 @@ TEST(LayeredCostmap, InflatesWallsByTheFootprint) {
 TEST(LayeredCostmap, AScanMarksAChildAndALaterScanClearsIt) {
   LayeredCostmap costmap;
   costmap.SetStaticMap(Room());
-  // A child 1 m in front of the robot at (2.02, 2.02): one beam returns at 1 m.
+  // A child 1 m in front of the robot at (2.02, 2.02): three beams return at 1 m.
   LaserScan scan = RingScan(std::numeric_limits<float>::infinity());
-  scan.ranges[180] = 1.0f;  // angle 0
+  for (int i = 179; i <= 181; ++i) scan.ranges[i] = 1.0f;  // angle 0 and either side
   costmap.AddScan(Rigid2(2.02, 2.02, 0.0), scan);
   costmap.Update();
   EXPECT_EQ(CostAt(costmap, 3.02, 2.02), kLethalObstacle);
   EXPECT_LT(CostAt(costmap, 2.5, 2.02), kInscribedObstacle);  // the beam's path is clear (only inflated)
-  // The child walks away: the same beam now reaches the wall.
-  scan.ranges[180] = 3.95f;
+  // The child walks away: the same beams now reach the wall.
+  for (int i = 179; i <= 181; ++i) scan.ranges[i] = 3.95f;
   costmap.AddScan(Rigid2(2.02, 2.02, 0.0), scan);
   costmap.Update();
   EXPECT_EQ(CostAt(costmap, 3.02, 2.02), kFreeSpace);
   // Static walls are not cleared by beams.
   EXPECT_EQ(CostAt(costmap, 5.97, 2.0), kLethalObstacle);
+}
+
+TEST(LayeredCostmap, ALoneReturnMarksNothingUnlessItComesAgain) {
+  LayeredCostmap costmap;
+  costmap.SetStaticMap(Room());
+  // A short reading (seed 000's U2) 0.3 m from the robot, on one beam.
+  LaserScan scan = RingScan(std::numeric_limits<float>::infinity());
+  scan.ranges[180] = 0.3f;
+  costmap.AddScan(Rigid2(2.02, 2.02, 0.0), scan);
+  costmap.Update();
+  EXPECT_LT(CostAt(costmap, 2.32, 2.02), kInscribedObstacle);
+  EXPECT_LT(CostAt(costmap, 2.02, 2.02), kInscribedObstacle);  // the robot is not hemmed in
+  // The next scan is clear there: still nothing.
+  costmap.AddScan(Rigid2(2.02, 2.02, 0.0), RingScan(std::numeric_limits<float>::infinity()));
+  costmap.AddScan(Rigid2(2.02, 2.02, 0.0), scan);
+  costmap.Update();
+  EXPECT_LT(CostAt(costmap, 2.32, 2.02), kInscribedObstacle);
+  // A thin pole one beam wide comes back scan after scan: it marks.
+  costmap.AddScan(Rigid2(2.02, 2.02, 0.0), scan);
+  costmap.Update();
+  EXPECT_EQ(CostAt(costmap, 2.32, 2.02), kLethalObstacle);
 }
 
 TEST(LayeredCostmap, NoGoZonesAndVirtualWallsAreLethalAndInflated) {
@@ -189,7 +210,7 @@ TEST(LayeredCostmap, KeepsObstaclesWhenTheMapGrows) {
   LayeredCostmap costmap;
   costmap.SetStaticMap(Room());
   LaserScan scan = RingScan(std::numeric_limits<float>::infinity());
-  scan.ranges[180] = 1.0f;
+  for (int i = 179; i <= 181; ++i) scan.ranges[i] = 1.0f;
   costmap.AddScan(Rigid2(2.02, 2.02, 0.0), scan);
   OccupancyGrid bigger;
   bigger.limits = MapLimits(0.05, Eigen::Vector2d(-1.0, -1.0), 160, 120);
