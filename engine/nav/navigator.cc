@@ -17,6 +17,9 @@ constexpr double kDegree = M_PI / 180.0;
 // m round a tracked person that the depth layer leaves to the tracker (a
 // child's arms and the track's lag).
 constexpr double kPersonDepthMargin = 0.2;
+// m an exit from a no-go zone keeps beyond the footprint's reach of the zone
+// and of obstacles (PlanEscape).
+constexpr double kEscapeRoom = 0.15;
 
 double NormalizeAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
@@ -151,8 +154,19 @@ bool Navigator::Impl::Replan(double stamp, const Rigid2& pose, std::string* why)
 
 bool Navigator::Impl::PlanEscape(const Rigid2& pose) {
   // Dijkstra on the grid without the keepout layer, to the nearest cell
-  // that is clear of it: the shortest way out.
+  // that is clear of it with room to spare: the shortest way out to where
+  // the robot can go on. An exit keeps kEscapeRoom beyond the footprint's
+  // reach of the zone and of everything else: the nearest cell merely clear
+  // of the inflated zone may be a slot between the zone and a wall that the
+  // robot can enter only head-on at the wall, where its safety layer stops
+  // it, and move on from only along the wall.
   const Costmap& free_grid = costmap.without_keepout();
+  const CostmapConfig& cc = config.costmap;
+  const double room = cc.footprint.InscribedRadius() + kEscapeRoom;
+  const int exit_cost = room >= cc.inflation_radius
+                            ? 0
+                            : static_cast<int>(std::floor((kInscribedObstacle - 1) *
+                                                          std::exp(-cc.cost_scaling_factor * kEscapeRoom)));
   const Costmap& full = costmap.costmap();
   const MapLimits& limits = free_grid.limits;
   const int w = limits.width, h = limits.height;
@@ -171,7 +185,7 @@ bool Navigator::Impl::PlanEscape(const Rigid2& pose) {
     open.pop();
     if (d > dist[i]) continue;
     const int x = i % w, y = i / w;
-    if (full.cost[i] < kInscribedObstacle && costmap.keepout()[i] == 0 && i != s) {
+    if (full.cost[i] <= exit_cost && costmap.keepout()[i] == 0 && i != s) {
       exit_cell = i;
       break;
     }
@@ -199,11 +213,6 @@ bool Navigator::Impl::PlanEscape(const Rigid2& pose) {
   path.clear();
   path.push_back(pose.translation());
   for (std::size_t k = 1; k < cells.size(); ++k) path.push_back(limits.CenterOf(cells[k]));
-  // A little past the edge, so the footprint is out too.
-  if (path.size() >= 2) {
-    const Eigen::Vector2d dir = (path.back() - path[path.size() - 2]).normalized();
-    path.push_back(path.back() + 0.5 * config.costmap.footprint.CircumscribedRadius() * dir);
-  }
   return true;
 }
 

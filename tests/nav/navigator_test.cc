@@ -217,6 +217,25 @@ TEST(Navigator, PlacedInsideAZoneLeavesByTheShortestWayAndSaysSo) {
   EXPECT_EQ(nav.status().outcome, Outcome::kReached) << nav.status().reason;
 }
 
+TEST(Navigator, PlacedInAZoneByAWallLeavesWhereThereIsRoomNotIntoTheSlotBeside) {
+  RoomSim sim;
+  Navigator nav;
+  nav.SetMap(sim.map());
+  ZoneSet zones;
+  // The zone's nearest edge, 0.25 m away, leaves a 0.5 m slot to the wall at
+  // x = 0.05: the 0.4 m robot would fit only head-on at the wall.
+  zones.no_go.push_back({"puzzle table", {{0.55, 1.5}, {2.5, 1.5}, {2.5, 3.5}, {0.55, 3.5}}});
+  nav.SetZones(zones);
+  const Rigid2 start(0.8, 2.5, M_PI);
+  ASSERT_EQ(nav.Start(GoTo(3.0, 4.3, 0.0), start).outcome, Outcome::kActive);
+  ASSERT_TRUE(nav.status().leaving_no_go_zone);
+  ASSERT_FALSE(nav.status().path.empty());
+  EXPECT_GT(nav.status().path.back().x(), 0.05 + 0.2 + 0.1);  // not into the slot
+  const Rigid2 end = sim.Run(&nav, start, 60.0);
+  EXPECT_EQ(nav.status().outcome, Outcome::kReached) << nav.status().reason;
+  EXPECT_LT((end.translation() - Eigen::Vector2d(3.0, 4.3)).norm(), 0.10);
+}
+
 TEST(Navigator, SlowsToAWalkWithinAMetreOfAChildAndKeepsClear) {
   RoomSim sim;
   // A child crossing the robot's way slowly (0.3 m/s), from above.
