@@ -9,6 +9,8 @@ namespace {
 
 double NormalizeAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
+constexpr double kCarrotBeyondReach = 0.2;  // m past the fastest rollout's end
+
 // Closest point index on the path to p, searching from the start.
 std::size_t Closest(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& p) {
   std::size_t best = 0;
@@ -86,10 +88,12 @@ ControlResult DwaController::Compute(const ControlRequest& request) const {
     result.reason = "no path";
     return result;
   }
-  // The carrot: `lookahead` (at least the distance a rollout covers) along
-  // the path from its point nearest the robot.
+  // The carrot: `lookahead` along the path from its point nearest the
+  // robot, and beyond what the fastest rollout covers: a carrot within reach
+  // makes the rollout that ends on it, a slower one, the best (at 0.8 of the
+  // reach the robot cruised at 0.36 of its 0.45 m/s).
   const std::size_t near = Closest(path, pose.translation());
-  const double lookahead = std::max(config_.lookahead, 0.8 * result.speed_cap * config_.horizon);
+  const double lookahead = std::max(config_.lookahead, result.speed_cap * config_.horizon + kCarrotBeyondReach);
   std::size_t carrot = near;
   double along = 0.0;
   while (carrot + 1 < path.size() && along < lookahead) {
@@ -151,7 +155,7 @@ ControlResult DwaController::Compute(const ControlRequest& request) const {
         for (const TrackedObstacle* o : people) {
           const Eigen::Vector2d q = o->PredictedAt(std::min(t, 2.0));
           const double d = Contains(body, q) ? 0.0 : DistanceToBoundary(body, q);
-          if (moving && d < o->radius + config_.person_clearance) {
+          if (moving && t <= config_.person_horizon + 1e-9 && d < o->radius + config_.person_clearance) {
             admissible = false;
             break;
           }
@@ -181,6 +185,7 @@ ControlResult DwaController::Compute(const ControlRequest& request) const {
   result.command = best;
   if (std::abs(best.linear) < 1e-3 && std::abs(best.angular) < 1e-3) {
     result.blocked = true;
+    result.waiting_for_person = !people.empty();
     result.reason = people.empty() ? "no collision-free motion" : "waiting for a person to pass";
   }
   return result;

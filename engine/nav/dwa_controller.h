@@ -3,8 +3,9 @@
 // 1997, as Nav2's DWB). Velocities reachable within one window from the
 // measured one are rolled out over `horizon`; a rollout is admissible when
 // the footprint never touches a lethal cell and never comes within
-// `person_clearance` of a tracked obstacle's predicted position (constant
-// velocity). Among the admissible ones the lowest cost wins: distance of the
+// `person_clearance` of a person's predicted position (constant velocity)
+// in its first `person_horizon` seconds; nearness over the whole rollout is
+// a cost. Among the admissible ones the lowest cost wins: distance of the
 // rollout's end to a carrot on the path, distance to the path, heading to
 // the carrot, the costmap's cost under the rollout, nearness to people, and
 // a preference for speed. The speed is capped by the speed layer and, within
@@ -38,6 +39,7 @@ struct ControlRequest {
 struct ControlResult {
   Velocity2 command;
   bool blocked = false;      ///< no admissible rollout moves the robot
+  bool waiting_for_person = false;  ///< blocked, and people are near: they may pass
   std::string reason;
   double speed_cap = 0.0;    ///< m/s allowed this cycle
   double nearest_person = 1e9;  ///< m from base_link to the nearest person's surface

@@ -20,6 +20,8 @@ constexpr double kPersonDepthMargin = 0.2;
 // m an exit from a no-go zone keeps beyond the footprint's reach of the zone
 // and of obstacles (PlanEscape).
 constexpr double kEscapeRoom = 0.15;
+// m: a person this near (to the surface) may be what leaves no path.
+constexpr double kPeopleNear = 2.0;
 
 double NormalizeAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
@@ -81,9 +83,25 @@ struct Navigator::Impl {
     recovery = Recovery::kNone;
     recoveries = 0;
     blocked_since = -1.0;
+    person_wait_since = -1.0;
     status.recovery.clear();
   }
   double RemainingLength(const Eigen::Vector2d& from) const;
+  // People held the robot up: stand and let them pass, up to person_patience
+  // (true), before any recovery (false). Waiting for a child is not a lack of progress.
+  bool WaitForPeople(double stamp) {
+    if (person_wait_since < 0.0) person_wait_since = stamp;
+    if (stamp - person_wait_since >= config.person_patience) return false;
+    status.recovery = "wait for people to pass";
+    progress_stamp = stamp;
+    return true;
+  }
+  // Whether a person the tracker follows is within kPeopleNear of the robot.
+  bool PeopleNear(const Rigid2& pose) const {
+    return std::any_of(tracker.tracks().begin(), tracker.tracks().end(), [&](const TrackedObstacle& o) {
+      return PersonLike(o) && (o.position - pose.translation()).norm() - o.radius <= kPeopleNear;
+    });
+  }
 
   NavigatorConfig config;
   LayeredCostmap costmap;
@@ -103,6 +121,7 @@ struct Navigator::Impl {
   Recovery recovery = Recovery::kNone;
   int recoveries = 0;
   double blocked_since = -1.0;
+  double person_wait_since = -1.0;  // s: since when people have held the robot up
   double recovery_started = 0.0;
   Rigid2 recovery_pose;
   double rotate_direction = 1.0;
@@ -458,6 +477,10 @@ Velocity2 Navigator::Step(double stamp, const Rigid2& pose, const Velocity2& mea
     if (!m.Replan(stamp, pose, &why)) {
       m.path.clear();
       m.status.path.clear();
+      if (m.recovery != Impl::Recovery::kRotate && m.recovery != Impl::Recovery::kBackUp && m.PeopleNear(pose) &&
+          m.WaitForPeople(stamp)) {
+        return {};  // children in the doorway: they will move
+      }
       return m.OnBlocked(stamp, pose, why);
     }
   }
@@ -474,7 +497,10 @@ Velocity2 Navigator::Step(double stamp, const Rigid2& pose, const Velocity2& mea
     m.progress_stamp = stamp;
     if (m.recovery == Impl::Recovery::kNone || m.recovery == Impl::Recovery::kWait) m.ResetRecovery();
   }
-  if (r.blocked || m.recovery == Impl::Recovery::kRotate || m.recovery == Impl::Recovery::kBackUp) {
+  const bool recovering = m.recovery == Impl::Recovery::kRotate || m.recovery == Impl::Recovery::kBackUp;
+  if (r.blocked && r.waiting_for_person && !recovering && m.WaitForPeople(stamp)) return {};
+  if (!r.blocked) m.person_wait_since = -1.0;
+  if (r.blocked || recovering) {
     return m.OnBlocked(stamp, pose, r.blocked ? r.reason : "no progress");
   }
   if (stamp - m.progress_stamp > 20.0) return m.OnBlocked(stamp, pose, "no progress for 20 s");

@@ -79,7 +79,11 @@ struct ControllerConfig {
   int angular_samples = 21;
   double child_slow_radius = 1.0;    ///< m: within this of a person (dynamic track) ...
   double child_slow_speed = 0.3;     ///< ... the speed is at most this
-  double person_clearance = 0.25;    ///< m kept between the footprint and a predicted person
+  double person_clearance = 0.25;    ///< m kept between the footprint and a predicted person ...
+  /// ... over this much of a rollout (s): a child walking at the robot is
+  /// not predicted to walk through it for the whole horizon (children stop
+  /// and step aside); nearness further on is a cost.
+  double person_horizon = 1.0;
   double lookahead = 0.6;            ///< m along the path the controller aims for
 };
 
@@ -97,6 +101,9 @@ struct NavigatorConfig {
   double recovery_rotate = 1.57;     ///< rad turned in a rotate recovery
   double recovery_backup = 0.25;     ///< m backed in a back-up recovery
   int max_recoveries = 4;            ///< cycles of wait/rotate/back up/replan before "blocked"
+  /// s the robot stands and waits for people to pass before the recoveries
+  /// begin (rotating or backing up while a child walks by helps nobody).
+  double person_patience = 20.0;
 };
 
 class Navigator {

@@ -25,15 +25,17 @@ class RoomSim {
   RoomSim() {
     map_.limits = MapLimits(0.05, Eigen::Vector2d(0, 0), 160, 100);
     map_.cells.assign(map_.limits.num_cells(), 0);
-    const auto wall = [&](int x0, int y0, int x1, int y1) {
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) map_.cells[map_.limits.Index({x, y})] = 100;
-    };
+    const auto wall = [&](int x0, int y0, int x1, int y1) { Wall(x0, y0, x1, y1); };
     wall(0, 0, 159, 0);
     wall(0, 99, 159, 99);
     wall(0, 0, 0, 99);
     wall(159, 0, 159, 99);
     wall(80, 0, 80, 60);
+  }
+  /// Occupied cells from (x0, y0) to (x1, y1), inclusive.
+  void Wall(int x0, int y0, int x1, int y1) {
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) map_.cells[map_.limits.Index({x, y})] = 100;
   }
   const OccupancyGrid& map() const { return map_; }
   std::vector<Person> people;
@@ -181,10 +183,10 @@ TEST(Navigator, NeverEntersANoGoZoneOnTheWay) {
     pose = Rigid2(pose.x + v.linear * 0.05 * std::cos(pose.theta), pose.y + v.linear * 0.05 * std::sin(pose.theta),
                   pose.theta + v.angular * 0.05);
     for (const Eigen::Vector2d& corner : Transformed(pose, footprint)) {
-      ASSERT_FALSE(Contains(zones.no_go[0].polygon, corner)) << "entered at t = " << t;
+      ASSERT_FALSE(Contains(zones.no_go[0].polygon, corner)) << "entered at t = " << t << " at " << pose.x << "," << pose.y << "," << pose.theta << " escape " << nav.status().leaving_no_go_zone;
     }
   }
-  EXPECT_EQ(nav.status().outcome, Outcome::kReached) << nav.status().reason;
+  EXPECT_EQ(nav.status().outcome, Outcome::kReached) << nav.status().reason << " at " << pose.x << "," << pose.y;
 }
 
 TEST(Navigator, PlacedInsideAZoneLeavesByTheShortestWayAndSaysSo) {
@@ -269,6 +271,51 @@ TEST(Navigator, ABlockedCorridorEndsAsBlockedWithWhereAndWhy) {
   EXPECT_EQ(nav.status().outcome, Outcome::kBlocked);
   EXPECT_NE(nav.status().reason.find(" at ("), std::string::npos) << nav.status().reason;
   EXPECT_LT(nav.status().where.x(), 4.0);
+}
+
+TEST(Navigator, WaitsForPeopleInTheDoorToMoveOnRatherThanTurningAwayOrGivingUp) {
+  RoomSim sim;
+  // Two children stand in the door (the only way) for 15 s, then walk off.
+  sim.people.push_back({Eigen::Vector2d(4.0, 3.6), Eigen::Vector2d::Zero(), 0.3});
+  sim.people.push_back({Eigen::Vector2d(4.0, 4.4), Eigen::Vector2d::Zero(), 0.3});
+  Navigator nav;
+  nav.SetMap(sim.map());
+  const Rigid2 start(2.0, 4.0, 0.0);
+  ASSERT_EQ(nav.Start(GoTo(6.0, 4.0, 0.0), start).outcome, Outcome::kActive);
+  const Rigid2 waiting = sim.Run(&nav, start, 15.0);
+  ASSERT_TRUE(nav.status().active()) << nav.status().reason;
+  EXPECT_EQ(nav.status().recovery, "wait for people to pass");
+  EXPECT_LT(std::abs(std::remainder(waiting.theta, 2 * M_PI)), 0.35);  // still facing the door
+  EXPECT_LT((waiting.translation() - start.translation()).norm(), 1.5);  // no farther than up to them
+  for (Person& p : sim.people) p.velocity = Eigen::Vector2d(0.0, 0.6);
+  const Rigid2 end = sim.Run(&nav, waiting, 60.0);
+  EXPECT_EQ(nav.status().outcome, Outcome::kReached) << nav.status().reason;
+  EXPECT_LT((end.translation() - Eigen::Vector2d(6.0, 4.0)).norm(), 0.10);
+}
+
+TEST(Navigator, CruisesAtItsTopSpeedOnAStraightOpenWay) {
+  RoomSim sim;
+  NavigatorConfig config;
+  Navigator nav(config);
+  nav.SetMap(sim.map());
+  // 3 m straight along the middle of the left half, facing the goal.
+  Rigid2 pose(0.6, 2.0, 0.0);
+  ASSERT_EQ(nav.Start(GoTo(3.6, 2.0, 0.0), pose).outcome, Outcome::kActive);
+  Velocity2 v;
+  double sum = 0.0;
+  int cycles = 0;
+  for (double t = 0.0; t < 20.0 && nav.status().active(); t += 0.05) {
+    nav.AddScan(t, pose, sim.Scan(pose));
+    const Velocity2 cmd = nav.Step(t, pose, v);
+    v.linear += std::clamp(cmd.linear - v.linear, -0.8 * 0.05, 0.8 * 0.05);
+    v.angular += std::clamp(cmd.angular - v.angular, -4.0 * 0.05, 4.0 * 0.05);
+    pose = Rigid2(pose.x + v.linear * 0.05 * std::cos(pose.theta), pose.y + v.linear * 0.05 * std::sin(pose.theta),
+                  pose.theta + v.angular * 0.05);
+    if (pose.x > 1.5 && pose.x < 2.5) sum += cmd.linear, ++cycles;
+  }
+  EXPECT_EQ(nav.status().outcome, Outcome::kReached) << nav.status().reason;
+  ASSERT_GT(cycles, 0);
+  EXPECT_GE(sum / cycles, 0.95 * config.controller.max_linear);  // the middle metre at full speed
 }
 
 TEST(Navigator, CancelAndStopEndTheMission) {
