@@ -44,14 +44,14 @@ bool DwaController::Collides(const LayeredCostmap& layers, const Costmap& costma
   const int c = costmap.at(costmap.limits.CellOf(pose.translation()));
   if (c == kNoInformation) return !cc.unknown_is_free;
   if (c >= kInscribedObstacle) return true;
-  const double inscribed = cc.footprint.InscribedRadius();
-  const double circumscribed = cc.footprint.CircumscribedRadius();
+  const double inscribed = layers.footprint().InscribedRadius();
+  const double circumscribed = layers.footprint().CircumscribedRadius();
   if (circumscribed <= cc.inflation_radius) {
     const double at_circumscribed =
         (kInscribedObstacle - 1) * std::exp(-cc.cost_scaling_factor * (circumscribed - inscribed));
     if (c < std::floor(at_circumscribed)) return false;  // every lethal cell is beyond the footprint
   }
-  return FootprintCollides(costmap, pose, cc.footprint);
+  return FootprintCollides(costmap, pose, layers.footprint());
 }
 
 double DwaController::SpeedCap(const ControlRequest& request, double* nearest_person) const {
@@ -118,7 +118,7 @@ ControlResult DwaController::Compute(const ControlRequest& request) const {
       if (PersonLike(o) && (o.position - pose.translation()).norm() < reach) people.push_back(&o);
     }
   }
-  const Polygon2& footprint = layers.config().footprint.polygon;
+  const Polygon2& footprint = layers.footprint().polygon;
 
   // Already touching something (a child stepped close, the pose jumped):
   // any rollout collides at once, so admit those that move away instead —

@@ -19,6 +19,30 @@ Footprint Footprint::Circle(double radius, int sides) {
   return f;
 }
 
+Footprint Footprint::Padded(double padding) const {
+  const std::size_t n = polygon.size();
+  if (n < 3 || padding == 0.0) return *this;
+  double area2 = 0.0;  // twice the signed area: > 0 counter-clockwise
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[(i + 1) % n];
+    area2 += a.x() * b.y() - b.x() * a.y();
+  }
+  const double side = area2 > 0.0 ? 1.0 : -1.0;
+  // Outward unit normal of edge i (from vertex i to i + 1).
+  const auto normal = [&](std::size_t i) {
+    const Eigen::Vector2d d = (polygon[(i + 1) % n] - polygon[i]).normalized();
+    return Eigen::Vector2d(side * d.y(), -side * d.x());
+  };
+  Footprint out;
+  for (std::size_t i = 0; i < n; ++i) {
+    // Where the two offset edges meet (the miter of a convex corner).
+    const Eigen::Vector2d a = normal((i + n - 1) % n), b = normal(i);
+    out.polygon.push_back(polygon[i] + padding * (a + b) / (1.0 + a.dot(b)));
+  }
+  return out;
+}
+
 double Footprint::InscribedRadius() const {
   return polygon.size() < 3 ? 0.0 : DistanceToBoundary(polygon, Eigen::Vector2d::Zero());
 }

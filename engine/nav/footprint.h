@@ -17,6 +17,9 @@ struct Footprint {
   /// A circle of `radius` as a regular polygon of `sides` (>= 6).
   static Footprint Circle(double radius, int sides = 16);
 
+  /// The polygon grown by `padding` m outwards on every edge (Nav2's
+  /// footprint_padding; a convex polygon, either orientation).
+  Footprint Padded(double padding) const;
   /// Distance from base_link to the nearest edge (the largest circle that fits).
   double InscribedRadius() const;
   /// Distance from base_link to the farthest vertex.

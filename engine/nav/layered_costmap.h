@@ -32,6 +32,11 @@ namespace classmate::nav {
 
 struct CostmapConfig {
   Footprint footprint = Footprint::Rectangle(0.2, 0.2, 0.2);
+  /// m the footprint is grown by for everything the navigator checks (Nav2's
+  /// footprint_padding): the robot's safety layer stops it when an obstacle
+  /// lies ahead within 5 cm beside its body (net::SafetyConfig's
+  /// corridor_side_margin), so a way that leaves less is no way.
+  double footprint_padding = 0.05;
   double inflation_radius = 0.6;      ///< m from an obstacle where the cost reaches 0
   double cost_scaling_factor = 6.0;   ///< 1/m, Nav2's exponential decay rate
   int occupied_threshold = 65;        ///< % and above: lethal
@@ -78,6 +83,8 @@ class LayeredCostmap {
   const Costmap& costmap() const { return master_; }
   const MapLimits& limits() const { return master_.limits; }
   const CostmapConfig& config() const { return config_; }
+  /// config().footprint grown by config().footprint_padding: what the planner and the controller keep clear.
+  const Footprint& footprint() const { return footprint_; }
   const ZoneSet& zones() const { return zones_; }
   /// Keepout layer before inflation: 1 where a zone or virtual wall is.
   const std::vector<std::uint8_t>& keepout() const { return keepout_; }
@@ -94,6 +101,7 @@ class LayeredCostmap {
   void Compose(bool with_keepout, Costmap* out) const;
 
   CostmapConfig config_;
+  Footprint footprint_;
   OccupancyGrid static_map_;
   ZoneSet zones_;
   std::vector<std::uint8_t> obstacles_;  ///< kLethalObstacle, kFreeSpace (cleared) or kNoInformation

@@ -20,6 +20,8 @@ constexpr double kPersonDepthMargin = 0.2;
 // m an exit from a no-go zone keeps beyond the footprint's reach of the zone
 // and of obstacles (PlanEscape).
 constexpr double kEscapeRoom = 0.15;
+// m round an impassable start cell where the planner may start instead.
+constexpr double kStartSearch = 0.3;
 // m: a person this near (to the surface) may be what leaves no path.
 constexpr double kPeopleNear = 2.0;
 
@@ -74,9 +76,12 @@ struct Navigator::Impl {
   std::string GoalProblem(const Goal& goal) const;
   // Plans from `pose` to the current goal; false (and `why`) without a path.
   bool Replan(double stamp, const Rigid2& pose, std::string* why);
+  // `cell` if the planner may start there (or it is lethal: no way out),
+  // else the nearest cell within kStartSearch that it may.
+  Eigen::Array2i NearestPassable(const Eigen::Array2i& cell) const;
   // The shortest way out of the keepout layer from `pose` (grid metric).
   bool PlanEscape(const Rigid2& pose);
-  bool InsideKeepout(const Eigen::Vector2d& p) const;
+  bool InsideKeepout(const Rigid2& pose) const;
   Velocity2 OnBlocked(double stamp, const Rigid2& pose, const std::string& reason);
   Velocity2 Finish(Outcome outcome, const std::string& reason, const Rigid2& pose);
   void ResetRecovery() {
@@ -146,14 +151,18 @@ std::string Navigator::Impl::GoalProblem(const Goal& goal) const {
   return "";
 }
 
-bool Navigator::Impl::InsideKeepout(const Eigen::Vector2d& p) const {
-  const MapLimits& limits = costmap.limits();
-  const Eigen::Array2i cell = limits.CellOf(p);
-  if (!limits.Contains(cell)) return false;
-  if (costmap.NoGoZoneAt(p) != nullptr) return true;
-  // Within the footprint's reach of a zone or wall: the inflated keepout.
-  return costmap.keepout()[limits.Index(cell)] != 0 ||
-         (costmap.costmap().at(cell) >= kInscribedObstacle && costmap.without_keepout().at(cell) < kInscribedObstacle);
+bool Navigator::Impl::InsideKeepout(const Rigid2& pose) const {
+  // The body itself (not the padding) over a no-go zone or a virtual wall:
+  // placed there, or a zone drawn round it. Only that sends the robot out by
+  // the escape, which drives without the keepout layer; a robot merely
+  // close to a zone (its centre within the inflated keepout) is the
+  // controller's to keep off it.
+  const Polygon2 body = Transformed(pose, config.costmap.footprint.polygon);
+  const ZoneSet& zones = costmap.zones();
+  return std::any_of(zones.no_go.begin(), zones.no_go.end(),
+                     [&](const NoGoZone& z) { return Overlaps(body, z.polygon, true); }) ||
+         std::any_of(zones.walls.begin(), zones.walls.end(),
+                     [&](const VirtualWall& w) { return Overlaps(body, w.points, false); });
 }
 
 bool Navigator::Impl::Replan(double stamp, const Rigid2& pose, std::string* why) {
@@ -161,14 +170,41 @@ bool Navigator::Impl::Replan(double stamp, const Rigid2& pose, std::string* why)
   ++status.replans;
   const Goal& goal = mission.goals[static_cast<std::size_t>(status.goal_index)];
   const MapLimits& limits = costmap.limits();
-  const GridPath grid = planner->Plan(costmap.costmap(), limits.CellOf(pose.translation()), limits.CellOf(goal.pose.translation()));
+  // A robot whose centre is within its padded reach of something (a child
+  // stepped close, the controller passed a corner closely) plans from the
+  // nearest passable cell next to it: the controller drives it out.
+  const Eigen::Array2i here = limits.CellOf(pose.translation());
+  const Eigen::Array2i from = NearestPassable(here);
+  const GridPath grid = planner->Plan(costmap.costmap(), from, limits.CellOf(goal.pose.translation()));
   if (!grid.found()) {
     if (why != nullptr) *why = std::string("no path to the goal: ") + ToString(grid.status);
     return false;
   }
   path = SmoothPath(costmap.costmap(), grid.cells);
+  if ((from != here).any()) path.insert(path.begin(), pose.translation());
   path.back() = goal.pose.translation();
   return true;
+}
+
+Eigen::Array2i Navigator::Impl::NearestPassable(const Eigen::Array2i& cell) const {
+  const Costmap& grid = costmap.costmap();
+  if (!grid.limits.Contains(cell) || PassableCost(grid.at(cell), config.planner) || grid.at(cell) == kLethalObstacle) {
+    return cell;
+  }
+  const int reach = static_cast<int>(std::ceil(kStartSearch / grid.limits.resolution));
+  Eigen::Array2i best = cell;
+  int best_d2 = reach * reach + 1;
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const Eigen::Array2i c(cell.x() + dx, cell.y() + dy);
+      const int d2 = dx * dx + dy * dy;
+      if (d2 < best_d2 && grid.limits.Contains(c) && PassableCost(grid.at(c), config.planner)) {
+        best = c;
+        best_d2 = d2;
+      }
+    }
+  }
+  return best;
 }
 
 bool Navigator::Impl::PlanEscape(const Rigid2& pose) {
@@ -180,8 +216,8 @@ bool Navigator::Impl::PlanEscape(const Rigid2& pose) {
   // robot can enter only head-on at the wall, where its safety layer stops
   // it, and move on from only along the wall.
   const Costmap& free_grid = costmap.without_keepout();
-  const CostmapConfig& cc = config.costmap;
-  const double room = cc.footprint.InscribedRadius() + kEscapeRoom;
+  const CostmapConfig& cc = costmap.config();
+  const double room = costmap.footprint().InscribedRadius() + kEscapeRoom;
   const int exit_cost = room >= cc.inflation_radius
                             ? 0
                             : static_cast<int>(std::floor((kInscribedObstacle - 1) *
@@ -377,7 +413,7 @@ MissionStatus Navigator::Start(const Mission& mission, const Rigid2& map_from_ba
   m.progress_point = map_from_base.translation();
   m.progress_theta = map_from_base.theta;
   m.progress_stamp = -1.0;
-  if (m.InsideKeepout(map_from_base.translation())) {
+  if (m.InsideKeepout(map_from_base)) {
     m.phase = Impl::Phase::kEscape;
     m.status.leaving_no_go_zone = true;
     if (!m.PlanEscape(map_from_base)) {
@@ -419,7 +455,7 @@ Velocity2 Navigator::Step(double stamp, const Rigid2& pose, const Velocity2& mea
 
   // Found inside a no-go zone (placed there, or a zone drawn round it):
   // leave by the shortest way first.
-  if (m.phase != Impl::Phase::kEscape && m.InsideKeepout(pose.translation())) {
+  if (m.phase != Impl::Phase::kEscape && m.InsideKeepout(pose)) {
     m.phase = Impl::Phase::kEscape;
     m.status.leaving_no_go_zone = true;
     if (!m.PlanEscape(pose)) return m.Finish(Outcome::kBlocked, "inside a no-go zone with no way out at " + Where(pose.translation()), pose);
@@ -427,7 +463,7 @@ Velocity2 Navigator::Step(double stamp, const Rigid2& pose, const Velocity2& mea
   if (m.phase == Impl::Phase::kEscape) {
     // Out when the centre is clear of the inflated zone and the whole
     // footprint of the zone itself.
-    if (!m.InsideKeepout(pose.translation()) && !m.controller.Collides(m.costmap, m.costmap.costmap(), pose)) {
+    if (!m.InsideKeepout(pose) && !m.controller.Collides(m.costmap, m.costmap.costmap(), pose)) {
       m.phase = Impl::Phase::kDrive;
       m.status.leaving_no_go_zone = false;
       m.last_plan = -1e9;

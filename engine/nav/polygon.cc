@@ -63,6 +63,22 @@ Polygon2 Transformed(const Rigid2& pose, const Polygon2& polygon) {
   return out;
 }
 
+bool Overlaps(const Polygon2& polygon, const std::vector<Eigen::Vector2d>& polyline, bool closed) {
+  if (polygon.size() < 3 || polyline.empty()) return false;
+  for (const Eigen::Vector2d& q : polyline) {
+    if (Contains(polygon, q)) return true;
+  }
+  if (closed && polyline.size() >= 3 && Contains(polyline, polygon.front())) return true;
+  const std::size_t n = polygon.size(), m = polyline.size();
+  const std::size_t segments = closed ? m : m - 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < segments; ++j) {
+      if (SegmentsCross(polygon[i], polygon[(i + 1) % n], polyline[j], polyline[(j + 1) % m])) return true;
+    }
+  }
+  return false;
+}
+
 bool SelfIntersects(const Polygon2& polygon) {
   const std::size_t n = polygon.size();
   for (std::size_t i = 0; i < n; ++i) {

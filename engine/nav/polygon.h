@@ -22,6 +22,11 @@ double Area(const Polygon2& polygon);
 double DistanceToBoundary(const Polygon2& polygon, const Eigen::Vector2d& p);
 /// The polygon moved by `pose` (vertices in the frame `pose` maps into).
 Polygon2 Transformed(const Rigid2& pose, const Polygon2& polygon);
+/// Whether the polygon and the polyline (open; a virtual wall) share a
+/// point: an edge crosses a segment, or a polyline vertex is inside, or the
+/// polyline is closed round the polygon's first vertex (`closed`: the polyline
+/// is a polygon too, a no-go zone).
+bool Overlaps(const Polygon2& polygon, const std::vector<Eigen::Vector2d>& polyline, bool closed);
 /// Whether two edges cross (for simplicity checks) — true for a polygon
 /// whose non-adjacent edges intersect.
 bool SelfIntersects(const Polygon2& polygon);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/nav/astar_planner.h"
@@ -232,6 +233,21 @@ TEST(Footprint, RadiiAndCollisions) {
   EXPECT_TRUE(FootprintCollides(c, Rigid2(5.8, 2.0, 0.0), f));       // the nose is in the wall
   EXPECT_FALSE(FootprintCollides(c, Rigid2(5.8, 2.0, M_PI), f));     // turned round, the short back fits
   EXPECT_TRUE(FootprintCollides(c, Rigid2(-1.0, 2.0, 0.0), f));      // off the map
+}
+
+TEST(Footprint, PaddingGrowsEveryEdgeOutwardsWhicheverTheWinding) {
+  const Footprint square = Footprint::Rectangle(0.2, 0.2, 0.2).Padded(0.05);
+  EXPECT_NEAR(square.InscribedRadius(), 0.25, 1e-12);
+  EXPECT_NEAR(square.CircumscribedRadius(), 0.25 * std::sqrt(2.0), 1e-12);
+  Footprint clockwise = Footprint::Rectangle(0.3, 0.1, 0.2);
+  std::reverse(clockwise.polygon.begin(), clockwise.polygon.end());
+  const Footprint grown = clockwise.Padded(0.05);
+  EXPECT_NEAR(grown.InscribedRadius(), 0.15, 1e-12);
+  EXPECT_NEAR(grown.CircumscribedRadius(), std::hypot(0.35, 0.25), 1e-12);
+  EXPECT_NEAR(Footprint::Circle(0.2, 24).Padded(0.05).InscribedRadius(), Footprint::Circle(0.2, 24).InscribedRadius() + 0.05, 1e-9);
+  // The costmap keeps the padded footprint clear; config() still holds the body.
+  LayeredCostmap costmap;
+  EXPECT_NEAR(costmap.footprint().InscribedRadius(), costmap.config().footprint.InscribedRadius() + 0.05, 1e-12);
 }
 
 }  // namespace

@@ -318,6 +318,41 @@ TEST(Navigator, CruisesAtItsTopSpeedOnAStraightOpenWay) {
   EXPECT_GE(sum / cycles, 0.95 * config.controller.max_linear);  // the middle metre at full speed
 }
 
+TEST(Navigator, TakesNoGapNarrowerThanItsBodyAndTheSafetyLayersMarginAndDrivesAWiderOne) {
+  // The door (x = 4, y = 3..5) narrowed to a gap: 0.45 m for the 0.4 m
+  // square robot, whose safety layer wants 5 cm free beside it, then 0.65 m.
+  for (const int gap_cells : {9, 13}) {
+    RoomSim sim;
+    sim.Wall(80, 60, 80, 99);
+    OccupancyGrid map = sim.map();
+    for (int y = 70; y < 70 + gap_cells; ++y) map.cells[map.limits.Index({80, y})] = 0;
+    Navigator nav;
+    nav.SetMap(map);
+    const MissionStatus s = nav.Start(GoTo(6.0, 3.7, 0.0), Rigid2(2.0, 3.7, 0.0));
+    if (gap_cells == 9) {
+      EXPECT_EQ(s.outcome, Outcome::kUnreachable);
+      EXPECT_NE(s.reason.find("no path"), std::string::npos) << s.reason;
+    } else {
+      EXPECT_EQ(s.outcome, Outcome::kActive) << s.reason;
+    }
+  }
+}
+
+TEST(Navigator, PlansFromBesideItsStartWhenItStandsTooCloseToAWall) {
+  RoomSim sim;
+  Navigator nav;
+  nav.SetMap(sim.map());
+  // 0.22 m from the bottom wall's face: within its padded reach (the start
+  // cell is inscribed), but clear of the wall.
+  const Rigid2 start(1.5, 0.05 + 0.22, 0.0);
+  const Eigen::Array2i cell = nav.costmap().limits().CellOf(start.translation());
+  ASSERT_EQ(nav.costmap().costmap().at(cell), kInscribedObstacle);
+  ASSERT_EQ(nav.Start(GoTo(2.5, 2.0, 0.0), start).outcome, Outcome::kActive) << nav.status().reason;
+  const Rigid2 end = sim.Run(&nav, start, 60.0);
+  EXPECT_EQ(nav.status().outcome, Outcome::kReached) << nav.status().reason;
+  EXPECT_LT((end.translation() - Eigen::Vector2d(2.5, 2.0)).norm(), 0.10);
+}
+
 TEST(Navigator, CancelAndStopEndTheMission) {
   RoomSim sim;
   Navigator nav;
