@@ -86,7 +86,10 @@ NavigationExperiment DefaultNavigationExperiment(const world::World& world, int 
   e.navigator.costmap.footprint.polygon = e.footprint;
   e.sampler.trials = trials;
   e.sampler.seed = seed;
-  e.sampler.robot_radius = e.navigator.costmap.footprint.CircumscribedRadius();
+  // Reachable for the robot as it drives: its body and the padding the
+  // navigator keeps free beside it for the safety layer (nav::CostmapConfig).
+  const nav::CostmapConfig& costmap = e.navigator.costmap;
+  e.sampler.robot_radius = costmap.footprint.Padded(costmap.footprint_padding).CircumscribedRadius();
   e.sampler.nominal_speed = 0.45;
   e.mapping.seed = seed;
   return e;
