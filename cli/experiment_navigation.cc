@@ -26,7 +26,7 @@ namespace {
 
 const char kUsage[] =
     "usage: classmate experiment navigation --world W.yaml --trials N --seed S --json OUT\n"
-    "                [--children K | --static] [--zones RANDOM|FILE] [--cache DIR] [--safety on|off]\n"
+    "                [--children K | --static] [--zones RANDOM|FILE] [--cache DIR] [--safety on|off] [--timing]\n"
     "  --world W      the room (docs/worlds.md); the navigator's map comes from SLAM (a mapping\n"
     "                 drive first), never from the file\n"
     "  --trials N     random start/goal pairs, reachable on ground truth (1..100000)\n"
@@ -37,6 +37,8 @@ const char kUsage[] =
     "  --zones FILE   these zones (a STEM.zones.yaml, docs/navigation.md) in every trial\n"
     "  --cache DIR    keep the SLAM map in DIR and reuse it (otherwise nothing is written but OUT)\n"
     "  --safety on|off  the robot's safety layer between the navigator and the wheels (default on)\n"
+    "  --timing       also write the navigator's time per control cycle and its replanning rate\n"
+    "                 into OUT (\"navigator_timing\"; it differs from run to run; always printed)\n"
     "  --json OUT     {\"trials\": [{outcome, child_collisions, furniture_collisions, zone_entries,\n"
     "                 path_ratio, time_s, min_child_clearance_m, ...}], \"success_rate\", ...}, atomically\n";
 
@@ -44,6 +46,7 @@ struct Options {
   std::string world, json, zones, cache, safety = "on";
   double trials = 0, seed = -1, children = -1;
   bool static_world = false;
+  bool timing = false;
 };
 
 int Parse(int argc, char** argv, Options* o) {
@@ -61,6 +64,7 @@ int Parse(int argc, char** argv, Options* o) {
     else if (a == "--seed" && has_value) ok = ParseNumber(argv[++i], &o->seed) && o->seed >= 0 && o->seed < 9e15 && o->seed == std::floor(o->seed);
     else if (a == "--children" && has_value) ok = ParseNumber(argv[++i], &o->children) && o->children >= 0 && o->children <= 50 && o->children == static_cast<int>(o->children);
     else if (a == "--static") o->static_world = true;
+    else if (a == "--timing") o->timing = true;
     else ok = false;
     if (!ok) return std::cerr << "classmate experiment navigation: bad argument '" << a << "'\n" << kUsage, 2;
   }
@@ -141,6 +145,11 @@ int RunNavigationExperiment(int argc, char** argv, const experiment::NavigatorFa
     std::printf("; mean path ratio of successes %.3f", s.mean_path_ratio);
     if (s.min_child_clearance >= 0) std::printf("; min child clearance %.3f m", s.min_child_clearance);
     std::printf("\n%.1f s wall, %.1f s CPU\n", wall, cpu);
+    const experiment::NavigatorTiming t = experiment::SummarizeTiming(report.results);
+    std::printf("navigator per 20 Hz cycle (%zu cycles): CPU p50 %.3f ms, p99 %.3f ms, max %.3f ms; wall p50 %.3f ms, "
+                "p99 %.3f ms, max %.3f ms; %.2f replans/s over %.1f s under way\n",
+                t.cycles, t.cpu_p50_ms, t.cpu_p99_ms, t.cpu_max_ms, t.wall_p50_ms, t.wall_p99_ms, t.wall_max_ms,
+                t.replans_per_s, t.seconds);
 
     nlohmann::ordered_json header;
     header["world"] = o.world;
@@ -148,7 +157,7 @@ int RunNavigationExperiment(int argc, char** argv, const experiment::NavigatorFa
     header["children"] = e.world.children.size();
     header["zones"] = o.zones.empty() ? "none" : o.zones;
     header["safety_layer"] = o.safety == "on";
-    io::WriteFileAtomically(o.json, experiment::NavigationJson(report, header.dump()));
+    io::WriteFileAtomically(o.json, experiment::NavigationJson(report, header.dump(), o.timing));
     std::printf("wrote %s\n", o.json.c_str());
     return 0;
   } catch (const std::exception& ex) {  // a bad world or zones file names its file, line and field

@@ -1,5 +1,6 @@
 #include "engine/experiment/report_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -60,7 +61,34 @@ bool LeftByShortestWay(const TrialSpec& spec, const TrialResult& r) {
 
 std::string TrialJson(const TrialSpec& spec, const TrialResult& result) { return TrialObject(spec, result).dump(); }
 
-std::string NavigationJson(const NavigationReport& report, const std::string& header) {
+NavigatorTiming SummarizeTiming(const std::vector<TrialResult>& results) {
+  NavigatorTiming t;
+  std::vector<float> cpu, wall;
+  int replans = 0;
+  for (const TrialResult& r : results) {
+    cpu.insert(cpu.end(), r.cycle_cpu_ms.begin(), r.cycle_cpu_ms.end());
+    wall.insert(wall.end(), r.cycle_wall_ms.begin(), r.cycle_wall_ms.end());
+    replans += r.replans;
+    t.seconds += r.time_s;
+  }
+  t.cycles = cpu.size();
+  if (cpu.empty()) return t;
+  const auto quantile = [](std::vector<float> v, double q) {
+    const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    return static_cast<double>(v[k]);
+  };
+  t.cpu_p50_ms = quantile(cpu, 0.5);
+  t.cpu_p99_ms = quantile(cpu, 0.99);
+  t.cpu_max_ms = *std::max_element(cpu.begin(), cpu.end());
+  t.wall_p50_ms = quantile(wall, 0.5);
+  t.wall_p99_ms = quantile(wall, 0.99);
+  t.wall_max_ms = *std::max_element(wall.begin(), wall.end());
+  t.replans_per_s = t.seconds > 0.0 ? replans / t.seconds : 0.0;
+  return t;
+}
+
+std::string NavigationJson(const NavigationReport& report, const std::string& header, bool timing) {
   Json j = header.empty() ? Json::object() : Json::parse(header);
   Json trials = Json::array();
   for (std::size_t i = 0; i < report.results.size(); ++i) trials.push_back(TrialObject(report.specs[i], report.results[i]));
@@ -86,6 +114,14 @@ std::string NavigationJson(const NavigationReport& report, const std::string& he
                   {"map_coverage", Round(report.map_coverage)},
                   {"world_from_map", Pose(report.mapping.world_from_map)},
                   {"alignment_rms_m", Round(report.mapping.alignment_rms)}};
+  if (timing) {
+    const NavigatorTiming t = SummarizeTiming(report.results);
+    j["navigator_timing"] = {{"cycles", t.cycles},
+                             {"cpu_ms", {{"p50", Round(t.cpu_p50_ms)}, {"p99", Round(t.cpu_p99_ms)}, {"max", Round(t.cpu_max_ms)}}},
+                             {"wall_ms", {{"p50", Round(t.wall_p50_ms)}, {"p99", Round(t.wall_p99_ms)}, {"max", Round(t.wall_max_ms)}}},
+                             {"seconds_under_way", Round(t.seconds, 0.01)},
+                             {"replans_per_s", Round(t.replans_per_s, 0.001)}};
+  }
   return j.dump(1) + "\n";
 }
 

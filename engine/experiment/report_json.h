@@ -7,6 +7,7 @@
 //   barn       {"success", "collision", "time_s", "metric", ...}
 
 #include <string>
+#include <vector>
 
 #include "engine/experiment/navigation_experiment.h"
 
@@ -14,11 +15,25 @@ namespace classmate::experiment {
 
 struct BarnResult;
 
+/// The navigator's work per control cycle over all trials (TrialResult's
+/// cycle times) and its replanning rate: timing, so apart from the
+/// reproducible figures.
+struct NavigatorTiming {
+  std::size_t cycles = 0;
+  double cpu_p50_ms = 0.0, cpu_p99_ms = 0.0, cpu_max_ms = 0.0;    ///< thread CPU time
+  double wall_p50_ms = 0.0, wall_p99_ms = 0.0, wall_max_ms = 0.0; ///< wall clock
+  double seconds = 0.0;        ///< simulated time under way (the trials' time_s)
+  double replans_per_s = 0.0;  ///< global plans per second under way
+};
+NavigatorTiming SummarizeTiming(const std::vector<TrialResult>& results);
+
 /// One trial as its JSON object (text).
 std::string TrialJson(const TrialSpec& spec, const TrialResult& result);
 /// The whole report; `header` fields (e.g. the world and the command's
 /// options, as a JSON object's text, or empty) come first.
-std::string NavigationJson(const NavigationReport& report, const std::string& header = {});
+/// `timing`: with a "navigator_timing" object (SummarizeTiming), which
+/// makes the file differ from run to run.
+std::string NavigationJson(const NavigationReport& report, const std::string& header = {}, bool timing = false);
 std::string BarnJson(const BarnResult& result);
 
 /// Means and counts over the trials, for the summary a command prints.

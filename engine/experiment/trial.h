@@ -62,6 +62,11 @@ struct TrialResult {
   bool left_zone = false;
   double inside_distance = 0.0;  ///< m driven before the footprint was out of the start zone
   std::vector<std::string> events;  ///< collisions and zone entries, with time and what was touched
+  /// The navigator's work per 20 Hz control cycle (its Step and the scans
+  /// and frames handed to it since the cycle before), ms: thread CPU time
+  /// and wall clock. Timing, so not reproducible: reported apart (--timing).
+  std::vector<float> cycle_cpu_ms, cycle_wall_ms;
+  int replans = 0;  ///< global plans the navigator made (MissionStatus::replans)
 };
 
 }  // namespace classmate::experiment

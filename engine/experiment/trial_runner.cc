@@ -1,18 +1,49 @@
 #include "engine/experiment/trial_runner.h"
 
+#include <time.h>
+
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace classmate::experiment {
 namespace {
+
+// Time spent in the navigator's calls: this thread's CPU time and the wall clock.
+class NavigatorClock {
+ public:
+  struct Lap {
+    double cpu_ms = 0.0, wall_ms = 0.0;
+  };
+  template <typename Call>
+  void Time(Call&& call) {
+    const double cpu0 = CpuMs();
+    const auto wall0 = std::chrono::steady_clock::now();
+    call();
+    lap_.cpu_ms += CpuMs() - cpu0;
+    lap_.wall_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall0).count();
+  }
+  /// What was spent since the last Take.
+  Lap Take() { return std::exchange(lap_, Lap{}); }
+
+ private:
+  static double CpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+  }
+  Lap lap_;
+};
 
 // The robot's readings, handed on as the robot and the console would.
 class Feed : public sim::SensorSink {
  public:
   Feed(slam::SlamRuntime* poses, NavigatorUnderTest* navigator, BaseGuard* guard, const sim::SimConfig& sim,
-       const Rigid2& start)
+       const Rigid2& start, NavigatorClock* clock)
       : poses_(poses),
         navigator_(navigator),
+        clock_(clock),
         guard_(guard),
         base_from_laser_(sim.base_from_laser),
         base_from_camera_(BaseFromCamera(sim)),
@@ -28,7 +59,7 @@ class Feed : public sim::SensorSink {
     poses_->Flush();  // this scan's pose before the next control cycle
     if (const auto snapshot = poses_->LatestSnapshot()) {
       map_from_odom_ = snapshot->map_from_odom;
-      navigator_->AddScan(scan.stamp, snapshot->map_from_laser, scan);
+      clock_->Time([&] { navigator_->AddScan(scan.stamp, snapshot->map_from_laser, scan); });
     }
   }
   // The camera's frame goes to the navigator at the pose localized now (the
@@ -38,7 +69,7 @@ class Feed : public sim::SensorSink {
     Eigen::Isometry3d map_from_base = Eigen::Isometry3d::Identity();
     map_from_base.translation() = Eigen::Vector3d(base.x, base.y, 0.0);
     map_from_base.linear() = Eigen::AngleAxisd(base.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    navigator_->AddDepth(frame.stamp, map_from_base * base_from_camera_, frame);
+    clock_->Time([&] { navigator_->AddDepth(frame.stamp, map_from_base * base_from_camera_, frame); });
   }
   /// Where the localization says the robot is now.
   Rigid2 Pose() const { return map_from_odom_ * odom_.odom_from_base; }
@@ -47,6 +78,7 @@ class Feed : public sim::SensorSink {
  private:
   slam::SlamRuntime* poses_;
   NavigatorUnderTest* navigator_;
+  NavigatorClock* clock_;
   BaseGuard* guard_;
   static Eigen::Isometry3d BaseFromCamera(const sim::SimConfig& sim) {
     Eigen::Isometry3d base_from_laser = Eigen::Isometry3d::Identity();
@@ -110,7 +142,8 @@ TrialResult TrialRunner::Run(const TrialSpec& spec) const {
   navigator->SetMap(*context_.map);
   navigator->SetZones(InMap(map_from_world, spec.zones));
   TrialMonitor monitor(obstacles_, context_.footprint, spec, options.monitor);
-  Feed feed(poses.get(), navigator.get(), guard.get(), sim_config, start_in_map);
+  NavigatorClock clock;
+  Feed feed(poses.get(), navigator.get(), guard.get(), sim_config, start_in_map, &clock);
 
   simulator.AdvanceTo(0.0, &feed);  // the readings at t = 0
   monitor.Observe(simulator.State(), {});
@@ -142,7 +175,11 @@ TrialResult TrialRunner::Run(const TrialSpec& spec) const {
       result.reason = "the time limit passed";
       break;
     }
-    const nav::Velocity2 command = navigator->Step(t, feed.Pose(), feed.Measured());
+    nav::Velocity2 command;
+    clock.Time([&] { command = navigator->Step(t, feed.Pose(), feed.Measured()); });
+    const NavigatorClock::Lap lap = clock.Take();
+    result.cycle_cpu_ms.push_back(static_cast<float>(lap.cpu_ms));
+    result.cycle_wall_ms.push_back(static_cast<float>(lap.wall_ms));
     if (!navigator->status().active()) {
       result.outcome = OutcomeOf(navigator->status().outcome);
       result.reason = navigator->status().reason;
@@ -208,6 +245,7 @@ TrialResult TrialRunner::Run(const TrialSpec& spec) const {
     }
   }
 
+  result.replans = navigator->status().replans;
   monitor.Fill(&result);
   const Rigid2& final_pose = monitor.pose();
   result.time_s = end_time;

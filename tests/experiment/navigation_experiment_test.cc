@@ -74,5 +74,22 @@ TEST(NavigationExperiment, AMapKeptInTheCacheGivesTheSameTrialsAgain) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(NavigationReport, TheNavigatorsTimePerCycleAndItsReplanningRateAreSummedOverTrials) {
+  TrialResult a, b;
+  for (int k = 1; k <= 100; ++k) a.cycle_cpu_ms.push_back(static_cast<float>(k)), a.cycle_wall_ms.push_back(2.0f * k);
+  b.cycle_cpu_ms = {0.5f};
+  b.cycle_wall_ms = {1.0f};
+  a.time_s = 8.0, a.replans = 40;
+  b.time_s = 2.0, b.replans = 10;
+  const NavigatorTiming t = SummarizeTiming({a, b});
+  EXPECT_EQ(t.cycles, 101u);
+  EXPECT_EQ(t.cpu_p50_ms, 50.0);
+  EXPECT_EQ(t.cpu_p99_ms, 99.0);
+  EXPECT_EQ(t.cpu_max_ms, 100.0);
+  EXPECT_EQ(t.wall_max_ms, 200.0);
+  EXPECT_DOUBLE_EQ(t.replans_per_s, 5.0);  // 50 plans in 10 s under way
+  EXPECT_EQ(SummarizeTiming({}).cycles, 0u);
+}
+
 }  // namespace
 }  // namespace classmate::experiment

@@ -140,7 +140,10 @@ TEST(TrialRunner, TheCamerasFramesReachTheNavigatorAtTheCamerasPose) {
   const NavigatorFactory watchers = [seen](const nav::NavigatorConfig&) -> std::unique_ptr<NavigatorUnderTest> {
     return std::make_unique<Watcher>(seen);
   };
-  room.Runner(watchers).Run(room.Trial({1.0, 2.0, 0.0}, {5.0, 2.0, 0.0}));
+  const TrialResult r = room.Runner(watchers).Run(room.Trial({1.0, 2.0, 0.0}, {5.0, 2.0, 0.0}));
+  // The navigator's work is timed for each of its control cycles (t = 0 to 2 s at 20 Hz).
+  EXPECT_EQ(r.cycle_cpu_ms.size(), 41u);
+  EXPECT_EQ(r.cycle_wall_ms.size(), r.cycle_cpu_ms.size());
   const sim::SimConfig sim;
   EXPECT_NEAR(seen->frames, 2.0 * sim.camera.rate_hz, 3);  // 15 Hz for the 2 s it drove (and a little settling)
   EXPECT_EQ(seen->pixels, static_cast<std::size_t>(sim.camera.width * sim.camera.height));
