@@ -78,6 +78,7 @@ void DepthObstacleLayer::AddFrame(const Eigen::Isometry3d& map_from_camera, cons
     return;
   }
   ClearSeenThrough(map_from_camera, frame);
+  std::vector<std::size_t> touched;
   const int stride = std::max(1, config_.stride);
   const auto mark = static_cast<std::uint8_t>(std::clamp(config_.clear_after, 1, 255));
   for (int v = stride / 2; v < k.height; v += stride) {
@@ -105,16 +106,16 @@ void DepthObstacleLayer::AddFrame(const Eigen::Isometry3d& map_from_camera, cons
         z_hi_[i] = std::max(z_hi_[i], h);
       }
       evidence_[i] = mark;
+      touched.push_back(i);
     }
   }
-}
-
-void DepthObstacleLayer::OnLaserCrossed(const Eigen::Array2i& cell) {
-  if (!limits_.Contains(cell)) return;
-  const std::size_t i = limits_.Index(cell);
-  if (evidence_[i] == 0) return;
+  // What reaches across the laser's plane is the laser's (walls, legs,
+  // children: the obstacle layer clears them when they go, the tracker
+  // follows them); the depth layer keeps what lies wholly above or below it.
   const double top = config_.laser_height + config_.laser_band, bottom = config_.laser_height - config_.laser_band;
-  if (z_lo_[i] <= top && z_hi_[i] >= bottom) Reset(i);
+  for (const std::size_t i : touched) {
+    if (evidence_[i] > 0 && z_lo_[i] <= top && z_hi_[i] >= bottom) Reset(i);
+  }
 }
 
 }  // namespace classmate::nav

@@ -7,19 +7,18 @@
 // Marking: every `stride`-th pixel with a depth within `max_range` becomes a
 // map point; one between `min_height` and `max_height` above the floor marks
 // its cell (remembering the heights it held), unless it lies by a person the
-// tracker follows (moving children are the tracker's and the controller's).
-// Marks are kept when they leave the camera's view: a low toy disappears
-// below the image as the robot comes close to it.
+// tracker follows. A cell whose points reach across the laser's plane is
+// not the depth layer's: walls, legs and children are what the laser sees,
+// and the obstacle layer clears them when they go (a child's depth marks,
+// left behind out of view, once walled the robot in). Marks are kept when
+// they leave the camera's view: a low toy disappears below the image as the
+// robot comes close to it.
 //
-// Clearing, because one 2D ray cannot tell a table top from the floor under
-// it (Nav2's voxel layer needs 3D for the same reason):
-//   - seen through: a marked cell in view whose point the camera now sees
-//     past, by `see_through_margin`, or along whose ray it sees the floor,
-//     in `clear_after` frames (a frame that sees the obstacle again restores it);
-//   - by the laser: a beam with a return that crosses a mark reaching
-//     across the laser's plane (a child who stood there, a wall point
-//     misplaced by a localization error). Table tops, seats and toys do not
-//     reach across it and stay.
+// Clearing: a marked cell in view whose point the camera now sees past, by
+// `see_through_margin`, or along whose ray it sees the floor, in
+// `clear_after` frames (a frame that sees the obstacle again restores it).
+// One 2D ray cannot tell a table top from the floor under it (Nav2's voxel
+// layer needs 3D for the same reason), so the laser never clears this layer.
 // Plain data on the costmap's limits; not thread-safe.
 
 #include <Eigen/Core>
@@ -40,7 +39,7 @@ struct DepthConfig {
   double see_through_margin = 0.15;  ///< m beyond a marked point that the camera must see
   int clear_after = 2;       ///< frames running that see through a mark before it goes
   double laser_height = 0.2; ///< m: the LiDAR's plane (the simulator's and the robots' 0.2 m)
-  double laser_band = 0.05;  ///< m either side of it that a mark must span for the laser to clear it
+  double laser_band = 0.05;  ///< m either side of it: a cell whose points span the band is the laser's
 };
 
 /// A disc the depth layer leaves alone (a person the tracker follows).
@@ -60,8 +59,6 @@ class DepthObstacleLayer {
   /// map, z up from the floor.
   void AddFrame(const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame,
                 const std::vector<DepthExclusion>& exclude = {});
-  /// A laser beam with a return crossed `cell` (not its return's cell).
-  void OnLaserCrossed(const Eigen::Array2i& cell);
   void Clear();
 
   bool Marked(std::size_t index) const { return evidence_[index] > 0; }

@@ -32,7 +32,6 @@ TEST(DepthObstacleLayer, MarksATableTopAboveTheLaserAndAToyBelowItButNotTheFloor
   EXPECT_TRUE(MarkedAt(layer, 1.52, 0.0));   // the table top's near edge
   EXPECT_TRUE(MarkedAt(layer, 1.52, 0.3));
   EXPECT_TRUE(MarkedAt(layer, 1.22, 0.6));  // the toy
-  EXPECT_TRUE(MarkedAt(layer, 2.62, -0.75));
   EXPECT_FALSE(MarkedAt(layer, 1.0, 0.0));  // floor
   EXPECT_FALSE(MarkedAt(layer, 1.0, -0.6));
   EXPECT_FALSE(MarkedAt(layer, 2.0, 1.2));
@@ -58,25 +57,23 @@ TEST(DepthObstacleLayer, AMarkOutOfViewStaysAndOneSeenThroughGoes) {
   EXPECT_TRUE(MarkedAt(layer, 1.52, 0.0));  // the table is still there
 }
 
-TEST(DepthObstacleLayer, TheLaserClearsOnlyMarksThatReachAcrossItsPlane) {
+TEST(DepthObstacleLayer, WhatReachesAcrossTheLasersPlaneIsLeftToTheLaser) {
   DepthObstacleLayer layer;
   layer.SetLimits(Limits());
   const Eigen::Isometry3d camera = CameraOnRobot(Rigid2(0, 0, 0));
   layer.AddFrame(camera, RenderDepth(camera, {kTableTop, kToy, kChild}));
-  const MapLimits& limits = layer.limits();
-  for (const Eigen::Vector2d& p : {Eigen::Vector2d(1.52, 0.0), Eigen::Vector2d(1.22, 0.6), Eigen::Vector2d(2.62, -0.75)}) {
-    layer.OnLaserCrossed(limits.CellOf(p));
-  }
   EXPECT_TRUE(MarkedAt(layer, 1.52, 0.0));     // above the plane
-  EXPECT_TRUE(MarkedAt(layer, 1.22, 0.6));    // below it
-  EXPECT_FALSE(MarkedAt(layer, 2.62, -0.75));  // the child has gone: the beam passes
+  EXPECT_TRUE(MarkedAt(layer, 1.22, 0.6));     // below it
+  EXPECT_FALSE(MarkedAt(layer, 2.62, -0.75));  // the child, 0 to 1 m: the laser sees it
 }
 
 TEST(DepthObstacleLayer, LeavesOutThePeopleTheTrackerFollowsAndKeepsMarksWhenTheMapGrows) {
   DepthObstacleLayer layer;
   layer.SetLimits(Limits());
   const Eigen::Isometry3d camera = CameraOnRobot(Rigid2(0, 0, 0));
-  layer.AddFrame(camera, RenderDepth(camera, {kToy, kChild}), {{Eigen::Vector2d(2.75, -0.75), 0.4}});
+  // A child crouching (0.5 m) where the tracker follows one: left to the tracker.
+  const Box3 crouching{{2.6, -0.9, 0.25}, {2.9, -0.6, 0.5}};
+  layer.AddFrame(camera, RenderDepth(camera, {kToy, crouching}), {{Eigen::Vector2d(2.75, -0.75), 0.4}});
   EXPECT_FALSE(MarkedAt(layer, 2.62, -0.75));
   EXPECT_TRUE(MarkedAt(layer, 1.22, 0.6));
   layer.SetLimits(MapLimits(0.05, Eigen::Vector2d(-3.0, -3.0), 200, 150));
