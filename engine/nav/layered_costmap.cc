@@ -77,24 +77,35 @@ void LayeredCostmap::AddScan(const Rigid2& map_from_laser, const LaserScan& scan
   const Eigen::Vector2d origin = map_from_laser.translation();
   // Clear along every beam first, then mark every return (as Nav2's
   // obstacle layer does): a neighbouring beam that passes the corner of a
-  // return's cell must not erase it. A beam without a return says nothing
-  // (Nav2's inf_is_valid: false): glass and dark surfaces return nothing, so
-  // clearing along it would open the unknown strip SLAM leaves where a glass
-  // wall stands, and the planner would drive through the glass.
+  // return's cell must not erase it. A beam without a return makes nothing
+  // free (Nav2's inf_is_valid: false): glass and dark surfaces return
+  // nothing, so that would open the unknown strip SLAM leaves where a glass
+  // wall stands, and the planner would drive through the glass; it only
+  // unmarks what the obstacle layer held along it.
   std::vector<Eigen::Vector2d> points(scan.ranges.size());
   std::vector<bool> valid(scan.ranges.size(), false);
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    if (!scan.IsValid(i)) continue;
-    valid[i] = true;
     const double r = scan.ranges[i];
     const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
     const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+    if (std::isinf(r) && r > 0) {
+      // No return: nothing is known free, but what was marked along the beam
+      // is no longer seen there (a child who walked on in front of a glass
+      // pane would otherwise leave a trail that no beam ever clears).
+      const Eigen::Vector2d end = map_from_laser * Eigen::Vector2d(config_.raytrace_max_range * dir);
+      TraverseRay(limits, origin, end, [&](const Eigen::Array2i& cell) {
+        if (!limits.Contains(cell)) return;
+        std::uint8_t& o = obstacles_[limits.Index(cell)];
+        if (o == kLethalObstacle) o = kNoInformation;
+      });
+      continue;
+    }
+    if (!scan.IsValid(i)) continue;
+    valid[i] = true;
     points[i] = map_from_laser * Eigen::Vector2d(r * dir);
     const Eigen::Vector2d end = map_from_laser * Eigen::Vector2d(std::min(r, config_.raytrace_max_range) * dir);
     TraverseRay(limits, origin, end, [&](const Eigen::Array2i& cell) {
-      if (!limits.Contains(cell)) return;
-      obstacles_[limits.Index(cell)] = kFreeSpace;
-      depth_.OnLaserCrossed(cell);
+      if (limits.Contains(cell)) obstacles_[limits.Index(cell)] = kFreeSpace;
     });
   }
   // Mark the returns an object of two beams or more explains, or that came

@@ -178,6 +178,24 @@ TEST(LayeredCostmap, ABeamWithoutAReturnClearsNothingSoAGlassWallStaysClosed) {
             PlanStatus::kNoPath);
 }
 
+TEST(LayeredCostmap, AChildsMarkInFrontOfAGlassPaneGoesWhenTheBeamsReturnNothing) {
+  OccupancyGrid map = Room();
+  for (int y = 1; y < 79; ++y) map.cells[map.limits.Index({60, y})] = y >= 30 && y < 50 ? -1 : 100;
+  LayeredCostmap costmap;
+  costmap.SetStaticMap(map);
+  // A child 0.5 m in front of the pane, seen by three beams; then it walks
+  // on, and those beams reach the glass: no return.
+  LaserScan scan = RingScan(std::numeric_limits<float>::infinity());
+  for (int i = 179; i <= 181; ++i) scan.ranges[i] = 0.5f;
+  costmap.AddScan(Rigid2(2.0, 2.0, 0.0), scan);
+  costmap.Update();
+  ASSERT_EQ(CostAt(costmap, 2.48, 2.0), kLethalObstacle);
+  costmap.AddScan(Rigid2(2.0, 2.0, 0.0), RingScan(std::numeric_limits<float>::infinity()));
+  costmap.Update();
+  EXPECT_LT(CostAt(costmap, 2.48, 2.0), kLethalObstacle);
+  EXPECT_EQ(CostAt(costmap, 3.02, 2.0), kNoInformation);  // the pane is still closed
+}
+
 TEST(LayeredCostmap, UnknownSpaceIsInflatedSoNoGapOpensBesideAGlassPane) {
   // What SLAM leaves of a glass pane in a wall at x = 3: one unknown cell per
   // row, stepping sideways (a diagonal line), and free floor on both sides.
