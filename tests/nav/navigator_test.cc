@@ -353,6 +353,23 @@ TEST(Navigator, PlansFromBesideItsStartWhenItStandsTooCloseToAWall) {
   EXPECT_LT((end.translation() - Eigen::Vector2d(2.5, 2.0)).norm(), 0.10);
 }
 
+TEST(Navigator, TakesATightBendItsCarrotLiesBeyond) {
+  // A 0.6 m corridor along y = 1.0..1.6 that turns up at x = 2.0..2.6: from
+  // inside it the path 0.9 m on lies round the corner, behind the wall.
+  RoomSim sim;
+  sim.Wall(0, 19, 52, 19);   // y = 0.95: below the corridor, to past the bend
+  sim.Wall(0, 32, 39, 32);   // y = 1.60: above it, up to the bend
+  sim.Wall(52, 19, 52, 70);  // x = 2.60: the bend's outer side, up
+  sim.Wall(39, 32, 39, 70);  // x = 1.95: its inner side, up
+  Navigator nav;
+  nav.SetMap(sim.map());
+  const Rigid2 start(0.8, 1.3, 0.0);
+  ASSERT_EQ(nav.Start(GoTo(2.3, 3.2, M_PI / 2), start).outcome, Outcome::kActive) << nav.status().reason;
+  const Rigid2 end = sim.Run(&nav, start, 60.0);
+  EXPECT_EQ(nav.status().outcome, Outcome::kReached) << nav.status().reason;
+  EXPECT_LT((end.translation() - Eigen::Vector2d(2.3, 3.2)).norm(), 0.10);
+}
+
 TEST(Navigator, CancelAndStopEndTheMission) {
   RoomSim sim;
   Navigator nav;
