@@ -167,7 +167,7 @@ void LayeredCostmap::Compose(bool with_keepout, Costmap* out) const {
     std::uint8_t c = kNoInformation;
     if (occ >= config_.occupied_threshold) c = kLethalObstacle;
     else if (occ >= 0 && occ <= config_.free_threshold) c = kFreeSpace;
-    else if (occ < 0 && config_.unknown_is_free) c = kFreeSpace;
+    else if (config_.unknown_is_free) c = kFreeSpace;  // unknown, or seen but unsure: not known occupied
     if (obstacles_[i] == kLethalObstacle || depth_.Marked(i)) c = kLethalObstacle;
     else if (obstacles_[i] == kFreeSpace && c == kNoInformation) c = kFreeSpace;  // seen free, unknown in the map
     if (with_keepout && keepout_[i] != 0) c = kLethalObstacle;
@@ -176,10 +176,14 @@ void LayeredCostmap::Compose(bool with_keepout, Costmap* out) const {
   // Distance (cells) of every cell to the nearest lethal (or unknown) one (OpenCV's exact
   // Euclidean transform; zero pixels are the sources).
   // Unknown space is a source too (Nav2's inflate_unknown): what SLAM never
-  // saw — a glass pane, which returns nothing — is kept off like a wall.
+  // saw — a glass pane, which returns nothing — is kept off like a wall. A
+  // cell SLAM saw but is unsure of (between the free and the occupied
+  // threshold) is not passable, and not inflated either: live SLAM's young
+  // map holds such cells in the open.
   cv::Mat sources(limits.height, limits.width, CV_8UC1);
   for (std::size_t i = 0; i < n; ++i) {
-    const bool source = base[i] == kLethalObstacle || (base[i] == kNoInformation && config_.inflate_unknown);
+    const bool never_seen = base[i] == kNoInformation && static_map_.cells[i] < 0;
+    const bool source = base[i] == kLethalObstacle || (never_seen && config_.inflate_unknown);
     sources.data[i] = source ? 0 : 255;
   }
   cv::Mat distance;

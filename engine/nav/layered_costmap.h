@@ -41,7 +41,7 @@ struct CostmapConfig {
   double cost_scaling_factor = 6.0;   ///< 1/m, Nav2's exponential decay rate
   int occupied_threshold = 65;        ///< % and above: lethal
   int free_threshold = 25;            ///< % and below: free
-  bool unknown_is_free = false;       ///< Nav2's track_unknown_space = false
+  bool unknown_is_free = false;       ///< Nav2's track_unknown_space = false: unknown and unsure cells are free
   /// Unknown cells are inflated like lethal ones (Nav2's inflate_unknown), so
   /// the footprint keeps off space SLAM never saw: a glass pane returns
   /// nothing and stays an unknown line in the map. (No unknown cells remain

@@ -152,6 +152,10 @@ TEST(LayeredCostmap, UnknownSpaceIsNotFreeUnlessConfigured) {
   untracked.SetStaticMap(map);
   untracked.Update();
   EXPECT_EQ(CostAt(untracked, 4.5, 2.0), kFreeSpace);
+  map.cells[map.limits.Index({100, 40})] = 40;  // seen, but unsure: not known occupied either
+  untracked.SetStaticMap(map);
+  untracked.Update();
+  EXPECT_EQ(CostAt(untracked, 5.02, 2.02), kFreeSpace);
   // Beams with a return beyond it make unknown space known free.
   LaserScan scan = RingScan(3.95, 3600);
   tracked.AddScan(Rigid2(2.0, 2.0, 0.0), scan);
@@ -217,6 +221,14 @@ TEST(LayeredCostmap, UnknownSpaceIsInflatedSoNoGapOpensBesideAGlassPane) {
             PlanStatus::kNoPath);
   // The footprint may not cover unknown space either.
   EXPECT_TRUE(FootprintCollides(costmap.costmap(), Rigid2(3.0, 2.0, 0.0), costmap.config().footprint));
+  // A cell SLAM saw but is unsure of (40 %) is not passable, and not inflated.
+  OccupancyGrid unsure = Room();
+  unsure.cells[unsure.limits.Index({30, 40})] = 40;
+  LayeredCostmap young;
+  young.SetStaticMap(unsure);
+  young.Update();
+  EXPECT_EQ(CostAt(young, 1.52, 2.02), kNoInformation);
+  EXPECT_EQ(CostAt(young, 1.67, 2.02), kFreeSpace);
   CostmapConfig off;
   off.inflate_unknown = false;
   LayeredCostmap before(off);
