@@ -39,6 +39,8 @@ inline double BarnOptimalTime(double reference_path_length) { return reference_p
 inline constexpr double kJackalLength = 0.508;
 inline constexpr double kJackalWidth = 0.430;
 inline constexpr double kJackalMaxSpeed = 2.0;
+/// m: Nav2's footprint_padding default (the Jackal has no safety layer to keep a margin for).
+inline constexpr double kJackalFootprintPadding = 0.01;
 /// BARN's rules: success within this distance of the goal, failure after this time.
 inline constexpr double kBarnGoalRadius = 0.3;
 inline constexpr double kBarnTimeLimit = 100.0;

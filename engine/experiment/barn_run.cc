@@ -46,6 +46,9 @@ TrialContext BarnContext(const BarnCourse& course, std::uint64_t seed, const sla
   const nav::Footprint footprint = nav::Footprint::Rectangle(kJackalLength / 2, kJackalLength / 2, kJackalWidth / 2);
   c.footprint = footprint.polygon;
   c.navigator.costmap.footprint = footprint;
+  // The classroom robot's padding is its safety layer's side margin; the
+  // challenge's Jackal has no safety layer: Nav2's default padding.
+  c.navigator.costmap.footprint_padding = kJackalFootprintPadding;
   c.navigator.costmap.unknown_is_free = true;
   c.navigator.controller.max_linear = kJackalMaxSpeed;
   c.navigator.controller.max_angular = base.max_angular_speed;
