@@ -79,7 +79,10 @@ struct ControllerConfig {
   int angular_samples = 21;
   double child_slow_radius = 1.0;    ///< m: within this of a person (dynamic track) ...
   double child_slow_speed = 0.3;     ///< ... the speed is at most this
-  double person_clearance = 0.25;    ///< m kept between the footprint and a predicted person ...
+  /// m kept between the padded footprint and a person's predicted disc ...
+  /// (0.25 m held the robot standing before every child in a 1 m passage;
+  /// at the 0.3 m/s it may drive near one it stops in 8 cm)
+  double person_clearance = 0.15;
   /// ... over this much of a rollout (s): a child walking at the robot is
   /// not predicted to walk through it for the whole horizon (children stop
   /// and step aside); nearness further on is a cost.

@@ -370,6 +370,23 @@ TEST(Navigator, TakesATightBendItsCarrotLiesBeyond) {
   EXPECT_LT((end.translation() - Eigen::Vector2d(2.3, 3.2)).norm(), 0.10);
 }
 
+TEST(Navigator, PassesAChildStandingBesideItsWayWithTheClearanceItKeeps) {
+  // A child stands 1.05 m off the wall's face; between them the robot (0.4 m,
+  // padded to 0.5 m) keeps person_clearance (0.15 m) from the child's disc.
+  RoomSim sim;
+  sim.people.push_back({Eigen::Vector2d(2.5, 1.05), Eigen::Vector2d::Zero(), 0.15});
+  Navigator nav;
+  nav.SetMap(sim.map());
+  const Rigid2 start(1.0, 0.4, 0.0);
+  ASSERT_EQ(nav.Start(GoTo(3.5, 0.4, 0.0), start).outcome, Outcome::kActive) << nav.status().reason;
+  double max_speed_near = 0.0, min_distance = 1e9;
+  const Rigid2 end = sim.Run(&nav, start, 30.0, &max_speed_near, &min_distance);
+  EXPECT_EQ(nav.status().outcome, Outcome::kReached) << nav.status().reason;
+  EXPECT_LT((end.translation() - Eigen::Vector2d(3.5, 0.4)).norm(), 0.10);
+  EXPECT_LE(max_speed_near, 0.3 + 1e-6);
+  EXPECT_GT(min_distance, 0.2);  // the robot's centre never came within 0.2 m of the child's surface
+}
+
 TEST(Navigator, CancelAndStopEndTheMission) {
   RoomSim sim;
   Navigator nav;
