@@ -44,8 +44,8 @@ bool DwaController::Collides(const LayeredCostmap& layers, const Costmap& costma
   const int c = costmap.at(costmap.limits.CellOf(pose.translation()));
   if (c == kNoInformation) return !cc.unknown_is_free;
   if (c >= kInscribedObstacle) return true;
-  const double inscribed = layers.footprint().InscribedRadius();
-  const double circumscribed = layers.footprint().CircumscribedRadius();
+  const double inscribed = layers.inscribed_radius();
+  const double circumscribed = layers.circumscribed_radius();
   if (circumscribed <= cc.inflation_radius) {
     const double at_circumscribed =
         (kInscribedObstacle - 1) * std::exp(-cc.cost_scaling_factor * (circumscribed - inscribed));
@@ -119,6 +119,7 @@ ControlResult DwaController::Compute(const ControlRequest& request) const {
     }
   }
   const Polygon2& footprint = layers.footprint().polygon;
+  const double circumscribed = layers.circumscribed_radius();
 
   // Already touching something (a child stepped close, the pose jumped):
   // any rollout collides at once, so admit those that move away instead —
@@ -151,10 +152,18 @@ ControlResult DwaController::Compute(const ControlRequest& request) const {
         if (c != kNoInformation) max_cost = std::max(max_cost, static_cast<double>(c));
         const double t = k * dt;
         if (people.empty()) continue;
-        const Polygon2 body = Transformed(p, footprint);
+        // The body's distance to a person is the polygon's where it matters
+        // (within reach of the admissibility test), else bounded by the
+        // centre's distance less the circumscribed radius (the penalty's).
+        Polygon2 body;
         for (const TrackedObstacle* o : people) {
           const Eigen::Vector2d q = o->PredictedAt(std::min(t, 2.0));
-          const double d = Contains(body, q) ? 0.0 : DistanceToBoundary(body, q);
+          const double far = (q - p.translation()).norm() - circumscribed;
+          double d = far;
+          if (far < o->radius + config_.person_clearance) {
+            if (body.empty()) body = Transformed(p, footprint);
+            d = Contains(body, q) ? 0.0 : DistanceToBoundary(body, q);
+          }
           if (moving && t <= config_.person_horizon + 1e-9 && d < o->radius + config_.person_clearance) {
             admissible = false;
             break;

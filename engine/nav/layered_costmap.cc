@@ -14,7 +14,11 @@ constexpr float kNoLimit = std::numeric_limits<float>::infinity();
 }  // namespace
 
 LayeredCostmap::LayeredCostmap(CostmapConfig config)
-    : config_(std::move(config)), footprint_(config_.footprint.Padded(config_.footprint_padding)), depth_(config_.depth) {}
+    : config_(std::move(config)),
+      footprint_(config_.footprint.Padded(config_.footprint_padding)),
+      inscribed_(footprint_.InscribedRadius()),
+      circumscribed_(footprint_.CircumscribedRadius()),
+      depth_(config_.depth) {}
 
 void LayeredCostmap::SetStaticMap(const OccupancyGrid& map) {
   const MapLimits old = static_map_.limits;
@@ -188,7 +192,7 @@ void LayeredCostmap::Compose(bool with_keepout, Costmap* out) const {
   }
   cv::Mat distance;
   cv::distanceTransform(sources, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  const double inscribed = footprint_.InscribedRadius();
+  const double inscribed = inscribed_;
   *out = Costmap(limits, kNoInformation);
   const auto* d = reinterpret_cast<const float*>(distance.data);
   for (std::size_t i = 0; i < n; ++i) {

@@ -85,6 +85,8 @@ class LayeredCostmap {
   const CostmapConfig& config() const { return config_; }
   /// config().footprint grown by config().footprint_padding: what the planner and the controller keep clear.
   const Footprint& footprint() const { return footprint_; }
+  double inscribed_radius() const { return inscribed_; }          ///< of footprint()
+  double circumscribed_radius() const { return circumscribed_; }  ///< of footprint()
   const ZoneSet& zones() const { return zones_; }
   /// Keepout layer before inflation: 1 where a zone or virtual wall is.
   const std::vector<std::uint8_t>& keepout() const { return keepout_; }
@@ -102,6 +104,7 @@ class LayeredCostmap {
 
   CostmapConfig config_;
   Footprint footprint_;
+  double inscribed_ = 0.0, circumscribed_ = 0.0;
   OccupancyGrid static_map_;
   ZoneSet zones_;
   std::vector<std::uint8_t> obstacles_;  ///< kLethalObstacle, kFreeSpace (cleared) or kNoInformation

@@ -215,7 +215,9 @@ bool Navigator::Impl::PlanEscape(const Rigid2& pose) {
   // of the inflated zone may be a slot between the zone and a wall that the
   // robot can enter only head-on at the wall, where its safety layer stops
   // it, and move on from only along the wall.
-  const Costmap& free_grid = costmap.without_keepout();
+  // The grid without the keepout layer is composed only for this (and the
+  // controller's drive out, which uses it until the next escape plan).
+  const Costmap& free_grid = costmap.UpdateWithoutKeepout();
   const CostmapConfig& cc = costmap.config();
   const double room = costmap.footprint().InscribedRadius() + kEscapeRoom;
   const int exit_cost = room >= cc.inflation_radius
@@ -356,16 +358,12 @@ void Navigator::SetMap(const OccupancyGrid& map) {
   impl_->tracker.SetMap(map);
   impl_->have_map = !map.empty();
   impl_->costmap.Update();
-  impl_->costmap.UpdateWithoutKeepout();
   impl_->costmap_dirty = false;
 }
 
 void Navigator::SetZones(const ZoneSet& zones) {
   impl_->costmap.SetZones(zones);
-  if (impl_->have_map) {
-    impl_->costmap.Update();
-    impl_->costmap.UpdateWithoutKeepout();
-  }
+  if (impl_->have_map) impl_->costmap.Update();
   impl_->last_plan = -1e9;  // replan on the new zones
 }
 
@@ -399,10 +397,7 @@ MissionStatus Navigator::Start(const Mission& mission, const Rigid2& map_from_ba
     m.Finish(Outcome::kUnreachable, "the mission has no goal", map_from_base);
     return m.status;
   }
-  if (m.have_map) {
-    m.costmap.Update();
-    m.costmap.UpdateWithoutKeepout();
-  }
+  if (m.have_map) m.costmap.Update();
   for (const Goal& goal : mission.goals) {
     if (std::string problem = m.GoalProblem(goal); !problem.empty()) {
       m.Finish(Outcome::kUnreachable, (goal.name.empty() ? "" : goal.name + ": ") + problem, map_from_base);
@@ -447,7 +442,6 @@ Velocity2 Navigator::Step(double stamp, const Rigid2& pose, const Velocity2& mea
   m.status.where = pose.translation();
   if (m.costmap_dirty && stamp - m.last_costmap_update >= 0.1) {
     m.costmap.Update();
-    m.costmap.UpdateWithoutKeepout();
     m.costmap_dirty = false;
     m.last_costmap_update = stamp;
   }
