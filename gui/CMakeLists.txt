@@ -39,6 +39,11 @@ classmate_library(classmate_gui
     guarded_application.cc
     navigation_session.cc
     navigation_toolbar.cc
+    site_document.cc
+    site_layer.cc
+    site_panel.cc
+    site_tool.cc
+    site_toolbar.cc
     # Headers with Q_OBJECT, for automoc:
     map_view_2d.h
     scene_view_3d.h
@@ -57,6 +62,10 @@ classmate_library(classmate_gui
     mapping_bench.h
     navigation_session.h
     navigation_toolbar.h
+    site_document.h
+    site_panel.h
+    site_tool.h
+    site_toolbar.h
   PUBLIC_DEPS classmate_world classmate_slam classmate_nav classmate_net Qt5::Widgets ${VTK_LIBRARIES}
   PRIVATE_DEPS classmate_net_sim)
 vtk_module_autoinit(TARGETS classmate_gui MODULES ${VTK_LIBRARIES})

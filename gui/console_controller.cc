@@ -1,6 +1,7 @@
 #include "gui/console_controller.h"
 
 #include "gui/navigation_session.h"
+#include "gui/site_document.h"
 
 #include <QFileInfo>
 #include <exception>
@@ -19,12 +20,19 @@ ConsoleController::ConsoleController(QObject* parent)
     : QObject(parent),
       factory_(maps_.Factory(config_)),
       job_(new MapJob(this)),
-      throttle_(new RedrawThrottle(15.0, this)) {
+      throttle_(new RedrawThrottle(15.0, this)),
+      site_(new SiteDocument(this)) {
   RegisterSnapshotMetaType();
   connect(throttle_, &RedrawThrottle::snapshotDue, this, &ConsoleController::snapshotReady);
   connect(throttle_, &RedrawThrottle::frameDue, this, &ConsoleController::cameraFrameReady);
   connect(job_, &MapJob::finished, this, &ConsoleController::OnMapJobFinished);
+  connect(site_, &SiteDocument::changed, this, [this] {
+    if (navigation_) navigation_->SetZones(site_->site().zones);
+  });
+  connect(site_->undoStack(), &QUndoStack::cleanChanged, this, &ConsoleController::mapStateChanged);
 }
+
+bool ConsoleController::unsavedChanges() const { return maps_.unsaved() || site_->unsaved(); }
 
 ConsoleController::~ConsoleController() { Stop(); }
 
@@ -96,6 +104,7 @@ void ConsoleController::ConnectToRobot(const net::ClientConfig& config, const Ri
 void ConsoleController::Attach(std::unique_ptr<RobotLink> link, const Rigid2& map_from_base_at_start) {
   link_ = std::move(link);
   navigation_ = std::make_unique<NavigationSession>(&link_->client());
+  navigation_->SetZones(site_->site().zones);
   connect(link_.get(), &RobotLink::linkStateChanged, navigation_.get(),
           [nav = navigation_.get()](const QString& state, const QString&) { nav->SetLinkUp(state == "connected"); });
   connect(link_.get(), &RobotLink::statusReceived, navigation_.get(), [nav = navigation_.get()](const LiveStatus& st) {

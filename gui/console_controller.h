@@ -39,6 +39,7 @@ namespace classmate::gui {
 
 class MapJob;
 class NavigationSession;
+class SiteDocument;
 struct MapJobResult;
 class RedrawThrottle;
 class RuntimeFeed;
@@ -125,6 +126,11 @@ class ConsoleController : public QObject {
   std::uint64_t snapshotsArrived() const { return snapshots_arrived_; }
   /// The session's navigator (null without a session): goals, cancel, zones.
   NavigationSession* navigation() const { return navigation_.get(); }
+  /// The teacher's places and zones on the current map (saved and opened
+  /// with it; its zones go to the navigator as they change).
+  SiteDocument* site() const { return site_; }
+  /// The map or its places and zones have changes no file holds.
+  bool unsavedChanges() const;
   /// The running runtime, for tests and the benchmark (widgets never call it).
   slam::SlamRuntime* runtime() const { return runtime_.get(); }
 
@@ -192,6 +198,7 @@ class ConsoleController : public QObject {
   // link_'s client. Stop() destroys it after the runtime, before the link.
   std::unique_ptr<NavigationSession> navigation_;
   RedrawThrottle* throttle_ = nullptr;
+  SiteDocument* site_ = nullptr;
   std::shared_ptr<const slam::SlamSnapshot> latest_;
   std::uint64_t snapshots_arrived_ = 0;
   std::uint64_t runtime_serial_ = 0;  // counts the runtimes started

@@ -3,6 +3,7 @@
 #include "engine/slam/map_files.h"
 #include "engine/slam/online_slam.h"
 #include "gui/map_job.h"
+#include "gui/site_document.h"
 
 namespace classmate::gui {
 
@@ -40,7 +41,9 @@ bool ConsoleController::NewMap() {
   if (RefuseWhileBusy()) return false;
   MapSession next;
   next.StartMapping();
-  return Apply(std::move(next));
+  if (!Apply(std::move(next))) return false;
+  site_->Clear();  // places and zones belong to the map they were drawn on
+  return true;
 }
 
 bool ConsoleController::OpenMap(const QString& path, slam::SlamMode mode) {
@@ -72,12 +75,19 @@ void ConsoleController::OnMapRead(const MapJobResult& result) {
              .arg(job_path_));
     return;
   }
+  // The places and zones beside it first: a bad file keeps the current map.
+  nav::MapSidecar site;
+  if (const QString error = SiteDocument::ReadFor(job_path_, &site); !error.isEmpty()) {
+    Fail(tr("Could not open the map: its places and zones are unreadable: %1").arg(error));
+    return;
+  }
   slam::LoadedMap loaded;
   loaded.archive = result.archive;
   loaded.grid = result.grid;
   MapSession next = maps_;
   next.Open(loaded, job_path_, job_mode_);
   if (!Apply(std::move(next))) return;
+  site_->Adopt(site);
   last_error_.clear();
   emit mapOpened(maps_.file());
 }
@@ -171,6 +181,13 @@ void ConsoleController::OnMapJobFinished(const MapJobResult& result) {
         break;
       }
       if (same_runtime) maps_.Saved(result.native, job_nodes_);
+      // The places and zones beside the map, with Nav2's masks on its grid.
+      if (const QString error = site_->Save(result.native, latest_ && latest_->map ? latest_->map.get()
+                                                                                    : maps_.grid().get());
+          !error.isEmpty()) {
+        Fail(tr("The map was saved, but not its places and zones: %1").arg(error));
+        break;
+      }
       emit mapSaved(result.native, result.ros_yaml);
       break;
     case MapActivity::kExporting:

@@ -23,6 +23,9 @@
 #include "gui/mode_toolbar.h"
 #include "gui/robot_toolbar.h"
 #include "gui/scene_view_3d.h"
+#include "gui/site_document.h"
+#include "gui/site_panel.h"
+#include "gui/site_toolbar.h"
 #include "gui/screenshot.h"
 #include "gui/slam_status.h"
 #include "gui/teleop.h"
@@ -73,6 +76,7 @@ MainWindow::MainWindow(ConsoleController* controller, QString worlds_dir, QWidge
   connect(navigation_toolbar_, &NavigationToolbar::problem, this, [this](const QString& m) {
     statusBar()->showMessage(m, 10000);
   });
+  BuildSiteTools();
   teleop_ = new Teleop(controller_, this);
   ConnectController();
   OnWorldChanged();
@@ -125,6 +129,26 @@ void MainWindow::ConnectController() {
           [this](const QString& severity, const QString& code, const QString& text) {
             statusBar()->showMessage(tr("Robot %1 (%2): %3").arg(severity, code, text), 8000);
           });
+}
+
+void MainWindow::BuildSiteTools() {
+  // On the left, beside the map it draws on: the top row is full at 1280 px.
+  site_toolbar_ = new SiteToolbar(controller_, map_view_, this);
+  addToolBar(Qt::LeftToolBarArea, site_toolbar_);
+  auto* dock = new QDockWidget(tr("Places and zones"), this);
+  dock->setObjectName("site_dock");
+  site_panel_ = new SitePanel(controller_->site(), dock);
+  dock->setWidget(site_panel_);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+  const auto show_problem = [this](const QString& m) { statusBar()->showMessage(m, 10000); };
+  connect(site_toolbar_, &SiteToolbar::problem, this, show_problem);
+  connect(site_panel_, &SitePanel::problem, this, show_problem);
+  connect(site_panel_, &SitePanel::goToRequested, this, [this](double x, double y, double heading) {
+    navigation_toolbar_->GoTo(x, y, heading);
+  });
+  SiteDocument* site = controller_->site();
+  connect(site, &SiteDocument::changed, this, [this, site] { map_view_->ShowSite(site->site()); });
+  map_view_->ShowSite(site->site());
 }
 
 void MainWindow::OnRuntimeStarted() {

@@ -19,6 +19,8 @@ class MapMenu;
 class MapView2D;
 class ModeToolbar;
 class NavigationToolbar;
+class SitePanel;
+class SiteToolbar;
 class SceneView3D;
 class CameraView;
 class RobotToolbar;
@@ -53,8 +55,11 @@ class MainWindow : public QMainWindow {
   MapMenu* mapMenu() const { return map_menu_; }
   ModeToolbar* modeToolbar() const { return mode_toolbar_; }
   NavigationToolbar* navigationToolbar() const { return navigation_toolbar_; }
+  SiteToolbar* siteToolbar() const { return site_toolbar_; }
+  SitePanel* sitePanel() const { return site_panel_; }
 
  private:
+  void BuildSiteTools();
   void BuildMenus();
   void BuildWorldToolbar();
   void ConnectController();
@@ -74,6 +79,8 @@ class MainWindow : public QMainWindow {
   MapMenu* map_menu_ = nullptr;
   ModeToolbar* mode_toolbar_ = nullptr;
   NavigationToolbar* navigation_toolbar_ = nullptr;
+  SiteToolbar* site_toolbar_ = nullptr;
+  SitePanel* site_panel_ = nullptr;
   Teleop* teleop_ = nullptr;
   QLabel* banner_ = nullptr;
   QComboBox* world_picker_ = nullptr;

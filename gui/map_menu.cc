@@ -47,12 +47,12 @@ void MapMenu::FillRecent() {
 }
 
 void MapMenu::IfChangesMayGo(const QString& what, const std::function<void()>& go_on) {
-  if (!controller_->maps().unsaved()) {
+  if (!controller_->unsavedChanges()) {
     go_on();
     return;
   }
   const auto answer = QMessageBox::question(
-      parentWidget(), what, tr("%1? The map has changes that are not saved.").arg(what),
+      parentWidget(), what, tr("%1? The map, its places or its zones have changes that are not saved.").arg(what),
       QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
   if (answer == QMessageBox::Discard) go_on();
   if (answer == QMessageBox::Save) Save(go_on);

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/nav/map_sidecar.h"
 #include "engine/nav/navigator.h"
 #include "engine/slam/slam_snapshot.h"
 #include "engine/world/world.h"
@@ -26,6 +27,8 @@
 #include "gui/occupancy_layer.h"
 #include "gui/palette.h"
 #include "gui/scale_bar.h"
+#include "gui/site_layer.h"
+#include "gui/site_tool.h"
 #include "gui/vtk_view_util.h"
 
 namespace classmate::gui {
@@ -33,7 +36,7 @@ namespace classmate::gui {
 namespace {
 
 // Heights of the layers (the camera looks down the z axis).
-constexpr double kMapZ = 0.0, kOverlayZ = 0.01, kTrajectoryZ = 0.03, kPathZ = 0.035, kScanZ = 0.04, kRobotZ = 0.05;
+constexpr double kMapZ = 0.0, kOverlayZ = 0.01, kSiteZ = 0.02, kTrajectoryZ = 0.03, kPathZ = 0.035, kScanZ = 0.04, kRobotZ = 0.05;
 
 // A triangle marking the robot in base_link, 0.37 m long; the actor places it.
 vtkSmartPointer<vtkPolyData> RobotMarker() {
@@ -68,6 +71,8 @@ struct MapView2D::Impl {
   std::unique_ptr<OccupancyLayer> map;
   std::unique_ptr<GroundTruthLayer> overlay;
   std::unique_ptr<ScaleBar> scale;
+  std::unique_ptr<SiteLayer> site;
+  SiteTool* site_tool = nullptr;
   vtkNew<vtkPolyData> trajectory, scan, path;
   vtkSmartPointer<vtkActor> trajectory_actor, scan_actor, robot_actor, path_actor, goal_actor;
   MapInteractorStyle* style = nullptr;  // owned by the interactor
@@ -97,6 +102,7 @@ MapView2D::MapView2D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   d.window->AddRenderer(d.renderer);
   d.map = std::make_unique<OccupancyLayer>(d.renderer, kMapZ);
   d.overlay = std::make_unique<GroundTruthLayer>(d.renderer, kOverlayZ);
+  d.site = std::make_unique<SiteLayer>(d.renderer, kSiteZ);
 
   d.trajectory_actor = PolyActor(d.trajectory, palette::kTrajectory);
   d.trajectory_actor->GetProperty()->SetLineWidth(2.0);
@@ -195,11 +201,15 @@ void MapView2D::ShowMission(const nav::MissionStatus& status, const Eigen::Vecto
 
 void MapView2D::SetGoalTool(bool on) {
   Impl& d = *impl_;
+  if (on && d.site_tool) SetSiteTool(nullptr);
+  const bool was = d.goal_tool;
   d.goal_tool = on;
   if (!on) {
-    d.style->on_tool_press = d.style->on_tool_drag = d.style->on_tool_release = nullptr;
+    if (!d.site_tool) d.style->on_tool_press = d.style->on_tool_drag = d.style->on_tool_release = nullptr;
+    if (was) emit goalToolChanged(false);
     return;
   }
+  if (!was) emit goalToolChanged(true);
   d.style->on_tool_press = [this](double x, double y) {
     Impl& i = *impl_;
     i.goal_press = {x, y};
@@ -227,6 +237,50 @@ void MapView2D::SetGoalTool(bool on) {
 }
 
 bool MapView2D::goalTool() const { return impl_->goal_tool; }
+
+void MapView2D::SetSiteTool(SiteTool* tool) {
+  Impl& d = *impl_;
+  if (tool == d.site_tool) return;
+  if (tool && d.goal_tool) SetGoalTool(false);
+  if (d.site_tool) {
+    d.site_tool->disconnect(this);
+    d.site_tool->Discard();
+  }
+  d.site_tool = tool;
+  d.site->SetHandlesVisible(tool != nullptr);
+  d.site->ShowDraft({}, false);
+  if (!tool) {
+    d.style->on_tool_press = d.style->on_tool_drag = d.style->on_tool_release = nullptr;
+  } else {
+    connect(tool, &SiteTool::draftChanged, this, [this] {
+      if (impl_->site_tool) impl_->site->ShowDraft(impl_->site_tool->draft(), impl_->site_tool->draftIsPolygon());
+      Render();
+    });
+    d.style->on_tool_press = [this](double x, double y) {
+      // Ten pixels count as on a corner, whatever the zoom.
+      if (impl_->site_tool) impl_->site_tool->Press({x, y}, 10.0 * MetresPerPixel());
+    };
+    d.style->on_tool_drag = [this](double x, double y) {
+      if (impl_->site_tool) impl_->site_tool->Drag({x, y});
+    };
+    d.style->on_tool_release = [this](double x, double y) {
+      if (impl_->site_tool) impl_->site_tool->Release({x, y});
+    };
+  }
+  Render();
+  emit siteToolChanged(tool);
+}
+
+SiteTool* MapView2D::siteTool() const { return impl_->site_tool; }
+
+void MapView2D::ShowSite(const nav::MapSidecar& site) {
+  impl_->site->Show(site);
+  Render();
+}
+
+double MapView2D::MetresPerPixel() const {
+  return 2.0 * impl_->renderer->GetActiveCamera()->GetParallelScale() / std::max(1, impl_->widget->height());
+}
 
 Eigen::Vector2d MapView2D::WidgetToMap(const QPointF& p) const {
   Impl& d = *impl_;

@@ -21,11 +21,14 @@ struct SlamSnapshot;
 }
 namespace classmate::nav {
 struct MissionStatus;
+struct MapSidecar;
 }
 
 class QVTKOpenGLNativeWidget;
 
 namespace classmate::gui {
+
+class SiteTool;
 
 /// What the map view draws from a snapshot; each can be hidden.
 enum class MapLayer { kMap, kTrajectory, kScan, kRobot };
@@ -49,6 +52,12 @@ class MapView2D : public QWidget {
   /// middle button.
   void SetGoalTool(bool on);
   bool goalTool() const;
+  /// A site tool (places, zones, walls) takes the left button while set;
+  /// null: none. It and the goal tool exclude each other. Not owned.
+  void SetSiteTool(SiteTool* tool);
+  SiteTool* siteTool() const;
+  /// Draws the teacher's places and zones.
+  void ShowSite(const nav::MapSidecar& site);
   void SetLayerVisible(MapLayer layer, bool visible);
 
   /// The world the ground-truth overlay draws (null: none).
@@ -76,6 +85,10 @@ class MapView2D : public QWidget {
  signals:
   /// The goal tool picked a goal: map-frame position and heading (rad).
   void goalPicked(double x, double y, double heading);
+  /// The goal tool was switched on or off (also when a site tool took over).
+  void goalToolChanged(bool on);
+  /// The site tool was switched (null: none; also when the goal tool took over).
+  void siteToolChanged(classmate::gui::SiteTool* tool);
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
@@ -83,6 +96,8 @@ class MapView2D : public QWidget {
  private:
   void Fit();
   void Render();
+  /// Metres one widget pixel spans at the current zoom.
+  double MetresPerPixel() const;
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

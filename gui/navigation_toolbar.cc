@@ -26,6 +26,7 @@ NavigationToolbar::NavigationToolbar(ConsoleController* controller, MapView2D* v
   addWidget(label_);
 
   connect(goal_, &QAction::toggled, view_, &MapView2D::SetGoalTool);
+  connect(view_, &MapView2D::goalToolChanged, goal_, &QAction::setChecked);  // a site tool took over
   connect(view_, &MapView2D::goalPicked, this, [this](double x, double y, double heading) {
     goal_->setChecked(false);  // one goal per click of the tool
     GoTo(x, y, heading);

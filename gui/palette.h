@@ -30,6 +30,9 @@ constexpr Colour kPath{140, 60, 200};       ///< the planned path and the goal
 constexpr Colour kTrajectory{40, 110, 210};
 constexpr Colour kScan{217, 26, 26};
 constexpr Colour kPlace{89, 64, 166};
+constexpr Colour kNoGo{205, 35, 35};        ///< no-go zones and virtual walls
+constexpr Colour kSlowZone{230, 150, 20};   ///< speed-limit zones
+constexpr Colour kDraft{20, 20, 20};        ///< a zone or wall being drawn
 /// Opacity of the ground-truth overlay's objects over a SLAM map (0..255).
 constexpr std::uint8_t kOverlayAlpha = 150;
 }  // namespace palette

@@ -4,6 +4,10 @@
 # would starve each other on two cores).
 # Screenshots are kept in ${PROJECT_BINARY_DIR}/tests/gui/screenshots.
 find_program(XVFB_RUN xvfb-run REQUIRED)
+# No window: the places-and-zones document and the map tools.
+classmate_test(gui_unit_test SOURCES site_document_test.cc DEPS classmate_gui)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+target_link_libraries(gui_unit_test PRIVATE Qt5::Test)
 add_executable(gui_test
   gui_test_main.cc
   gui_test_util.cc

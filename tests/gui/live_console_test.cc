@@ -157,10 +157,13 @@ TEST_F(LiveConsole, ReplacingTheRuntimeStartsAFreshMapAndDropsTheOldSnapshots) {
   ASSERT_NE(controller_->runtime(), nullptr);
   EXPECT_EQ(controller_->latestSnapshot(), nullptr);
   ASSERT_TRUE(RunUntil([&] { return controller_->latestSnapshot() != nullptr; }, 20000));
-  // Every snapshot from now on is the new runtime's: it started counting again.
+  // Every snapshot from now on is the new runtime's: it started counting
+  // again, so none shows more scans than the new runtime has processed (an
+  // old one would, until the new runtime caught up).
   for (int i = 0; i < 5; ++i) {
     const auto s = controller_->latestSnapshot();
-    EXPECT_LT(s->stats.scans, 15) << "an old runtime's snapshot reached the views";
+    const int processed = controller_->runtime()->LatestSnapshot()->stats.scans;
+    EXPECT_LE(s->stats.scans, processed) << "an old runtime's snapshot reached the views";
     const auto seen = controller_->snapshotsArrived();
     RunUntil([&] { return controller_->snapshotsArrived() > seen; }, 5000);
   }

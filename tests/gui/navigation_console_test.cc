@@ -1,17 +1,22 @@
 // The console sending the built-in robot somewhere: the goal tool's click
 // on the map view plans a path on the SLAM map, the robot drives there
 // under the lease (its safety layer applies) and arrives; a goal in a wall
-// is refused with the reason before anything moves. The room is mapped once
-// for the suite.
+// is refused with the reason before anything moves; a no-go zone drawn with
+// the mouse reaches the navigator, the saved sidecar and Nav2's keepout
+// mask, and undo removes it. The room is mapped once for the suite.
 
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
 #include <cmath>
 #include <cstdio>
 
+#include "engine/io/map_reader.h"
+#include "engine/nav/map_sidecar.h"
 #include "engine/nav/navigator.h"
 #include "engine/slam/slam_snapshot.h"
 #include "engine/world/world.h"
@@ -22,6 +27,8 @@
 #include "gui/navigation_session.h"
 #include "gui/navigation_toolbar.h"
 #include "gui/scripted_drive.h"
+#include "gui/site_document.h"
+#include "gui/site_toolbar.h"
 #include "gui_test_util.h"
 
 namespace classmate::gui {
@@ -174,6 +181,85 @@ TEST_F(NavigationConsole, AGoalClickPlansAPathAndTheRobotArrives) {
   std::printf("goal (%.2f, %.2f), arrived at (%.2f, %.2f) true, %d replans\n", goal.x(), goal.y(), truth->x, truth->y,
               end.replans);
   testing::Shoot(window_, "navigation_arrived");
+}
+
+TEST_F(NavigationConsole, ANoGoZoneDrawnWithTheMouseIsKeptOutSavedMaskedAndUndone) {
+  const std::optional<Rigid2> robot = Truth();
+  ASSERT_TRUE(robot);
+  // A patch of mapped free floor 1.2-2 m from the robot for the zone.
+  Eigen::Vector2d centre;
+  const auto pick = [&] {
+    for (double r = 2.0; r >= 1.2; r -= 0.2) {
+      for (int k = 0; k < 36; ++k) {
+        const double a = 2 * M_PI * k / 36;
+        centre = robot->translation() + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+        if (ClearAround(*drawn_->map, centre, 0.45)) return true;
+      }
+    }
+    return false;
+  };
+  ASSERT_TRUE(RunUntil(pick, 20000)) << "no clear floor for a zone";
+  SiteToolbar* tools = window_->siteToolbar();
+  tools->action(SiteToolKind::kNoGo)->setChecked(true);
+  MapView2D* view = window_->mapView();
+  EXPECT_FALSE(window_->navigationToolbar()->goalAction()->isChecked());
+  QWidget* target = view->vtkWidget();
+  // Four corners 0.6 m apart, then a click on the first corner closes it.
+  const double h = 0.3;
+  const std::vector<Eigen::Vector2d> corners{centre + Eigen::Vector2d(-h, -h), centre + Eigen::Vector2d(h, -h),
+                                             centre + Eigen::Vector2d(h, h), centre + Eigen::Vector2d(-h, h),
+                                             centre + Eigen::Vector2d(-h, -h)};
+  for (const Eigen::Vector2d& c : corners) {
+    const QPoint pixel = view->MapToWidget(c).toPoint();
+    QTest::mousePress(target, Qt::LeftButton, Qt::NoModifier, pixel);
+    QTest::mouseRelease(target, Qt::LeftButton, Qt::NoModifier, pixel);
+  }
+  SiteDocument* site = controller_->site();
+  ASSERT_EQ(site->site().zones.no_go.size(), 1u) << "the clicks did not close a zone";
+  const nav::Polygon2& drawn = site->site().zones.no_go[0].polygon;
+  ASSERT_EQ(drawn.size(), 4u);
+  EXPECT_NEAR(nav::Area(drawn), 4 * h * h, 0.05);  // pixels quantize the corners
+  EXPECT_TRUE(nav::Contains(drawn, centre));
+  tools->action(SiteToolKind::kNoGo)->setChecked(false);
+  testing::Settle(500);
+  testing::Shoot(window_, "site_no_go_zone");
+
+  // The navigator has it: a goal inside is refused before anything moves.
+  const nav::MissionStatus refused = window_->navigationToolbar()->GoTo(centre.x(), centre.y(), 0.0);
+  EXPECT_EQ(refused.outcome, nav::Outcome::kUnreachable);
+  EXPECT_NE(refused.reason.find("zone"), std::string::npos) << refused.reason;
+
+  // Saved with the map: in the sidecar, black in the keepout mask.
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QString map_path = dir.filePath("classroom.cmap");
+  const auto save = [&] {
+    QSignalSpy saved(controller_, &ConsoleController::mapSaved);
+    if (!controller_->SaveMap(map_path)) return false;
+    return RunUntil([&] { return saved.count() > 0; }, 60000);
+  };
+  ASSERT_TRUE(save()) << controller_->lastError().toStdString();
+  EXPECT_FALSE(site->unsaved());
+  const std::string sidecar = dir.filePath("classroom.site.yaml").toStdString();
+  ASSERT_EQ(nav::ReadSidecar(sidecar).zones.no_go.size(), 1u);
+  const auto masked = [&] {
+    const OccupancyGrid mask = io::ReadRosMap(dir.filePath("classroom_keepout.yaml").toStdString());
+    return mask.at(mask.limits.CellOf(centre));
+  };
+  EXPECT_EQ(masked(), 100);
+
+  // Undo (the toolbar's action, Ctrl+Z) removes it everywhere.
+  tools->undoAction()->trigger();
+  EXPECT_TRUE(site->site().zones.empty());
+  EXPECT_TRUE(site->unsaved());
+  ASSERT_TRUE(save()) << controller_->lastError().toStdString();
+  EXPECT_TRUE(nav::ReadSidecar(sidecar).zones.empty());
+  EXPECT_EQ(masked(), 0);
+  const nav::MissionStatus allowed = window_->navigationToolbar()->GoTo(centre.x(), centre.y(), 0.0);
+  EXPECT_EQ(allowed.reason.find("zone"), std::string::npos) << allowed.reason;
+  controller_->navigation()->Cancel();
+  testing::Settle(500);
+  testing::Shoot(window_, "site_zone_undone");
 }
 
 }  // namespace
