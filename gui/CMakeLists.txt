@@ -1,13 +1,29 @@
 # The console: thin Qt widgets and VTK views over the engine.
 set(CMAKE_AUTOMOC ON)
-find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets LinguistTools)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonTransforms FiltersCore FiltersGeneral FiltersSources
   GUISupportQt InteractionStyle RenderingAnnotation RenderingCore RenderingFreeType
   RenderingOpenGL2)
 
+# Translations (gui/language.h): lrelease compiles the .ts files into .qm,
+# embedded as the resource ":/i18n/classmate_<lang>.qm".
+set(CLASSMATE_TS_FILES ${PROJECT_SOURCE_DIR}/translations/classmate_zh_CN.ts)
+set_source_files_properties(${CLASSMATE_TS_FILES} PROPERTIES OUTPUT_LOCATION ${CMAKE_CURRENT_BINARY_DIR}/i18n)
+qt5_add_translation(CLASSMATE_QM_FILES ${CLASSMATE_TS_FILES})
+set(qrc_entries "")
+foreach(qm IN LISTS CLASSMATE_QM_FILES)
+  get_filename_component(qm_name ${qm} NAME)
+  string(APPEND qrc_entries "    <file alias=\"${qm_name}\">${qm}</file>\n")
+endforeach()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/classmate_translations.qrc
+  "<RCC>\n  <qresource prefix=\"/i18n\">\n${qrc_entries}  </qresource>\n</RCC>\n")
+qt5_add_resources(CLASSMATE_QRC_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/classmate_translations.qrc)
+
 classmate_library(classmate_gui
   SOURCES
+    language.cc
+    ${CLASSMATE_QRC_SOURCES}
     palette.cc
     vtk_view_util.cc
     scale_bar.cc

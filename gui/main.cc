@@ -25,6 +25,7 @@
 #include "engine/world/world.h"
 #include "gui/console_controller.h"
 #include "gui/guarded_application.h"
+#include "gui/language.h"
 #include "gui/main_window.h"
 #include "gui/mapping_bench.h"
 #include "gui/screenshot.h"
@@ -91,8 +92,12 @@ int main(int argc, char** argv) try {
                               "With --map: localization (the default: the map stays as it is) or continue "
                               "(continue mapping it; a .cmap).",
                               "MODE", "localization");
+  QCommandLineOption language_opt("language",
+                                  "Language of the console: en or zh_CN (default: the one last chosen in "
+                                  "View > Language; at first, the system's).",
+                                  "CODE");
   parser.addOptions({world_opt, shot_opt, after_opt, size_opt, robot_opt, key_opt, no_robot_opt, truth_opt,
-                     seed_opt, bench_opt, bench_json_opt, map_opt, mode_opt});
+                     seed_opt, bench_opt, bench_json_opt, map_opt, mode_opt, language_opt});
   parser.process(app);
 
   const QStringList size = parser.value(size_opt).split('x');
@@ -121,6 +126,9 @@ int main(int argc, char** argv) try {
   if (parser.isSet(map_opt) && (parser.isSet(no_robot_opt) || parser.isSet(bench_opt))) {
     return Usage("--map needs a robot to localize or map (not --no-robot or --bench-mapping)");
   }
+
+  const QString language = parser.isSet(language_opt) ? parser.value(language_opt) : classmate::gui::SavedLanguage();
+  if (!classmate::gui::InstallLanguage(language)) return Usage("--language expects en or zh_CN");
 
   ConsoleController controller;  // outlives the window
   MainWindow window(&controller, worlds_dir);

@@ -1,6 +1,9 @@
 #include "gui/main_window.h"
 
 #include <QAction>
+#include <QActionGroup>
+#include <QEvent>
+#include <QTimer>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
@@ -8,6 +11,7 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
+#include <QPushButton>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
@@ -17,6 +21,7 @@
 #include "engine/world/world.h"
 #include "gui/camera_view.h"
 #include "gui/console_controller.h"
+#include "gui/language.h"
 #include "gui/map_menu.h"
 #include "gui/map_view_2d.h"
 #include "gui/navigation_toolbar.h"
@@ -34,6 +39,16 @@ namespace classmate::gui {
 
 MainWindow::MainWindow(ConsoleController* controller, QString worlds_dir, QWidget* parent)
     : QMainWindow(parent), controller_(controller), worlds_dir_(std::move(worlds_dir)) {
+  BuildUi();
+  teleop_ = new Teleop(controller_, this);
+  ConnectController();
+  OnWorldChanged();
+}
+
+// Every widget, in the language installed now. Rebuild() runs it again after
+// a language change; the connections to the controller (ConnectController)
+// stay, and reach the new widgets through the members.
+void MainWindow::BuildUi() {
   setWindowTitle(tr("Classmate console"));
 
   auto* central = new QWidget(this);
@@ -46,7 +61,23 @@ MainWindow::MainWindow(ConsoleController* controller, QString worlds_dir, QWidge
   banner_->setStyleSheet(
       "QLabel { background: #fde2e1; color: #8a1c14; padding: 8px; font-weight: bold; }");
   banner_->hide();
-  layout->addWidget(banner_);
+  // STOP: large, at the top right of every layout, whatever the toolbars
+  // show; Space does the same (Teleop).
+  auto* top = new QHBoxLayout;
+  top->setContentsMargins(0, 0, 0, 0);
+  top->addWidget(banner_, 1);
+  stop_button_ = new QPushButton(tr("STOP"), central);
+  stop_button_->setObjectName("stop_button");
+  stop_button_->setToolTip(tr("Stop the robot at once (Space). It stays stopped until you release it."));
+  stop_button_->setMinimumSize(150, 48);
+  stop_button_->setStyleSheet("QPushButton { background: #c62828; color: white; font-weight: bold; font-size: 20px;"
+                              " border-radius: 6px; margin: 4px; }"
+                              "QPushButton:pressed { background: #8e0000; }");
+  connect(stop_button_, &QPushButton::clicked, this, [this] {
+    if (RobotLink* link = controller_->link()) link->client().EngageEstop("STOP button on the console");
+  });
+  top->addWidget(stop_button_, 0, Qt::AlignRight | Qt::AlignTop);
+  layout->addLayout(top);
 
   auto* splitter = new QSplitter(Qt::Horizontal, central);
   map_view_ = new MapView2D(splitter);
@@ -77,9 +108,38 @@ MainWindow::MainWindow(ConsoleController* controller, QString worlds_dir, QWidge
     statusBar()->showMessage(m, 10000);
   });
   BuildSiteTools();
-  teleop_ = new Teleop(controller_, this);
-  ConnectController();
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+  QMainWindow::changeEvent(event);
+  if (event->type() == QEvent::LanguageChange && map_view_ != nullptr) Rebuild();
+}
+
+void MainWindow::Rebuild() {
+  const bool ground_truth = ground_truth_action_->isChecked();
+  const QString banner = bannerText();
+  const QByteArray state = saveState();
+  // Menus, toolbars, docks, the status bar and the views go; new ones in the new language come.
+  delete map_menu_;
+  map_menu_ = nullptr;
+  setMenuBar(new QMenuBar(this));
+  setStatusBar(new QStatusBar(this));
+  for (QToolBar* bar : findChildren<QToolBar*>(QString(), Qt::FindDirectChildrenOnly)) delete bar;
+  for (QDockWidget* dock : findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly)) delete dock;
+  camera_view_ = nullptr;
+  robot_toolbar_ = nullptr;
+  BuildUi();  // setCentralWidget deletes the old views
   OnWorldChanged();
+  SetGroundTruthVisible(ground_truth);
+  if (controller_->hasSession() && controller_->link()) OnSessionStarted(controller_->link()->endpoint());
+  if (const auto latest = controller_->latestSnapshot()) {
+    map_view_->ShowSnapshot(*latest);
+    scene_view_->ShowSnapshot(*latest);
+    slam_label_->setText(DescribeSlam(*latest, controller_->maps().name()));
+  }
+  map_label_->setText(DescribeMapFile(controller_->maps(), controller_->mapActivity()));
+  restoreState(state);
+  if (!banner.isEmpty()) ShowError(banner);
 }
 
 MainWindow::~MainWindow() = default;
@@ -138,8 +198,11 @@ void MainWindow::BuildSiteTools() {
   auto* dock = new QDockWidget(tr("Places and zones"), this);
   dock->setObjectName("site_dock");
   site_panel_ = new SitePanel(controller_->site(), dock);
+  site_panel_->setMaximumWidth(360);  // a side list: the map and the 3D view keep the room
   dock->setWidget(site_panel_);
-  addDockWidget(Qt::LeftDockWidgetArea, dock);
+  // Right, under the camera once a robot streams: the map keeps the width.
+  addDockWidget(Qt::RightDockWidgetArea, dock);
+  resizeDocks({dock}, {260}, Qt::Horizontal);
   const auto show_problem = [this](const QString& m) { statusBar()->showMessage(m, 10000); };
   connect(site_toolbar_, &SiteToolbar::problem, this, show_problem);
   connect(site_panel_, &SitePanel::problem, this, show_problem);
@@ -222,7 +285,21 @@ void MainWindow::BuildMenus() {
     map_view_->SetGroundTruthVisible(on);
     scene_view_->SetGroundTruthVisible(on);
   });
-  QMenu* layers = view->addMenu(tr("Map &layers"));
+  QMenu* languages = view->addMenu(tr("&Language"));
+  auto* language_group = new QActionGroup(languages);
+  for (const Language& language : AvailableLanguages()) {
+    QAction* a = languages->addAction(language.native_name);  // each in its own language
+    a->setCheckable(true);
+    a->setChecked(language.code == CurrentLanguage());
+    language_group->addAction(a);
+    connect(a, &QAction::triggered, this, [code = language.code] {
+      // Queued: the menu that sent this is rebuilt by the change.
+      QTimer::singleShot(0, [code] {
+        if (InstallLanguage(code)) SaveLanguage(code);
+      });
+    });
+  }
+  QMenu* layers = view->addMenu(tr("Map la&yers"));
   const std::pair<MapLayer, QString> kLayers[] = {{MapLayer::kMap, tr("SLAM map")},
                                                   {MapLayer::kTrajectory, tr("Trajectory")},
                                                   {MapLayer::kScan, tr("Laser scan")},

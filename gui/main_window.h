@@ -11,6 +11,7 @@
 class QAction;
 class QComboBox;
 class QLabel;
+class QPushButton;
 
 namespace classmate::gui {
 
@@ -56,9 +57,17 @@ class MainWindow : public QMainWindow {
   ModeToolbar* modeToolbar() const { return mode_toolbar_; }
   NavigationToolbar* navigationToolbar() const { return navigation_toolbar_; }
   SiteToolbar* siteToolbar() const { return site_toolbar_; }
+  /// The e-stop button, at the top right of every layout.
+  QPushButton* stopButton() const { return stop_button_; }
   SitePanel* sitePanel() const { return site_panel_; }
 
+ protected:
+  /// A new language: the widgets are built again in it (Rebuild).
+  void changeEvent(QEvent* event) override;
+
  private:
+  void BuildUi();
+  void Rebuild();
   void BuildSiteTools();
   void BuildMenus();
   void BuildWorldToolbar();
@@ -83,6 +92,7 @@ class MainWindow : public QMainWindow {
   SitePanel* site_panel_ = nullptr;
   Teleop* teleop_ = nullptr;
   QLabel* banner_ = nullptr;
+  QPushButton* stop_button_ = nullptr;
   QComboBox* world_picker_ = nullptr;
   QLabel* world_label_ = nullptr;
   QLabel* slam_label_ = nullptr;

@@ -1,7 +1,6 @@
 #include "gui/robot_toolbar.h"
 
 #include <QLabel>
-#include <QPushButton>
 
 #include "gui/console_controller.h"
 #include "gui/robot_link.h"
@@ -17,13 +16,7 @@ RobotToolbar::RobotToolbar(ConsoleController* controller, QWidget* parent)
       if (RobotLink* link = controller_->link()) command(link->client());
     };
   };
-  auto* estop = new QPushButton(tr("STOP"), this);
-  estop->setToolTip(tr("Emergency stop (Space). Latched until released."));
-  estop->setStyleSheet("QPushButton { background: #c62828; color: white; font-weight: bold;"
-                       " padding: 4px 18px; border-radius: 4px; }");
-  connect(estop, &QPushButton::clicked, this,
-          with_link([](net::RobotClient& c) { c.EngageEstop("STOP button on the console"); }));
-  addWidget(estop);
+  // The STOP button itself is the window's, always in sight (MainWindow).
   addAction(tr("Release stop"), this, with_link([](net::RobotClient& c) { c.ReleaseEstop(); }));
   addSeparator();
   addAction(tr("Take control"), this, with_link([](net::RobotClient& c) { c.AcquireLease(); }));

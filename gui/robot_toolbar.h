@@ -1,5 +1,5 @@
 #pragma once
-// The robot's toolbar: the STOP button (e-stop, latched until released),
+// The robot's toolbar: release the stop (the STOP button is the window's),
 // control lease buttons, the link state and the robot's own status. Commands
 // go through the controller's link (thread-safe client calls).
 

@@ -5,9 +5,12 @@
 # Screenshots are kept in ${PROJECT_BINARY_DIR}/tests/gui/screenshots.
 find_program(XVFB_RUN xvfb-run REQUIRED)
 # No window: the places-and-zones document and the map tools.
-classmate_test(gui_unit_test SOURCES site_document_test.cc DEPS classmate_gui)
-find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+classmate_test(gui_unit_test SOURCES site_document_test.cc translation_test.cc DEPS classmate_gui)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Test LinguistTools)
 target_link_libraries(gui_unit_test PRIVATE Qt5::Test)
+target_compile_definitions(gui_unit_test PRIVATE
+  CLASSMATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CLASSMATE_LUPDATE="$<TARGET_FILE:Qt5::lupdate>")
 add_executable(gui_test
   gui_test_main.cc
   gui_test_util.cc
@@ -20,7 +23,8 @@ add_executable(gui_test
   map_console_fixture.cc
   map_console_test.cc
   remote_console_test.cc
-  navigation_console_test.cc)
+  navigation_console_test.cc
+  language_console_test.cc)
 classmate_target_defaults(gui_test)
 target_include_directories(gui_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
@@ -32,7 +36,7 @@ target_compile_definitions(gui_test PRIVATE
   CLASSMATE_CONSOLE_BINARY="$<TARGET_FILE:classmate-console>")
 add_dependencies(gui_test classmate-console classmate-robot)
 
-foreach(suite IN ITEMS ConsoleScreenshot ConsoleCommandLine LiveConsole SlamConsole MapConsole RemoteConsole NavigationConsole)
+foreach(suite IN ITEMS ConsoleScreenshot ConsoleCommandLine LiveConsole SlamConsole MapConsole RemoteConsole NavigationConsole LanguageConsole)
   add_test(NAME gui_${suite}
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_test> --gtest_filter=${suite}.*)
   set_tests_properties(gui_${suite} PROPERTIES TIMEOUT 400 LABELS gui RESOURCE_LOCK xvfb_console)
