@@ -55,6 +55,7 @@ classmate_library(classmate_gui
     guarded_application.cc
     navigation_session.cc
     navigation_toolbar.cc
+    safety_banner.cc
     site_document.cc
     site_layer.cc
     site_panel.cc
@@ -78,6 +79,7 @@ classmate_library(classmate_gui
     mapping_bench.h
     navigation_session.h
     navigation_toolbar.h
+    safety_banner.h
     site_document.h
     site_panel.h
     site_tool.h

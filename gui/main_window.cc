@@ -27,6 +27,7 @@
 #include "gui/navigation_toolbar.h"
 #include "gui/mode_toolbar.h"
 #include "gui/robot_toolbar.h"
+#include "gui/safety_banner.h"
 #include "gui/scene_view_3d.h"
 #include "gui/site_document.h"
 #include "gui/site_panel.h"
@@ -65,7 +66,12 @@ void MainWindow::BuildUi() {
   // show; Space does the same (Teleop).
   auto* top = new QHBoxLayout;
   top->setContentsMargins(0, 0, 0, 0);
-  top->addWidget(banner_, 1);
+  auto* banners = new QVBoxLayout;
+  banners->setSpacing(0);
+  safety_banner_ = new SafetyBanner(central);
+  banners->addWidget(safety_banner_);
+  banners->addWidget(banner_);
+  top->addLayout(banners, 1);
   stop_button_ = new QPushButton(tr("STOP"), central);
   stop_button_->setObjectName("stop_button");
   stop_button_->setToolTip(tr("Stop the robot at once (Space). It stays stopped until you release it."));
@@ -150,6 +156,7 @@ void MainWindow::ConnectController() {
   connect(c, &ConsoleController::sessionStarted, this, &MainWindow::OnSessionStarted);
   connect(c, &ConsoleController::runtimeStarted, this, &MainWindow::OnRuntimeStarted);
   connect(c, &ConsoleController::sessionStopped, this, [this] {
+    safety_banner_->Clear();
     map_view_->ClearSnapshot();
     scene_view_->ClearSnapshot();
     slam_label_->clear();
@@ -181,9 +188,11 @@ void MainWindow::ConnectController() {
   connect(c, &ConsoleController::linkStateChanged, this, [this](const QString& state, const QString& reason) {
     if (robot_toolbar_ && controller_->link()) robot_toolbar_->ShowLinkState(controller_->link()->endpoint(), state);
     if (!reason.isEmpty()) statusBar()->showMessage(reason, 8000);
+    safety_banner_->ShowLinkState(state, reason);
   });
   connect(c, &ConsoleController::robotStatusChanged, this, [this](const LiveStatus& s) {
     if (robot_toolbar_) robot_toolbar_->ShowStatus(s);
+    safety_banner_->ShowStatus(s);
   });
   connect(c, &ConsoleController::robotEvent, this,
           [this](const QString& severity, const QString& code, const QString& text) {
@@ -244,8 +253,7 @@ void MainWindow::OnWorldChanged() {
     return;
   }
   banner_->hide();
-  const int index = world_picker_->findData(controller_->worldPath());
-  if (index >= 0) world_picker_->setCurrentIndex(index);
+  SelectWorldInPicker();
   const Eigen::Vector2d size = w->Bounds().sizes();
   world_label_->setText(tr("%1 — %2 m × %3 m, %4 children")
                             .arg(QString::fromStdString(w->name))
@@ -326,6 +334,19 @@ void MainWindow::BuildWorldToolbar() {
           [this](int index) { OpenWorldAsking(world_picker_->itemData(index).toString()); });
 }
 
+// The picker names the world loaded, also one from outside the worlds
+// folder (--world, File > Open world): it is added to the list.
+void MainWindow::SelectWorldInPicker() {
+  if (controller_->worldPath().isEmpty()) return;
+  const QString path = QFileInfo(controller_->worldPath()).absoluteFilePath();
+  int index = world_picker_->findData(path);
+  if (index < 0) {
+    world_picker_->addItem(QFileInfo(path).completeBaseName(), path);
+    index = world_picker_->count() - 1;
+  }
+  world_picker_->setCurrentIndex(index);
+}
+
 void MainWindow::OpenWorldAsking(const QString& path) {
   auto open = [this, path] { controller_->OpenWorld(path); };
   if (controller_->builtinRobotRunning()) {
@@ -333,7 +354,7 @@ void MainWindow::OpenWorldAsking(const QString& path) {
   } else {
     open();
   }
-  world_picker_->setCurrentIndex(world_picker_->findData(controller_->worldPath()));  // if cancelled
+  SelectWorldInPicker();  // if cancelled
 }
 
 void MainWindow::SetGroundTruthVisible(bool visible) { ground_truth_action_->setChecked(visible); }

@@ -20,6 +20,7 @@ class MapMenu;
 class MapView2D;
 class ModeToolbar;
 class NavigationToolbar;
+class SafetyBanner;
 class SitePanel;
 class SiteToolbar;
 class SceneView3D;
@@ -59,6 +60,8 @@ class MainWindow : public QMainWindow {
   SiteToolbar* siteToolbar() const { return site_toolbar_; }
   /// The e-stop button, at the top right of every layout.
   QPushButton* stopButton() const { return stop_button_; }
+  /// The e-stop, protective stop, low battery and link loss strip.
+  SafetyBanner* safetyBanner() const { return safety_banner_; }
   SitePanel* sitePanel() const { return site_panel_; }
 
  protected:
@@ -77,6 +80,7 @@ class MainWindow : public QMainWindow {
   void OnRuntimeStarted();
   /// Opens a world; the built-in robot restarts in it, so unsaved changes may be lost: asks.
   void OpenWorldAsking(const QString& path);
+  void SelectWorldInPicker();
   void SaveScreenshotInteractive();
 
   ConsoleController* controller_;
@@ -92,6 +96,7 @@ class MainWindow : public QMainWindow {
   SitePanel* site_panel_ = nullptr;
   Teleop* teleop_ = nullptr;
   QLabel* banner_ = nullptr;
+  SafetyBanner* safety_banner_ = nullptr;
   QPushButton* stop_button_ = nullptr;
   QComboBox* world_picker_ = nullptr;
   QLabel* world_label_ = nullptr;

@@ -115,12 +115,12 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../gui/main_window.cc" line="+52"/>
+        <location filename="../gui/main_window.cc" line="+53"/>
         <source>Classmate console</source>
         <translation>Classmate 控制台</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+22"/>
         <source>STOP</source>
         <translation>急停</translation>
     </message>
@@ -130,12 +130,12 @@
         <translation>立即让机器人停下 (Space)。在你解除急停之前，它会一直停着。</translation>
     </message>
     <message>
-        <location line="+98"/>
+        <location line="+99"/>
         <source>Map saved to %1 (and for ROS map_server %2)</source>
         <translation>地图已保存到 %1（ROS map_server 版本：%2）</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+23"/>
         <source>Robot %1 (%2): %3</source>
         <translation>机器人 %1（%2）：%3</translation>
     </message>
@@ -145,7 +145,7 @@
         <translation>地点和区域</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+23"/>
         <source>SLAM: starting</source>
         <translation>SLAM：正在启动</translation>
     </message>
@@ -165,7 +165,7 @@
         <translation>未加载世界</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>%1 — %2 m × %3 m, %4 children</source>
         <translation>%1 — %2 m × %3 m，%4 名儿童</translation>
     </message>
@@ -265,7 +265,7 @@
         <translation>世界：</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+27"/>
         <source>Open the world %1</source>
         <translation>打开世界 %1</translation>
     </message>
@@ -620,6 +620,39 @@
     </message>
 </context>
 <context>
+    <name>SafetyBanner</name>
+    <message>
+        <location filename="../gui/safety_banner.cc" line="+42"/>
+        <source>The robot is stopped (emergency stop: %1). Press &quot;Release stop&quot; when it is safe to drive again.</source>
+        <translation>机器人已停下（急停：%1）。确认安全后，请按“解除急停”再继续行驶。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The connection to the robot is lost. It stops by itself; reconnecting…</source>
+        <translation>与机器人的连接已断开。机器人会自行停下；正在重新连接…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The connection to the robot is lost (%1). It stops by itself; reconnecting…</source>
+        <translation>与机器人的连接已断开（%1）。机器人会自行停下；正在重新连接…</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The robot braked for something close in its way.</source>
+        <translation>机器人因前方近处有东西而刹车了。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The robot braked for something close in its way: %1.</source>
+        <translation>机器人因前方近处有东西而刹车了：%1。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The robot&apos;s battery is low (%1 %). Send it to its dock soon.</source>
+        <translation>机器人电量低（%1 %）。请尽快让它回到充电座。</translation>
+    </message>
+</context>
+<context>
     <name>SiteDocument</name>
     <message>
         <location filename="../gui/site_document.cc" line="+116"/>
@@ -912,7 +945,7 @@
 <context>
     <name>SlamStatus</name>
     <message>
-        <location filename="../gui/slam_status.cc" line="+25"/>
+        <location filename="../gui/slam_status.cc" line="+27"/>
         <source>initializing: looking for the robot on the map</source>
         <translation>初始化中：正在地图上寻找机器人</translation>
     </message>
@@ -927,7 +960,7 @@
         <translation>丢失：正在整张地图上寻找机器人</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Localizing on %1 — waiting for the first scan</source>
         <translation>在 %1 上定位 — 等待第一帧扫描</translation>
     </message>
@@ -942,12 +975,12 @@
         <translation>在 %1 上定位 — %2</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source> · 1 relocalization</source>
         <translation> · 1 次重定位</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source> · %1 relocalizations</source>
         <translation> · %1 次重定位</translation>
     </message>
@@ -957,32 +990,32 @@
         <translation>建图中 — </translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Continuing %1 — </source>
         <translation>继续建图 %1 — </translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>lost: the scans match nothing, on odometry · </source>
         <translation>丢失：扫描无法匹配，暂用里程计 · </translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>1 loop closure</source>
         <translation>1 次回环闭合</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>%1 loop closures</source>
         <translation>%1 次回环闭合</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source> · 1 node</source>
         <translation> · 1 个节点</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source> · %1 nodes</source>
         <translation> · %1 个节点</translation>
     </message>
@@ -992,7 +1025,7 @@
         <translation> · 1 个新节点</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source> · %1 new nodes</source>
         <translation> · %1 个新节点</translation>
     </message>
@@ -1002,7 +1035,7 @@
         <translation> · %1 帧扫描/s</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source> · latency %1 ms (p99 %2 ms)</source>
         <translation> · 延迟 %1 ms（p99 %2 ms）</translation>
     </message>
@@ -1017,17 +1050,17 @@
         <translation>地图：正在保存…</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Map: exporting the current map to localize on it…</source>
         <translation>地图：正在导出当前地图以便在其上定位…</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Map: not saved</source>
         <translation>地图：未保存</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Map: %1, unsaved changes</source>
         <translation>地图：%1，有未保存的更改</translation>
     </message>
@@ -1037,7 +1070,7 @@
         <translation>地图：已保存到 %1</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Map: %1</source>
         <translation>地图：%1</translation>
     </message>

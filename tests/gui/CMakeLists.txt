@@ -36,7 +36,7 @@ target_compile_definitions(gui_test PRIVATE
   CLASSMATE_CONSOLE_BINARY="$<TARGET_FILE:classmate-console>")
 add_dependencies(gui_test classmate-console classmate-robot)
 
-foreach(suite IN ITEMS ConsoleScreenshot ConsoleCommandLine LiveConsole SlamConsole MapConsole RemoteConsole NavigationConsole LanguageConsole)
+foreach(suite IN ITEMS ConsoleScreenshot ConsoleCommandLine LiveConsole SlamConsole MapConsole RemoteConsole NavigationConsole LanguageConsole SafetyBannerAlerts)
   add_test(NAME gui_${suite}
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_test> --gtest_filter=${suite}.*)
   set_tests_properties(gui_${suite} PROPERTIES TIMEOUT 400 LABELS gui RESOURCE_LOCK xvfb_console)

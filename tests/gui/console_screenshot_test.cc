@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -17,6 +18,8 @@
 #include "engine/world/world.h"
 #include "gui/console_controller.h"
 #include "gui/main_window.h"
+#include "gui/robot_link.h"
+#include "gui/safety_banner.h"
 #include "gui/map_view_2d.h"
 #include "gui/scene_view_3d.h"
 #include "gui/screenshot.h"
@@ -131,6 +134,49 @@ TEST_F(ConsoleScreenshot, MalformedWorldShowsTheErrorAndKeepsThePreviousWorld) {
   ASSERT_NE(controller_->world(), nullptr);
   EXPECT_EQ(controller_->world()->name, "Sunflower classroom");
   Shoot(window_.get(), "malformed_world_banner");
+}
+
+TEST_F(ConsoleScreenshot, TheWorldPickerNamesAWorldFromOutsideTheWorldsFolder) {
+  QDir().mkpath(kShots);
+  const QString copy = kShots + "/my_room.yaml";
+  QFile::remove(copy);
+  ASSERT_TRUE(QFile::copy(kWorlds + "/playroom.yaml", copy));
+  ASSERT_TRUE(OpenWorld(copy)) << lastError();
+  auto* picker = window_->findChild<QComboBox*>();
+  ASSERT_NE(picker, nullptr);
+  EXPECT_EQ(picker->currentText().toStdString(), "my_room");  // it read "classroom" before
+  ASSERT_TRUE(OpenWorld(kWorlds + "/maze.yaml"));
+  EXPECT_EQ(picker->currentText().toStdString(), "maze");
+}
+
+// The safety banner's words for each alert, the most serious first.
+TEST(SafetyBannerAlerts, TheMostSeriousAlertShowsAndTheFirstConnectIsNoLoss) {
+  SafetyBanner banner;
+  banner.ShowLinkState("connecting", "");
+  EXPECT_EQ(banner.alert(), SafetyBanner::Alert::kNone);
+  banner.ShowLinkState("connected", "");
+  LiveStatus s;
+  s.battery_fraction = 0.15f;
+  banner.ShowStatus(s);
+  EXPECT_EQ(banner.alert(), SafetyBanner::Alert::kLowBattery);
+  EXPECT_TRUE(banner.text().contains("15 %")) << banner.text().toStdString();
+  s.mode = "protective stop";
+  s.stop_reason = "obstacle 0.12 m ahead, 0.20 m needed";
+  banner.ShowStatus(s);
+  EXPECT_EQ(banner.alert(), SafetyBanner::Alert::kProtectiveStop);
+  EXPECT_TRUE(banner.text().contains("0.12 m ahead")) << banner.text().toStdString();
+  banner.ShowLinkState("backing off", "connection refused");
+  EXPECT_EQ(banner.alert(), SafetyBanner::Alert::kLinkLost);
+  s.estop_latched = true;
+  s.estop_reason = "space bar";
+  banner.ShowStatus(s);
+  EXPECT_EQ(banner.alert(), SafetyBanner::Alert::kEstop);
+  EXPECT_TRUE(banner.text().contains("space bar"));
+  banner.ShowLinkState("connected", "");
+  s = LiveStatus{};
+  banner.ShowStatus(s);
+  EXPECT_EQ(banner.alert(), SafetyBanner::Alert::kNone);
+  EXPECT_TRUE(banner.isHidden());
 }
 
 TEST(ConsoleCommandLine, ScreenshotOptionWritesThePngAndExitsZero) {

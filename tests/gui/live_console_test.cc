@@ -13,6 +13,7 @@
 #include "gui/camera_view.h"
 #include "gui/console_controller.h"
 #include "gui/main_window.h"
+#include "gui/safety_banner.h"
 #include "gui/map_view_2d.h"
 #include "gui/robot_link.h"
 #include "gui_test_util.h"
@@ -129,6 +130,11 @@ TEST_F(LiveConsole, EstopLatchesAndStopsTheRobot) {
   ASSERT_TRUE(RunUntil([&] { return readings >= readings_before + 40; }, 10000));
   EXPECT_LT(Between(before, odom).translation().norm(), 0.01);
   EXPECT_TRUE(status_.estop_latched);
+  // The banner says so in plain words, red, above the map.
+  ASSERT_TRUE(RunUntil([&] { return window_->safetyBanner()->isVisible(); }, 3000));
+  EXPECT_EQ(window_->safetyBanner()->alert(), SafetyBanner::Alert::kEstop);
+  EXPECT_TRUE(window_->safetyBanner()->text().contains("emergency stop")) << window_->safetyBanner()->text().toStdString();
+  testing::Shoot(window_.get(), "estop_banner");
 }
 
 // The engine is fed on the link's io thread: a GUI thread that does not
