@@ -56,6 +56,7 @@ classmate_library(classmate_gui
     navigation_session.cc
     navigation_toolbar.cc
     safety_banner.cc
+    site_autosave.cc
     site_document.cc
     site_layer.cc
     site_panel.cc
@@ -80,6 +81,7 @@ classmate_library(classmate_gui
     navigation_session.h
     navigation_toolbar.h
     safety_banner.h
+    site_autosave.h
     site_document.h
     site_panel.h
     site_tool.h

@@ -1,6 +1,7 @@
 #include "gui/console_controller.h"
 
 #include "gui/navigation_session.h"
+#include "gui/site_autosave.h"
 #include "gui/site_document.h"
 
 #include <QFileInfo>
@@ -30,6 +31,13 @@ ConsoleController::ConsoleController(QObject* parent)
     if (navigation_) navigation_->SetZones(site_->site().zones);
   });
   connect(site_->undoStack(), &QUndoStack::cleanChanged, this, &ConsoleController::mapStateChanged);
+}
+
+void ConsoleController::EnableAutosave(const QString& path) {
+  delete autosave_;
+  autosave_ = new SiteAutosave(site_, path, this);
+  autosave_->SetMapFile(maps_.file());
+  connect(this, &ConsoleController::mapStateChanged, autosave_, [this] { autosave_->SetMapFile(maps_.file()); });
 }
 
 bool ConsoleController::unsavedChanges() const { return maps_.unsaved() || site_->unsaved(); }

@@ -39,6 +39,7 @@ namespace classmate::gui {
 
 class MapJob;
 class NavigationSession;
+class SiteAutosave;
 class SiteDocument;
 struct MapJobResult;
 class RedrawThrottle;
@@ -131,6 +132,11 @@ class ConsoleController : public QObject {
   SiteDocument* site() const { return site_; }
   /// The map or its places and zones have changes no file holds.
   bool unsavedChanges() const;
+  /// Writes unsaved places and zones to `path` as they change (gui/site_autosave.h);
+  /// armed once the window dealt with what a previous run left there.
+  void EnableAutosave(const QString& path);
+  /// Null until EnableAutosave.
+  SiteAutosave* autosave() const { return autosave_; }
   /// The running runtime, for tests and the benchmark (widgets never call it).
   slam::SlamRuntime* runtime() const { return runtime_.get(); }
 
@@ -199,6 +205,7 @@ class ConsoleController : public QObject {
   std::unique_ptr<NavigationSession> navigation_;
   RedrawThrottle* throttle_ = nullptr;
   SiteDocument* site_ = nullptr;
+  SiteAutosave* autosave_ = nullptr;
   std::shared_ptr<const slam::SlamSnapshot> latest_;
   std::uint64_t snapshots_arrived_ = 0;
   std::uint64_t runtime_serial_ = 0;  // counts the runtimes started

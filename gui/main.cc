@@ -14,6 +14,7 @@
 #include <QEventLoop>
 #include <QFileInfo>
 #include <QSurfaceFormat>
+#include <QStandardPaths>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <cstdio>
@@ -135,6 +136,12 @@ int main(int argc, char** argv) try {
   app.on_error = [&window](const QString& message) { window.ShowError(message); };
   window.resize(size[0].toInt(), size[1].toInt());
   window.show();
+  // Unsaved places and zones survive a crash (not for scripted runs, which must not ask).
+  if (!parser.isSet(shot_opt) && !parser.isSet(bench_opt)) {
+    controller.EnableAutosave(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+                              "/recovery.site.yaml");
+    window.OfferRecovery();
+  }
 
   // A remote robot needs no world; the built-in one runs in one.
   const bool remote = parser.isSet(robot_opt);

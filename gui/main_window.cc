@@ -8,7 +8,10 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFile>
 #include <QFileInfo>
+#include <QLocale>
+#include <QMessageBox>
 #include <QLabel>
 #include <QMenuBar>
 #include <QPushButton>
@@ -16,6 +19,8 @@
 #include <QStatusBar>
 #include <QToolBar>
 #include <QVBoxLayout>
+
+#include <memory>
 
 #include "engine/slam/slam_snapshot.h"
 #include "engine/world/world.h"
@@ -29,6 +34,7 @@
 #include "gui/robot_toolbar.h"
 #include "gui/safety_banner.h"
 #include "gui/scene_view_3d.h"
+#include "gui/site_autosave.h"
 #include "gui/site_document.h"
 #include "gui/site_panel.h"
 #include "gui/site_toolbar.h"
@@ -355,6 +361,65 @@ void MainWindow::OpenWorldAsking(const QString& path) {
     open();
   }
   SelectWorldInPicker();  // if cancelled
+}
+
+void MainWindow::OfferRecovery() {
+  SiteAutosave* autosave = controller_->autosave();
+  if (autosave == nullptr) return;
+  PendingRecovery pending;
+  QString error;
+  if (!autosave->Pending(&pending, &error)) {
+    if (!error.isEmpty()) {  // set aside, never lost
+      const QString aside = autosave->path() + ".damaged";
+      QFile::remove(aside);
+      QFile::rename(autosave->path(), aside);
+      ShowError(tr("Places and zones kept for recovery could not be read (%1); the file is kept as %2.")
+                    .arg(error, QDir::toNativeSeparators(aside)));
+    }
+    autosave->Arm();
+    return;
+  }
+  const nav::MapSidecar& site = pending.site;
+  const int zones = static_cast<int>(site.zones.no_go.size() + site.zones.speed.size() + site.zones.walls.size());
+  const QString map = pending.map_file.isEmpty() ? tr("a map that was not saved") : QFileInfo(pending.map_file).fileName();
+  auto* box = new QMessageBox(QMessageBox::Question, tr("Recover your changes?"),
+                              tr("The console closed before these changes were saved: %1 places and %2 zones or "
+                                 "walls, drawn on %3 (%4). Recover them?")
+                                  .arg(site.places.size())
+                                  .arg(zones)
+                                  .arg(map, QLocale().toString(pending.written, QLocale::ShortFormat)),
+                              QMessageBox::NoButton, this);
+  box->setObjectName("recovery_box");
+  QPushButton* recover = box->addButton(tr("Recover"), QMessageBox::AcceptRole);
+  box->addButton(tr("Discard"), QMessageBox::DestructiveRole);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  connect(box, &QMessageBox::buttonClicked, this, [this, autosave, pending, recover](QAbstractButton* button) {
+    if (button == recover) {
+      const auto apply = [this, autosave, pending] {
+        const QString problem = autosave->Recover(pending);
+        if (!problem.isEmpty()) ShowError(tr("Could not recover the places and zones: %1").arg(problem));
+      };
+      // Edits drawn on a saved map go back onto that map: open it first.
+      const bool other_map = !pending.map_file.isEmpty() && QFileInfo::exists(pending.map_file) &&
+                             QFileInfo(pending.map_file) != QFileInfo(controller_->maps().file());
+      if (!other_map) {
+        apply();
+        return;
+      }
+      auto once = std::make_shared<QMetaObject::Connection>();
+      *once = connect(controller_, &ConsoleController::mapOpened, this, [once, apply] {
+        QObject::disconnect(*once);
+        apply();
+      });
+      if (!controller_->OpenMap(pending.map_file, slam::SlamMode::kLocalization)) {
+        QObject::disconnect(*once);
+        apply();  // onto the current map, rather than lose them
+      }
+    } else {
+      autosave->Discard();
+    }
+  });
+  box->open();
 }
 
 void MainWindow::SetGroundTruthVisible(bool visible) { ground_truth_action_->setChecked(visible); }

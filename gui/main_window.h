@@ -39,6 +39,10 @@ class MainWindow : public QMainWindow {
   /// Shows `message` in the banner and the status bar (also for errors the
   /// application catches at its boundary, gui/main.cc).
   void ShowError(const QString& message);
+  /// If the controller's autosave holds places and zones a previous run did
+  /// not save, asks (without blocking) whether to recover them; a damaged
+  /// recovery file is set aside and the banner says where. Arms the autosave.
+  void OfferRecovery();
   /// The banner's message, empty when it is hidden.
   QString bannerText() const;
   /// Switches the ground-truth overlay (View menu) in both views.

@@ -89,6 +89,8 @@ double DistanceToPolyline(const std::vector<Eigen::Vector2d>& points, const Eige
 
 SiteDocument::SiteDocument(QObject* parent) : QObject(parent) {}
 
+SiteDocument::~SiteDocument() { undo_.blockSignals(true); }
+
 void SiteDocument::SetState(const nav::MapSidecar& site) {
   site_ = site;
   emit changed();

@@ -32,6 +32,9 @@ class SiteDocument : public QObject {
   Q_OBJECT
  public:
   explicit SiteDocument(QObject* parent = nullptr);
+  /// Quietly: the undo stack's last signals (it clears itself) reach no one,
+  /// so an autosave never mistakes the end for a save.
+  ~SiteDocument() override;
 
   const nav::MapSidecar& site() const { return site_; }
   QUndoStack* undoStack() { return &undo_; }

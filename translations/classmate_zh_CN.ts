@@ -17,7 +17,7 @@
 <context>
     <name>ConsoleController</name>
     <message>
-        <location filename="../gui/console_controller.cc" line="+49"/>
+        <location filename="../gui/console_controller.cc" line="+57"/>
         <source>Could not open the world: %1</source>
         <translation>无法打开世界：%1</translation>
     </message>
@@ -115,7 +115,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../gui/main_window.cc" line="+53"/>
+        <location filename="../gui/main_window.cc" line="+59"/>
         <source>Classmate console</source>
         <translation>Classmate 控制台</translation>
     </message>
@@ -270,7 +270,42 @@
         <translation>打开世界 %1</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+17"/>
+        <source>Places and zones kept for recovery could not be read (%1); the file is kept as %2.</source>
+        <translation>为恢复而保留的地点和区域无法读取（%1）；该文件已另存为 %2。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>a map that was not saved</source>
+        <translation>一张未保存的地图</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Recover your changes?</source>
+        <translation>恢复你的更改吗？</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The console closed before these changes were saved: %1 places and %2 zones or walls, drawn on %3 (%4). Recover them?</source>
+        <translation>控制台在保存这些更改之前关闭了：%1 个地点和 %2 个区域或虚拟墙，画在 %3 上（%4）。要恢复它们吗？</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Recover</source>
+        <translation>恢复</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Discard</source>
+        <translation>放弃</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Could not recover the places and zones: %1</source>
+        <translation>无法恢复地点和区域：%1</translation>
+    </message>
+    <message>
+        <location line="+40"/>
         <source>Save screenshot</source>
         <translation>保存截图</translation>
     </message>
@@ -653,9 +688,17 @@
     </message>
 </context>
 <context>
+    <name>SiteAutosave</name>
+    <message>
+        <location filename="../gui/site_autosave.cc" line="+39"/>
+        <source>Recover unsaved places and zones</source>
+        <translation>恢复未保存的地点和区域</translation>
+    </message>
+</context>
+<context>
     <name>SiteDocument</name>
     <message>
-        <location filename="../gui/site_document.cc" line="+116"/>
+        <location filename="../gui/site_document.cc" line="+118"/>
         <source>No-go zone %1</source>
         <translation>禁行区 %1</translation>
     </message>
