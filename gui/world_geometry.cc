@@ -13,6 +13,7 @@
 #include <vtkPolygon.h>
 #include <vtkProperty.h>
 #include <vtkTransform.h>
+#include <vtkTriangleFilter.h>
 #include <vtkTransformPolyDataFilter.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -66,6 +67,11 @@ vtkSmartPointer<vtkPolyData> CylinderGeometry(const world::Cylinder& c, world::R
   return Colored(cyl, t, colour);
 }
 
+}  // namespace
+
+// Triangulated (vtkTriangleFilter's ear cutting): OpenGL fills a polygon as
+// a fan from its first vertex, which covers the outside of a concave floor
+// (corridor_rooms' corridor was floored between the rooms).
 vtkSmartPointer<vtkPolyData> FloorGeometry(const world::World& w) {
   vtkNew<vtkPoints> points;
   vtkNew<vtkPolygon> polygon;
@@ -74,16 +80,23 @@ vtkSmartPointer<vtkPolyData> FloorGeometry(const world::World& w) {
   }
   vtkNew<vtkCellArray> cells;
   cells->InsertNextCell(polygon);
+  vtkNew<vtkPolyData> outline;
+  outline->SetPoints(points);
+  outline->SetPolys(cells);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputData(outline);
+  triangles->Update();
   auto poly = vtkSmartPointer<vtkPolyData>::New();
-  poly->SetPoints(points);
-  poly->SetPolys(cells);
+  poly->DeepCopy(triangles->GetOutput());
   vtkNew<vtkUnsignedCharArray> colours;
   colours->SetName("colour");  // every appended piece must carry the same array
   colours->SetNumberOfComponents(3);
-  colours->InsertNextTuple3(214, 196, 160);  // wooden floor
+  for (vtkIdType i = 0; i < poly->GetNumberOfCells(); ++i) colours->InsertNextTuple3(214, 196, 160);  // wood
   poly->GetCellData()->SetScalars(colours);
   return poly;
 }
+
+namespace {
 
 vtkSmartPointer<vtkActor> MakeActor(vtkAppendPolyData* append, double opacity) {
   append->Update();

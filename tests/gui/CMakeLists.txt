@@ -5,7 +5,7 @@
 # Screenshots are kept in ${PROJECT_BINARY_DIR}/tests/gui/screenshots.
 find_program(XVFB_RUN xvfb-run REQUIRED)
 # No window: the places-and-zones document and the map tools.
-classmate_test(gui_unit_test SOURCES site_document_test.cc translation_test.cc DEPS classmate_gui)
+classmate_test(gui_unit_test SOURCES site_document_test.cc translation_test.cc world_geometry_test.cc DEPS classmate_gui)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test LinguistTools)
 target_link_libraries(gui_unit_test PRIVATE Qt5::Test)
 target_compile_definitions(gui_unit_test PRIVATE
