@@ -55,6 +55,7 @@ classmate_library(classmate_gui
     guarded_application.cc
     navigation_session.cc
     navigation_toolbar.cc
+    edited_map.cc
     safety_banner.cc
     site_autosave.cc
     site_document.cc

@@ -28,7 +28,11 @@ ConsoleController::ConsoleController(QObject* parent)
   connect(throttle_, &RedrawThrottle::frameDue, this, &ConsoleController::cameraFrameReady);
   connect(job_, &MapJob::finished, this, &ConsoleController::OnMapJobFinished);
   connect(site_, &SiteDocument::changed, this, [this] {
-    if (navigation_) navigation_->SetZones(site_->site().zones);
+    if (navigation_) {
+      navigation_->SetZones(site_->site().zones);
+  navigation_->SetMapEdits(site_->site().edits);
+      navigation_->SetMapEdits(site_->site().edits);
+    }
   });
   connect(site_->undoStack(), &QUndoStack::cleanChanged, this, &ConsoleController::mapStateChanged);
 }
@@ -113,6 +117,7 @@ void ConsoleController::Attach(std::unique_ptr<RobotLink> link, const Rigid2& ma
   link_ = std::move(link);
   navigation_ = std::make_unique<NavigationSession>(&link_->client());
   navigation_->SetZones(site_->site().zones);
+  navigation_->SetMapEdits(site_->site().edits);
   connect(link_.get(), &RobotLink::linkStateChanged, navigation_.get(),
           [nav = navigation_.get()](const QString& state, const QString&) { nav->SetLinkUp(state == "connected"); });
   connect(link_.get(), &RobotLink::statusReceived, navigation_.get(), [nav = navigation_.get()](const LiveStatus& st) {

@@ -1,5 +1,7 @@
 #include "gui/console_controller.h"
 
+#include "engine/io/map_reader.h"
+#include "engine/io/map_writer.h"
 #include "engine/slam/map_files.h"
 #include "engine/slam/online_slam.h"
 #include "gui/map_job.h"
@@ -187,6 +189,18 @@ void ConsoleController::OnMapJobFinished(const MapJobResult& result) {
           !error.isEmpty()) {
         Fail(tr("The map was saved, but not its places and zones: %1").arg(error));
         break;
+      }
+      // For ROS users the map_server map carries the edits painted in (the
+      // .cmap keeps SLAM's own map; the sidecar's strokes apply on opening).
+      if (!site_->site().edits.empty() && !result.ros_yaml.isEmpty()) {
+        try {
+          OccupancyGrid ros = io::ReadRosMap(result.ros_yaml.toStdString());
+          nav::ApplyEdits(site_->site().edits, &ros);
+          io::WriteRosMap(result.ros_yaml.toStdString(), ros);
+        } catch (const std::exception& e) {
+          Fail(tr("The map was saved, but its map_server copy lacks the map edits: %1").arg(e.what()));
+          break;
+        }
       }
       emit mapSaved(result.native, result.ros_yaml);
       break;

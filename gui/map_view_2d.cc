@@ -22,6 +22,7 @@
 #include "engine/nav/navigator.h"
 #include "engine/slam/slam_snapshot.h"
 #include "engine/world/world.h"
+#include "gui/edited_map.h"
 #include "gui/ground_truth_layer.h"
 #include "gui/map_interactor_style.h"
 #include "gui/occupancy_layer.h"
@@ -72,6 +73,9 @@ struct MapView2D::Impl {
   std::unique_ptr<GroundTruthLayer> overlay;
   std::unique_ptr<ScaleBar> scale;
   std::unique_ptr<SiteLayer> site;
+  EditedMap edited;                               // the SLAM map with the teacher's edits
+  std::shared_ptr<const OccupancyGrid> last_map;  // the snapshot's, before the edits
+  std::uint64_t last_map_version = 0;
   SiteTool* site_tool = nullptr;
   vtkNew<vtkPolyData> trajectory, scan, path;
   vtkSmartPointer<vtkActor> trajectory_actor, scan_actor, robot_actor, path_actor, goal_actor;
@@ -145,7 +149,11 @@ bool MapView2D::groundTruthVisible() const { return impl_->overlay->visible(); }
 
 void MapView2D::ShowSnapshot(const slam::SlamSnapshot& s) {
   Impl& d = *impl_;
-  if (d.map->Show(s.map, s.map_version)) d.overlay->SetTranslucent(true);
+  if (s.map) {
+    d.last_map = s.map;
+    d.last_map_version = s.map_version;
+  }
+  if (d.map->Show(d.edited.Apply(s.map), s.map_version)) d.overlay->SetTranslucent(true);
 
   d.robot = s.map_from_base.translation();
   d.has_robot = true;
@@ -174,6 +182,7 @@ void MapView2D::ShowSnapshot(const slam::SlamSnapshot& s) {
 void MapView2D::ClearSnapshot() {
   Impl& d = *impl_;
   d.map->Clear();
+  d.last_map.reset();
   d.overlay->SetTranslucent(false);
   d.has_robot = false;
   d.robot_actor->VisibilityOff();
@@ -274,7 +283,12 @@ void MapView2D::SetSiteTool(SiteTool* tool) {
 SiteTool* MapView2D::siteTool() const { return impl_->site_tool; }
 
 void MapView2D::ShowSite(const nav::MapSidecar& site) {
-  impl_->site->Show(site);
+  Impl& d = *impl_;
+  d.site->Show(site);
+  if (!(site.edits.empty() && d.edited.edits().empty())) {
+    d.edited.SetEdits(site.edits);
+    if (d.last_map) d.map->Show(d.edited.Apply(d.last_map), d.last_map_version);
+  }
   Render();
 }
 

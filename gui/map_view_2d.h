@@ -56,7 +56,8 @@ class MapView2D : public QWidget {
   /// null: none. It and the goal tool exclude each other. Not owned.
   void SetSiteTool(SiteTool* tool);
   SiteTool* siteTool() const;
-  /// Draws the teacher's places and zones.
+  /// Draws the teacher's places and zones, and paints the map edits into
+  /// the SLAM map it shows (this one and every one after).
   void ShowSite(const nav::MapSidecar& site);
   void SetLayerVisible(MapLayer layer, bool visible);
 

@@ -22,17 +22,32 @@ NavigationSession::NavigationSession(net::RobotClient* client, nav::NavigatorCon
 NavigationSession::~NavigationSession() { runtime_.reset(); }
 
 void NavigationSession::OnSnapshot(const slam::SlamSnapshot& snapshot) {
-  bool new_map = false;
+  std::shared_ptr<const OccupancyGrid> edited;
   {
     std::lock_guard<std::mutex> lock(map_mutex_);
-    new_map = snapshot.map && snapshot.map.get() != last_map_;
-    if (new_map) last_map_ = snapshot.map.get();
+    last_map_from_odom_ = snapshot.map_from_odom;
+    if (snapshot.map && snapshot.map != last_map_) {
+      last_map_ = snapshot.map;
+      edited = edited_.Apply(last_map_);
+    }
   }
-  if (new_map) {
-    runtime_->SetMap(snapshot.map, snapshot.map_from_odom);
+  if (edited) {
+    runtime_->SetMap(edited, snapshot.map_from_odom);
   } else {
     runtime_->SetMapFromOdom(snapshot.map_from_odom);
   }
+}
+
+void NavigationSession::SetMapEdits(const std::vector<nav::MapEdit>& edits) {
+  std::shared_ptr<const OccupancyGrid> edited;
+  Rigid2 map_from_odom;
+  {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    edited_.SetEdits(edits);
+    edited = edited_.Apply(last_map_);
+    map_from_odom = last_map_from_odom_;
+  }
+  if (edited) runtime_->SetMap(edited, map_from_odom);
 }
 
 nav::MissionStatus NavigationSession::GoTo(const Rigid2& goal, const QString& name) {

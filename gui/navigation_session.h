@@ -14,6 +14,7 @@
 #include "engine/common/rigid2.h"
 #include "engine/nav/nav_runtime.h"
 #include "engine/slam/slam_snapshot.h"
+#include "gui/edited_map.h"
 
 namespace classmate::net {
 class RobotClient;
@@ -40,6 +41,8 @@ class NavigationSession : public QObject {
   nav::MissionStatus Start(const nav::Mission& mission);
   void Cancel();
   void SetZones(const nav::ZoneSet& zones);
+  /// The teacher's map edits: the navigator plans on the map with them painted in.
+  void SetMapEdits(const std::vector<nav::MapEdit>& edits);
   /// The robot stopped by itself: the mission ends as stopped.
   void OnRobotStopped(const QString& why);
   /// The robot's status (10 Hz): an e-stop ends the mission at once; a
@@ -61,8 +64,10 @@ class NavigationSession : public QObject {
   net::RobotClient* client_;
   std::unique_ptr<nav::NavRuntime> runtime_;
   QElapsedTimer protective_since_;
-  std::mutex map_mutex_;
-  const OccupancyGrid* last_map_ = nullptr;  // guarded by map_mutex_ (identity only)
+  std::mutex map_mutex_;  // guards what follows (the engine's and the GUI thread)
+  std::shared_ptr<const OccupancyGrid> last_map_;  // the snapshot's, before the edits
+  Rigid2 last_map_from_odom_;
+  EditedMap edited_;
 };
 
 /// Registers MissionStatus with Qt's meta-type system (idempotent).

@@ -138,6 +138,18 @@ QString SiteDocument::AddPlace(const QString& name, const Rigid2& pose) {
   return Commit(std::move(after), tr("Add place %1").arg(name.trimmed()));
 }
 
+QString SiteDocument::AddEdit(const nav::MapEdit& edit) {
+  nav::MapSidecar after = site_;
+  after.edits.push_back(edit);
+  QString what;
+  switch (edit.paint) {
+    case nav::MapEdit::Paint::kFree: what = tr("Erase on the map"); break;
+    case nav::MapEdit::Paint::kWall: what = edit.line ? tr("Draw a wall") : tr("Paint a wall"); break;
+    case nav::MapEdit::Paint::kUnknown: what = tr("Mark as unexplored"); break;
+  }
+  return Commit(std::move(after), what);
+}
+
 QString SiteDocument::Rename(const SiteItem& item, const QString& name) {
   nav::MapSidecar after = site_;
   std::string* field = NameField(&after, item);

@@ -50,6 +50,8 @@ class SiteDocument : public QObject {
   QString AddWall(const std::vector<Eigen::Vector2d>& points, const QString& name = {});
   /// A named place (the name must be new).
   QString AddPlace(const QString& name, const Rigid2& pose);
+  /// A map edit (a brush stroke or a straight wall), painted over every map SLAM publishes.
+  QString AddEdit(const nav::MapEdit& edit);
   QString Rename(const SiteItem& item, const QString& name);
   QString Remove(const SiteItem& item);
   /// Moves vertex `vertex` of a zone or wall (for a place: its position).

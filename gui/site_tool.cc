@@ -1,6 +1,7 @@
 #include "gui/site_tool.h"
 
 #include "engine/common/rigid2.h"
+#include "engine/nav/map_sidecar.h"
 #include "gui/site_document.h"
 
 namespace classmate::gui {
@@ -60,6 +61,13 @@ void SiteTool::Press(const Eigen::Vector2d& p, double tolerance) {
     case SiteToolKind::kNoGoRectangle:
       draft_ = {p, p, p, p};
       break;
+    case SiteToolKind::kEraser:
+    case SiteToolKind::kWallBrush:
+      draft_ = {p};
+      break;
+    case SiteToolKind::kStraightWall:
+      draft_ = {p, p};
+      break;
     case SiteToolKind::kEdit: {
       const auto [item, vertex] = document_->VertexNear(p, tolerance);
       grip_kind_ = item.valid() ? static_cast<int>(item.kind) : -1;
@@ -83,6 +91,14 @@ void SiteTool::Drag(const Eigen::Vector2d& p) {
     case SiteToolKind::kNoGoRectangle:
       draft_ = {press_, {p.x(), press_.y()}, p, {press_.x(), p.y()}};
       break;
+    case SiteToolKind::kEraser:
+    case SiteToolKind::kWallBrush:
+      // A point every half radius keeps the stroke's discs overlapping.
+      if (draft_.empty() || (p - draft_.back()).norm() >= 0.5 * brush_radius) draft_.push_back(p);
+      break;
+    case SiteToolKind::kStraightWall:
+      draft_.back() = p;
+      break;
     case SiteToolKind::kEdit:
       if (grip_kind_ >= 0) {
         const SiteItem item{static_cast<SiteItem::Kind>(grip_kind_), grip_index_};
@@ -103,6 +119,20 @@ void SiteTool::Release(const Eigen::Vector2d& p) {
   pressed_ = false;
   if (kind_ == SiteToolKind::kEdit) {
     grip_kind_ = -1;
+    return;
+  }
+  if (kind_ == SiteToolKind::kEraser || kind_ == SiteToolKind::kWallBrush || kind_ == SiteToolKind::kStraightWall) {
+    nav::MapEdit edit;
+    edit.paint = kind_ == SiteToolKind::kEraser ? nav::MapEdit::Paint::kFree : nav::MapEdit::Paint::kWall;
+    edit.line = kind_ == SiteToolKind::kStraightWall;
+    edit.radius = edit.line ? wall_half_width : brush_radius;
+    edit.points = draft_;
+    if (edit.line && (draft_.back() - draft_.front()).norm() < kMinRectangleSide) {
+      emit problem(tr("Drag from one end of the wall to the other."));
+    } else {
+      Report(document_->AddEdit(edit));
+    }
+    Discard();
     return;
   }
   if (kind_ != SiteToolKind::kNoGoRectangle) return;

@@ -8,7 +8,10 @@
 //   wall       each click adds a point; a click on the last point, or
 //              Finish(), ends the virtual wall;
 //   edit       drag a corner of a zone or wall, or a place, to move it (one
-//              undo step per drag).
+//              undo step per drag);
+//   eraser / wall brush  drag to paint free floor (specks and ghosts go) or
+//              wall into the map, brush_radius wide;
+//   straight wall  press at one end, release at the other: a wall in the map.
 // What it makes goes to the SiteDocument; what it refuses is problem().
 
 #include <QObject>
@@ -22,7 +25,7 @@ namespace classmate::gui {
 
 class SiteDocument;
 
-enum class SiteToolKind { kNone, kPlace, kNoGo, kNoGoRectangle, kSlowZone, kWall, kEdit };
+enum class SiteToolKind { kNone, kPlace, kNoGo, kNoGoRectangle, kSlowZone, kWall, kEdit, kEraser, kWallBrush, kStraightWall };
 
 class SiteTool : public QObject {
   Q_OBJECT
@@ -34,6 +37,9 @@ class SiteTool : public QObject {
   SiteToolKind kind() const { return kind_; }
   /// The speed a new slow zone gets, m/s.
   double slow_zone_speed = 0.2;
+  /// Half the width the brushes paint, m; the straight wall's half width.
+  double brush_radius = 0.1;
+  double wall_half_width = 0.03;
   /// Asked for a new place's name at `p`; an empty answer adds nothing.
   std::function<QString(const Eigen::Vector2d& p)> ask_place_name;
 
@@ -51,7 +57,9 @@ class SiteTool : public QObject {
 
   /// The shape being drawn, and whether it is a polygon (else a polyline).
   const std::vector<Eigen::Vector2d>& draft() const { return draft_; }
-  bool draftIsPolygon() const { return kind_ != SiteToolKind::kWall; }
+  bool draftIsPolygon() const {
+    return kind_ == SiteToolKind::kNoGo || kind_ == SiteToolKind::kNoGoRectangle || kind_ == SiteToolKind::kSlowZone;
+  }
 
  signals:
   void draftChanged();

@@ -37,6 +37,12 @@ SiteToolbar::SiteToolbar(ConsoleController* controller, MapView2D* view, QWidget
        tr("A line the robot never crosses (W): click its points; click the last one again, or Return, to finish")},
       {SiteToolKind::kEdit, tr("Move corners"), QKeySequence(Qt::Key_E),
        tr("Drag a corner of a zone or wall, or a place, to move it (E)")},
+      {SiteToolKind::kEraser, tr("Eraser"), QKeySequence(Qt::Key_X),
+       tr("Tidy the map (X): drag over specks and ghosts to make them free floor")},
+      {SiteToolKind::kWallBrush, tr("Wall brush"), QKeySequence(Qt::Key_B),
+       tr("Paint walls into the map (B): drag where a wall is missing")},
+      {SiteToolKind::kStraightWall, tr("Straight wall"), QKeySequence(Qt::SHIFT | Qt::Key_W),
+       tr("Draw a straight wall into the map (Shift+W): drag from one end to the other")},
   };
   for (const ToolSpec& spec : specs) {
     QAction* a = addAction(spec.text);

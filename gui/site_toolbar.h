@@ -1,7 +1,7 @@
 #pragma once
 // The "Places and zones" toolbar: the map tools (add a place P, a no-go zone
 // N, a rectangular no-go zone Shift+N, a slow zone L, a virtual wall W, edit
-// corners E), Finish shape (Return), Remove last corner (Backspace), and
+// corners E; tidy the map: eraser X, wall brush B, straight wall Shift+W), Finish shape (Return), Remove last corner (Backspace), and
 // Undo/Redo (Ctrl+Z, Ctrl+Shift+Z) of every edit. One tool at a time, and
 // none while the goal tool is on. What a tool refuses is problem().
 

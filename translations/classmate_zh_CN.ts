@@ -17,7 +17,7 @@
 <context>
     <name>ConsoleController</name>
     <message>
-        <location filename="../gui/console_controller.cc" line="+57"/>
+        <location filename="../gui/console_controller.cc" line="+61"/>
         <source>Could not open the world: %1</source>
         <translation>无法打开世界：%1</translation>
     </message>
@@ -42,12 +42,12 @@
         <translation>内置机器人未能启动：%1</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+64"/>
         <source>The SLAM engine did not start: %1</source>
         <translation>SLAM 引擎未能启动：%1</translation>
     </message>
     <message>
-        <location filename="../gui/console_controller_maps.cc" line="+20"/>
+        <location filename="../gui/console_controller_maps.cc" line="+22"/>
         <source>A map is being opened; try again when it is done.</source>
         <translation>正在打开地图，请等它完成后再试。</translation>
     </message>
@@ -107,7 +107,12 @@
         <translation>地图已保存，但它的地点和区域没能保存：%1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+11"/>
+        <source>The map was saved, but its map_server copy lacks the map edits: %1</source>
+        <translation>地图已保存，但其 map_server 副本缺少地图修改：%1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Could not localize on the current map: %1</source>
         <translation>无法在当前地图上定位：%1</translation>
     </message>
@@ -459,7 +464,7 @@
 <context>
     <name>NavigationSession</name>
     <message>
-        <location filename="../gui/navigation_session.cc" line="+59"/>
+        <location filename="../gui/navigation_session.cc" line="+74"/>
         <source>e-stop: %1</source>
         <translation>急停：%1</translation>
     </message>
@@ -738,7 +743,27 @@
         <translation>添加地点 %1</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
+        <source>Erase on the map</source>
+        <translation>在地图上擦除</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Draw a wall</source>
+        <translation>画一面墙</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Paint a wall</source>
+        <translation>涂画墙</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mark as unexplored</source>
+        <translation>标为未探索</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <location line="+9"/>
         <location line="+13"/>
         <source>there is no such item</source>
@@ -857,7 +882,12 @@
 <context>
     <name>SiteTool</name>
     <message>
-        <location filename="../gui/site_tool.cc" line="+113"/>
+        <location filename="../gui/site_tool.cc" line="+131"/>
+        <source>Drag from one end of the wall to the other.</source>
+        <translation>请从墙的一端拖到另一端。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>Drag from one corner of the zone to the opposite one.</source>
         <translation>从区域的一个角拖到对角。</translation>
     </message>
@@ -938,6 +968,36 @@
         <location line="+1"/>
         <source>Drag a corner of a zone or wall, or a place, to move it (E)</source>
         <translation>拖动区域或虚拟墙的角点，或拖动地点，即可移动 (E)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Eraser</source>
+        <translation>橡皮擦</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tidy the map (X): drag over specks and ghosts to make them free floor</source>
+        <translation>整理地图 (X)：在杂点和残影上拖动，把它们变成空地</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Wall brush</source>
+        <translation>墙刷</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Paint walls into the map (B): drag where a wall is missing</source>
+        <translation>在地图上涂画墙 (B)：在缺墙的地方拖动</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Straight wall</source>
+        <translation>直墙</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Draw a straight wall into the map (Shift+W): drag from one end to the other</source>
+        <translation>在地图上画一面直墙 (Shift+W)：从一端拖到另一端</translation>
     </message>
     <message>
         <location line="+12"/>

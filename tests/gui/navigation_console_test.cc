@@ -247,6 +247,17 @@ TEST_F(NavigationConsole, ANoGoZoneDrawnWithTheMouseIsKeptOutSavedMaskedAndUndon
     return mask.at(mask.limits.CellOf(centre));
   };
   EXPECT_EQ(masked(), 100);
+  // A wall drawn into the map is in the map_server copy (the .pgm) too.
+  nav::MapEdit wall;
+  wall.paint = nav::MapEdit::Paint::kWall;
+  wall.line = true;
+  wall.radius = 0.03;
+  wall.points = {centre + Eigen::Vector2d(-0.2, 0.0), centre + Eigen::Vector2d(0.2, 0.0)};
+  ASSERT_EQ(site->AddEdit(wall), "");
+  ASSERT_TRUE(save()) << controller_->lastError().toStdString();
+  const OccupancyGrid ros = io::ReadRosMap(dir.filePath("classroom.yaml").toStdString());
+  EXPECT_EQ(ros.at(ros.limits.CellOf(centre)), 100);
+  tools->undoAction()->trigger();  // the wall
 
   // Undo (the toolbar's action, Ctrl+Z) removes it everywhere.
   tools->undoAction()->trigger();

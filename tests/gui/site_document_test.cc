@@ -11,6 +11,7 @@
 
 #include "engine/io/map_reader.h"
 #include "engine/nav/map_sidecar.h"
+#include "gui/edited_map.h"
 #include "gui/site_document.h"
 #include "gui/site_tool.h"
 
@@ -178,6 +179,45 @@ TEST(SiteDocument, SavedBesideTheMapWithNav2MasksAndABadFileKeepsTheDocument) {
   EXPECT_TRUE(error.contains("room.site.yaml")) << error.toStdString();
   ASSERT_EQ(other.site().places.size(), 1u);
   EXPECT_EQ(other.site().places[0].name, "kept");
+}
+
+TEST(SiteTool, BrushesAndTheStraightWallBecomeMapEditsThatPaintEveryMap) {
+  SiteDocument doc;
+  SiteTool tool(&doc);
+  tool.SetKind(SiteToolKind::kEraser);
+  tool.Press({1.0, 1.0}, 0.1);
+  for (double x = 1.0; x <= 2.0; x += 0.01) tool.Drag({x, 1.0});
+  tool.Release({2.0, 1.0});
+  ASSERT_EQ(doc.site().edits.size(), 1u);
+  const nav::MapEdit& stroke = doc.site().edits[0];
+  EXPECT_EQ(stroke.paint, nav::MapEdit::Paint::kFree);
+  EXPECT_FALSE(stroke.line);
+  // A point every half radius, not every mouse move.
+  EXPECT_LE(stroke.points.size(), 2 + static_cast<std::size_t>(1.0 / (0.5 * tool.brush_radius)));
+  tool.SetKind(SiteToolKind::kStraightWall);
+  tool.Press({0.5, 2.0}, 0.1);
+  tool.Release({3.5, 2.0});
+  ASSERT_EQ(doc.site().edits.size(), 2u);
+  EXPECT_TRUE(doc.site().edits[1].line);
+  EXPECT_EQ(doc.site().edits[1].paint, nav::MapEdit::Paint::kWall);
+
+  // Painted into a map: the speck on the stroke goes, the wall appears; the
+  // source map is untouched, and an unchanged map gives the same copy.
+  auto map = std::make_shared<OccupancyGrid>();
+  map->limits = MapLimits(0.05, Eigen::Vector2d(0, 0), 80, 60);
+  map->cells.assign(80 * 60, 0);
+  const Eigen::Array2i speck = map->limits.CellOf({1.5, 1.0});
+  map->cells[speck.y() * 80 + speck.x()] = 100;
+  EditedMap edited;
+  edited.SetEdits(doc.site().edits);
+  const auto shown = edited.Apply(map);
+  EXPECT_EQ(shown->at(speck), 0);
+  EXPECT_EQ(shown->at(shown->limits.CellOf({2.0, 2.0})), 100);
+  EXPECT_EQ(map->at(speck), 100);
+  EXPECT_EQ(edited.Apply(map), shown);
+  doc.undoStack()->undo();
+  edited.SetEdits(doc.site().edits);
+  EXPECT_EQ(edited.Apply(map)->at(shown->limits.CellOf({2.0, 2.0})), 0);  // the wall undone
 }
 
 }  // namespace
