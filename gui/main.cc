@@ -93,12 +93,16 @@ int main(int argc, char** argv) try {
                               "With --map: localization (the default: the map stays as it is) or continue "
                               "(continue mapping it; a .cmap).",
                               "MODE", "localization");
+  QCommandLineOption layout_opt("layout",
+                                "teacher (the map, places, big buttons) or engineer (every view); default: "
+                                "the one last chosen in View > Layout, at first teacher.",
+                                "LAYOUT");
   QCommandLineOption language_opt("language",
                                   "Language of the console: en or zh_CN (default: the one last chosen in "
                                   "View > Language; at first, the system's).",
                                   "CODE");
   parser.addOptions({world_opt, shot_opt, after_opt, size_opt, robot_opt, key_opt, no_robot_opt, truth_opt,
-                     seed_opt, bench_opt, bench_json_opt, map_opt, mode_opt, language_opt});
+                     seed_opt, bench_opt, bench_json_opt, map_opt, mode_opt, language_opt, layout_opt});
   parser.process(app);
 
   const QStringList size = parser.value(size_opt).split('x');
@@ -135,6 +139,17 @@ int main(int argc, char** argv) try {
   MainWindow window(&controller, worlds_dir);
   app.on_error = [&window](const QString& message) { window.ShowError(message); };
   window.resize(size[0].toInt(), size[1].toInt());
+  if (parser.isSet(layout_opt) && parser.value(layout_opt) != "teacher" && parser.value(layout_opt) != "engineer") {
+    return Usage("--layout expects teacher or engineer");
+  }
+  // Scripted runs (screenshots, the benchmark) show every view unless asked.
+  const bool scripted = parser.isSet(shot_opt) || parser.isSet(bench_opt);
+  window.SetLayout(parser.isSet(layout_opt)
+                       ? (parser.value(layout_opt) == "teacher" ? classmate::gui::ConsoleLayout::kTeacher
+                                                                : classmate::gui::ConsoleLayout::kEngineer)
+                   : scripted ? classmate::gui::ConsoleLayout::kEngineer
+                              : MainWindow::SavedLayout(),
+                   /*remember=*/!scripted);
   window.show();
   // Unsaved places and zones survive a crash (not for scripted runs, which must not ask).
   if (!parser.isSet(shot_opt) && !parser.isSet(bench_opt)) {

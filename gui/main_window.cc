@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QActionGroup>
+#include <QCloseEvent>
 #include <QEvent>
 #include <QTimer>
 #include <QComboBox>
@@ -12,6 +13,7 @@
 #include <QFileInfo>
 #include <QLocale>
 #include <QMessageBox>
+#include <QSettings>
 #include <QLabel>
 #include <QMenuBar>
 #include <QPushButton>
@@ -120,6 +122,48 @@ void MainWindow::BuildUi() {
     statusBar()->showMessage(m, 10000);
   });
   BuildSiteTools();
+  ApplyLayout();
+}
+
+namespace {
+const char* LayoutName(ConsoleLayout l) { return l == ConsoleLayout::kTeacher ? "teacher" : "engineer"; }
+}  // namespace
+
+ConsoleLayout MainWindow::SavedLayout() {
+  return QSettings().value("layout", "teacher").toString() == "engineer" ? ConsoleLayout::kEngineer
+                                                                         : ConsoleLayout::kTeacher;
+}
+
+void MainWindow::SetLayout(ConsoleLayout layout, bool remember) {
+  QSettings settings;
+  if (remember) settings.setValue(QString("window/%1").arg(LayoutName(layout_)), saveState());
+  layout_ = layout;
+  remember_layout_ = remember;
+  if (remember) settings.setValue("layout", LayoutName(layout));
+  (layout == ConsoleLayout::kTeacher ? teacher_action_ : engineer_action_)->setChecked(true);
+  ApplyLayout();
+  const QByteArray state = settings.value(QString("window/%1").arg(LayoutName(layout))).toByteArray();
+  if (!state.isEmpty()) restoreState(state);
+  ApplyLayout();  // what the layout must show, whatever the arrangement kept
+}
+
+void MainWindow::ApplyLayout() {
+  const bool engineer = layout_ == ConsoleLayout::kEngineer;
+  scene_view_->setVisible(engineer);
+  slam_label_->setVisible(engineer);
+  if (QDockWidget* camera = findChild<QDockWidget*>("camera_dock")) camera->setVisible(engineer);
+  if (QDockWidget* places = findChild<QDockWidget*>("site_dock")) places->setVisible(true);
+  // Bigger buttons for the teacher.
+  const QSize icon = engineer ? QSize(16, 16) : QSize(28, 28);
+  for (QToolBar* bar : findChildren<QToolBar*>(QString(), Qt::FindDirectChildrenOnly)) {
+    bar->setIconSize(icon);
+    bar->setStyleSheet(engineer ? QString() : QString("QToolButton { font-size: 15px; padding: 6px; }"));
+  }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (remember_layout_) QSettings().setValue(QString("window/%1").arg(LayoutName(layout_)), saveState());
+  QMainWindow::closeEvent(event);
 }
 
 void MainWindow::changeEvent(QEvent* event) {
@@ -245,6 +289,7 @@ void MainWindow::OnSessionStarted(const QString& endpoint) {
     addDockWidget(Qt::RightDockWidgetArea, dock);
     robot_toolbar_ = new RobotToolbar(controller_, this);
     addToolBar(robot_toolbar_);
+    ApplyLayout();
   }
   robot_toolbar_->ShowLinkState(endpoint, tr("connecting"));
 }
@@ -299,6 +344,19 @@ void MainWindow::BuildMenus() {
     map_view_->SetGroundTruthVisible(on);
     scene_view_->SetGroundTruthVisible(on);
   });
+  QMenu* layouts = view->addMenu(tr("Lay&out"));
+  auto* layout_group = new QActionGroup(layouts);
+  teacher_action_ = layouts->addAction(tr("&Teacher"), this, [this] { SetLayout(ConsoleLayout::kTeacher); });
+  teacher_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_1));
+  teacher_action_->setToolTip(tr("The map, the places and the big buttons"));
+  engineer_action_ = layouts->addAction(tr("&Engineer"), this, [this] { SetLayout(ConsoleLayout::kEngineer); });
+  engineer_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_2));
+  engineer_action_->setToolTip(tr("Every view: the 3D point cloud, the camera, the SLAM statistics"));
+  for (QAction* a : {teacher_action_, engineer_action_}) {
+    a->setCheckable(true);
+    layout_group->addAction(a);
+  }
+  (layout_ == ConsoleLayout::kTeacher ? teacher_action_ : engineer_action_)->setChecked(true);
   QMenu* languages = view->addMenu(tr("&Language"));
   auto* language_group = new QActionGroup(languages);
   for (const Language& language : AvailableLanguages()) {

@@ -28,6 +28,10 @@ class CameraView;
 class RobotToolbar;
 class Teleop;
 
+/// The two faces: the teacher's (the map, places, big buttons, plain words)
+/// and the engineer's (every view: 3D, camera, SLAM statistics).
+enum class ConsoleLayout { kTeacher, kEngineer };
+
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
@@ -39,6 +43,14 @@ class MainWindow : public QMainWindow {
   /// Shows `message` in the banner and the status bar (also for errors the
   /// application catches at its boundary, gui/main.cc).
   void ShowError(const QString& message);
+  /// Switches the layout (View > Layout, Ctrl+1 / Ctrl+2) and keeps it in
+  /// the settings with the window's arrangement for that layout (unless
+  /// `remember` is false: a scripted run must not change the user's choice).
+  void SetLayout(ConsoleLayout layout, bool remember = true);
+  ConsoleLayout layout() const { return layout_; }
+  /// The layout kept in the settings (the teacher's at first).
+  static ConsoleLayout SavedLayout();
+
   /// If the controller's autosave holds places and zones a previous run did
   /// not save, asks (without blocking) whether to recover them; a damaged
   /// recovery file is set aside and the banner says where. Arms the autosave.
@@ -69,6 +81,7 @@ class MainWindow : public QMainWindow {
   SitePanel* sitePanel() const { return site_panel_; }
 
  protected:
+  void closeEvent(QCloseEvent* event) override;
   /// A new language: the widgets are built again in it (Rebuild).
   void changeEvent(QEvent* event) override;
 
@@ -85,6 +98,8 @@ class MainWindow : public QMainWindow {
   /// Opens a world; the built-in robot restarts in it, so unsaved changes may be lost: asks.
   void OpenWorldAsking(const QString& path);
   void SelectWorldInPicker();
+  /// Shows and hides what the layout has (also for docks made later).
+  void ApplyLayout();
   void SaveScreenshotInteractive();
 
   ConsoleController* controller_;
@@ -107,6 +122,10 @@ class MainWindow : public QMainWindow {
   QLabel* slam_label_ = nullptr;
   QLabel* map_label_ = nullptr;
   QAction* ground_truth_action_ = nullptr;
+  QAction* teacher_action_ = nullptr;
+  QAction* engineer_action_ = nullptr;
+  ConsoleLayout layout_ = ConsoleLayout::kEngineer;
+  bool remember_layout_ = false;  // only once the user (or main) chose one to keep
 };
 
 }  // namespace classmate::gui

@@ -120,7 +120,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../gui/main_window.cc" line="+59"/>
+        <location filename="../gui/main_window.cc" line="+61"/>
         <source>Classmate console</source>
         <translation>Classmate 控制台</translation>
     </message>
@@ -135,7 +135,7 @@
         <translation>立即让机器人停下 (Space)。在你解除急停之前，它会一直停着。</translation>
     </message>
     <message>
-        <location line="+99"/>
+        <location line="+141"/>
         <source>Map saved to %1 (and for ROS map_server %2)</source>
         <translation>地图已保存到 %1（ROS map_server 版本：%2）</translation>
     </message>
@@ -160,7 +160,7 @@
         <translation>摄像头</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>connecting</source>
         <translation>正在连接</translation>
     </message>
@@ -231,6 +231,31 @@
     </message>
     <message>
         <location line="+5"/>
+        <source>Lay&amp;out</source>
+        <translation>布局(&amp;O)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Teacher</source>
+        <translation>教师(&amp;T)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The map, the places and the big buttons</source>
+        <translation>地图、地点和大按钮</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Engineer</source>
+        <translation>工程师(&amp;E)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Every view: the 3D point cloud, the camera, the SLAM statistics</source>
+        <translation>所有视图：3D 点云、摄像头、SLAM 统计</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>&amp;Language</source>
         <translation>语言(&amp;L)</translation>
     </message>

@@ -16,6 +16,8 @@
 #include "gui/console_controller.h"
 #include "gui/language.h"
 #include "gui/main_window.h"
+#include "gui/map_view_2d.h"
+#include "gui/scene_view_3d.h"
 #include "gui_test_util.h"
 
 namespace classmate::gui {
@@ -134,6 +136,24 @@ TEST_F(LanguageConsole, SwitchedToChineseAtRunTimeTheWindowSpeaksChineseInRealGl
       << window_->windowTitle().toStdString();
   testing::Settle(500);  // the new widgets are shown by the event loop
   EXPECT_TRUE(StopInSight(window_));
+}
+
+TEST_F(LanguageConsole, BothLayoutsKeepStopInSightAndTheChoiceIsKept) {
+  window_->SetLayout(ConsoleLayout::kTeacher);
+  testing::Settle(500);
+  EXPECT_TRUE(StopInSight(window_));
+  EXPECT_FALSE(window_->sceneView()->isVisible());  // the teacher's face: the map
+  EXPECT_TRUE(window_->mapView()->isVisible());
+  const int teacher_map_width = window_->mapView()->width();
+  EXPECT_EQ(MainWindow::SavedLayout(), ConsoleLayout::kTeacher);
+  testing::Shoot(window_, "layout_teacher_1280x720");
+  window_->SetLayout(ConsoleLayout::kEngineer);
+  testing::Settle(500);
+  EXPECT_TRUE(StopInSight(window_));
+  EXPECT_TRUE(window_->sceneView()->isVisible());
+  EXPECT_LT(window_->mapView()->width(), teacher_map_width);
+  EXPECT_EQ(MainWindow::SavedLayout(), ConsoleLayout::kEngineer);
+  testing::Shoot(window_, "layout_engineer_1280x720");
 }
 
 }  // namespace
