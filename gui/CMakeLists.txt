@@ -55,6 +55,7 @@ classmate_library(classmate_gui
     guarded_application.cc
     navigation_session.cc
     navigation_toolbar.cc
+    connect_dialog.cc
     edited_map.cc
     safety_banner.cc
     site_autosave.cc
@@ -81,6 +82,7 @@ classmate_library(classmate_gui
     mapping_bench.h
     navigation_session.h
     navigation_toolbar.h
+    connect_dialog.h
     safety_banner.h
     site_autosave.h
     site_document.h

@@ -27,6 +27,7 @@
 #include "engine/slam/slam_snapshot.h"
 #include "engine/world/world.h"
 #include "gui/camera_view.h"
+#include "gui/connect_dialog.h"
 #include "gui/console_controller.h"
 #include "gui/language.h"
 #include "gui/map_menu.h"
@@ -321,6 +322,9 @@ void MainWindow::BuildMenus() {
     if (!path.isEmpty()) OpenWorldAsking(path);
   });
   open->setShortcut(QKeySequence::Open);
+  QAction* connect_robot = file->addAction(tr("&Connect to robot…"), this, &MainWindow::ConnectInteractive);
+  connect_robot->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
+  connect_robot->setToolTip(tr("A robot on the network, or the built-in simulated robot"));
   file->addAction(tr("Save &screenshot..."), this, &MainWindow::SaveScreenshotInteractive);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
@@ -419,6 +423,27 @@ void MainWindow::OpenWorldAsking(const QString& path) {
     open();
   }
   SelectWorldInPicker();  // if cancelled
+}
+
+void MainWindow::ConnectInteractive() {
+  auto* dialog = new ConnectDialog(this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &QDialog::accepted, this, [this, dialog] { Connect(*dialog); });
+  dialog->open();
+}
+
+void MainWindow::Connect(const ConnectDialog& dialog) {
+  const bool builtin = dialog.builtinChosen();
+  const net::ClientConfig config = dialog.config();
+  map_menu_->IfChangesMayGo(tr("Connect to another robot"), [this, builtin, config] {
+    controller_->Stop();
+    if (builtin) {
+      if (controller_->world() == nullptr) controller_->OpenWorld(worlds_dir_ + "/classroom.yaml");
+      controller_->StartBuiltinRobot(1);
+    } else {
+      controller_->ConnectToRobot(config);
+    }
+  });
 }
 
 void MainWindow::OfferRecovery() {

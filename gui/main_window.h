@@ -15,6 +15,7 @@ class QPushButton;
 
 namespace classmate::gui {
 
+class ConnectDialog;
 class ConsoleController;
 class MapMenu;
 class MapView2D;
@@ -50,6 +51,12 @@ class MainWindow : public QMainWindow {
   ConsoleLayout layout() const { return layout_; }
   /// The layout kept in the settings (the teacher's at first).
   static ConsoleLayout SavedLayout();
+
+  /// File > Connect to robot… (Ctrl+K): asks, then connects (Connect).
+  void ConnectInteractive();
+  /// Acts on an accepted connect dialog: the session stops (asking about
+  /// unsaved changes first) and the chosen robot's starts.
+  void Connect(const ConnectDialog& dialog);
 
   /// If the controller's autosave holds places and zones a previous run did
   /// not save, asks (without blocking) whether to recover them; a damaged

@@ -281,6 +281,11 @@ void SiteDocument::Adopt(const nav::MapSidecar& site) {
 
 QString SiteDocument::Save(const QString& map_path, const OccupancyGrid* map) {
   const std::string path = nav::SidecarPathFor(map_path.toStdString());
+  const bool empty = site_.places.empty() && site_.zones.empty() && site_.edits.empty();
+  if (empty && !QFileInfo::exists(QString::fromStdString(path))) {  // nothing to keep, nothing stale
+    undo_.setClean();
+    return {};
+  }
   try {
     nav::WriteSidecar(path, site_);
     if (map != nullptr && map->limits.width > 0 && map->limits.height > 0) {

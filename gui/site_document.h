@@ -77,7 +77,8 @@ class SiteDocument : public QObject {
   /// Takes `site` as the document (read before with ReadFor), not undoable.
   void Adopt(const nav::MapSidecar& site);
   /// Writes the sidecar beside `map_path` and, when `map` is given, the
-  /// Nav2 masks on its limits. Empty on success, else what went wrong (what
+  /// Nav2 masks on its limits — nothing for an empty document unless a
+  /// sidecar is there already (it is then emptied, not left stale). Empty on success, else what went wrong (what
   /// was written before stays).
   QString Save(const QString& map_path, const OccupancyGrid* map);
   /// An empty document (a new map), not undoable.

@@ -15,6 +15,59 @@
     </message>
 </context>
 <context>
+    <name>ConnectDialog</name>
+    <message>
+        <location filename="../gui/connect_dialog.cc" line="+15"/>
+        <source>Connect to a robot</source>
+        <translation>连接机器人</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The robot&apos;s address and port, e.g. 192.168.1.20:7447</source>
+        <translation>机器人的地址和端口，例如 192.168.1.20:7447</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Robot (host:port):</source>
+        <translation>机器人（主机:端口）：</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The pairing key set on the robot; without it the robot does not move</source>
+        <translation>机器人上设置的配对密钥；没有它，机器人不会动</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pairing key:</source>
+        <translation>配对密钥：</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Connect</source>
+        <translation>连接</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Built-in simulated robot</source>
+        <translation>内置模拟机器人</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The simulated classroom robot that comes with the console</source>
+        <translation>控制台自带的模拟教室机器人</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Write the robot&apos;s address as host:port, e.g. 192.168.1.20:7447.</source>
+        <translation>请按 主机:端口 的格式填写机器人地址，例如 192.168.1.20:7447。</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Enter the robot&apos;s pairing key.</source>
+        <translation>请输入机器人的配对密钥。</translation>
+    </message>
+</context>
+<context>
     <name>ConsoleController</name>
     <message>
         <location filename="../gui/console_controller.cc" line="+61"/>
@@ -120,7 +173,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../gui/main_window.cc" line="+61"/>
+        <location filename="../gui/main_window.cc" line="+62"/>
         <source>Classmate console</source>
         <translation>Classmate 控制台</translation>
     </message>
@@ -196,6 +249,16 @@
     </message>
     <message>
         <location line="+4"/>
+        <source>&amp;Connect to robot…</source>
+        <translation>连接机器人(&amp;C)…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A robot on the network, or the built-in simulated robot</source>
+        <translation>网络上的机器人，或内置模拟机器人</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Save &amp;screenshot...</source>
         <translation>保存截图(&amp;S)...</translation>
     </message>
@@ -301,6 +364,11 @@
     </message>
     <message>
         <location line="+17"/>
+        <source>Connect to another robot</source>
+        <translation>连接另一台机器人</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <source>Places and zones kept for recovery could not be read (%1); the file is kept as %2.</source>
         <translation>为恢复而保留的地点和区域无法读取（%1）；该文件已另存为 %2。</translation>
     </message>

@@ -5,12 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QComboBox>
+#include <QLineEdit>
 #include <QDir>
 #include <QFile>
 #include <QProcess>
 #include <cstdio>
 
 #include "engine/slam/slam_snapshot.h"
+#include "gui/connect_dialog.h"
 #include "gui/console_controller.h"
 #include "gui/main_window.h"
 #include "gui/map_view_2d.h"
@@ -66,6 +69,42 @@ TEST(RemoteConsole, MapsAnotherRobotWithNoWorldLoaded) {
               static_cast<unsigned long long>(controller.snapshotsArrived()));
   EXPECT_EQ(window->bannerText(), QString()) << window->bannerText().toStdString();
   EXPECT_FALSE(window->groundTruthAction()->isEnabled()) << "no world, no ground truth";
+  window.reset();
+  controller.Stop();
+}
+
+// The connect dialog, as a teacher fills it in: a wrong address is said
+// plainly, a robot reached is kept among the recent ones (without its key).
+TEST(RemoteConsole, TheConnectDialogConnectsAndRemembersTheRobot) {
+  RobotDaemon daemon({"--world", kWorlds + "/classroom.yaml", "--seed", "5"});
+  ASSERT_NE(daemon.port(), 0) << daemon.output().toStdString();
+  ConsoleController controller;
+  auto window = std::make_unique<MainWindow>(&controller, kWorlds);
+  window->show();
+  ConnectDialog dialog;  // no parent: the window does not own (and delete) it
+  dialog.show();
+  dialog.addressBox()->setEditText("no port here");
+  dialog.keyEdit()->setText(testing::kDaemonKey);
+  dialog.TryConnect();
+  EXPECT_EQ(dialog.result(), 0) << "accepted an address without a port";
+  const QString address = QString("127.0.0.1:%1").arg(daemon.port());
+  dialog.addressBox()->setEditText(address);
+  dialog.TryConnect();
+  ASSERT_EQ(dialog.result(), QDialog::Accepted);
+  EXPECT_FALSE(dialog.builtinChosen());
+  EXPECT_EQ(ConnectDialog::RecentRobots().value(0), address);
+  window->Connect(dialog);
+  ASSERT_TRUE(controller.hasSession());
+  ASSERT_TRUE(RunUntil([&] { return controller.snapshotsArrived() > 3; }, 30000))
+      << "no map from the robot connected by the dialog";
+  EXPECT_EQ(controller.world(), nullptr);
+  std::string host;
+  std::uint16_t port = 0;
+  QString error;
+  EXPECT_FALSE(ConnectDialog::ParseAddress("robot:70000", &host, &port, &error));
+  EXPECT_TRUE(ConnectDialog::ParseAddress(" robot.local:7447 ", &host, &port, &error));
+  EXPECT_EQ(host, "robot.local");
+  EXPECT_EQ(port, 7447);
   window.reset();
   controller.Stop();
 }
