@@ -269,6 +269,9 @@ void MainWindow::BuildSiteTools() {
   connect(site_panel_, &SitePanel::goToRequested, this, [this](double x, double y, double heading) {
     navigation_toolbar_->GoTo(x, y, heading);
   });
+  connect(site_panel_, &SitePanel::missionRequested, this, [this](const nav::Mission& mission) {
+    navigation_toolbar_->Start(mission);
+  });
   SiteDocument* site = controller_->site();
   connect(site, &SiteDocument::changed, this, [this, site] { map_view_->ShowSite(site->site()); });
   map_view_->ShowSite(site->site());

@@ -59,6 +59,7 @@ nav::MissionStatus NavigationSession::GoTo(const Rigid2& goal, const QString& na
 
 nav::MissionStatus NavigationSession::Start(const nav::Mission& mission) {
   client_->AcquireLease();  // the robot takes commands from the lease holder only
+  last_mission_ = mission;
   return runtime_->Start(mission);
 }
 

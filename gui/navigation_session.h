@@ -39,6 +39,8 @@ class NavigationSession : public QObject {
   /// reason in the returned status, when the goal is in a wall or a zone.
   nav::MissionStatus GoTo(const Rigid2& goal, const QString& name = {});
   nav::MissionStatus Start(const nav::Mission& mission);
+  /// The mission last asked for (GUI thread).
+  const nav::Mission& lastMission() const { return last_mission_; }
   void Cancel();
   void SetZones(const nav::ZoneSet& zones);
   /// The teacher's map edits: the navigator plans on the map with them painted in.
@@ -64,6 +66,7 @@ class NavigationSession : public QObject {
   net::RobotClient* client_;
   std::unique_ptr<nav::NavRuntime> runtime_;
   QElapsedTimer protective_since_;
+  nav::Mission last_mission_;
   std::mutex map_mutex_;  // guards what follows (the engine's and the GUI thread)
   std::shared_ptr<const OccupancyGrid> last_map_;  // the snapshot's, before the edits
   Rigid2 last_map_from_odom_;

@@ -52,7 +52,24 @@ nav::MissionStatus NavigationToolbar::GoTo(double x, double y, double heading) {
     status.reason = tr("no robot is connected").toStdString();
   } else {
     goal_pose_ = {x, y, heading};
+    tour_.clear();
     status = nav->GoTo(Rigid2(x, y, heading));
+  }
+  OnMission(status);
+  return status;
+}
+
+nav::MissionStatus NavigationToolbar::Start(const nav::Mission& mission) {
+  NavigationSession* nav = controller_->navigation();
+  nav::MissionStatus status;
+  if (nav == nullptr || mission.goals.empty()) {
+    status.outcome = nav::Outcome::kUnreachable;
+    status.reason = tr("no robot is connected").toStdString();
+  } else {
+    const Rigid2& first = mission.goals.front().pose;
+    goal_pose_ = {first.x, first.y, first.theta};
+    tour_ = mission.goals;
+    status = nav->Start(mission);
   }
   OnMission(status);
   return status;
@@ -76,6 +93,10 @@ QString NavigationToolbar::Describe(const nav::MissionStatus& s) {
 }
 
 void NavigationToolbar::OnMission(const nav::MissionStatus& status) {
+  if (status.goal_index >= 0 && status.goal_index < static_cast<int>(tour_.size())) {
+    const Rigid2& g = tour_[status.goal_index].pose;
+    goal_pose_ = {g.x, g.y, g.theta};
+  }
   label_->setText(Describe(status));
   cancel_->setEnabled(status.active());
   view_->ShowMission(status, goal_pose_);

@@ -26,6 +26,8 @@ class NavigationToolbar : public QToolBar {
   QString statusText() const { return label_->text(); }
   /// Sends the robot to a map-frame pose (what a goal click does).
   nav::MissionStatus GoTo(double x, double y, double heading);
+  /// A route or patrol of places (refused with the reason like a goal).
+  nav::MissionStatus Start(const nav::Mission& mission);
 
   /// The words for a status.
   static QString Describe(const nav::MissionStatus& status);
@@ -44,6 +46,7 @@ class NavigationToolbar : public QToolBar {
   QAction* cancel_;
   QLabel* label_;
   Eigen::Vector3d goal_pose_ = Eigen::Vector3d::Zero();
+  std::vector<nav::Goal> tour_;  // a route's or patrol's goals: the marker follows goal_index
 };
 
 }  // namespace classmate::gui

@@ -1,11 +1,14 @@
 #include "gui/site_panel.h"
 
+#include <QAbstractItemView>
 #include <QAction>
 #include <QHBoxLayout>
 #include <QInputDialog>
 #include <QListWidget>
 #include <QPushButton>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace classmate::gui {
 
@@ -29,6 +32,35 @@ SitePanel::SitePanel(SiteDocument* document, QWidget* parent) : QWidget(parent),
   speed_->setToolTip(tr("How fast the robot may drive in the slow zone selected"));
   for (QPushButton* b : {go_, rename_, remove_, speed_}) buttons->addWidget(b);
   layout->addLayout(buttons);
+  auto* tours = new QHBoxLayout;
+  route_ = new QPushButton(tr("Route"), this);
+  route_->setToolTip(tr("Visit the places selected (Ctrl+click them in order), once"));
+  patrol_ = new QPushButton(tr("Patrol"), this);
+  patrol_->setToolTip(tr("Go round the places selected (Ctrl+click them in order) until cancelled"));
+  tours->addWidget(route_);
+  tours->addWidget(patrol_);
+  layout->addLayout(tours);
+  list_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  connect(route_, &QPushButton::clicked, this, [this] { StartTour(false); });
+  connect(patrol_, &QPushButton::clicked, this, [this] { StartTour(true); });
+  connect(list_, &QListWidget::itemSelectionChanged, this, [this] {
+    // Keep the order of selection: places that stay keep their turn, new ones come last.
+    std::vector<int> now;
+    for (const QListWidgetItem* row : list_->selectedItems()) {
+      if (static_cast<SiteItem::Kind>(row->data(kKindRole).toInt()) == SiteItem::Kind::kPlace) {
+        now.push_back(row->data(kIndexRole).toInt());
+      }
+    }
+    std::vector<int> order;
+    for (int i : selection_order_) {
+      if (std::find(now.begin(), now.end(), i) != now.end()) order.push_back(i);
+    }
+    for (int i : now) {
+      if (std::find(order.begin(), order.end(), i) == order.end()) order.push_back(i);
+    }
+    selection_order_ = order;
+    UpdateButtons();
+  });
 
   auto* del = new QAction(this);
   del->setShortcut(QKeySequence::Delete);
@@ -78,6 +110,7 @@ QString SitePanel::Describe(const SiteItem& item) const {
 
 void SitePanel::Refill() {
   const SiteItem keep = selected();
+  selection_order_.clear();  // indices may have moved
   list_->clear();
   for (const SiteItem& item : document_->Items()) {
     auto* row = new QListWidgetItem(Describe(item), list_);
@@ -110,6 +143,22 @@ void SitePanel::UpdateButtons() {
   rename_->setEnabled(item.valid());
   remove_->setEnabled(item.valid());
   speed_->setEnabled(item.valid() && item.kind == SiteItem::Kind::kSpeed);
+  route_->setEnabled(selection_order_.size() >= 2);
+  patrol_->setEnabled(selection_order_.size() >= 2);
+}
+
+std::vector<int> SitePanel::selectedPlaces() const { return selection_order_; }
+
+bool SitePanel::StartTour(bool patrol) {
+  if (selection_order_.size() < 2) return false;
+  nav::Mission mission;
+  mission.kind = patrol ? nav::Mission::Kind::kPatrol : nav::Mission::Kind::kRoute;
+  for (int i : selection_order_) {
+    const nav::Place& place = document_->site().places[i];
+    mission.goals.push_back({place.pose, place.name, 0.10, 10.0});
+  }
+  emit missionRequested(mission);
+  return true;
 }
 
 void SitePanel::GoToSelected() {

@@ -203,7 +203,7 @@
         <translation>地点和区域</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+26"/>
         <source>SLAM: starting</source>
         <translation>SLAM：正在启动</translation>
     </message>
@@ -596,17 +596,18 @@
     </message>
     <message>
         <location line="+2"/>
-        <location line="+41"/>
+        <location line="+58"/>
         <source>No trip</source>
         <translation>没有行程</translation>
     </message>
     <message>
-        <location line="-12"/>
+        <location line="-29"/>
+        <location line="+15"/>
         <source>no robot is connected</source>
         <translation>未连接机器人</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Leaving a no-go zone first</source>
         <translation>正在先离开禁行区</translation>
     </message>
@@ -901,7 +902,7 @@
 <context>
     <name>SitePanel</name>
     <message>
-        <location filename="../gui/site_panel.cc" line="+23"/>
+        <location filename="../gui/site_panel.cc" line="+26"/>
         <source>Go to</source>
         <translation>前往</translation>
     </message>
@@ -912,12 +913,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+20"/>
+        <location line="+49"/>
         <source>Rename</source>
         <translation>重命名</translation>
     </message>
     <message>
-        <location line="-19"/>
+        <location line="-48"/>
         <source>Delete</source>
         <translation>删除</translation>
     </message>
@@ -937,7 +938,27 @@
         <translation>设置机器人在选中的减速区里最快能开多快</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+4"/>
+        <source>Route</source>
+        <translation>路线</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Visit the places selected (Ctrl+click them in order), once</source>
+        <translation>依次去一遍所选的地点（按顺序 Ctrl+单击选择）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Patrol</source>
+        <translation>巡逻</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Go round the places selected (Ctrl+click them in order) until cancelled</source>
+        <translation>在所选的地点之间循环巡逻（按顺序 Ctrl+单击选择），直到取消</translation>
+    </message>
+    <message>
+        <location line="+38"/>
         <source>New name:</source>
         <translation>新名称：</translation>
     </message>

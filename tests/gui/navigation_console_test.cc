@@ -10,6 +10,7 @@
 #include <QAction>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QListWidget>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
 #include <cmath>
@@ -28,6 +29,7 @@
 #include "gui/navigation_toolbar.h"
 #include "gui/scripted_drive.h"
 #include "gui/site_document.h"
+#include "gui/site_panel.h"
 #include "gui/site_toolbar.h"
 #include "gui_test_util.h"
 
@@ -271,6 +273,57 @@ TEST_F(NavigationConsole, ANoGoZoneDrawnWithTheMouseIsKeptOutSavedMaskedAndUndon
   controller_->navigation()->Cancel();
   testing::Settle(500);
   testing::Shoot(window_, "site_zone_undone");
+}
+
+TEST_F(NavigationConsole, PlacesChosenInTheListInOrderMakeAPatrol) {
+  const std::optional<Rigid2> robot = Truth();
+  ASSERT_TRUE(robot);
+  // Two places on clear floor 1-2 m away, named in the list.
+  std::vector<Eigen::Vector2d> spots;
+  ASSERT_TRUE(RunUntil([&] {
+    spots.clear();
+    for (double r = 2.0; r >= 1.0 && spots.size() < 2; r -= 0.25) {
+      for (int k = 0; k < 12 && spots.size() < 2; ++k) {
+        const double a = 2 * M_PI * k / 12;
+        const Eigen::Vector2d g = robot->translation() + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+        if (ClearAround(*drawn_->map, g, 0.45) && (spots.empty() || (spots[0] - g).norm() > 0.8)) spots.push_back(g);
+      }
+    }
+    return spots.size() == 2;
+  }, 20000));
+  SiteDocument* site = controller_->site();
+  ASSERT_EQ(site->AddPlace("sand box", Rigid2(spots[0].x(), spots[0].y(), 0.0)), "");
+  ASSERT_EQ(site->AddPlace("book shelf", Rigid2(spots[1].x(), spots[1].y(), 0.0)), "");
+  SitePanel* panel = window_->sitePanel();
+  QListWidget* list = panel->list();
+  // Select the shelf first, then the sand box: the patrol goes in that order.
+  const auto row_of = [&](const QString& name) {
+    for (int i = 0; i < list->count(); ++i) {
+      if (list->item(i)->text().endsWith(name)) return list->item(i);
+    }
+    return static_cast<QListWidgetItem*>(nullptr);
+  };
+  ASSERT_NE(row_of("book shelf"), nullptr);
+  row_of("book shelf")->setSelected(true);
+  row_of("sand box")->setSelected(true);
+  ASSERT_EQ(panel->selectedPlaces().size(), 2u);
+  ASSERT_TRUE(panel->StartTour(/*patrol=*/true));
+  // The navigator got a patrol of the two places, the shelf first.
+  const nav::Mission& asked = controller_->navigation()->lastMission();
+  EXPECT_EQ(asked.kind, nav::Mission::Kind::kPatrol);
+  ASSERT_EQ(asked.goals.size(), 2u);
+  EXPECT_EQ(asked.goals[0].name, "book shelf");
+  EXPECT_EQ(asked.goals[1].name, "sand box");
+  RunUntil([] { return controller_->navigation()->status().active(); }, 3000);
+  const nav::MissionStatus s = controller_->navigation()->status();
+  std::printf("patrol: %s %s\n", nav::ToString(s.outcome), s.reason.c_str());
+  if (s.active() && !s.path.empty()) {
+    EXPECT_EQ(s.goal_index, 0);
+    EXPECT_LT((s.path.back() - spots[1]).norm(), 0.2);  // the first leg heads for the shelf
+  }
+  controller_->navigation()->Cancel();
+  site->undoStack()->undo();
+  site->undoStack()->undo();
 }
 
 }  // namespace
