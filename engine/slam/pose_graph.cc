@@ -5,7 +5,7 @@
 #include <array>
 #include <cmath>
 #include <deque>
-#include <list>
+#include <map>
 #include <stdexcept>
 
 namespace classmate::slam {
@@ -37,6 +37,14 @@ struct RelativePoseError {
   double wt_, wr_;
 };
 
+// The same residual in plain doubles (RelativePoseError's, without autodiff).
+double Normalized(const PoseConstraint& c, const double* a, const double* b) {
+  const RelativePoseError e(c.from_from_to, c.translation_sigma, c.rotation_sigma);
+  double r[3];
+  e(a, b, r);
+  return std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+}
+
 ceres::Problem::Options ProblemOptions() {
   ceres::Problem::Options o;
   o.enable_fast_removal = true;  // trimming removes vertices
@@ -59,8 +67,19 @@ struct PoseGraph::Impl {
     return vertices[static_cast<std::size_t>(v)];
   }
 
+  struct Constraint {
+    PoseConstraint c;
+    ceres::ResidualBlockId block = nullptr;
+  };
+  const Constraint& constraint(int id) const {
+    const auto it = constraints.find(id);
+    if (it == constraints.end()) throw std::out_of_range("PoseGraph: no constraint " + std::to_string(id));
+    return it->second;
+  }
+
   std::deque<Vertex> vertices;  // stable addresses for Ceres
-  std::list<PoseConstraint> constraints;
+  std::map<int, Constraint> constraints;  // by id: in order of addition
+  int next_constraint = 0;
   ceres::Problem problem;
   int present = 0;
 };
@@ -89,7 +108,8 @@ void PoseGraph::SetFixed(int vertex, bool fixed) {
 void PoseGraph::RemoveVertex(int vertex) {
   Impl::Vertex& v = impl_->at(vertex);
   for (auto it = impl_->constraints.begin(); it != impl_->constraints.end();) {
-    it = (it->from == vertex || it->to == vertex) ? impl_->constraints.erase(it) : std::next(it);
+    const PoseConstraint& c = it->second.c;
+    it = (c.from == vertex || c.to == vertex) ? impl_->constraints.erase(it) : std::next(it);
   }
   impl_->problem.RemoveParameterBlock(v.pose.data());  // and its residual blocks
   v.present = false;
@@ -105,18 +125,59 @@ int PoseGraph::num_vertices() const { return impl_->present; }
 int PoseGraph::num_constraints() const { return static_cast<int>(impl_->constraints.size()); }
 
 std::vector<PoseConstraint> PoseGraph::constraints() const {
-  return {impl_->constraints.begin(), impl_->constraints.end()};
+  std::vector<PoseConstraint> out;
+  out.reserve(impl_->constraints.size());
+  for (const auto& [id, c] : impl_->constraints) out.push_back(c.c);
+  return out;
 }
 
-void PoseGraph::AddConstraint(const PoseConstraint& c) {
+std::vector<int> PoseGraph::constraint_ids() const {
+  std::vector<int> out;
+  out.reserve(impl_->constraints.size());
+  for (const auto& [id, c] : impl_->constraints) out.push_back(id);
+  return out;
+}
+
+double PoseGraph::NormalizedResidual(int id) const {
+  const PoseConstraint& c = impl_->constraint(id).c;
+  return Normalized(c, impl_->at(c.from).pose.data(), impl_->at(c.to).pose.data());
+}
+
+void PoseGraph::RemoveConstraint(int id) {
+  const Impl::Constraint& c = impl_->constraint(id);
+  impl_->problem.RemoveResidualBlock(c.block);
+  impl_->constraints.erase(id);
+}
+
+std::vector<std::pair<int, Rigid2>> PoseGraph::SavePoses() const {
+  std::vector<std::pair<int, Rigid2>> out;
+  out.reserve(static_cast<std::size_t>(impl_->present));
+  for (std::size_t v = 0; v < impl_->vertices.size(); ++v) {
+    const auto& p = impl_->vertices[v];
+    if (p.present) out.emplace_back(static_cast<int>(v), Rigid2(p.pose[0], p.pose[1], p.pose[2]));
+  }
+  return out;
+}
+
+void PoseGraph::RestorePoses(const std::vector<std::pair<int, Rigid2>>& poses) {
+  for (const auto& [v, pose] : poses) {
+    if (!HasVertex(v)) continue;
+    impl_->vertices[static_cast<std::size_t>(v)].pose = {pose.x, pose.y, pose.theta};
+  }
+}
+
+int PoseGraph::AddConstraint(const PoseConstraint& c) {
   if (!HasVertex(c.from) || !HasVertex(c.to) || c.from == c.to) {
     throw std::invalid_argument("PoseGraph::AddConstraint: bad vertex id");
   }
   auto* cost = new ceres::AutoDiffCostFunction<RelativePoseError, 3, 3, 3>(
       new RelativePoseError(c.from_from_to, c.translation_sigma, c.rotation_sigma));
   ceres::LossFunction* loss = c.huber_scale > 0.0 ? new ceres::HuberLoss(c.huber_scale) : nullptr;
-  impl_->problem.AddResidualBlock(cost, loss, impl_->at(c.from).pose.data(), impl_->at(c.to).pose.data());
-  impl_->constraints.push_back(c);
+  const ceres::ResidualBlockId block =
+      impl_->problem.AddResidualBlock(cost, loss, impl_->at(c.from).pose.data(), impl_->at(c.to).pose.data());
+  const int id = impl_->next_constraint++;
+  impl_->constraints.emplace(id, Impl::Constraint{c, block});
+  return id;
 }
 
 double PoseGraph::Optimize(int max_iterations) {

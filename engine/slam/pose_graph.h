@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/common/rigid2.h"
@@ -43,12 +44,27 @@ class PoseGraph {
   bool HasVertex(int vertex) const;
   int num_vertices() const;  ///< vertices present (added minus removed)
 
-  /// Adds a constraint between existing vertices.
+  /// Adds a constraint between existing vertices; returns its id (0, 1,
+  /// 2, ... in order of addition, never reused).
   /// @throws std::invalid_argument for a missing vertex or from == to.
-  void AddConstraint(const PoseConstraint& constraint);
+  int AddConstraint(const PoseConstraint& constraint);
+  /// Removes a constraint (a tentative one that did not verify).
+  /// @throws std::out_of_range for a constraint not present.
+  void RemoveConstraint(int id);
   int num_constraints() const;
   /// The constraints present, in order of addition.
   std::vector<PoseConstraint> constraints() const;
+  /// Ids of the constraints present, in order of addition.
+  std::vector<int> constraint_ids() const;
+  /// The residual of a constraint at the current poses in standard
+  /// deviations: |(e_x / sigma_t, e_y / sigma_t, e_theta / sigma_r)|.
+  /// @throws std::out_of_range for a constraint not present.
+  double NormalizedResidual(int id) const;
+
+  /// Every vertex's pose, to undo a tentative change (RestorePoses).
+  std::vector<std::pair<int, Rigid2>> SavePoses() const;
+  /// Puts back poses SavePoses returned (vertices removed since are skipped).
+  void RestorePoses(const std::vector<std::pair<int, Rigid2>>& poses);
 
   /// Runs sparse Levenberg-Marquardt (SPARSE_NORMAL_CHOLESKY) for at most
   /// `max_iterations`. Returns the final cost.

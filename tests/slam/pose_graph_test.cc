@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <vector>
 
 #include "engine/slam/odometry_model.h"
@@ -77,6 +78,44 @@ TEST(PoseGraph, HuberLossKeepsAFalseClosureFromWreckingTheMap) {
   std::printf("max error: robust %.3f m, plain %.3f m\n", MaxError(robust, l), MaxError(plain, l));
   EXPECT_LT(MaxError(robust, l), 0.5);
   EXPECT_GT(MaxError(plain, l), 1.0);  // without the robust loss the map folds
+}
+
+TEST(PoseGraph, ARemovedConstraintNoLongerPullsAndSavedPosesComeBack) {
+  const Loop l = MakeLoop();
+  PoseGraph g;
+  Build(&g, l, false, 1.0);
+  g.Optimize(50);
+  const std::vector<std::pair<int, Rigid2>> optimised = g.SavePoses();
+  ASSERT_EQ(optimised.size(), 40u);
+  // The closure 0 -> 39 holds after optimisation; a false one added does not.
+  const std::vector<int> ids = g.constraint_ids();
+  ASSERT_EQ(ids.size(), 40u);
+  EXPECT_LT(g.NormalizedResidual(ids.back()), 1.0);
+  const int wrong = g.AddConstraint({5, 30, Rigid2(0.1, 0.0, 0.0), 0.02, 0.005, 0.0, "loop"});
+  EXPECT_GT(g.NormalizedResidual(wrong), 100.0);  // metres off at 2 cm sigma
+  g.Optimize(50);
+  EXPECT_GT(MaxError(g, l), 1.0);  // it folds the loop
+  g.RemoveConstraint(wrong);
+  EXPECT_EQ(g.num_constraints(), 40);
+  EXPECT_THROW(g.NormalizedResidual(wrong), std::out_of_range);
+  EXPECT_THROW(g.RemoveConstraint(wrong), std::out_of_range);
+  g.RestorePoses(optimised);
+  for (const auto& [v, pose] : optimised) {
+    EXPECT_EQ(g.pose(v).x, pose.x);
+    EXPECT_EQ(g.pose(v).theta, pose.theta);
+  }
+  EXPECT_LT(MaxError(g, l), 0.1);
+  g.Optimize(50);  // nothing left pulls it away
+  EXPECT_LT(MaxError(g, l), 0.1);
+}
+
+TEST(PoseGraph, NormalizedResidualIsTheErrorInStandardDeviations) {
+  PoseGraph g;
+  g.AddVertex(Rigid2());
+  g.AddVertex(Rigid2(1.3, 0.4, 0.02));
+  // Measured (1, 0, 0): the error is (0.3, 0.4) m and 0.02 rad.
+  const int id = g.AddConstraint({0, 1, Rigid2(1.0, 0.0, 0.0), 0.1, 0.01, 0.0, "odometry"});
+  EXPECT_NEAR(g.NormalizedResidual(id), std::sqrt(3.0 * 3.0 + 4.0 * 4.0 + 2.0 * 2.0), 1e-9);
 }
 
 TEST(OdometryModel, ArcInterpolationAndExtrapolation) {
