@@ -9,6 +9,7 @@ classmate_library(classmate_slam
     fast_correlative_matcher.cc
     odometry_model.cc
     pose_graph.cc
+    consistency_check.cc
     occupancy_map.cc
     hit_density_grid.cc
     local_slam.cc
