@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/slam/consistency_check.h"
 #include "engine/slam/loop_closure.h"
 #include "engine/slam/submap_trimmer.h"
 
@@ -17,6 +18,7 @@ struct GlobalSlam::Impl {
     Rigid2 local_from_base;
     Rigid2 odom_from_base;
     bool has_odometry = false;
+    bool after_break = false;  // only odometry links it to the node before
     int vertex = -1;
     std::vector<int> submaps;
     bool present = false;
@@ -25,6 +27,7 @@ struct GlobalSlam::Impl {
     int vertex = -1;
     Rigid2 local_from_submap;
     LoopSubmap loop;  // grid, precomputation, search bookkeeping (once finished)
+    int segment = 0;  // of the trajectory (between breaks in local tracking)
     std::vector<int> nodes;
     bool present = false;
   };
@@ -38,6 +41,16 @@ struct GlobalSlam::Impl {
     return nodes[static_cast<std::size_t>(id)];
   }
   const Node& node(int id) const { return const_cast<Impl*>(this)->node(id); }
+
+  // The root of a trajectory segment's union-find tree.
+  int Segment(int s) {
+    while (segment_parent[static_cast<std::size_t>(s)] != s) {
+      int& parent = segment_parent[static_cast<std::size_t>(s)];
+      parent = segment_parent[static_cast<std::size_t>(parent)];  // path halving
+      s = parent;
+    }
+    return s;
+  }
 
   Rigid2 MapFromLocal() const {
     if (newest_submap < 0) return initial_map_from_local;
@@ -55,6 +68,7 @@ struct GlobalSlam::Impl {
     e.vertex = graph.AddVertex(MapFromLocal() * ref.local_from_submap, anchor);
     if (anchor) anchor_vertex = e.vertex;
     e.local_from_submap = ref.local_from_submap;
+    e.segment = current_segment;
     e.present = true;
     newest_submap = std::max(newest_submap, ref.id);
     ++stats.submaps;
@@ -88,6 +102,11 @@ struct GlobalSlam::Impl {
       const double driven = c.from_from_to.translation().norm();
       c.translation_sigma = config.odometry_translation_sigma + config.odometry_translation_sigma_per_m * driven;
       c.rotation_sigma = config.odometry_rotation_sigma + config.odometry_rotation_sigma_per_m * driven;
+      // Across a break odometry alone carried the robot far: its heading
+      // error turns into lateral error growing with the distance (the lever
+      // arm of the rotation sigma), which the per-metre translation sigma,
+      // made for short steps, does not cover.
+      if (n.after_break) c.translation_sigma += driven * c.rotation_sigma;
       c.huber_scale = config.odometry_huber_scale;
       c.kind = "odometry";
       graph.AddConstraint(c);
@@ -109,26 +128,17 @@ struct GlobalSlam::Impl {
       c.loop = &e.loop;
       c.map_from_submap = graph.pose(e.vertex);
       c.local_from_submap = e.local_from_submap;
+      c.across_break = Segment(e.segment) != Segment(current_segment);
       candidates.push_back(c);
     }
     bool large_correction = false;
-    for (const LoopConstraint& found : loops.Search(id, *n.data, map_from_node, n.submaps, &candidates, &stats)) {
-      const SubmapEntry& e = submaps[static_cast<std::size_t>(found.submap)];
-      PoseConstraint c;
-      c.from = e.vertex;
-      c.to = node(found.node).vertex;
-      c.from_from_to = found.submap_from_node;
-      c.translation_sigma = config.loop_translation_sigma;
-      c.rotation_sigma = config.loop_rotation_sigma;
-      c.huber_scale = config.loop_huber_scale;
-      c.kind = found.global ? "global" : "loop";
-      graph.AddConstraint(c);
-      if (anchor_vertex >= 0 && found.submap < first_new_submap) {
-        graph.SetFixed(anchor_vertex, false);  // tied to the saved map now
-        anchor_vertex = -1;
-        large_correction = true;
-      }
-      large_correction = large_correction || found.confirmed;
+    const LoopClosureSearch::Verifier verify = [this](const std::vector<LoopConstraint>& pair) {
+      return VerifyAndAdd(pair);
+    };
+    for (const LoopConstraint& found :
+         loops.Search(id, *n.data, map_from_node, n.submaps, &candidates, verify, &stats)) {
+      graph.AddConstraint(LoopPoseConstraint(found));
+      large_correction = large_correction || ReleaseAnchor(found);
     }
     // The map had drifted beyond the smallest window: correct it now, so
     // that the next nodes' searches start from the right place.
@@ -136,6 +146,59 @@ struct GlobalSlam::Impl {
       Optimize(config.optimize_iterations);
       nodes_since_optimization = 0;
     }
+  }
+
+  PoseConstraint LoopPoseConstraint(const LoopConstraint& found) {
+    PoseConstraint c;
+    c.from = submaps[static_cast<std::size_t>(found.submap)].vertex;
+    c.to = node(found.node).vertex;
+    c.from_from_to = found.submap_from_node;
+    c.translation_sigma = config.loop_translation_sigma;
+    c.rotation_sigma = config.loop_rotation_sigma;
+    c.huber_scale = config.loop_huber_scale;
+    c.kind = found.global ? "global" : "loop";
+    return c;
+  }
+
+  // A closure with the saved map frees a resumed trajectory's anchor.
+  bool ReleaseAnchor(const LoopConstraint& found) {
+    if (anchor_vertex < 0 || found.submap >= first_new_submap) return false;
+    graph.SetFixed(anchor_vertex, false);
+    anchor_vertex = -1;
+    return true;
+  }
+
+  // Two matches that agree can still both be wrong (consistency_check.h):
+  // the pair goes into the graph only if the graph agrees with it.
+  bool VerifyAndAdd(const std::vector<LoopConstraint>& pair) {
+    std::vector<PoseConstraint> constraints;
+    for (const LoopConstraint& c : pair) constraints.push_back(LoopPoseConstraint(c));
+    // A pair that ties a resumed trajectory to the saved map may move its anchor.
+    const int anchor = anchor_vertex;
+    for (const LoopConstraint& c : pair) ReleaseAnchor(c);
+    ConsistencyCheck check;
+    check.outlier_sigmas = config.loop_verify_outlier_sigmas;
+    check.settle_iterations = config.optimize_iterations;
+    check.iterations = config.loop_verify_iterations;
+    const auto start = std::chrono::steady_clock::now();
+    const ConsistencyResult result = AddIfConsistent(&graph, constraints, check);
+    stats.last_optimization_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats.optimizations += 2;
+    nodes_since_optimization = 0;
+    if (!result.accepted) {
+      if (anchor >= 0 && anchor_vertex < 0) {
+        graph.SetFixed(anchor, true);
+        anchor_vertex = anchor;
+      }
+      return false;
+    }
+    // The segments the pair links are one rigid piece of map from now on.
+    for (const LoopConstraint& c : pair) {
+      segment_parent[static_cast<std::size_t>(Segment(submaps[static_cast<std::size_t>(c.submap)].segment))] =
+          Segment(current_segment);
+    }
+    return true;
   }
 
   // Removes the finished submaps newer ones cover (submap_trimmer.h), and
@@ -199,6 +262,11 @@ struct GlobalSlam::Impl {
   int first_new_submap = 0;  // ids below are a saved map's
   int first_new_node = 0;
   int anchor_vertex = -1;    // the fixed first submap of a resumed trajectory
+  // Segments of the trajectory between breaks in local tracking, as a
+  // union-find forest: a segment hangs on odometry alone until a verified
+  // closure joins it to an older one.
+  std::vector<int> segment_parent = {0};
+  int current_segment = 0;
   std::shared_ptr<const std::vector<slam::NodePose>> trimmed_nodes = std::make_shared<const std::vector<slam::NodePose>>();
   int nodes_since_optimization = 0;
   GlobalStats stats;
@@ -212,6 +280,10 @@ void GlobalSlam::AddInsertion(const InsertionResult& insertion) {
   Impl& m = *impl_;
   const auto start = std::chrono::steady_clock::now();
   const NodeData& data = *insertion.node;
+  if (data.after_break) {
+    m.current_segment = static_cast<int>(m.segment_parent.size());
+    m.segment_parent.push_back(m.current_segment);
+  }
   for (const SubmapRef& ref : insertion.submaps) m.AddSubmapIfNew(ref);
   if (data.id >= static_cast<int>(m.nodes.size())) m.nodes.resize(static_cast<std::size_t>(data.id) + 1);
   Impl::Node& n = m.nodes[static_cast<std::size_t>(data.id)];
@@ -220,6 +292,7 @@ void GlobalSlam::AddInsertion(const InsertionResult& insertion) {
   n.local_from_base = data.local_from_base;
   n.odom_from_base = data.odom_from_base;
   n.has_odometry = data.has_odometry;
+  n.after_break = data.after_break;
   n.vertex = m.graph.AddVertex(m.MapFromLocal() * data.local_from_base);
   n.present = true;
   ++m.stats.nodes;

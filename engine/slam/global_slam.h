@@ -27,7 +27,10 @@ struct GlobalStats {
   int loop_searches = 0;         ///< windowed branch-and-bound searches run
   int loop_closures = 0;         ///< accepted loop-closure constraints
   int global_searches = 0;       ///< whole-submap, full-rotation searches run
-  int global_closures = 0;       ///< of which accepted
+  int global_closures = 0;       ///< of which accepted (confirmed and verified)
+  /// Confirmed pairs of global or across-break matches the graph did not
+  /// agree with (consistency_check.h).
+  int rejected_closures = 0;
   int optimizations = 0;
   double last_optimization_seconds = 0.0;
   int trimmed_submaps = 0;       ///< removed by the trimmer (bounded memory)

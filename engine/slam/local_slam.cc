@@ -53,18 +53,31 @@ LocalResult LocalSlam::AddScan(const LaserScan& scan, const Rigid2& base_from_la
 
   Rigid2 local;
   if (!first_scan_) {
-    const Rigid2 predicted = last_local_ * Between(last_odom_, odom);
+    const Rigid2 odom_motion = Between(last_odom_, odom);
+    const Rigid2 predicted = last_local_ * odom_motion;
     local = predicted;
-    if (!active_.empty() && filtered.size() >= 5) {
+    unmatched_distance_ += odom_motion.translation().norm();
+    // Odometry alone carried the robot far (the laser was dark, or saw
+    // nothing to match): its error may now exceed any window the match
+    // could search, and a scan matched or inserted at the wrong pose would
+    // corrupt the submap the robot left. Start afresh from odometry's
+    // prediction; global SLAM re-attaches the new segment when a verified
+    // loop closure says where it is.
+    if (!active_.empty() && unmatched_distance_ >= config_.break_unmatched_distance) pending_break_ = true;
+    if (pending_break_) {
+      result.used_odometry = true;
+      tracking_jump_ = std::numeric_limits<double>::infinity();
+    } else if (!active_.empty() && filtered.size() >= 5) {
       local = MatchLocal(filtered, VoxelFilter(filtered, config_.loop_voxel_size), predicted, &result.score,
                          &result.used_odometry);
     } else {
       result.used_odometry = true;
     }
+    if (!result.used_odometry) unmatched_distance_ = 0.0;
   }
   first_scan_ = false;
   result.local_from_base = local;
-  if (!returns.empty() && MotionFilterPasses(scan.stamp, local)) {
+  if (!returns.empty() && (pending_break_ || MotionFilterPasses(scan.stamp, local))) {
     auto node = std::make_shared<NodeData>();
     node->id = next_node_id_++;
     node->stamp = scan.stamp;
@@ -76,8 +89,17 @@ LocalResult LocalSlam::AddScan(const LaserScan& scan, const Rigid2& base_from_la
     node->filtered = filtered;
     node->returns = returns;
     node->tracking_jump = tracking_jump_;
+    node->after_break = pending_break_;
     tracking_jump_ = 0.0;
-    result.insertion = Insert(std::move(node));
+    InsertionResult insertion;
+    if (pending_break_) {
+      FinishActive(&insertion);
+      pending_break_ = false;
+      unmatched_distance_ = 0.0;
+      ++stats_.tracking_breaks;
+    }
+    Insert(std::move(node), &insertion);
+    result.insertion = std::move(insertion);
   }
   if (config_.final_refinement_passes > 0) result.filtered = std::move(filtered);
   result.returns = std::move(returns);
@@ -147,7 +169,15 @@ bool LocalSlam::MotionFilterPasses(double stamp, const Rigid2& local) const {
          std::abs(d.theta) >= config_.node_min_angle_deg * kDegree || stamp - last_node_stamp_ >= config_.node_max_time;
 }
 
-InsertionResult LocalSlam::Insert(std::shared_ptr<NodeData> node) {
+void LocalSlam::FinishActive(InsertionResult* result) {
+  for (ActiveSubmap& a : active_) {
+    a.submap->Finish();
+    result->finished.emplace_back(a.id, std::move(a.submap));
+  }
+  active_.clear();
+}
+
+void LocalSlam::Insert(std::shared_ptr<NodeData> node, InsertionResult* result) {
   // Submaps: start a new one every scans_per_submap insertions; each node
   // goes into the (at most two) active submaps.
   if (active_.empty() || active_.back().submap->num_insertions() >= config_.scans_per_submap) {
@@ -163,22 +193,20 @@ InsertionResult LocalSlam::Insert(std::shared_ptr<NodeData> node) {
   range_data.returns.reserve(node->returns.size());
   for (const Eigen::Vector2d& p : node->returns) range_data.returns.push_back(local_from_laser * p);
 
-  InsertionResult result;
   for (ActiveSubmap& a : active_) {
     a.submap->Insert(range_data);
-    result.submaps.push_back({a.id, a.submap->local_from_submap()});
+    result->submaps.push_back({a.id, a.submap->local_from_submap()});
   }
   if (active_.front().submap->num_insertions() >= 2 * config_.scans_per_submap) {
     active_.front().submap->Finish();
-    result.finished.emplace_back(active_.front().id, std::move(active_.front().submap));
+    result->finished.emplace_back(active_.front().id, std::move(active_.front().submap));
     active_.pop_front();
   }
   have_node_ = true;
   last_node_stamp_ = node->stamp;
   last_node_local_ = node->local_from_base;
   ++stats_.nodes;
-  result.node = std::move(node);
-  return result;
+  result->node = std::move(node);
 }
 
 }  // namespace classmate::slam

@@ -44,6 +44,10 @@ struct NodeData {
   /// by odometry because nothing matched): how much local tracking may have
   /// jumped, odometry glitches included.
   double tracking_jump = 0.0;
+  /// Local tracking broke before this node (odometry alone carried the robot
+  /// break_unmatched_distance metres without a matched scan): it starts a
+  /// fresh submap, and only odometry links it to the nodes before.
+  bool after_break = false;
 };
 
 /// A submap as global SLAM needs to know it.
@@ -85,6 +89,7 @@ struct LocalStats {
   int submaps = 0;
   int correlative_searches = 0;  ///< matches that fell back to the correlative search
   int rejected_matches = 0;      ///< scans placed by odometry because no match was good enough
+  int tracking_breaks = 0;       ///< fresh submaps started after a long unmatched stretch
 };
 
 class LocalSlam {
@@ -110,7 +115,12 @@ class LocalSlam {
   Rigid2 MatchLocal(const PointCloud& filtered, const PointCloud& sparse, const Rigid2& predicted, double* score,
                     bool* used_odometry);
   bool MotionFilterPasses(double stamp, const Rigid2& local) const;
-  InsertionResult Insert(std::shared_ptr<NodeData> node);
+  /// Inserts the node into the active submaps (starting and finishing
+  /// submaps as they fill) and says so in `result`.
+  void Insert(std::shared_ptr<NodeData> node, InsertionResult* result);
+  /// Finishes every active submap, into `result` (the next node starts a
+  /// fresh one).
+  void FinishActive(InsertionResult* result);
 
   SlamConfig config_;
   std::vector<double> resolutions_;
@@ -121,6 +131,8 @@ class LocalSlam {
   bool first_scan_ = true;
   bool have_node_ = false;
   double tracking_jump_ = 0.0;  // since the last node
+  double unmatched_distance_ = 0.0;  // odometry metres since the last matched scan
+  bool pending_break_ = false;       // the next node starts a fresh submap
   double last_node_stamp_ = 0.0;
   Rigid2 last_node_local_;
   Rigid2 last_local_;

@@ -38,7 +38,8 @@ void LoopSubmap::SetFinished(std::shared_ptr<const Submap> submap, int depth) {
 
 std::vector<LoopConstraint> LoopClosureSearch::Search(int id, const NodeData& node, const Rigid2& map_from_node,
                                                       const std::vector<int>& node_submaps,
-                                                      std::vector<LoopCandidate>* candidates, GlobalStats* stats) {
+                                                      std::vector<LoopCandidate>* candidates,
+                                                      const Verifier& verify, GlobalStats* stats) {
   const ScanDescriptor signature = ComputeScanDescriptor(node.sparse, node.base_from_laser.translation());
   if (have_previous_) {
     const double step = Between(previous_local_, node.local_from_base).translation().norm();
@@ -53,7 +54,8 @@ std::vector<LoopConstraint> LoopClosureSearch::Search(int id, const NodeData& no
   while (!hypotheses_.empty() && id - hypotheses_.front().constraint.node > config_.global_confirm_within_nodes) {
     hypotheses_.pop_front();
   }
-  std::vector<LoopConstraint> found = SearchWindowed(id, node, map_from_node, candidates, stats);
+  std::vector<Match> across;
+  std::vector<LoopConstraint> found = SearchWindowed(id, node, map_from_node, candidates, &across, stats);
   // A closure with a submap the robot left long ago that finds the graph's
   // estimate right (within the smallest window) is a revisit: no drift is
   // left to cover. (Closures with the submaps just behind it say nothing of
@@ -63,11 +65,29 @@ std::vector<LoopConstraint> LoopClosureSearch::Search(int id, const NodeData& no
     revisit = revisit ||
               (id - NewestNodeIn(c.submap) >= config_.loop_old_submap_nodes && c.correction <= config_.loop_window_base);
   }
+  // Matches that would move a segment hanging on odometry (after a break)
+  // are trusted as global ones are: confirmed by a second, then verified.
+  for (const Match& m : across) {
+    const std::vector<LoopConstraint> pair = Confirm(m.constraint, m.map_from_submap, map_from_node);
+    if (pair.empty()) continue;
+    if (verify(pair)) {
+      stats->loop_closures += static_cast<int>(pair.size());
+      revisit = true;
+      break;
+    }
+    ++stats->rejected_closures;
+  }
   if (!revisit && node.stamp - last_revisit_stamp_ > config_.global_search_after_seconds &&
       id - last_global_node_ >= config_.global_search_every_n_nodes) {
     const std::vector<LoopConstraint> global = SearchGlobal(id, node, signature, map_from_node, candidates, stats);
-    found.insert(found.end(), global.begin(), global.end());
-    revisit = !global.empty();
+    if (!global.empty()) {
+      revisit = verify(global);
+      if (revisit) {
+        stats->global_closures += static_cast<int>(global.size());
+      } else {
+        ++stats->rejected_closures;
+      }
+    }
   }
   if (revisit) {
     last_revisit_stamp_ = node.stamp;
@@ -97,7 +117,7 @@ int LoopClosureSearch::NewestNodeIn(int submap) const {
 std::vector<LoopConstraint> LoopClosureSearch::SearchWindowed(int id, const NodeData& node,
                                                               const Rigid2& map_from_node,
                                                               std::vector<LoopCandidate>* candidates,
-                                                              GlobalStats* stats) {
+                                                              std::vector<Match>* across, GlobalStats* stats) {
   struct Near {
     double distance;
     LoopCandidate* candidate;
@@ -135,8 +155,13 @@ std::vector<LoopConstraint> LoopClosureSearch::SearchWindowed(int id, const Node
       continue;
     }
     s.last_closed_node = id;
-    found.push_back({id, c.submap, Between(c.local_from_submap, match->pose), match->score, false, false,
-                     (match->pose.translation() - initial.translation()).norm()});
+    const LoopConstraint closure{id, c.submap, Between(c.local_from_submap, match->pose), match->score, false, false,
+                                 (match->pose.translation() - initial.translation()).norm()};
+    if (c.across_break) {
+      across->push_back({closure, c.map_from_submap});
+      continue;
+    }
+    found.push_back(closure);
     ++stats->loop_closures;
   }
   return found;
@@ -181,9 +206,7 @@ std::vector<LoopConstraint> LoopClosureSearch::SearchGlobal(int id, const NodeDa
   if (!match) return {};
   const LoopCandidate& c = *match_submap;
   const LoopConstraint closure{id, c.submap, Between(c.local_from_submap, match->pose), match->score, true, false, 0.0};
-  std::vector<LoopConstraint> found = Confirm(closure, c.map_from_submap, map_from_node);
-  stats->global_closures += static_cast<int>(found.size());
-  return found;
+  return Confirm(closure, c.map_from_submap, map_from_node);
 }
 
 std::vector<LoopConstraint> LoopClosureSearch::Confirm(const LoopConstraint& match, const Rigid2& map_from_submap,

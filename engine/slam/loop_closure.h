@@ -15,8 +15,15 @@
 //    older node's, and the best match is searched over the full circle
 //    around that node. Two matches that imply the same correction of the
 //    trajectory close the loop; one alone is not trusted.
+//  * Across a break in local tracking (NodeData::after_break): the segment
+//    since the break hangs on odometry alone, so a windowed match with a
+//    submap of an older segment would move all of it; such matches are
+//    trusted only as global ones are.
+// A confirmed pair goes to GlobalSlam's verifier, which puts it into the
+// graph only if the optimised graph agrees with it (consistency_check.h).
 
 #include <deque>
+#include <functional>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -56,6 +63,10 @@ struct LoopCandidate {
   LoopSubmap* loop = nullptr;
   Rigid2 map_from_submap;    ///< current graph estimate
   Rigid2 local_from_submap;  ///< the submap's pose in its grid frame
+  /// The submap is older than a break in local tracking the node is after
+  /// (the node's segment hangs on odometry alone): a match with it moves
+  /// the whole segment, so it must be confirmed and verified as a global one.
+  bool across_break = false;
 };
 
 struct LoopConstraint {
@@ -64,7 +75,7 @@ struct LoopConstraint {
   Rigid2 submap_from_node;  ///< measured
   double score = 0.0;
   bool global = false;      ///< found by the global search
-  /// A global match confirmed by a second one that agrees with it.
+  /// A global (or across-break) match confirmed by a second one that agrees with it.
   bool confirmed = false;
   double correction = 0.0;  ///< metres between the match and the graph's estimate
 };
@@ -73,13 +84,18 @@ class LoopClosureSearch {
  public:
   explicit LoopClosureSearch(const SlamConfig& config) : config_(config) {}
 
+  /// Puts a confirmed pair of matches into the graph if the graph agrees
+  /// with them; says whether it did (GlobalSlam's check).
+  using Verifier = std::function<bool(const std::vector<LoopConstraint>&)>;
+
   /// Searches closures for node `id` (at `map_from_node` in the graph)
   /// against `candidates` (every finished submap not holding the node).
-  /// Returns the closures to add: for this node, and for an earlier node
-  /// whose global match this one confirmed. Remembers the node's signature.
+  /// Returns the windowed closures to add. A confirmed pair of global or
+  /// across-break matches (this node's and an earlier node's) goes to
+  /// `verify` instead, which adds it or not. Remembers the node's signature.
   std::vector<LoopConstraint> Search(int id, const NodeData& node, const Rigid2& map_from_node,
                                      const std::vector<int>& node_submaps, std::vector<LoopCandidate>* candidates,
-                                     GlobalStats* stats);
+                                     const Verifier& verify, GlobalStats* stats);
 
   /// Forgets a node (trimmed from the graph).
   void ForgetNode(int id) { places_.erase(id); }
@@ -91,8 +107,16 @@ class LoopClosureSearch {
   const ScanDescriptor* Signature(int id) const;
 
  private:
+  /// A match and the graph's estimate of its submap when it was found.
+  struct Match {
+    LoopConstraint constraint;
+    Rigid2 map_from_submap;
+  };
+  /// Closures to add at once; matches with submaps across a break go to
+  /// `across` (they need confirmation).
   std::vector<LoopConstraint> SearchWindowed(int id, const NodeData& node, const Rigid2& map_from_node,
-                                             std::vector<LoopCandidate>* candidates, GlobalStats* stats);
+                                             std::vector<LoopCandidate>* candidates, std::vector<Match>* across,
+                                             GlobalStats* stats);
   std::vector<LoopConstraint> SearchGlobal(int id, const NodeData& node, const ScanDescriptor& signature,
                                            const Rigid2& map_from_node, std::vector<LoopCandidate>* candidates,
                                            GlobalStats* stats);

@@ -246,6 +246,8 @@ struct OnlineSlam::Impl {
     st.loop_closures = g.stats.loop_closures;
     st.global_searches = g.stats.global_searches;
     st.global_closures = g.stats.global_closures;
+    st.rejected_closures = g.stats.rejected_closures;
+    st.tracking_breaks = l.tracking_breaks;
     st.optimizations = g.stats.optimizations;
     st.trimmed_submaps = g.stats.trimmed_submaps;
     st.last_optimization_seconds = g.stats.last_optimization_seconds;

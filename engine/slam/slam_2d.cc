@@ -191,6 +191,8 @@ SlamStats Slam2D::stats() const {
   s.loop_closures = g.loop_closures;
   s.global_searches = g.global_searches;
   s.global_closures = g.global_closures;
+  s.rejected_closures = g.rejected_closures;
+  s.tracking_breaks = l.tracking_breaks;
   s.optimizations = g.optimizations;
   s.dropped_readings = m.pipeline.dropped();
   return s;

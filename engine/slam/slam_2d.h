@@ -34,6 +34,8 @@ struct SlamStats {
   int loop_closures = 0;          ///< accepted loop-closure constraints
   int global_searches = 0;        ///< whole-submap searches run
   int global_closures = 0;        ///< of which accepted
+  int rejected_closures = 0;      ///< confirmed pairs of matches the graph did not agree with
+  int tracking_breaks = 0;        ///< fresh submaps after a long stretch on odometry alone
   int optimizations = 0;
   int trimmed_submaps = 0;        ///< removed because newer ones cover them (online engine)
   std::uint64_t dropped_readings = 0;  ///< too late for the collator

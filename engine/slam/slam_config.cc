@@ -50,6 +50,7 @@ const ConfigField kFields[] = {
     {"correlative_angular_step_deg", &C::correlative_angular_step_deg, 0.05, 10.0, "degrees between searched headings"},
     {"correlative_translation_cost_weight", &C::correlative_translation_cost_weight, 0.0, 1e3, "1/m^2; prefers candidates near the prediction"},
     {"correlative_rotation_cost_weight", &C::correlative_rotation_cost_weight, 0.0, 1e3, "1/rad^2; prefers headings near the prediction"},
+    {"break_unmatched_distance", &C::break_unmatched_distance, 0.1, 1000.0, "metres odometry alone may carry the robot (no scan matched) before local tracking starts a fresh submap"},
     // Loop closure (branch and bound).
     {"loop_max_distance", &C::loop_max_distance, 0.0, 1000.0, "metres; submaps whose centre is nearer to the node are tried"},
     {"loop_linear_window", &C::loop_linear_window, 0.0, 20.0, "+- metres searched, at most"},
@@ -79,6 +80,8 @@ const ConfigField kFields[] = {
     {"global_confirm_separation", &C::global_confirm_separation, 0.0, 1000.0, "metres travelled between the two agreeing global matches"},
     {"global_agree_translation", &C::global_agree_translation, 0.0, 100.0, "metres the two matches' corrections may differ"},
     {"global_agree_rotation_deg", &C::global_agree_rotation_deg, 0.0, 180.0, "degrees the two matches' corrections may differ"},
+    {"loop_verify_outlier_sigmas", &C::loop_verify_outlier_sigmas, 0.5, 100.0, "a confirmed global pair is rejected if, optimised with it, a constraint within this many sigmas goes beyond it (or the pair does)"},
+    {"loop_verify_iterations", &C::loop_verify_iterations, 1, 1000, "optimisation iterations of that check"},
     // Pose graph, residuals in standard deviations.
     {"local_translation_sigma", &C::local_translation_sigma, 1e-6, 100.0, "metres, node in submap from local SLAM"},
     {"local_rotation_sigma", &C::local_rotation_sigma, 1e-6, 100.0, "radians"},

@@ -51,6 +51,12 @@ struct SlamConfig {
   double correlative_translation_cost_weight = 0.1;  ///< see SearchWindow
   double correlative_rotation_cost_weight = 0.1;
 
+  /// Metres odometry alone may carry the robot (no scan matched: the laser
+  /// dark or seeing too little) before local tracking breaks: the next node
+  /// starts a fresh submap and its segment hangs on odometry until a
+  /// confirmed, verified loop closure attaches it.
+  double break_unmatched_distance = 2.0;
+
   // Loop closure (branch-and-bound correlative matcher, Hess et al. 2016).
   double loop_max_distance = 12.0;          ///< submaps whose origin is nearer to the node are tried
   double loop_linear_window = 4.0;          ///< +- metres, at most
@@ -90,6 +96,11 @@ struct SlamConfig {
   double global_confirm_separation = 1.0;     ///< metres travelled between the two (one view repeated is no confirmation)
   double global_agree_translation = 0.5;      ///< metres between the two matches' corrections
   double global_agree_rotation_deg = 5.0;
+  /// A confirmed pair enters the graph only if, optimised with it for
+  /// loop_verify_iterations, no constraint within this many standard
+  /// deviations before is beyond it after, and the pair is within it.
+  double loop_verify_outlier_sigmas = 3.0;
+  int loop_verify_iterations = 50;
 
   // Pose graph (seed 001 step 12), residuals in units of one standard deviation.
   double local_translation_sigma = 0.02;    ///< metres, node-in-submap from local SLAM

@@ -50,6 +50,8 @@ struct SnapshotStats {
   int loop_closures = 0;
   int global_searches = 0;
   int global_closures = 0;
+  int rejected_closures = 0;       ///< confirmed pairs the graph did not agree with
+  int tracking_breaks = 0;         ///< fresh submaps after a long stretch on odometry alone
   int optimizations = 0;
   int trimmed_submaps = 0;         ///< removed because newer ones cover them (bounded memory)
   int relocalizations = 0;         ///< localization mode: global relocalizations that succeeded

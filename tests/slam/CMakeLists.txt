@@ -5,6 +5,7 @@ classmate_test(slam_test
     scan_matcher_test.cc
     pose_graph_test.cc
     consistency_check_test.cc
+    loop_drift_test.cc
     slam_integration_test.cc
     sensor_collator_test.cc
     sensor_pipeline_test.cc
