@@ -31,10 +31,14 @@ namespace classmate::world {
 struct World;
 }
 
+namespace classmate::net {
+class BuiltinRobot;
+}
+
 namespace classmate::gui {
 
-class BuiltinRobot;
 class MapJob;
+class NavigationSession;
 struct MapJobResult;
 class RedrawThrottle;
 class RuntimeFeed;
@@ -112,13 +116,15 @@ class ConsoleController : public QObject {
   bool hasSession() const { return link_ != nullptr; }
   bool builtinRobotRunning() const { return builtin_ != nullptr; }
   /// The built-in robot (null without one): its ground truth, for tests.
-  const BuiltinRobot* builtinRobot() const { return builtin_.get(); }
+  const net::BuiltinRobot* builtinRobot() const { return builtin_.get(); }
   /// Null without a session. Commands through link()->client() are thread-safe.
   RobotLink* link() const { return link_.get(); }
   /// The newest snapshot that reached the GUI thread (null before the first).
   std::shared_ptr<const slam::SlamSnapshot> latestSnapshot() const { return latest_; }
   /// Snapshots that reached the GUI thread in this session.
   std::uint64_t snapshotsArrived() const { return snapshots_arrived_; }
+  /// The session's navigator (null without a session): goals, cancel, zones.
+  NavigationSession* navigation() const { return navigation_.get(); }
   /// The running runtime, for tests and the benchmark (widgets never call it).
   slam::SlamRuntime* runtime() const { return runtime_.get(); }
 
@@ -177,11 +183,14 @@ class ConsoleController : public QObject {
   // Declared so that they are destroyed (as Stop() stops them) link first,
   // then the feed and the runtime its io thread called, then the bridge the
   // runtime's thread emitted on, then the robot the link talked to.
-  std::unique_ptr<BuiltinRobot> builtin_;
+  std::unique_ptr<net::BuiltinRobot> builtin_;
   std::unique_ptr<SnapshotBridge> bridge_;
   std::unique_ptr<slam::SlamRuntime> runtime_;
   std::unique_ptr<RuntimeFeed> feed_;
   std::unique_ptr<RobotLink> link_;
+  // Fed by the feed (io thread) and the runtime's snapshots; drives through
+  // link_'s client. Stop() destroys it after the runtime, before the link.
+  std::unique_ptr<NavigationSession> navigation_;
   RedrawThrottle* throttle_ = nullptr;
   std::shared_ptr<const slam::SlamSnapshot> latest_;
   std::uint64_t snapshots_arrived_ = 0;

@@ -32,20 +32,28 @@ classmate_library(classmate_net_core
 
 # The robot's safety layer: plain C++, no sockets, no protobuf.
 classmate_library(classmate_safety
-  SOURCES safety.cc
+  SOURCES safety.cc safety_config.cc corridor_returns.cc
   PUBLIC_DEPS classmate_common)
 
 classmate_library(classmate_net
   SOURCES
     convert.cc
+    console_messages.cc
+    auth_throttle.cc
+    log_limiter.cc
     recording.cc
     limits.cc
     lease.cc
     connection.cc
     server.cc
     server_session.cc
+    server_navigation.cc
+    navigation_router.cc
     client.cc
     replay_backend.cc
+    image_coder.cc
+    realtime.cc
+    robot_host.cc
   PUBLIC_DEPS classmate_net_core classmate_safety classmate_common Boost::system Threads::Threads
   PRIVATE_DEPS opencv_core opencv_imgcodecs)
 target_include_directories(classmate_net SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
@@ -56,7 +64,7 @@ target_compile_options(classmate_net PRIVATE ${CLASSMATE_ASIO_WARNING_FIX})
 
 # The simulator as a backend of the daemon (kept apart: classmate_net does not need the simulator).
 classmate_library(classmate_net_sim
-  SOURCES sim_backend.cc
+  SOURCES sim_backend.cc builtin_robot.cc
   PUBLIC_DEPS classmate_net classmate_sim)
 
 add_executable(classmate-robot robot_main.cc)
@@ -85,3 +93,8 @@ endif()
 add_executable(classmate_fuzz_corpus fuzz/make_corpus.cc)
 classmate_target_defaults(classmate_fuzz_corpus)
 target_link_libraries(classmate_fuzz_corpus PRIVATE classmate_net_core)
+
+# The safety layer on the simulator: protective stops, stop times, control cycles (docs/benchmarks.md).
+add_executable(classmate_safety_bench bench/safety_bench.cc)
+classmate_target_defaults(classmate_safety_bench)
+target_link_libraries(classmate_safety_bench PRIVATE classmate_net classmate_net_sim classmate_world CLI11::CLI11)

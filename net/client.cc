@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "net/connection.h"
+#include "net/console_messages.h"
 #include "net/handshake.h"
 #include "net/recording.h"
 
@@ -100,8 +101,16 @@ class RobotClient::Impl : public std::enable_shared_from_this<Impl> {
     return true;
   }
 
-  void RememberSensors(const v1::SensorConfig& sensors) {
-    asio::post(io_, [self = shared_from_this(), sensors] { self->config_.sensors = sensors; });
+  /// Merges `update` into the sensor state (unset fields: unchanged) and sends
+  /// the whole state, all five fields set, so that a 1.0 robot reads it alike.
+  bool Configure(const v1::SensorConfig& update) {
+    const bool up = state_->load() == LinkState::kConnected;
+    asio::post(io_, [self = shared_from_this(), update] {
+      if (!self->config_.sensors) self->config_.sensors = DefaultSensorConfig();
+      self->config_.sensors->MergeFrom(update);
+      self->SendSensors();
+    });
+    return up;
   }
 
   template <typename R, typename F>
@@ -207,6 +216,7 @@ class RobotClient::Impl : public std::enable_shared_from_this<Impl> {
       for (const auto& reply : step.replies) conn_->SendPlain(reply);
       if (step.state == HandshakeStep::State::kFailed) {
         permanent_ = step.error_code == v1::AUTH_FAILED || step.error_code == v1::VERSION_UNSUPPORTED;
+        retry_after_ = step.retry_after_ms / 1000.0;  // a throttled source (§5) waits at least this
         conn_->Close(step.error);
       } else if (step.state == HandshakeStep::State::kDone) {
         OnAuthenticated();
@@ -265,11 +275,7 @@ class RobotClient::Impl : public std::enable_shared_from_this<Impl> {
       last_message_ = Clock::now();
     }
     SetState(LinkState::kConnected, "authenticated with '" + handshake_->robot_name() + "'");
-    if (config_.sensors) {
-      v1::ConsoleMessage m;
-      *m.mutable_sensor_config() = *config_.sensors;
-      SendNow(m);
-    }
+    if (config_.sensors) SendSensors();
     if (config_.acquire_lease) {
       v1::ConsoleMessage m;
       m.mutable_lease()->set_acquire(true);
@@ -291,7 +297,8 @@ class RobotClient::Impl : public std::enable_shared_from_this<Impl> {
     }
     SetState(LinkState::kBackingOff, reason);
     std::uniform_real_distribution<double> jitter(0.8, 1.2);
-    backoff_timer_.expires_after(Seconds(backoff_ * jitter(rng_)));
+    backoff_timer_.expires_after(Seconds(std::max(backoff_ * jitter(rng_), retry_after_)));
+    retry_after_ = 0.0;
     backoff_ = std::min(config_.reconnect_max, backoff_ * 2.0);
     backoff_timer_.async_wait([self = shared_from_this()](const error_code& ec) {
       if (!ec) self->Connect();
@@ -303,6 +310,13 @@ class RobotClient::Impl : public std::enable_shared_from_this<Impl> {
     std::string bytes;
     message.SerializeToString(&bytes);
     conn_->Send(bytes);
+  }
+
+  void SendSensors() {
+    v1::ConsoleMessage m;
+    *m.mutable_sensor_config() = DefaultSensorConfig();
+    m.mutable_sensor_config()->MergeFrom(*config_.sensors);
+    SendNow(m);
   }
 
   void SendHeartbeat() {
@@ -350,7 +364,7 @@ class RobotClient::Impl : public std::enable_shared_from_this<Impl> {
   std::optional<ClientHandshake> handshake_;
   bool authenticated_ = false, stopping_ = false, permanent_ = false;
   std::uint64_t generation_ = 0, velocity_seq_ = 0, heartbeat_seq_ = 0, last_seq_ = 0;
-  double backoff_;
+  double backoff_, retry_after_ = 0.0;
   std::mt19937 rng_;
   std::unique_ptr<RecordingWriter> recorder_;
   Clock::time_point record_start_;
@@ -415,10 +429,7 @@ bool RobotClient::ReleaseLease() {
 }
 
 bool RobotClient::Configure(const v1::SensorConfig& sensors) {
-  impl_->RememberSensors(sensors);  // also re-sent after reconnects
-  v1::ConsoleMessage m;
-  *m.mutable_sensor_config() = sensors;
-  return impl_->Post(std::move(m));
+  return impl_->Configure(sensors);  // also re-sent after reconnects
 }
 
 bool RobotClient::StartRecording(const std::string& path) { return started_ && !stopped_ && impl_->StartRecording(path); }

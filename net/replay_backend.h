@@ -1,6 +1,7 @@
 #pragma once
 // Serves a recording (recording.h) as a robot: sensor messages come out at the
 // recorded pace, or `speed` times faster. The replayed robot cannot move.
+// Recorded camera frames are served as recorded (already compressed).
 
 #include <memory>
 #include <optional>
@@ -17,12 +18,12 @@ class ReplayBackend : public RobotBackend {
   /// daemon's loop takes them (at most `burst_bytes` per Advance()).
   ReplayBackend(const std::string& path, double speed, std::size_t burst_bytes = 2 * 1024 * 1024);
 
-  /// Empty if the recording opened; otherwise why not.
-  const std::string& error() const { return reader_.error(); }
+  /// Empty if the recording opened and is whole (CheckRecording); otherwise why not.
+  const std::string& error() const { return error_; }
 
   std::string Describe() const override;
   bool CanMove() const override { return false; }
-  void Advance(double dt, const Twist& wheels, std::vector<v1::RobotMessage>* out) override;
+  void Advance(double dt, const Twist& wheels, BackendOutput* out) override;
   BackendState State() const override { return state_; }
   bool Finished() const override { return finished_; }
 
@@ -33,6 +34,7 @@ class ReplayBackend : public RobotBackend {
   void Fetch();
 
   std::string path_;
+  std::string error_;
   RecordingReader reader_;
   double speed_;
   std::size_t burst_bytes_;

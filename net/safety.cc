@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace classmate::net {
 namespace {
@@ -12,7 +13,20 @@ double Approach(double current, double target, double max_step) {
   return std::max(target, current - max_step);
 }
 
+// What a creeping robot still needs ahead of it.
+constexpr double kCreepSpeed = 0.05;  // m/s
+
 }  // namespace
+
+SafetyLayer::SafetyLayer(SafetyConfig config) : config_(std::move(config)) {
+  Validate(config_);
+  box_ = BoundingBox(config_.footprint);
+  half_width_ = box_.half_width + config_.corridor_side_margin;
+  // Beyond the stopping distance at top speed (and a metre for the widened
+  // search of CorridorReturns) nothing in a scan matters.
+  const double reach = std::max(box_.front, box_.back) + StoppingDistance(config_.max_linear) + 1.0;
+  returns_ = std::make_unique<CorridorReturns>(config_, half_width_, reach);
+}
 
 const char* ToString(CommandVerdict verdict) {
   switch (verdict) {
@@ -49,6 +63,7 @@ CommandVerdict SafetyLayer::OnCommand(double now, std::uint64_t seq, double line
   const double v = std::clamp(linear, -config_.max_linear, config_.max_linear);
   const double w = std::clamp(angular, -config_.max_angular, config_.max_angular);
   last_feed_ = now;
+  requested_ = {v, w};
   if (v != 0.0 && PathBlocked(v)) {
     // Turning on the spot stays allowed: it is how the robot gets out.
     target_ = {0.0, w};
@@ -67,6 +82,7 @@ void SafetyLayer::OnControllerLost() {
   have_seq_ = false;
   last_seq_ = 0;
   target_ = {};
+  requested_ = {};
   command_expiry_ = -1e9;
   last_feed_ = -1e9;
 }
@@ -75,6 +91,7 @@ void SafetyLayer::EngageEstop(const std::string& reason) {
   if (!estop_) estop_reason_ = reason;
   estop_ = true;
   target_ = {};
+  requested_ = {};
   command_expiry_ = -1e9;
 }
 
@@ -82,29 +99,41 @@ void SafetyLayer::ReleaseEstop() {
   estop_ = false;
   estop_reason_.clear();
   target_ = {};
+  requested_ = {};
   command_expiry_ = -1e9;
 }
 
-void SafetyLayer::OnScan(double now, const LaserScan& scan, const Rigid2& base_from_laser) {
+bool SafetyLayer::OnScan(double now, const LaserScan& scan, const Rigid2& base_from_laser) {
+  // Match from scan to scan in the odometry frame while odometry comes (it
+  // is what the base did), else in the commanded motion; never across both.
+  constexpr double kOdometryMaxAge = 0.2;  // s
+  const bool on_odometry = now - odometry_time_ <= kOdometryMaxAge;
+  if (on_odometry != scans_on_odometry_) returns_->ForgetPast();
+  scans_on_odometry_ = on_odometry;
+  const Rigid2& pose = on_odometry ? odometry_pose_ : commanded_pose_;
+  if (!returns_->Add(now, scan, base_from_laser, pose, output_.linear, output_.angular)) {
+    ++rejected_scans_;
+    return false;
+  }
   double ahead = std::numeric_limits<double>::infinity();
   double behind = ahead;
-  const double half_width = config_.robot_half_width + config_.stop_margin / 2;
-  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    if (!scan.IsValid(i)) continue;
-    const double a = scan.AngleOf(i);
-    const double r = scan.ranges[i];
-    const Eigen::Vector2d p = base_from_laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
-    if (std::abs(p.y()) > half_width) continue;  // outside the swept corridor
+  for (const Eigen::Vector2d& p : returns_->confirmed()) {
     if (p.x() >= 0.0) {
-      ahead = std::min(ahead, p.x() - config_.robot_front);
+      ahead = std::min(ahead, p.x() - box_.front);
     } else {
-      behind = std::min(behind, -p.x() - config_.robot_back);
+      behind = std::min(behind, -p.x() - box_.back);
     }
   }
   free_ahead_ = ahead;
   free_behind_ = behind;
   scan_stamp_ = now;
   have_scan_ = true;
+  return true;
+}
+
+void SafetyLayer::OnOdometry(double now, const OdometryReading& odometry) {
+  odometry_pose_ = odometry.odom_from_base;
+  odometry_time_ = now;
 }
 
 double SafetyLayer::StoppingDistance(double v) const {
@@ -112,6 +141,8 @@ double SafetyLayer::StoppingDistance(double v) const {
   return s * config_.reaction_time + s * s / (2.0 * std::min(config_.brake_deceleration, config_.base_deceleration)) +
          config_.stop_margin;
 }
+
+double SafetyLayer::CorridorLength(double v) const { return StoppingDistance(std::max(std::abs(v), kCreepSpeed)); }
 
 double SafetyLayer::FreeDistance(double direction) const {
   // No scan or a stale one: nothing proves the path is clear, but the robot
@@ -124,7 +155,7 @@ double SafetyLayer::FreeDistance(double direction) const {
 
 bool SafetyLayer::PathBlocked(double v) const {
   // A slow creep still needs at least the margin plus what one reaction time covers.
-  return FreeDistance(v) < StoppingDistance(std::max(std::abs(v), 0.05));
+  return FreeDistance(v) < CorridorLength(v);
 }
 
 Twist SafetyLayer::Update(double now, double dt) {
@@ -142,6 +173,7 @@ Twist SafetyLayer::Update(double now, double dt) {
     const bool moving = output_.linear != 0.0 || output_.angular != 0.0;
     goal = {};
     target_ = {};
+    requested_ = {};
     cause = moving ? StopCause::kWatchdog : StopCause::kIdle;
     braking = true;
   }
@@ -167,10 +199,21 @@ Twist SafetyLayer::Update(double now, double dt) {
       output_.linear == 0.0 && output_.angular == 0.0) {
     cause = StopCause::kIdle;
   }
-  const double lin_rate = braking ? config_.brake_deceleration : config_.max_linear_acceleration;
-  const double ang_rate = braking ? config_.brake_angular_deceleration : config_.max_angular_acceleration;
+  // A stop brakes hard, and so does a command that asks for zero: the way
+  // §7 tells a console to stop must not be the slowest one.
+  const bool lin_brake = braking || goal.linear == 0.0;
+  const bool ang_brake = braking || goal.angular == 0.0;
+  const double lin_rate = lin_brake ? config_.brake_deceleration : config_.max_linear_acceleration;
+  const double ang_rate = ang_brake ? config_.brake_angular_deceleration : config_.max_angular_acceleration;
+  const Twist before = output_;
   output_.linear = Approach(output_.linear, goal.linear, lin_rate * dt);
   output_.angular = Approach(output_.angular, goal.angular, ang_rate * dt);
+  // The robot's own motion, for matching returns from scan to scan (the
+  // mean of the cycle's speeds: the ramp is linear).
+  const double v = 0.5 * (before.linear + output_.linear), w = 0.5 * (before.angular + output_.angular);
+  const double heading = commanded_pose_.theta + 0.5 * w * dt;
+  commanded_pose_ = Rigid2(commanded_pose_.x + v * dt * std::cos(heading), commanded_pose_.y + v * dt * std::sin(heading),
+                           NormalizeAngle(commanded_pose_.theta + w * dt));
   cause_ = cause;
   return output_;
 }

@@ -5,8 +5,13 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <fstream>
 #include <thread>
 
+#include "engine/world/world_loader.h"
+#include "net/builtin_robot.h"
+#include "net/recording.h"
+#include "raw_console.h"
 #include "test_backend.h"
 
 namespace classmate::net::testing {
@@ -94,6 +99,34 @@ TEST(RobotDaemon, ServesTheSimulatorAndTheClientReconnectsAfterARestart) {
   ASSERT_TRUE(WaitFor([&] { auto l = inbox.LastLease(); return l && l->held_by_you(); }, 5.0));
 }
 
+v1::SafetyProfile ProfileOf(std::uint16_t port, const std::string& key) {
+  RawConsole raw(port);
+  EXPECT_TRUE(raw.Handshake(key));
+  for (int i = 0; i < 200; ++i) {  // the profile follows AuthOk and LeaseState
+    auto m = raw.Receive(0.05);
+    if (m && m->has_safety_profile()) return m->safety_profile();
+  }
+  ADD_FAILURE() << "no SafetyProfile from port " << port;
+  return {};
+}
+
+TEST(RobotDaemon, TheDaemonAndTheConsolesBuiltinRobotGetTheSameSafetyConfiguration) {
+  Daemon daemon({"--world", kWorld, "--bind", "127.0.0.1", "--port", "0", "--pairing-key", kTestKey});
+  ASSERT_NE(daemon.port(), 0) << daemon.output();
+  const world::World world = world::LoadWorldFile(kWorld);
+  BuiltinRobot builtin(world, 1);  // as gui::ConsoleController starts it
+  const v1::SafetyProfile from_daemon = ProfileOf(daemon.port(), kTestKey);
+  const v1::SafetyProfile from_builtin = ProfileOf(builtin.port(), builtin.pairing_key());
+  EXPECT_EQ(from_daemon.SerializeAsString(), from_builtin.SerializeAsString())
+      << "daemon:\n" << from_daemon.DebugString() << "built-in:\n" << from_builtin.DebugString();
+  // And it is the simulated base's: a 0.2 m disc, 0.1 s + its 50 ms latency.
+  EXPECT_EQ(from_builtin.footprint_size(), 16);
+  EXPECT_NEAR(from_builtin.corridor_front(), 0.2, 1e-12);
+  EXPECT_NEAR(from_builtin.corridor_half_width(), 0.25, 1e-12);
+  EXPECT_NEAR(from_builtin.reaction_time(), 0.15, 1e-12);
+  EXPECT_NEAR(builtin.safety_config().reaction_time, 0.15, 1e-12);
+}
+
 TEST(RobotDaemon, ExplainsABadWorldAndAShortKey) {
   Daemon missing({"--world", "/nonexistent/world.yaml", "--port", "0", "--pairing-key", kTestKey});
   EXPECT_NE(missing.Wait(), 0);
@@ -101,6 +134,22 @@ TEST(RobotDaemon, ExplainsABadWorldAndAShortKey) {
   EXPECT_EQ(short_key.Wait(), 2);
   Daemon nothing({"--port", "0"});
   EXPECT_EQ(nothing.Wait(), 2);
+}
+
+
+TEST(RobotDaemon, RefusesADamagedRecordingAtStart) {
+  const std::string path = ::testing::TempDir() + "classmate_damaged_" + std::to_string(::getpid()) + ".cmrec";
+  {
+    RecordingWriter writer(path, 1, 0);
+    writer.Write(1, "whole");
+  }
+  {
+    std::ofstream append(path, std::ios::binary | std::ios::app);
+    append << std::string(8, '\0') << std::string("\x7f\xff\xff\xff", 4) << "rest";
+  }
+  Daemon damaged({"--replay", path, "--port", "0", "--pairing-key", kTestKey});
+  EXPECT_EQ(damaged.Wait(), 1);
+  std::remove(path.c_str());
 }
 
 }  // namespace
