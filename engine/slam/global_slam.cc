@@ -19,6 +19,7 @@ struct GlobalSlam::Impl {
     Rigid2 odom_from_base;
     bool has_odometry = false;
     bool after_break = false;  // only odometry links it to the node before
+    double odom_path = 0.0;    // metres odometry drove from the node before
     int vertex = -1;
     std::vector<int> submaps;
     bool present = false;
@@ -99,14 +100,10 @@ struct GlobalSlam::Impl {
       c.from = p.vertex;
       c.to = n.vertex;
       c.from_from_to = Between(p.odom_from_base, n.odom_from_base);
-      const double driven = c.from_from_to.translation().norm();
-      c.translation_sigma = config.odometry_translation_sigma + config.odometry_translation_sigma_per_m * driven;
-      c.rotation_sigma = config.odometry_rotation_sigma + config.odometry_rotation_sigma_per_m * driven;
-      // Across a break odometry alone carried the robot far: its heading
-      // error turns into lateral error growing with the distance (the lever
-      // arm of the rotation sigma), which the per-metre translation sigma,
-      // made for short steps, does not cover.
-      if (n.after_break) c.translation_sigma += driven * c.rotation_sigma;
+      const OdometrySigmas sigmas =
+          OdometryLinkSigmas(config, c.from_from_to.translation().norm(), n.odom_path, n.after_break);
+      c.translation_sigma = sigmas.translation;
+      c.rotation_sigma = sigmas.rotation;
       c.huber_scale = config.odometry_huber_scale;
       c.kind = "odometry";
       graph.AddConstraint(c);
@@ -272,6 +269,24 @@ struct GlobalSlam::Impl {
   GlobalStats stats;
 };
 
+OdometrySigmas OdometryLinkSigmas(const SlamConfig& config, double chord, double path, bool across_break) {
+  const auto link = [&config](double d) {
+    return OdometrySigmas{config.odometry_translation_sigma + config.odometry_translation_sigma_per_m * d,
+                          config.odometry_rotation_sigma + config.odometry_rotation_sigma_per_m * d};
+  };
+  if (!across_break) return link(chord);
+  // Odometry's path, never shorter than the chord between its ends.
+  const double driven = std::max(chord, path);
+  const double step = config.node_min_distance > 0.0 ? std::min(driven, config.node_min_distance) : driven;
+  const double links = step > 0.0 ? std::max(1.0, driven / step) : 1.0;
+  const OdometrySigmas one = link(step);
+  OdometrySigmas chain;
+  chain.rotation = std::sqrt(links) * one.rotation;
+  chain.translation =
+      std::sqrt(links * one.translation * one.translation + driven * driven * chain.rotation * chain.rotation / 3.0);
+  return chain;
+}
+
 GlobalSlam::GlobalSlam(const SlamConfig& config, const Rigid2& map_from_local)
     : impl_(std::make_unique<Impl>(config, map_from_local)) {}
 GlobalSlam::~GlobalSlam() = default;
@@ -293,6 +308,7 @@ void GlobalSlam::AddInsertion(const InsertionResult& insertion) {
   n.odom_from_base = data.odom_from_base;
   n.has_odometry = data.has_odometry;
   n.after_break = data.after_break;
+  n.odom_path = data.odom_path;
   n.vertex = m.graph.AddVertex(m.MapFromLocal() * data.local_from_base);
   n.present = true;
   ++m.stats.nodes;

@@ -21,6 +21,24 @@
 
 namespace classmate::slam {
 
+/// Standard deviations of an odometry constraint between consecutive nodes.
+struct OdometrySigmas {
+  double translation = 0.0;  ///< metres
+  double rotation = 0.0;     ///< radians
+};
+
+/// The odometry constraint between consecutive nodes `chord` metres apart,
+/// odometry having driven `path` metres between them. Normally
+/// `sigma + sigma_per_m * chord` for each (odometry_*_sigma*). Across a
+/// break in local tracking (NodeData::after_break) the one link stands for
+/// the chain of node-to-node links odometry would have given had scans come
+/// every node_min_distance along the path: the rotation sigma is that of the
+/// chain composed, sqrt(n) times one link's, and the translation sigma adds
+/// the lateral error the chain's heading error makes, path * sigma_theta /
+/// sqrt(3) (a random walk of heading). The graph is then as sure of
+/// odometry across a dark stretch as over the same drive with scans.
+OdometrySigmas OdometryLinkSigmas(const SlamConfig& config, double chord, double path, bool across_break);
+
 struct GlobalStats {
   int nodes = 0;                 ///< nodes in the graph
   int submaps = 0;               ///< submaps in the graph

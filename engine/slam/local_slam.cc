@@ -33,7 +33,28 @@ LocalSlam::LocalSlam(const SlamConfig& config, int first_node_id, int first_subm
   for (int k = 0; k < std::max(1, config_.grid_levels); ++k) resolutions_.push_back(config_.resolution * (1 << k));
 }
 
-void LocalSlam::AddOdometry(const OdometryReading& reading) { odometry_.Add(reading); }
+void LocalSlam::AddOdometry(const OdometryReading& reading) {
+  if (path_.empty() || reading.stamp > path_.back().first) {
+    const double path =
+        path_.empty() ? 0.0
+                      : path_.back().second + Between(last_reading_pose_, reading.odom_from_base).translation().norm();
+    path_.emplace_back(reading.stamp, path);
+    last_reading_pose_ = reading.odom_from_base;
+  }
+  odometry_.Add(reading);
+}
+
+double LocalSlam::PathAt(double stamp) {
+  // Scans come in stamp order: readings before the one preceding `stamp`
+  // are no longer needed.
+  while (path_.size() > 2 && path_[1].first <= stamp) path_.pop_front();
+  if (path_.empty()) return 0.0;
+  if (stamp <= path_.front().first || path_.size() == 1) return path_.front().second;
+  const auto& [t0, p0] = path_[0];
+  const auto& [t1, p1] = path_[1];
+  if (stamp >= t1) return p1;
+  return p0 + (p1 - p0) * (stamp - t0) / (t1 - t0);
+}
 
 LocalResult LocalSlam::AddScan(const LaserScan& scan, const Rigid2& base_from_laser) {
   ++stats_.scans;
@@ -51,19 +72,20 @@ LocalResult LocalSlam::AddScan(const LaserScan& scan, const Rigid2& base_from_la
   for (const Eigen::Vector2d& p : returns) in_base.push_back(base_from_laser * p);
   PointCloud filtered = VoxelFilter(in_base, config_.voxel_size);
 
+  // Odometry's path at the scan: how far it carried the robot since the
+  // last matched scan and since the last node.
+  const double path = PathAt(scan.stamp);
   Rigid2 local;
   if (!first_scan_) {
-    const Rigid2 odom_motion = Between(last_odom_, odom);
-    const Rigid2 predicted = last_local_ * odom_motion;
+    const Rigid2 predicted = last_local_ * Between(last_odom_, odom);
     local = predicted;
-    unmatched_distance_ += odom_motion.translation().norm();
     // Odometry alone carried the robot far (the laser was dark, or saw
     // nothing to match): its error may now exceed any window the match
     // could search, and a scan matched or inserted at the wrong pose would
     // corrupt the submap the robot left. Start afresh from odometry's
     // prediction; global SLAM re-attaches the new segment when a verified
     // loop closure says where it is.
-    if (!active_.empty() && unmatched_distance_ >= config_.break_unmatched_distance) pending_break_ = true;
+    if (!active_.empty() && path - path_at_match_ >= config_.break_unmatched_distance) pending_break_ = true;
     if (pending_break_) {
       result.used_odometry = true;
       tracking_jump_ = std::numeric_limits<double>::infinity();
@@ -73,8 +95,9 @@ LocalResult LocalSlam::AddScan(const LaserScan& scan, const Rigid2& base_from_la
     } else {
       result.used_odometry = true;
     }
-    if (!result.used_odometry) unmatched_distance_ = 0.0;
+    if (!result.used_odometry) path_at_match_ = path;
   }
+  if (first_scan_) path_at_match_ = path_at_node_ = path;
   first_scan_ = false;
   result.local_from_base = local;
   if (!returns.empty() && (pending_break_ || MotionFilterPasses(scan.stamp, local))) {
@@ -90,12 +113,14 @@ LocalResult LocalSlam::AddScan(const LaserScan& scan, const Rigid2& base_from_la
     node->returns = returns;
     node->tracking_jump = tracking_jump_;
     node->after_break = pending_break_;
+    node->odom_path = path - path_at_node_;
+    path_at_node_ = path;
     tracking_jump_ = 0.0;
     InsertionResult insertion;
     if (pending_break_) {
       FinishActive(&insertion);
       pending_break_ = false;
-      unmatched_distance_ = 0.0;
+      path_at_match_ = path;
       ++stats_.tracking_breaks;
     }
     Insert(std::move(node), &insertion);

@@ -48,6 +48,10 @@ struct NodeData {
   /// break_unmatched_distance metres without a matched scan): it starts a
   /// fresh submap, and only odometry links it to the nodes before.
   bool after_break = false;
+  /// Metres odometry drove from the previous node to this one along its
+  /// path (the sum of its readings' steps: across a dark stretch the whole
+  /// drive, not the chord between its ends).
+  double odom_path = 0.0;
 };
 
 /// A submap as global SLAM needs to know it.
@@ -121,6 +125,8 @@ class LocalSlam {
   /// Finishes every active submap, into `result` (the next node starts a
   /// fresh one).
   void FinishActive(InsertionResult* result);
+  /// Metres along odometry's path at `stamp` (scans' stamps, increasing).
+  double PathAt(double stamp);
 
   SlamConfig config_;
   std::vector<double> resolutions_;
@@ -131,8 +137,13 @@ class LocalSlam {
   bool first_scan_ = true;
   bool have_node_ = false;
   double tracking_jump_ = 0.0;  // since the last node
-  double unmatched_distance_ = 0.0;  // odometry metres since the last matched scan
-  bool pending_break_ = false;       // the next node starts a fresh submap
+  // Metres along odometry's path from the first reading, at each recent
+  // reading (stamp, path): PathAt interpolates it at a scan's stamp.
+  std::deque<std::pair<double, double>> path_;
+  Rigid2 last_reading_pose_;
+  double path_at_match_ = 0.0;  // PathAt the last matched scan (or break)
+  double path_at_node_ = 0.0;   // PathAt the last node
+  bool pending_break_ = false;  // the next node starts a fresh submap
   double last_node_stamp_ = 0.0;
   Rigid2 last_node_local_;
   Rigid2 last_local_;

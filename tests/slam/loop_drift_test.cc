@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
+#include "engine/slam/global_slam.h"
 #include "engine/slam/local_slam.h"
 #include "engine/slam/slam_2d.h"
 #include "tests/slam/synthetic_loop.h"
@@ -74,6 +76,53 @@ TEST(LocalSlam, AShortGapKeepsTheSubmapsAndMatches) {
       EXPECT_FALSE(r.insertion->node->after_break);
     }
   }
+}
+
+TEST(LocalSlam, ABreakCountsTheDriveAlongOdometrysPathNotTheChord) {
+  // Dark round the ring's first corner: 2.2 m along the path, 1.8 m from
+  // where the laser went dark to where it came back.
+  const Drive d = DriveRing(0.4, [](double s) { return s >= 19.6 && s < 21.8; }, 0.0);
+  LocalSlam local{SlamConfig()};
+  const std::vector<LocalResult> results = RunLocal(&local, d);
+  const LocalResult& after = FirstAfterGap(results);
+  const LocalResult& before = *(&after - 1);
+  ASSERT_LT(Between(before.odom_from_base, after.odom_from_base).translation().norm(), 2.0);
+  ASSERT_TRUE(after.insertion.has_value());
+  EXPECT_TRUE(after.insertion->node->after_break);
+  EXPECT_EQ(local.stats().tracking_breaks, 1);
+  // The drive since the node before (at most node_min_distance before the
+  // gap), along the path.
+  EXPECT_GE(after.insertion->node->odom_path, 2.2);
+  EXPECT_LE(after.insertion->node->odom_path, 2.25 + SlamConfig().node_min_distance + 0.01);
+}
+
+TEST(OdometryLinkSigmas, BetweenNodesTheyGrowWithTheDistance) {
+  const SlamConfig c;
+  const OdometrySigmas s = OdometryLinkSigmas(c, 0.3, 0.3, false);
+  EXPECT_DOUBLE_EQ(s.translation, c.odometry_translation_sigma + 0.3 * c.odometry_translation_sigma_per_m);
+  EXPECT_DOUBLE_EQ(s.rotation, c.odometry_rotation_sigma + 0.3 * c.odometry_rotation_sigma_per_m);
+}
+
+TEST(OdometryLinkSigmas, AcrossABreakTheyAreTheChainOfLinksTheScansWouldHaveGiven) {
+  const SlamConfig c;
+  const OdometrySigmas one = OdometryLinkSigmas(c, c.node_min_distance, c.node_min_distance, false);
+  const OdometrySigmas s = OdometryLinkSigmas(c, 19.0, 19.0, true);
+  EXPECT_NEAR(s.rotation, std::sqrt(19.0 / c.node_min_distance) * one.rotation, 1e-9);
+  // The chain's heading error makes lateral error: metres, not centimetres.
+  EXPECT_GT(s.translation, 0.5 * 19.0 * s.rotation / std::sqrt(3.0));
+  // What the verification of a re-attaching pair relies on: the link holds
+  // a segment from being turned round after 19 m blind (a corridor seen
+  // from its other end: 180 degrees beyond 3 sigma), while a heading drift
+  // of 1.5 degrees per metre, as the held-out proxies have, stays within
+  // 2 sigma up to 60 m blind.
+  EXPECT_GT(M_PI / s.rotation, 3.0);
+  for (double path : {2.0, 10.0, 20.0, 40.0, 60.0}) {
+    EXPECT_LT(1.5 * M_PI / 180.0 * path / OdometryLinkSigmas(c, path, path, true).rotation, 2.0) << path << " m";
+  }
+  // Odometry's path counts, not the chord between its ends (a U-turn in
+  // the dark leaves the heading as unsure as the drive).
+  EXPECT_DOUBLE_EQ(OdometryLinkSigmas(c, 2.0, 19.0, true).rotation, s.rotation);
+  EXPECT_DOUBLE_EQ(OdometryLinkSigmas(c, 19.0, 0.0, true).rotation, s.rotation);
 }
 
 struct LoopRun {
