@@ -1,6 +1,9 @@
 #include "gui/main_window.h"
 
 #include <QAction>
+#include <QActionGroup>
+#include <QEvent>
+#include <QTimer>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
@@ -8,6 +11,7 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
+#include <QPushButton>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
@@ -17,12 +21,17 @@
 #include "engine/world/world.h"
 #include "gui/camera_view.h"
 #include "gui/console_controller.h"
+#include "gui/language.h"
 #include "gui/map_menu.h"
 #include "gui/map_view_2d.h"
 #include "gui/navigation_toolbar.h"
 #include "gui/mode_toolbar.h"
 #include "gui/robot_toolbar.h"
+#include "gui/safety_banner.h"
 #include "gui/scene_view_3d.h"
+#include "gui/site_document.h"
+#include "gui/site_panel.h"
+#include "gui/site_toolbar.h"
 #include "gui/screenshot.h"
 #include "gui/slam_status.h"
 #include "gui/teleop.h"
@@ -31,6 +40,16 @@ namespace classmate::gui {
 
 MainWindow::MainWindow(ConsoleController* controller, QString worlds_dir, QWidget* parent)
     : QMainWindow(parent), controller_(controller), worlds_dir_(std::move(worlds_dir)) {
+  BuildUi();
+  teleop_ = new Teleop(controller_, this);
+  ConnectController();
+  OnWorldChanged();
+}
+
+// Every widget, in the language installed now. Rebuild() runs it again after
+// a language change; the connections to the controller (ConnectController)
+// stay, and reach the new widgets through the members.
+void MainWindow::BuildUi() {
   setWindowTitle(tr("Classmate console"));
 
   auto* central = new QWidget(this);
@@ -43,7 +62,28 @@ MainWindow::MainWindow(ConsoleController* controller, QString worlds_dir, QWidge
   banner_->setStyleSheet(
       "QLabel { background: #fde2e1; color: #8a1c14; padding: 8px; font-weight: bold; }");
   banner_->hide();
-  layout->addWidget(banner_);
+  // STOP: large, at the top right of every layout, whatever the toolbars
+  // show; Space does the same (Teleop).
+  auto* top = new QHBoxLayout;
+  top->setContentsMargins(0, 0, 0, 0);
+  auto* banners = new QVBoxLayout;
+  banners->setSpacing(0);
+  safety_banner_ = new SafetyBanner(central);
+  banners->addWidget(safety_banner_);
+  banners->addWidget(banner_);
+  top->addLayout(banners, 1);
+  stop_button_ = new QPushButton(tr("STOP"), central);
+  stop_button_->setObjectName("stop_button");
+  stop_button_->setToolTip(tr("Stop the robot at once (Space). It stays stopped until you release it."));
+  stop_button_->setMinimumSize(150, 48);
+  stop_button_->setStyleSheet("QPushButton { background: #c62828; color: white; font-weight: bold; font-size: 20px;"
+                              " border-radius: 6px; margin: 4px; }"
+                              "QPushButton:pressed { background: #8e0000; }");
+  connect(stop_button_, &QPushButton::clicked, this, [this] {
+    if (RobotLink* link = controller_->link()) link->client().EngageEstop("STOP button on the console");
+  });
+  top->addWidget(stop_button_, 0, Qt::AlignRight | Qt::AlignTop);
+  layout->addLayout(top);
 
   auto* splitter = new QSplitter(Qt::Horizontal, central);
   map_view_ = new MapView2D(splitter);
@@ -73,9 +113,39 @@ MainWindow::MainWindow(ConsoleController* controller, QString worlds_dir, QWidge
   connect(navigation_toolbar_, &NavigationToolbar::problem, this, [this](const QString& m) {
     statusBar()->showMessage(m, 10000);
   });
-  teleop_ = new Teleop(controller_, this);
-  ConnectController();
+  BuildSiteTools();
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+  QMainWindow::changeEvent(event);
+  if (event->type() == QEvent::LanguageChange && map_view_ != nullptr) Rebuild();
+}
+
+void MainWindow::Rebuild() {
+  const bool ground_truth = ground_truth_action_->isChecked();
+  const QString banner = bannerText();
+  const QByteArray state = saveState();
+  // Menus, toolbars, docks, the status bar and the views go; new ones in the new language come.
+  delete map_menu_;
+  map_menu_ = nullptr;
+  setMenuBar(new QMenuBar(this));
+  setStatusBar(new QStatusBar(this));
+  for (QToolBar* bar : findChildren<QToolBar*>(QString(), Qt::FindDirectChildrenOnly)) delete bar;
+  for (QDockWidget* dock : findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly)) delete dock;
+  camera_view_ = nullptr;
+  robot_toolbar_ = nullptr;
+  BuildUi();  // setCentralWidget deletes the old views
   OnWorldChanged();
+  SetGroundTruthVisible(ground_truth);
+  if (controller_->hasSession() && controller_->link()) OnSessionStarted(controller_->link()->endpoint());
+  if (const auto latest = controller_->latestSnapshot()) {
+    map_view_->ShowSnapshot(*latest);
+    scene_view_->ShowSnapshot(*latest);
+    slam_label_->setText(DescribeSlam(*latest, controller_->maps().name()));
+  }
+  map_label_->setText(DescribeMapFile(controller_->maps(), controller_->mapActivity()));
+  restoreState(state);
+  if (!banner.isEmpty()) ShowError(banner);
 }
 
 MainWindow::~MainWindow() = default;
@@ -86,6 +156,7 @@ void MainWindow::ConnectController() {
   connect(c, &ConsoleController::sessionStarted, this, &MainWindow::OnSessionStarted);
   connect(c, &ConsoleController::runtimeStarted, this, &MainWindow::OnRuntimeStarted);
   connect(c, &ConsoleController::sessionStopped, this, [this] {
+    safety_banner_->Clear();
     map_view_->ClearSnapshot();
     scene_view_->ClearSnapshot();
     slam_label_->clear();
@@ -117,14 +188,39 @@ void MainWindow::ConnectController() {
   connect(c, &ConsoleController::linkStateChanged, this, [this](const QString& state, const QString& reason) {
     if (robot_toolbar_ && controller_->link()) robot_toolbar_->ShowLinkState(controller_->link()->endpoint(), state);
     if (!reason.isEmpty()) statusBar()->showMessage(reason, 8000);
+    safety_banner_->ShowLinkState(state, reason);
   });
   connect(c, &ConsoleController::robotStatusChanged, this, [this](const LiveStatus& s) {
     if (robot_toolbar_) robot_toolbar_->ShowStatus(s);
+    safety_banner_->ShowStatus(s);
   });
   connect(c, &ConsoleController::robotEvent, this,
           [this](const QString& severity, const QString& code, const QString& text) {
             statusBar()->showMessage(tr("Robot %1 (%2): %3").arg(severity, code, text), 8000);
           });
+}
+
+void MainWindow::BuildSiteTools() {
+  // On the left, beside the map it draws on: the top row is full at 1280 px.
+  site_toolbar_ = new SiteToolbar(controller_, map_view_, this);
+  addToolBar(Qt::LeftToolBarArea, site_toolbar_);
+  auto* dock = new QDockWidget(tr("Places and zones"), this);
+  dock->setObjectName("site_dock");
+  site_panel_ = new SitePanel(controller_->site(), dock);
+  site_panel_->setMaximumWidth(360);  // a side list: the map and the 3D view keep the room
+  dock->setWidget(site_panel_);
+  // Right, under the camera once a robot streams: the map keeps the width.
+  addDockWidget(Qt::RightDockWidgetArea, dock);
+  resizeDocks({dock}, {260}, Qt::Horizontal);
+  const auto show_problem = [this](const QString& m) { statusBar()->showMessage(m, 10000); };
+  connect(site_toolbar_, &SiteToolbar::problem, this, show_problem);
+  connect(site_panel_, &SitePanel::problem, this, show_problem);
+  connect(site_panel_, &SitePanel::goToRequested, this, [this](double x, double y, double heading) {
+    navigation_toolbar_->GoTo(x, y, heading);
+  });
+  SiteDocument* site = controller_->site();
+  connect(site, &SiteDocument::changed, this, [this, site] { map_view_->ShowSite(site->site()); });
+  map_view_->ShowSite(site->site());
 }
 
 void MainWindow::OnRuntimeStarted() {
@@ -157,8 +253,7 @@ void MainWindow::OnWorldChanged() {
     return;
   }
   banner_->hide();
-  const int index = world_picker_->findData(controller_->worldPath());
-  if (index >= 0) world_picker_->setCurrentIndex(index);
+  SelectWorldInPicker();
   const Eigen::Vector2d size = w->Bounds().sizes();
   world_label_->setText(tr("%1 — %2 m × %3 m, %4 children")
                             .arg(QString::fromStdString(w->name))
@@ -198,7 +293,21 @@ void MainWindow::BuildMenus() {
     map_view_->SetGroundTruthVisible(on);
     scene_view_->SetGroundTruthVisible(on);
   });
-  QMenu* layers = view->addMenu(tr("Map &layers"));
+  QMenu* languages = view->addMenu(tr("&Language"));
+  auto* language_group = new QActionGroup(languages);
+  for (const Language& language : AvailableLanguages()) {
+    QAction* a = languages->addAction(language.native_name);  // each in its own language
+    a->setCheckable(true);
+    a->setChecked(language.code == CurrentLanguage());
+    language_group->addAction(a);
+    connect(a, &QAction::triggered, this, [code = language.code] {
+      // Queued: the menu that sent this is rebuilt by the change.
+      QTimer::singleShot(0, [code] {
+        if (InstallLanguage(code)) SaveLanguage(code);
+      });
+    });
+  }
+  QMenu* layers = view->addMenu(tr("Map la&yers"));
   const std::pair<MapLayer, QString> kLayers[] = {{MapLayer::kMap, tr("SLAM map")},
                                                   {MapLayer::kTrajectory, tr("Trajectory")},
                                                   {MapLayer::kScan, tr("Laser scan")},
@@ -225,6 +334,19 @@ void MainWindow::BuildWorldToolbar() {
           [this](int index) { OpenWorldAsking(world_picker_->itemData(index).toString()); });
 }
 
+// The picker names the world loaded, also one from outside the worlds
+// folder (--world, File > Open world): it is added to the list.
+void MainWindow::SelectWorldInPicker() {
+  if (controller_->worldPath().isEmpty()) return;
+  const QString path = QFileInfo(controller_->worldPath()).absoluteFilePath();
+  int index = world_picker_->findData(path);
+  if (index < 0) {
+    world_picker_->addItem(QFileInfo(path).completeBaseName(), path);
+    index = world_picker_->count() - 1;
+  }
+  world_picker_->setCurrentIndex(index);
+}
+
 void MainWindow::OpenWorldAsking(const QString& path) {
   auto open = [this, path] { controller_->OpenWorld(path); };
   if (controller_->builtinRobotRunning()) {
@@ -232,7 +354,7 @@ void MainWindow::OpenWorldAsking(const QString& path) {
   } else {
     open();
   }
-  world_picker_->setCurrentIndex(world_picker_->findData(controller_->worldPath()));  // if cancelled
+  SelectWorldInPicker();  // if cancelled
 }
 
 void MainWindow::SetGroundTruthVisible(bool visible) { ground_truth_action_->setChecked(visible); }

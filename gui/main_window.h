@@ -11,6 +11,7 @@
 class QAction;
 class QComboBox;
 class QLabel;
+class QPushButton;
 
 namespace classmate::gui {
 
@@ -19,6 +20,9 @@ class MapMenu;
 class MapView2D;
 class ModeToolbar;
 class NavigationToolbar;
+class SafetyBanner;
+class SitePanel;
+class SiteToolbar;
 class SceneView3D;
 class CameraView;
 class RobotToolbar;
@@ -53,8 +57,21 @@ class MainWindow : public QMainWindow {
   MapMenu* mapMenu() const { return map_menu_; }
   ModeToolbar* modeToolbar() const { return mode_toolbar_; }
   NavigationToolbar* navigationToolbar() const { return navigation_toolbar_; }
+  SiteToolbar* siteToolbar() const { return site_toolbar_; }
+  /// The e-stop button, at the top right of every layout.
+  QPushButton* stopButton() const { return stop_button_; }
+  /// The e-stop, protective stop, low battery and link loss strip.
+  SafetyBanner* safetyBanner() const { return safety_banner_; }
+  SitePanel* sitePanel() const { return site_panel_; }
+
+ protected:
+  /// A new language: the widgets are built again in it (Rebuild).
+  void changeEvent(QEvent* event) override;
 
  private:
+  void BuildUi();
+  void Rebuild();
+  void BuildSiteTools();
   void BuildMenus();
   void BuildWorldToolbar();
   void ConnectController();
@@ -63,6 +80,7 @@ class MainWindow : public QMainWindow {
   void OnRuntimeStarted();
   /// Opens a world; the built-in robot restarts in it, so unsaved changes may be lost: asks.
   void OpenWorldAsking(const QString& path);
+  void SelectWorldInPicker();
   void SaveScreenshotInteractive();
 
   ConsoleController* controller_;
@@ -74,8 +92,12 @@ class MainWindow : public QMainWindow {
   MapMenu* map_menu_ = nullptr;
   ModeToolbar* mode_toolbar_ = nullptr;
   NavigationToolbar* navigation_toolbar_ = nullptr;
+  SiteToolbar* site_toolbar_ = nullptr;
+  SitePanel* site_panel_ = nullptr;
   Teleop* teleop_ = nullptr;
   QLabel* banner_ = nullptr;
+  SafetyBanner* safety_banner_ = nullptr;
+  QPushButton* stop_button_ = nullptr;
   QComboBox* world_picker_ = nullptr;
   QLabel* world_label_ = nullptr;
   QLabel* slam_label_ = nullptr;
