@@ -163,15 +163,30 @@ TEST_F(NavigationConsole, AGoalClickPlansAPathAndTheRobotArrives) {
     if (!accepted) std::printf("goal (%.2f, %.2f) refused: %s\n", goal.x(), goal.y(), s.reason.c_str());
   }
   ASSERT_TRUE(accepted) << "every candidate goal was refused";
-  const nav::MissionStatus started = controller_->navigation()->status();
+  nav::MissionStatus started = controller_->navigation()->status();
   ASSERT_TRUE(started.active() || started.outcome == nav::Outcome::kReached) << started.reason;
-  EXPECT_FALSE(started.path.empty());
+  // A path within a few replanning cycles (a robot that starts next to a
+  // child or a chair first backs out of the inflated cells).
+  RunUntil([&] {
+    started = controller_->navigation()->status();
+    return !started.path.empty() || !started.active();
+  }, 3000);
+  EXPECT_TRUE(!started.path.empty() || started.outcome == nav::Outcome::kReached) << "no path planned";
   EXPECT_FALSE(window_->navigationToolbar()->goalAction()->isChecked());  // one goal per click
   testing::Settle(800);
   testing::Shoot(window_, "navigation_goal");
 
   ASSERT_TRUE(RunUntil([] { return !controller_->navigation()->status().active(); }, 90000))
       << "still driving after 90 s: " << window_->navigationToolbar()->statusText().toStdString();
+  // Children walk about: one standing in the way for longer than the
+  // navigator's recoveries makes it give up, and a teacher sends it again.
+  for (int again = 0; again < 2; ++again) {
+    const nav::MissionStatus s = controller_->navigation()->status();
+    if (s.outcome != nav::Outcome::kBlocked || s.reason.find("person") == std::string::npos) break;
+    std::printf("blocked (%s): sent again\n", s.reason.c_str());
+    window_->navigationToolbar()->GoTo(goal.x(), goal.y(), std::atan2(goal.y() - start->y, goal.x() - start->x));
+    ASSERT_TRUE(RunUntil([] { return !controller_->navigation()->status().active(); }, 90000));
+  }
   const nav::MissionStatus end = controller_->navigation()->status();
   EXPECT_EQ(end.outcome, nav::Outcome::kReached) << end.reason;
   testing::Settle(500);  // the status reaches the toolbar through the event loop
