@@ -11,18 +11,27 @@
 class QAction;
 class QComboBox;
 class QLabel;
+class QPushButton;
 
 namespace classmate::gui {
 
+class ConnectDialog;
 class ConsoleController;
 class MapMenu;
 class MapView2D;
 class ModeToolbar;
 class NavigationToolbar;
+class SafetyBanner;
+class SitePanel;
+class SiteToolbar;
 class SceneView3D;
 class CameraView;
 class RobotToolbar;
 class Teleop;
+
+/// The two faces: the teacher's (the map, places, big buttons, plain words)
+/// and the engineer's (every view: 3D, camera, SLAM statistics).
+enum class ConsoleLayout { kTeacher, kEngineer };
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -35,6 +44,24 @@ class MainWindow : public QMainWindow {
   /// Shows `message` in the banner and the status bar (also for errors the
   /// application catches at its boundary, gui/main.cc).
   void ShowError(const QString& message);
+  /// Switches the layout (View > Layout, Ctrl+1 / Ctrl+2) and keeps it in
+  /// the settings with the window's arrangement for that layout (unless
+  /// `remember` is false: a scripted run must not change the user's choice).
+  void SetLayout(ConsoleLayout layout, bool remember = true);
+  ConsoleLayout layout() const { return layout_; }
+  /// The layout kept in the settings (the teacher's at first).
+  static ConsoleLayout SavedLayout();
+
+  /// File > Connect to robot… (Ctrl+K): asks, then connects (Connect).
+  void ConnectInteractive();
+  /// Acts on an accepted connect dialog: the session stops (asking about
+  /// unsaved changes first) and the chosen robot's starts.
+  void Connect(const ConnectDialog& dialog);
+
+  /// If the controller's autosave holds places and zones a previous run did
+  /// not save, asks (without blocking) whether to recover them; a damaged
+  /// recovery file is set aside and the banner says where. Arms the autosave.
+  void OfferRecovery();
   /// The banner's message, empty when it is hidden.
   QString bannerText() const;
   /// Switches the ground-truth overlay (View menu) in both views.
@@ -53,8 +80,22 @@ class MainWindow : public QMainWindow {
   MapMenu* mapMenu() const { return map_menu_; }
   ModeToolbar* modeToolbar() const { return mode_toolbar_; }
   NavigationToolbar* navigationToolbar() const { return navigation_toolbar_; }
+  SiteToolbar* siteToolbar() const { return site_toolbar_; }
+  /// The e-stop button, at the top right of every layout.
+  QPushButton* stopButton() const { return stop_button_; }
+  /// The e-stop, protective stop, low battery and link loss strip.
+  SafetyBanner* safetyBanner() const { return safety_banner_; }
+  SitePanel* sitePanel() const { return site_panel_; }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  /// A new language: the widgets are built again in it (Rebuild).
+  void changeEvent(QEvent* event) override;
 
  private:
+  void BuildUi();
+  void Rebuild();
+  void BuildSiteTools();
   void BuildMenus();
   void BuildWorldToolbar();
   void ConnectController();
@@ -63,6 +104,9 @@ class MainWindow : public QMainWindow {
   void OnRuntimeStarted();
   /// Opens a world; the built-in robot restarts in it, so unsaved changes may be lost: asks.
   void OpenWorldAsking(const QString& path);
+  void SelectWorldInPicker();
+  /// Shows and hides what the layout has (also for docks made later).
+  void ApplyLayout();
   void SaveScreenshotInteractive();
 
   ConsoleController* controller_;
@@ -74,13 +118,21 @@ class MainWindow : public QMainWindow {
   MapMenu* map_menu_ = nullptr;
   ModeToolbar* mode_toolbar_ = nullptr;
   NavigationToolbar* navigation_toolbar_ = nullptr;
+  SiteToolbar* site_toolbar_ = nullptr;
+  SitePanel* site_panel_ = nullptr;
   Teleop* teleop_ = nullptr;
   QLabel* banner_ = nullptr;
+  SafetyBanner* safety_banner_ = nullptr;
+  QPushButton* stop_button_ = nullptr;
   QComboBox* world_picker_ = nullptr;
   QLabel* world_label_ = nullptr;
   QLabel* slam_label_ = nullptr;
   QLabel* map_label_ = nullptr;
   QAction* ground_truth_action_ = nullptr;
+  QAction* teacher_action_ = nullptr;
+  QAction* engineer_action_ = nullptr;
+  ConsoleLayout layout_ = ConsoleLayout::kEngineer;
+  bool remember_layout_ = false;  // only once the user (or main) chose one to keep
 };
 
 }  // namespace classmate::gui

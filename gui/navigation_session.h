@@ -14,6 +14,7 @@
 #include "engine/common/rigid2.h"
 #include "engine/nav/nav_runtime.h"
 #include "engine/slam/slam_snapshot.h"
+#include "gui/edited_map.h"
 
 namespace classmate::net {
 class RobotClient;
@@ -38,8 +39,12 @@ class NavigationSession : public QObject {
   /// reason in the returned status, when the goal is in a wall or a zone.
   nav::MissionStatus GoTo(const Rigid2& goal, const QString& name = {});
   nav::MissionStatus Start(const nav::Mission& mission);
+  /// The mission last asked for (GUI thread).
+  const nav::Mission& lastMission() const { return last_mission_; }
   void Cancel();
   void SetZones(const nav::ZoneSet& zones);
+  /// The teacher's map edits: the navigator plans on the map with them painted in.
+  void SetMapEdits(const std::vector<nav::MapEdit>& edits);
   /// The robot stopped by itself: the mission ends as stopped.
   void OnRobotStopped(const QString& why);
   /// The robot's status (10 Hz): an e-stop ends the mission at once; a
@@ -61,8 +66,11 @@ class NavigationSession : public QObject {
   net::RobotClient* client_;
   std::unique_ptr<nav::NavRuntime> runtime_;
   QElapsedTimer protective_since_;
-  std::mutex map_mutex_;
-  const OccupancyGrid* last_map_ = nullptr;  // guarded by map_mutex_ (identity only)
+  nav::Mission last_mission_;
+  std::mutex map_mutex_;  // guards what follows (the engine's and the GUI thread)
+  std::shared_ptr<const OccupancyGrid> last_map_;  // the snapshot's, before the edits
+  Rigid2 last_map_from_odom_;
+  EditedMap edited_;
 };
 
 /// Registers MissionStatus with Qt's meta-type system (idempotent).

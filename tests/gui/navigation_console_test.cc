@@ -1,17 +1,23 @@
 // The console sending the built-in robot somewhere: the goal tool's click
 // on the map view plans a path on the SLAM map, the robot drives there
 // under the lease (its safety layer applies) and arrives; a goal in a wall
-// is refused with the reason before anything moves. The room is mapped once
-// for the suite.
+// is refused with the reason before anything moves; a no-go zone drawn with
+// the mouse reaches the navigator, the saved sidecar and Nav2's keepout
+// mask, and undo removes it. The room is mapped once for the suite.
 
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QListWidget>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
 #include <cmath>
 #include <cstdio>
 
+#include "engine/io/map_reader.h"
+#include "engine/nav/map_sidecar.h"
 #include "engine/nav/navigator.h"
 #include "engine/slam/slam_snapshot.h"
 #include "engine/world/world.h"
@@ -22,6 +28,9 @@
 #include "gui/navigation_session.h"
 #include "gui/navigation_toolbar.h"
 #include "gui/scripted_drive.h"
+#include "gui/site_document.h"
+#include "gui/site_panel.h"
+#include "gui/site_toolbar.h"
 #include "gui_test_util.h"
 
 namespace classmate::gui {
@@ -154,15 +163,30 @@ TEST_F(NavigationConsole, AGoalClickPlansAPathAndTheRobotArrives) {
     if (!accepted) std::printf("goal (%.2f, %.2f) refused: %s\n", goal.x(), goal.y(), s.reason.c_str());
   }
   ASSERT_TRUE(accepted) << "every candidate goal was refused";
-  const nav::MissionStatus started = controller_->navigation()->status();
+  nav::MissionStatus started = controller_->navigation()->status();
   ASSERT_TRUE(started.active() || started.outcome == nav::Outcome::kReached) << started.reason;
-  EXPECT_FALSE(started.path.empty());
+  // A path within a few replanning cycles (a robot that starts next to a
+  // child or a chair first backs out of the inflated cells).
+  RunUntil([&] {
+    started = controller_->navigation()->status();
+    return !started.path.empty() || !started.active();
+  }, 3000);
+  EXPECT_TRUE(!started.path.empty() || started.outcome == nav::Outcome::kReached) << "no path planned";
   EXPECT_FALSE(window_->navigationToolbar()->goalAction()->isChecked());  // one goal per click
   testing::Settle(800);
   testing::Shoot(window_, "navigation_goal");
 
   ASSERT_TRUE(RunUntil([] { return !controller_->navigation()->status().active(); }, 90000))
       << "still driving after 90 s: " << window_->navigationToolbar()->statusText().toStdString();
+  // Children walk about: one standing in the way for longer than the
+  // navigator's recoveries makes it give up, and a teacher sends it again.
+  for (int again = 0; again < 2; ++again) {
+    const nav::MissionStatus s = controller_->navigation()->status();
+    if (s.outcome != nav::Outcome::kBlocked || s.reason.find("person") == std::string::npos) break;
+    std::printf("blocked (%s): sent again\n", s.reason.c_str());
+    window_->navigationToolbar()->GoTo(goal.x(), goal.y(), std::atan2(goal.y() - start->y, goal.x() - start->x));
+    ASSERT_TRUE(RunUntil([] { return !controller_->navigation()->status().active(); }, 90000));
+  }
   const nav::MissionStatus end = controller_->navigation()->status();
   EXPECT_EQ(end.outcome, nav::Outcome::kReached) << end.reason;
   testing::Settle(500);  // the status reaches the toolbar through the event loop
@@ -174,6 +198,147 @@ TEST_F(NavigationConsole, AGoalClickPlansAPathAndTheRobotArrives) {
   std::printf("goal (%.2f, %.2f), arrived at (%.2f, %.2f) true, %d replans\n", goal.x(), goal.y(), truth->x, truth->y,
               end.replans);
   testing::Shoot(window_, "navigation_arrived");
+}
+
+TEST_F(NavigationConsole, ANoGoZoneDrawnWithTheMouseIsKeptOutSavedMaskedAndUndone) {
+  const std::optional<Rigid2> robot = Truth();
+  ASSERT_TRUE(robot);
+  // A patch of mapped free floor 1.2-2 m from the robot for the zone.
+  Eigen::Vector2d centre;
+  const auto pick = [&] {
+    for (double r = 2.0; r >= 1.2; r -= 0.2) {
+      for (int k = 0; k < 36; ++k) {
+        const double a = 2 * M_PI * k / 36;
+        centre = robot->translation() + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+        if (ClearAround(*drawn_->map, centre, 0.45)) return true;
+      }
+    }
+    return false;
+  };
+  ASSERT_TRUE(RunUntil(pick, 20000)) << "no clear floor for a zone";
+  SiteToolbar* tools = window_->siteToolbar();
+  tools->action(SiteToolKind::kNoGo)->setChecked(true);
+  MapView2D* view = window_->mapView();
+  EXPECT_FALSE(window_->navigationToolbar()->goalAction()->isChecked());
+  QWidget* target = view->vtkWidget();
+  // Four corners 0.6 m apart, then a click on the first corner closes it.
+  const double h = 0.3;
+  const std::vector<Eigen::Vector2d> corners{centre + Eigen::Vector2d(-h, -h), centre + Eigen::Vector2d(h, -h),
+                                             centre + Eigen::Vector2d(h, h), centre + Eigen::Vector2d(-h, h),
+                                             centre + Eigen::Vector2d(-h, -h)};
+  for (const Eigen::Vector2d& c : corners) {
+    const QPoint pixel = view->MapToWidget(c).toPoint();
+    QTest::mousePress(target, Qt::LeftButton, Qt::NoModifier, pixel);
+    QTest::mouseRelease(target, Qt::LeftButton, Qt::NoModifier, pixel);
+  }
+  SiteDocument* site = controller_->site();
+  ASSERT_EQ(site->site().zones.no_go.size(), 1u) << "the clicks did not close a zone";
+  const nav::Polygon2& drawn = site->site().zones.no_go[0].polygon;
+  ASSERT_EQ(drawn.size(), 4u);
+  EXPECT_NEAR(nav::Area(drawn), 4 * h * h, 0.05);  // pixels quantize the corners
+  EXPECT_TRUE(nav::Contains(drawn, centre));
+  tools->action(SiteToolKind::kNoGo)->setChecked(false);
+  testing::Settle(500);
+  testing::Shoot(window_, "site_no_go_zone");
+
+  // The navigator has it: a goal inside is refused before anything moves.
+  const nav::MissionStatus refused = window_->navigationToolbar()->GoTo(centre.x(), centre.y(), 0.0);
+  EXPECT_EQ(refused.outcome, nav::Outcome::kUnreachable);
+  EXPECT_NE(refused.reason.find("zone"), std::string::npos) << refused.reason;
+
+  // Saved with the map: in the sidecar, black in the keepout mask.
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QString map_path = dir.filePath("classroom.cmap");
+  const auto save = [&] {
+    QSignalSpy saved(controller_, &ConsoleController::mapSaved);
+    if (!controller_->SaveMap(map_path)) return false;
+    return RunUntil([&] { return saved.count() > 0; }, 60000);
+  };
+  ASSERT_TRUE(save()) << controller_->lastError().toStdString();
+  EXPECT_FALSE(site->unsaved());
+  const std::string sidecar = dir.filePath("classroom.site.yaml").toStdString();
+  ASSERT_EQ(nav::ReadSidecar(sidecar).zones.no_go.size(), 1u);
+  const auto masked = [&] {
+    const OccupancyGrid mask = io::ReadRosMap(dir.filePath("classroom_keepout.yaml").toStdString());
+    return mask.at(mask.limits.CellOf(centre));
+  };
+  EXPECT_EQ(masked(), 100);
+  // A wall drawn into the map is in the map_server copy (the .pgm) too.
+  nav::MapEdit wall;
+  wall.paint = nav::MapEdit::Paint::kWall;
+  wall.line = true;
+  wall.radius = 0.03;
+  wall.points = {centre + Eigen::Vector2d(-0.2, 0.0), centre + Eigen::Vector2d(0.2, 0.0)};
+  ASSERT_EQ(site->AddEdit(wall), "");
+  ASSERT_TRUE(save()) << controller_->lastError().toStdString();
+  const OccupancyGrid ros = io::ReadRosMap(dir.filePath("classroom.yaml").toStdString());
+  EXPECT_EQ(ros.at(ros.limits.CellOf(centre)), 100);
+  tools->undoAction()->trigger();  // the wall
+
+  // Undo (the toolbar's action, Ctrl+Z) removes it everywhere.
+  tools->undoAction()->trigger();
+  EXPECT_TRUE(site->site().zones.empty());
+  EXPECT_TRUE(site->unsaved());
+  ASSERT_TRUE(save()) << controller_->lastError().toStdString();
+  EXPECT_TRUE(nav::ReadSidecar(sidecar).zones.empty());
+  EXPECT_EQ(masked(), 0);
+  const nav::MissionStatus allowed = window_->navigationToolbar()->GoTo(centre.x(), centre.y(), 0.0);
+  EXPECT_EQ(allowed.reason.find("zone"), std::string::npos) << allowed.reason;
+  controller_->navigation()->Cancel();
+  testing::Settle(500);
+  testing::Shoot(window_, "site_zone_undone");
+}
+
+TEST_F(NavigationConsole, PlacesChosenInTheListInOrderMakeAPatrol) {
+  const std::optional<Rigid2> robot = Truth();
+  ASSERT_TRUE(robot);
+  // Two places on clear floor 1-2 m away, named in the list.
+  std::vector<Eigen::Vector2d> spots;
+  ASSERT_TRUE(RunUntil([&] {
+    spots.clear();
+    for (double r = 2.0; r >= 1.0 && spots.size() < 2; r -= 0.25) {
+      for (int k = 0; k < 12 && spots.size() < 2; ++k) {
+        const double a = 2 * M_PI * k / 12;
+        const Eigen::Vector2d g = robot->translation() + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+        if (ClearAround(*drawn_->map, g, 0.45) && (spots.empty() || (spots[0] - g).norm() > 0.8)) spots.push_back(g);
+      }
+    }
+    return spots.size() == 2;
+  }, 20000));
+  SiteDocument* site = controller_->site();
+  ASSERT_EQ(site->AddPlace("sand box", Rigid2(spots[0].x(), spots[0].y(), 0.0)), "");
+  ASSERT_EQ(site->AddPlace("book shelf", Rigid2(spots[1].x(), spots[1].y(), 0.0)), "");
+  SitePanel* panel = window_->sitePanel();
+  QListWidget* list = panel->list();
+  // Select the shelf first, then the sand box: the patrol goes in that order.
+  const auto row_of = [&](const QString& name) {
+    for (int i = 0; i < list->count(); ++i) {
+      if (list->item(i)->text().endsWith(name)) return list->item(i);
+    }
+    return static_cast<QListWidgetItem*>(nullptr);
+  };
+  ASSERT_NE(row_of("book shelf"), nullptr);
+  row_of("book shelf")->setSelected(true);
+  row_of("sand box")->setSelected(true);
+  ASSERT_EQ(panel->selectedPlaces().size(), 2u);
+  ASSERT_TRUE(panel->StartTour(/*patrol=*/true));
+  // The navigator got a patrol of the two places, the shelf first.
+  const nav::Mission& asked = controller_->navigation()->lastMission();
+  EXPECT_EQ(asked.kind, nav::Mission::Kind::kPatrol);
+  ASSERT_EQ(asked.goals.size(), 2u);
+  EXPECT_EQ(asked.goals[0].name, "book shelf");
+  EXPECT_EQ(asked.goals[1].name, "sand box");
+  RunUntil([] { return controller_->navigation()->status().active(); }, 3000);
+  const nav::MissionStatus s = controller_->navigation()->status();
+  std::printf("patrol: %s %s\n", nav::ToString(s.outcome), s.reason.c_str());
+  if (s.active() && !s.path.empty()) {
+    EXPECT_EQ(s.goal_index, 0);
+    EXPECT_LT((s.path.back() - spots[1]).norm(), 0.2);  // the first leg heads for the shelf
+  }
+  controller_->navigation()->Cancel();
+  site->undoStack()->undo();
+  site->undoStack()->undo();
 }
 
 }  // namespace
