@@ -21,23 +21,25 @@ class AStarPlanner : public GlobalPlanner {
   GridPath Plan(const Costmap& costmap, const Eigen::Array2i& start, const Eigen::Array2i& goal) override;
 
  private:
+  // 16 bytes each, so that a 512 x 512 query's working set stays small.
   struct Open {
     std::int64_t f;
-    std::int64_t g;
+    std::uint32_t h;  ///< heuristic (saturated): ties on f go to the smaller h, nearer the goal
     std::int32_t index;
   };
-  struct CellState {
+  struct Node {
     std::int64_t g = 0;
     std::int32_t parent = -1;
-    std::uint32_t touched = 0;  ///< generation in which g/parent were set
-    std::uint32_t closed = 0;   ///< generation in which the cell was expanded
   };
   void Reset(std::size_t cells);
 
   PlannerOptions options_;
-  std::vector<CellState> cells_;
+  /// Per cell, one byte (the test a step makes most, kept dense in cache):
+  /// 2 x generation_ when g/parent were set in this query, + 1 once expanded.
+  std::vector<std::uint8_t> stamp_;
+  std::vector<Node> nodes_;  ///< g and parent, valid where the stamp is this query's
   std::vector<Open> open_;
-  std::uint32_t generation_ = 0;
+  std::uint8_t generation_ = 0;  ///< 1..127; the stamps are cleared when it wraps
 };
 
 /// Octile distance between two cells (the cost of the shortest 8-connected
