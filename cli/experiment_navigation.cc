@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli/args.h"
 #include "cli/experiment.h"
@@ -27,6 +28,7 @@ namespace {
 const char kUsage[] =
     "usage: classmate experiment navigation --world W.yaml --trials N --seed S --json OUT\n"
     "                [--children K | --static] [--zones RANDOM|FILE] [--cache DIR] [--safety on|off] [--timing]\n"
+    "                [--only I,J,...] [--trace]\n"
     "  --world W      the room (docs/worlds.md); the navigator's map comes from SLAM (a mapping\n"
     "                 drive first), never from the file\n"
     "  --trials N     random start/goal pairs, reachable on ground truth (1..100000)\n"
@@ -39,6 +41,8 @@ const char kUsage[] =
     "  --safety on|off  the robot's safety layer between the navigator and the wheels (default on)\n"
     "  --timing       also write the navigator's time per control cycle and its replanning rate\n"
     "                 into OUT (\"navigator_timing\"; it differs from run to run; always printed)\n"
+    "  --only I,J     run only these trials (1-based, as printed): each is the same trial as in the full run\n"
+    "  --trace        print the robot's state every simulated second and when a recovery or stop begins\n"
     "  --json OUT     {\"trials\": [{outcome, child_collisions, furniture_collisions, zone_entries,\n"
     "                 path_ratio, time_s, min_child_clearance_m, ...}], \"success_rate\", ...}, atomically\n";
 
@@ -47,7 +51,20 @@ struct Options {
   double trials = 0, seed = -1, children = -1;
   bool static_world = false;
   bool timing = false;
+  bool trace = false;
+  std::vector<int> only;  ///< 0-based
 };
+
+bool ParseList(const std::string& text, std::vector<int>* out) {
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    double v = 0;
+    if (!ParseNumber(item, &v) || v < 1 || v > 100000 || v != std::floor(v)) return false;
+    out->push_back(static_cast<int>(v) - 1);
+  }
+  return !out->empty();
+}
 
 int Parse(int argc, char** argv, Options* o) {
   for (int i = 1; i < argc; ++i) {
@@ -65,12 +82,17 @@ int Parse(int argc, char** argv, Options* o) {
     else if (a == "--children" && has_value) ok = ParseNumber(argv[++i], &o->children) && o->children >= 0 && o->children <= 50 && o->children == static_cast<int>(o->children);
     else if (a == "--static") o->static_world = true;
     else if (a == "--timing") o->timing = true;
+    else if (a == "--trace") o->trace = true;
+    else if (a == "--only" && has_value) ok = ParseList(argv[++i], &o->only);
     else ok = false;
     if (!ok) return std::cerr << "classmate experiment navigation: bad argument '" << a << "'\n" << kUsage, 2;
   }
   const char* missing = o->world.empty() ? "--world" : o->trials < 1 ? "--trials" : o->seed < 0 ? "--seed"
                         : o->json.empty() ? "--json" : nullptr;
   if (missing) return std::cerr << "classmate experiment navigation: " << missing << " is required\n" << kUsage, 2;
+  for (const int i : o->only) {
+    if (i >= o->trials) return std::cerr << "classmate experiment navigation: --only " << i + 1 << " is past --trials\n", 2;
+  }
   if (o->static_world && o->children >= 0) {
     return std::cerr << "classmate experiment navigation: --static and --children exclude each other\n", 2;
   }
@@ -119,6 +141,8 @@ int RunNavigationExperiment(int argc, char** argv, const experiment::NavigatorFa
     text << std::ifstream(o.world, std::ios::binary).rdbuf();
     e.world_key = text.str();
     e.cache_dir = o.cache;
+    e.only = o.only;
+    if (o.trace) e.runner.trace = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
     const experiment::GuardFactory guards = o.safety == "on" ? SafetyGuards(net::DescribeBase(e.sim.base)) : experiment::GuardFactory();
 
     const auto wall0 = std::chrono::steady_clock::now();

@@ -1,5 +1,6 @@
 #include "engine/experiment/navigation_experiment.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -114,6 +115,13 @@ NavigationReport RunNavigationExperiment(const NavigationExperiment& e, const Na
   // 1. The trials, on ground truth.
   const sim::ClearanceMap clearance(e.world, 0.05, 0.04, e.sim.base.body_height);
   report.specs = SampleTrials(clearance, e.world, e.sampler);
+  if (!e.only.empty()) {
+    std::vector<TrialSpec> chosen;
+    for (const TrialSpec& spec : report.specs) {
+      if (std::find(e.only.begin(), e.only.end(), spec.index) != e.only.end()) chosen.push_back(spec);
+    }
+    report.specs = std::move(chosen);
+  }
 
   // 2. The map, from SLAM.
   report.mapping = CachedOrNewMap(e, log);

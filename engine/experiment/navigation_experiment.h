@@ -32,6 +32,9 @@ struct NavigationExperiment {
   /// there (map-HASH.cmap/.yaml/.pgm) and reused by a run with the same
   /// room, seed and mapping options.
   std::string cache_dir;
+  /// Non-empty: run only these trials (0-based indices; a trial is the same
+  /// whatever the others are), to look at one that failed.
+  std::vector<int> only;
 };
 
 /// The classroom robot (the simulator's default base) in `world`: its body a

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <utility>
 
@@ -100,6 +101,32 @@ nav::ZoneSet InMap(const Rigid2& map_from_world, nav::ZoneSet zones) {
   return zones;
 }
 
+// What a trace line was last printed for (RunnerOptions::trace).
+struct TraceState {
+  double stamp = -1e9;
+  std::string recovery;
+  bool leaving = false;
+  RobotStop::Kind stop = RobotStop::Kind::kNone;
+};
+
+void Trace(const std::function<void(const std::string&)>& out, double t, const Rigid2& truth, const Rigid2& localized,
+           const nav::Velocity2& command, const nav::MissionStatus& status, const RobotStop& stop, TraceState* last) {
+  const bool changed = status.recovery != last->recovery || status.leaving_no_go_zone != last->leaving ||
+                       stop.kind != last->stop;
+  if (!changed && t - last->stamp < 1.0 - 1e-9) return;
+  *last = {t, status.recovery, status.leaving_no_go_zone, stop.kind};
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "  %6.2f s: at (%.2f, %.2f, %.0f deg), localized %.3f m off; command %.2f m/s %.2f rad/s, cap %.2f; "
+                "path %zu points, %.2f m to go; replans %d%s%s%s%s%s",
+                t, truth.x, truth.y, truth.theta * 180.0 / M_PI, (localized.translation() - truth.translation()).norm(),
+                command.linear, command.angular, status.speed_cap, status.path.size(), status.distance_remaining,
+                status.replans, status.leaving_no_go_zone ? "; leaving a no-go zone" : "",
+                status.recovery.empty() ? "" : "; recovery: ", status.recovery.c_str(),
+                stop.kind == RobotStop::Kind::kNone ? "" : "; robot stopped: ", stop.why.c_str());
+  out(line);
+}
+
 }  // namespace
 
 TrialOutcome OutcomeOf(nav::Outcome outcome) {
@@ -163,6 +190,7 @@ TrialResult TrialRunner::Run(const TrialSpec& spec) const {
   double held_since = 0.0, held_seen = 0.0;
   bool reported = false;
   double next_map = context_.live_map_period;
+  TraceState last_trace;
   for (long k = 0; !done; ++k) {
     const double t = static_cast<double>(k) * options.control_period;
     end_time = t;
@@ -180,6 +208,8 @@ TrialResult TrialRunner::Run(const TrialSpec& spec) const {
     const NavigatorClock::Lap lap = clock.Take();
     result.cycle_cpu_ms.push_back(static_cast<float>(lap.cpu_ms));
     result.cycle_wall_ms.push_back(static_cast<float>(lap.wall_ms));
+    if (options.trace) Trace(options.trace, t, monitor.pose(), map_from_world.inverse() * feed.Pose(), command,
+                             navigator->status(), held, &last_trace);
     if (!navigator->status().active()) {
       result.outcome = OutcomeOf(navigator->status().outcome);
       result.reason = navigator->status().reason;

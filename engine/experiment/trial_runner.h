@@ -45,6 +45,10 @@ struct RunnerOptions {
   /// not end a trip). A briefer one is only counted. 0: report every one.
   double protective_stop_report_after = 5.0;
   MonitorOptions monitor;
+  /// Set: a line every simulated second and whenever the navigator's
+  /// recovery, zone escape or the robot's stop changes (true and localized
+  /// pose, command, the navigator's state), to see why a trial went wrong.
+  std::function<void(const std::string& line)> trace;
 };
 
 /// Makes the pose source of a trial whose robot starts at `start`.

@@ -7,6 +7,7 @@ classmate_library(classmate_sim
     diff_drive.cc
     odometry_model.cc
     clearance_map.cc
+    solid_distance.cc
     plane_caster.cc
     lidar.cc
     mesh.cc

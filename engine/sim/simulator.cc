@@ -47,6 +47,7 @@ Simulator::Simulator(const world::World& world, const SimConfig& config)
   const Random root(config.seed);
   // Obstacles for the base: everything between 4 cm and the body height.
   clearance_ = std::make_unique<ClearanceMap>(world_, 0.05, 0.04, config.base.body_height);
+  solids_ = std::make_unique<SolidDistance>(world_, 0.04, config.base.body_height);
   base_ = std::make_unique<DiffDrive>(config.base, world_.robot_start);
   odometry_ = std::make_unique<WheelOdometry>(config.base.wheel_radius, config.base.wheelbase,
                                               config.odometry, root.Fork(kOdometry));
@@ -71,12 +72,21 @@ void Simulator::PhysicsStep() {
   const double radius = config_.base.footprint_radius;
   const auto& agents = children_->agents();
   const auto& specs = children_->specs();
-  const double clearance_here = clearance_->Clearance(base_->state().map_from_base.translation());
+  // The bumper: touching a solid blocks the move, unless it leads away from
+  // it (a robot placed too close to a wall can still drive off). Exact
+  // geometry; the clearance grid (its solids up to a cell too large) only
+  // rules out what is far.
+  const double search = radius + 0.05;
+  const Eigen::Vector2d here = base_->state().map_from_base.translation();
+  double clearance_here = -1.0;  // computed when needed
   base_->Step(t, dt, [&](const Rigid2& pose) {
-    // Touching an obstacle blocks the move, unless it leads away from it (a
-    // robot placed too close to a wall can still drive off).
-    const double clearance_next = clearance_->Clearance(pose.translation());
-    if (clearance_next < radius && clearance_next < clearance_here) return true;
+    if (clearance_->Clearance(pose.translation()) < radius + 2.0 * clearance_->resolution()) {
+      const double clearance_next = solids_->Distance(pose.translation(), search);
+      if (clearance_next < radius) {
+        if (clearance_here < 0.0) clearance_here = solids_->Distance(here, search);
+        if (clearance_next < clearance_here) return true;
+      }
+    }
     for (std::size_t i = 0; i < agents.size(); ++i) {
       const double d = (agents[i].position - pose.translation()).norm();
       // Only a move that brings the robot closer to an overlapping child is blocked.

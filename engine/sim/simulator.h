@@ -25,6 +25,7 @@
 #include "engine/sim/lidar.h"
 #include "engine/sim/odometry_model.h"
 #include "engine/sim/rgbd_camera.h"
+#include "engine/sim/solid_distance.h"
 #include "engine/world/world.h"
 
 namespace classmate::sim {
@@ -108,6 +109,7 @@ class Simulator {
   world::World world_;
   SimConfig config_;
   std::unique_ptr<ClearanceMap> clearance_;
+  std::unique_ptr<SolidDistance> solids_;  ///< exact, for the bumper
   std::unique_ptr<DiffDrive> base_;
   std::unique_ptr<WheelOdometry> odometry_;
   std::unique_ptr<Children> children_;
