@@ -110,7 +110,8 @@ struct TraceState {
 };
 
 void Trace(const std::function<void(const std::string&)>& out, double t, const Rigid2& truth, const Rigid2& localized,
-           const nav::Velocity2& command, const nav::MissionStatus& status, const RobotStop& stop, TraceState* last) {
+           const nav::Velocity2& command, const nav::MissionStatus& status, const RobotStop& stop,
+           const WorldState& world, TraceState* last) {
   const bool changed = status.recovery != last->recovery || status.leaving_no_go_zone != last->leaving ||
                        stop.kind != last->stop;
   if (!changed && t - last->stamp < 1.0 - 1e-9) return;
@@ -124,7 +125,16 @@ void Trace(const std::function<void(const std::string&)>& out, double t, const R
                 status.replans, status.leaving_no_go_zone ? "; leaving a no-go zone" : "",
                 status.recovery.empty() ? "" : "; recovery: ", status.recovery.c_str(),
                 stop.kind == RobotStop::Kind::kNone ? "" : "; robot stopped: ", stop.why.c_str());
-  out(line);
+  std::string text = line;
+  if (!status.plan_problem.empty()) text += "; " + status.plan_problem;
+  for (const AgentTruth& a : world.agents) {
+    const double gap = (a.map_from_agent.translation() - truth.translation()).norm();
+    if (gap > 2.0) continue;
+    std::snprintf(line, sizeof line, "; child at (%.2f, %.2f) %.2f m/s", a.map_from_agent.x, a.map_from_agent.y,
+                  a.velocity.norm());
+    text += line;
+  }
+  out(text);
 }
 
 }  // namespace
@@ -209,7 +219,7 @@ TrialResult TrialRunner::Run(const TrialSpec& spec) const {
     result.cycle_cpu_ms.push_back(static_cast<float>(lap.cpu_ms));
     result.cycle_wall_ms.push_back(static_cast<float>(lap.wall_ms));
     if (options.trace) Trace(options.trace, t, monitor.pose(), map_from_world.inverse() * feed.Pose(), command,
-                             navigator->status(), held, &last_trace);
+                             navigator->status(), held, simulator.State(), &last_trace);
     if (!navigator->status().active()) {
       result.outcome = OutcomeOf(navigator->status().outcome);
       result.reason = navigator->status().reason;

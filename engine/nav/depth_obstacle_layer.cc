@@ -88,8 +88,13 @@ void DepthObstacleLayer::AddFrame(const Eigen::Isometry3d& map_from_camera, cons
       if (raw == 0) continue;
       const double z = raw / frame.depth_scale;
       if (z > config_.max_range) continue;
-      const Eigen::Vector3d p = map_from_camera * Eigen::Vector3d((u - k.cx) / k.fx * z, (v - k.cy) / k.fy * z, z);
-      if (p.z() < config_.min_height || p.z() > config_.max_height) continue;
+      const Eigen::Vector3d ray((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);  // per metre of depth
+      const Eigen::Vector3d p = map_from_camera * Eigen::Vector3d(ray * z);
+      // A depth error dz moves the point by dz x ray, up or down by its z.
+      const double vertical_sigma =
+          config_.depth_noise_coefficient * z * z * std::abs((map_from_camera.linear() * ray).z());
+      const double margin = config_.noise_sigmas * vertical_sigma;
+      if (p.z() < config_.min_height + margin || p.z() > config_.max_height - margin) continue;
       const Eigen::Vector2d xy = p.head<2>();
       const bool excluded = std::any_of(exclude.begin(), exclude.end(), [&](const DepthExclusion& e) {
         return (xy - e.center).squaredNorm() <= e.radius * e.radius;

@@ -40,6 +40,12 @@ struct DepthConfig {
   int clear_after = 2;       ///< frames running that see through a mark before it goes
   double laser_height = 0.2; ///< m: the LiDAR's plane (the simulator's and the robots' 0.2 m)
   double laser_band = 0.05;  ///< m either side of it: a cell whose points span the band is the laser's
+  /// The camera's depth noise, sigma = coefficient x z^2 (the D455's 2 % at
+  /// 4 m); a point marks only if its height is beyond min_height (or below
+  /// max_height) by `noise_sigmas` of what that noise moves it up or down:
+  /// a 2 cm mat seen 3 m away otherwise marked its cells by noise alone.
+  double depth_noise_coefficient = 0.005;  ///< 1/m
+  double noise_sigmas = 3.0;
 };
 
 /// A disc the depth layer leaves alone (a person the tracker follows).

@@ -7,6 +7,10 @@
 namespace classmate::nav {
 namespace {
 
+/// m a motion near a person may come nearer than standing still would (a
+/// turn of the footprint polygon in place changes its distance a little).
+constexpr double kNoNearer = 0.01;
+
 double NormalizeAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 constexpr double kCarrotBeyondReach = 0.2;  // m past the fastest rollout's end
@@ -126,11 +130,26 @@ ControlResult DwaController::Compute(const ControlRequest& request) const {
   // the centre's cost never rising above where it starts.
   const bool stuck = Collides(layers, costmap, pose);
   const int start_cost = costmap.at(costmap.limits.CellOf(pose.translation()));
+  const int steps = std::max(1, static_cast<int>(std::lround(config_.horizon / config_.time_step)));
+  // Where a person will be, and how near the body would be to them if it
+  // stood still: within the clearance, a motion is admissible when it comes
+  // no nearer than that (stepping aside, backing off, turning). A child
+  // standing beside the robot would otherwise forbid every motion, and the
+  // robot would wait for a child who waits for it.
+  const Polygon2 body_now = Transformed(pose, footprint);
+  std::vector<Eigen::Vector2d> predicted(people.size() * static_cast<std::size_t>(steps));
+  std::vector<double> standing(predicted.size());
+  for (std::size_t j = 0; j < people.size(); ++j) {
+    for (int k = 1; k <= steps; ++k) {
+      const std::size_t at = j * static_cast<std::size_t>(steps) + static_cast<std::size_t>(k - 1);
+      predicted[at] = people[j]->PredictedAt(std::min(k * config_.time_step, 2.0));
+      standing[at] = Contains(body_now, predicted[at]) ? 0.0 : DistanceToBoundary(body_now, predicted[at]);
+    }
+  }
 
   double best_cost = std::numeric_limits<double>::infinity();
   Velocity2 best;
   const int nv = std::max(2, config_.linear_samples), nw = std::max(3, config_.angular_samples);
-  const int steps = std::max(1, static_cast<int>(std::lround(config_.horizon / config_.time_step)));
   for (int iv = 0; iv <= nv; ++iv) {
     // The last sample is "stop": zero if the window reaches it.
     const double v = iv < nv ? v_lo + (v_hi - v_lo) * iv / (nv - 1) : std::clamp(0.0, v_lo, v_hi);
@@ -156,15 +175,18 @@ ControlResult DwaController::Compute(const ControlRequest& request) const {
         // (within reach of the admissibility test), else bounded by the
         // centre's distance less the circumscribed radius (the penalty's).
         Polygon2 body;
-        for (const TrackedObstacle* o : people) {
-          const Eigen::Vector2d q = o->PredictedAt(std::min(t, 2.0));
+        for (std::size_t j = 0; j < people.size(); ++j) {
+          const TrackedObstacle* o = people[j];
+          const std::size_t at = j * static_cast<std::size_t>(steps) + static_cast<std::size_t>(k - 1);
+          const Eigen::Vector2d& q = predicted[at];
           const double far = (q - p.translation()).norm() - circumscribed;
           double d = far;
           if (far < o->radius + config_.person_clearance) {
             if (body.empty()) body = Transformed(p, footprint);
             d = Contains(body, q) ? 0.0 : DistanceToBoundary(body, q);
           }
-          if (moving && t <= config_.person_horizon + 1e-9 && d < o->radius + config_.person_clearance) {
+          if (moving && t <= config_.person_horizon + 1e-9 && d < o->radius + config_.person_clearance &&
+              d < standing[at] - kNoNearer) {
             admissible = false;
             break;
           }

@@ -1,5 +1,7 @@
 #include "engine/nav/layered_costmap.h"
 
+#include <cstdio>
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -23,16 +25,20 @@ LayeredCostmap::LayeredCostmap(CostmapConfig config)
 void LayeredCostmap::SetStaticMap(const OccupancyGrid& map) {
   const MapLimits old = static_map_.limits;
   std::vector<std::uint8_t> old_obstacles = std::move(obstacles_);
+  std::vector<double> old_marked = std::move(marked_at_);
   static_map_ = map;
   const MapLimits& limits = static_map_.limits;
   obstacles_.assign(limits.num_cells(), kNoInformation);
+  marked_at_.assign(limits.num_cells(), 0.0);
   if (!old_obstacles.empty() && old.resolution == limits.resolution) {
     for (int y = 0; y < old.height; ++y) {
       for (int x = 0; x < old.width; ++x) {
-        const std::uint8_t v = old_obstacles[old.Index({x, y})];
-        if (v == kNoInformation) continue;
+        const std::size_t i = old.Index({x, y});
+        if (old_obstacles[i] == kNoInformation) continue;
         const Eigen::Array2i cell = limits.CellOf(old.CenterOf({x, y}));
-        if (limits.Contains(cell)) obstacles_[limits.Index(cell)] = v;
+        if (!limits.Contains(cell)) continue;
+        obstacles_[limits.Index(cell)] = old_obstacles[i];
+        marked_at_[limits.Index(cell)] = old_marked[i];
       }
     }
   }
@@ -133,11 +139,23 @@ void LayeredCostmap::AddScan(const Rigid2& map_from_laser, const LaserScan& scan
     if (!limits.Contains(hit)) continue;
     if (near_neighbour(i) || came_again(hit)) {
       obstacles_[limits.Index(hit)] = kLethalObstacle;
+      marked_at_[limits.Index(hit)] = scan.stamp;
     } else {
       lone.push_back(hit);
     }
   }
   lone_hits_ = std::move(lone);
+  // Marks no scan has renewed for obstacle_persistence expire (once a
+  // second): what a child left where no beam reaches again, behind a table
+  // leg or another child, is not a wall for ever.
+  if (config_.obstacle_persistence > 0.0 && scan.stamp - last_expiry_ >= 1.0) {
+    last_expiry_ = scan.stamp;
+    for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+      if (obstacles_[i] == kLethalObstacle && scan.stamp - marked_at_[i] > config_.obstacle_persistence) {
+        obstacles_[i] = kNoInformation;
+      }
+    }
+  }
 }
 
 void LayeredCostmap::AddDepth(const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame,
@@ -148,6 +166,40 @@ void LayeredCostmap::AddDepth(const Eigen::Isometry3d& map_from_camera, const Rg
 void LayeredCostmap::ClearObstacles() {
   std::fill(obstacles_.begin(), obstacles_.end(), kNoInformation);
   depth_.Clear();
+}
+
+std::string LayeredCostmap::WhatBlocks(const Eigen::Vector2d& p) const {
+  const MapLimits& limits = static_map_.limits;
+  if (limits.num_cells() == 0) return {};
+  const int reach = static_cast<int>(std::ceil(inscribed_ / limits.resolution));
+  const Eigen::Array2i centre = limits.CellOf(p);
+  double best = std::numeric_limits<double>::infinity();
+  std::string what;
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const Eigen::Array2i cell(centre.x() + dx, centre.y() + dy);
+      if (!limits.Contains(cell)) continue;
+      const Eigen::Vector2d at = limits.CenterOf(cell);
+      const double d = (at - p).norm();
+      if (d > inscribed_ || d >= best) continue;
+      const std::size_t i = limits.Index(cell);
+      const int occ = static_map_.cells[i];
+      const char* layer = nullptr;
+      if (keepout_[i] != 0) layer = "a no-go zone";
+      else if (obstacles_[i] == kLethalObstacle) layer = "a laser mark";
+      else if (depth_.Marked(i)) layer = "a depth mark";
+      else if (occ >= config_.occupied_threshold) layer = "the map's wall";
+      else if (!config_.unknown_is_free && (occ < 0 || occ > config_.free_threshold) && obstacles_[i] != kFreeSpace) {
+        layer = occ < 0 ? "unknown space" : "a cell the map is unsure of";
+      }
+      if (layer == nullptr) continue;
+      best = d;
+      char text[160];
+      std::snprintf(text, sizeof text, "%s at (%.2f, %.2f)", layer, at.x(), at.y());
+      what = text;
+    }
+  }
+  return what;
 }
 
 const Costmap& LayeredCostmap::Update() {

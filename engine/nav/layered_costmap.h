@@ -4,7 +4,8 @@
 //                   <= free_threshold % free, unknown no-information;
 //   obstacle layer  live scans mark their returns (a lone one only when it
 //                   comes again) and clear the cells their beams cross (a
-//                   child who walks away is cleared again);
+//                   child who walks away is cleared again); a mark no
+//                   scan renews expires after obstacle_persistence;
 //                   a beam without a return (glass, dark) clears nothing;
 //   depth layer     what the RGB-D camera sees above or below the laser's
 //                   plane and within the body's height (depth_obstacle_layer.h);
@@ -18,6 +19,7 @@
 // the footprint, not only the centre, stays out of them. Not thread-safe: the
 // navigator's thread owns it.
 
+#include <string>
 #include <vector>
 
 #include "engine/common/grid.h"
@@ -56,6 +58,11 @@ struct CostmapConfig {
   double neighbour_gap = 0.05;        ///< m
   DepthConfig depth;                  ///< the depth layer
   double raytrace_max_range = 5.0;    ///< m; beams clear at most this far (a beam without a return clears nothing)
+  /// s a laser mark no later scan renews is kept (0: until a beam clears
+  /// it), as the decay of Nav2's spatio-temporal voxel layer: a child leaves
+  /// marks where no beam reaches again (behind a leg, another child, the
+  /// robot's own mast) that would otherwise close a way, or a goal, for good.
+  double obstacle_persistence = 5.0;
 };
 
 class LayeredCostmap {
@@ -97,6 +104,11 @@ class LayeredCostmap {
   /// Speed layer, one value per cell (+inf: no limit).
   const std::vector<float>& speed_limits() const { return speed_; }
   const DepthObstacleLayer& depth() const { return depth_; }
+  /// What makes p impassable, for messages: the nearest source within the
+  /// footprint's inscribed radius, with its layer ("a laser mark at (x, y)",
+  /// "the map", "a depth mark", "unknown space", "a no-go zone"); empty
+  /// when nothing is that near.
+  std::string WhatBlocks(const Eigen::Vector2d& p) const;
 
  private:
   void RasterizeZones();
@@ -108,6 +120,8 @@ class LayeredCostmap {
   OccupancyGrid static_map_;
   ZoneSet zones_;
   std::vector<std::uint8_t> obstacles_;  ///< kLethalObstacle, kFreeSpace (cleared) or kNoInformation
+  std::vector<double> marked_at_;        ///< scan stamp of a cell's last mark
+  double last_expiry_ = -1e18;
   std::vector<Eigen::Array2i> lone_hits_;  ///< the last scan's returns that marked nothing
   DepthObstacleLayer depth_;
   std::vector<std::uint8_t> keepout_;

@@ -177,9 +177,17 @@ bool Navigator::Impl::Replan(double stamp, const Rigid2& pose, std::string* why)
   const Eigen::Array2i from = NearestPassable(here);
   const GridPath grid = planner->Plan(costmap.costmap(), from, limits.CellOf(goal.pose.translation()));
   if (!grid.found()) {
-    if (why != nullptr) *why = std::string("no path to the goal: ") + ToString(grid.status);
+    status.plan_problem = std::string("no path to the goal: ") + ToString(grid.status);
+    if (grid.status == PlanStatus::kStartBlocked || grid.status == PlanStatus::kGoalBlocked) {
+      const Eigen::Array2i at = grid.status == PlanStatus::kStartBlocked ? from : limits.CellOf(goal.pose.translation());
+      if (const std::string what = costmap.WhatBlocks(limits.CenterOf(at)); !what.empty()) {
+        status.plan_problem += " (" + what + ")";
+      }
+    }
+    if (why != nullptr) *why = status.plan_problem;
     return false;
   }
+  status.plan_problem.clear();
   path = SmoothPath(costmap.costmap(), grid.cells);
   if ((from != here).any()) path.insert(path.begin(), pose.translation());
   path.back() = goal.pose.translation();

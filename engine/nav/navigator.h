@@ -63,6 +63,7 @@ struct MissionStatus {
   bool leaving_no_go_zone = false;              ///< found inside a zone: leaving by the shortest way
   std::string recovery;                         ///< empty, or the recovery under way (wait, rotate, back up)
   int replans = 0;
+  std::string plan_problem;                     ///< why the last replanning found no path; empty when it found one
   double speed_cap = 0.0;                       ///< m/s the controller allowed in the last cycle
   bool active() const { return outcome == Outcome::kActive; }
 };
