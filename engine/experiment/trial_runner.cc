@@ -201,6 +201,20 @@ TrialResult TrialRunner::Run(const TrialSpec& spec) const {
   bool reported = false;
   double next_map = context_.live_map_period;
   TraceState last_trace;
+  if (options.trace) {
+    char line[160];
+    std::snprintf(line, sizeof line, "  start (%.2f, %.2f, %.0f deg), goal (%.2f, %.2f, %.0f deg)", spec.start.x,
+                  spec.start.y, spec.start.theta * 180.0 / M_PI, spec.goal.x, spec.goal.y, spec.goal.theta * 180.0 / M_PI);
+    options.trace(line);
+    for (const nav::NoGoZone& zone : spec.zones.no_go) {
+      std::string text = "  no-go zone " + zone.name + ":";
+      for (const Eigen::Vector2d& v : zone.polygon) {
+        std::snprintf(line, sizeof line, " (%.2f, %.2f)", v.x(), v.y());
+        text += line;
+      }
+      options.trace(text);
+    }
+  }
   for (long k = 0; !done; ++k) {
     const double t = static_cast<double>(k) * options.control_period;
     end_time = t;

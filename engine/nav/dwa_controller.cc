@@ -50,12 +50,14 @@ bool DwaController::Collides(const LayeredCostmap& layers, const Costmap& costma
   if (c >= kInscribedObstacle) return true;
   const double inscribed = layers.inscribed_radius();
   const double circumscribed = layers.circumscribed_radius();
+  // Costs are distances between cell centres, and so is the polygon test:
+  // what the planner finds passable the controller may drive.
   if (circumscribed <= cc.inflation_radius) {
     const double at_circumscribed =
         (kInscribedObstacle - 1) * std::exp(-cc.cost_scaling_factor * (circumscribed - inscribed));
     if (c < std::floor(at_circumscribed)) return false;  // every lethal cell is beyond the footprint
   }
-  return FootprintCollides(costmap, pose, layers.footprint());
+  return FootprintCoversCentres(costmap, pose, layers.footprint());
 }
 
 double DwaController::SpeedCap(const ControlRequest& request, double* nearest_person) const {
@@ -130,6 +132,13 @@ ControlResult DwaController::Compute(const ControlRequest& request) const {
   // the centre's cost never rising above where it starts.
   const bool stuck = Collides(layers, costmap, pose);
   const int start_cost = costmap.at(costmap.limits.CellOf(pose.translation()));
+  // ... and, unless it is leaving a no-go zone, that keep the padded
+  // footprint off the zones it is clear of now: from the inscribed band
+  // beside a zone every cell's cost is 253, so "never rising" alone let the
+  // robot slide along the band into the zone.
+  const Costmap& keepout = layers.keepout_grid();
+  const bool guard_zones = stuck && request.grid == nullptr && keepout.limits.num_cells() == costmap.limits.num_cells() &&
+                           !FootprintCollides(keepout, pose, layers.footprint());
   const int steps = std::max(1, static_cast<int>(std::lround(config_.horizon / config_.time_step)));
   // Where a person will be, and how near the body would be to them if it
   // stood still: within the clearance, a motion is admissible when it comes
@@ -164,7 +173,9 @@ ControlResult DwaController::Compute(const ControlRequest& request) const {
                    NormalizeAngle(p.theta + w * dt));
         const bool moving = std::abs(v) > 1e-3 || std::abs(w) > 1e-3;
         const int c = costmap.at(costmap.limits.CellOf(p.translation()));
-        if (moving && (stuck ? (c > start_cost || c == kLethalObstacle) : Collides(layers, costmap, p))) {
+        if (moving && (stuck ? (c > start_cost || c == kLethalObstacle ||
+                                (guard_zones && FootprintCollides(keepout, p, layers.footprint())))
+                             : Collides(layers, costmap, p))) {
           admissible = false;
           break;
         }

@@ -72,4 +72,16 @@ bool FootprintCollides(const Costmap& costmap, const Rigid2& map_from_base, cons
   return inside_hit;
 }
 
+bool FootprintCoversCentres(const Costmap& costmap, const Rigid2& map_from_base, const Footprint& footprint,
+                            int threshold) {
+  const MapLimits& limits = costmap.limits;
+  const Polygon2 polygon = Transformed(map_from_base, footprint.polygon);
+  for (const Eigen::Vector2d& v : polygon) {
+    if (!limits.Contains(limits.CellOf(v))) return true;
+  }
+  bool hit = false;
+  ForEachCellInside(limits, polygon, [&](const Eigen::Array2i& cell) { hit = hit || costmap.at(cell) >= threshold; });
+  return hit;
+}
+
 }  // namespace classmate::nav

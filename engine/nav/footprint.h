@@ -32,4 +32,14 @@ struct Footprint {
 bool FootprintCollides(const Costmap& costmap, const Rigid2& map_from_base, const Footprint& footprint,
                        int threshold = kLethalObstacle);
 
+/// The same as the costmap's inflation sees it: a cell counts when its
+/// centre lies inside the footprint (costs are distances between cell
+/// centres), and a vertex off the grid counts. A pose the planner finds
+/// passable (centre cost below inscribed) for a round footprint is then
+/// free here too; the area test above refuses poses up to half a cell
+/// diagonal farther out, and a controller using it could not follow the
+/// planner's path past a zone's corner or between two obstacles.
+bool FootprintCoversCentres(const Costmap& costmap, const Rigid2& map_from_base, const Footprint& footprint,
+                            int threshold = kLethalObstacle);
+
 }  // namespace classmate::nav

@@ -1,11 +1,10 @@
 #include "engine/nav/layered_costmap.h"
 
-#include <cstdio>
-
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace classmate::nav {
@@ -73,6 +72,10 @@ void LayeredCostmap::RasterizeZones() {
     outline(z.polygon, true);  // cells the edge passes through, whatever their centres
   }
   for (const VirtualWall& w : zones_.walls) outline(w.points, false);
+  keepout_grid_ = Costmap(limits, kFreeSpace);
+  for (std::size_t i = 0; i < keepout_.size(); ++i) {
+    if (keepout_[i] != 0) keepout_grid_.cost[i] = kLethalObstacle;
+  }
   for (const SpeedZone& z : zones_.speed) {
     ForEachCellInside(limits, z.polygon, [&](const Eigen::Array2i& cell) {
       float& v = speed_[limits.Index(cell)];

@@ -97,6 +97,8 @@ class LayeredCostmap {
   const ZoneSet& zones() const { return zones_; }
   /// Keepout layer before inflation: 1 where a zone or virtual wall is.
   const std::vector<std::uint8_t>& keepout() const { return keepout_; }
+  /// The same as a grid: lethal where a zone or virtual wall is, else free.
+  const Costmap& keepout_grid() const { return keepout_grid_; }
   /// The speed limit at p, m/s; +inf where no speed zone is.
   double SpeedLimitAt(const Eigen::Vector2d& p) const;
   /// The no-go zone whose polygon holds p, or nullptr.
@@ -125,6 +127,7 @@ class LayeredCostmap {
   std::vector<Eigen::Array2i> lone_hits_;  ///< the last scan's returns that marked nothing
   DepthObstacleLayer depth_;
   std::vector<std::uint8_t> keepout_;
+  Costmap keepout_grid_;
   std::vector<float> speed_;
   Costmap master_;
   Costmap escape_;
