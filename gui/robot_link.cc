@@ -98,7 +98,13 @@ void RobotLink::DecodeFrames() {
       pending_frame_.reset();
     }
     auto frame = net::DecodeRgbd(message);  // corrupt images: nullopt, skipped
-    if (frame) emit rgbdReceived(std::make_shared<const RgbdFrame>(std::move(*frame)));
+    if (!frame) continue;
+    auto shared = std::make_shared<const RgbdFrame>(std::move(*frame));
+    {
+      std::lock_guard<std::mutex> lock(sink_mutex_);
+      if (sink_) sink_->AddDepth(shared, net::FromProto(message.laser_from_camera()));
+    }
+    emit rgbdReceived(std::move(shared));
   }
 }
 

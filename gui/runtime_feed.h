@@ -32,6 +32,9 @@ class RuntimeFeed final : public SensorSink {
     runtime_->AddScan(scan, base_from_laser);
     if (navigation_ != nullptr) navigation_->AddScan(scan, base_from_laser);
   }
+  void AddDepth(const std::shared_ptr<const RgbdFrame>& frame, const Eigen::Isometry3d& laser_from_camera) override {
+    if (navigation_ != nullptr) navigation_->AddDepth(frame, laser_from_camera);
+  }
 
   /// The newest odometry pose (none before the first reading). Thread-safe.
   std::optional<Rigid2> odom_from_base() const {

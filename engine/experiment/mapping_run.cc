@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "engine/eval/trajectory_error.h"
 #include "engine/experiment/free_space.h"
@@ -16,20 +19,49 @@ namespace {
 
 class SlamFeed : public sim::SensorSink {
  public:
-  SlamFeed(slam::OnlineSlam* slam, const Rigid2& base_from_laser) : slam_(slam), base_from_laser_(base_from_laser) {}
-  void OnOdometry(const OdometryReading& odom) override { slam_->AddOdometry(odom); }
+  SlamFeed(slam::OnlineSlam* slam, const Rigid2& base_from_laser, nav::DepthObstacleLayer* depth,
+           const Eigen::Isometry3d& base_from_camera)
+      : slam_(slam), base_from_laser_(base_from_laser), depth_(depth), base_from_camera_(base_from_camera) {}
+  void OnOdometry(const OdometryReading& odom) override {
+    slam_->AddOdometry(odom);
+    odom_from_base_ = odom.odom_from_base;
+  }
+  // A frame goes where the console would put it live: the newest
+  // snapshot's map_from_odom times the newest odometry.
+  void OnRgbd(const RgbdFrame& frame, const FrameTruth& truth) override {
+    (void)truth;
+    if (depth_ == nullptr) return;
+    const std::shared_ptr<const slam::SlamSnapshot> snapshot = slam_->LatestSnapshot();
+    if (!snapshot) return;
+    const Rigid2 map_from_base = snapshot->map_from_odom * odom_from_base_;
+    Eigen::Isometry3d lifted = Eigen::Isometry3d::Identity();
+    lifted.translation() = Eigen::Vector3d(map_from_base.x, map_from_base.y, 0.0);
+    lifted.linear() = Eigen::AngleAxisd(map_from_base.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    depth_->AddFrame(lifted * base_from_camera_, frame);
+    ++frames;
+  }
   void OnScan(const LaserScan& scan, const ScanTruth& truth) override {
     truths[scan.stamp] = truth.map_from_base;
     slam_->AddScan(scan, base_from_laser_);
     if (++scans % 50 == 0) slam_->Flush();  // bounded queues, whatever the speed of this machine
   }
-  int scans = 0;
+  int scans = 0, frames = 0;
   std::map<double, Rigid2> truths;  // the true pose at every scan stamp
 
  private:
   slam::OnlineSlam* slam_;
   Rigid2 base_from_laser_;
+  nav::DepthObstacleLayer* depth_;
+  Eigen::Isometry3d base_from_camera_;
+  Rigid2 odom_from_base_;
 };
+
+Eigen::Isometry3d BaseFromCamera(const sim::SimConfig& sim) {
+  Eigen::Isometry3d base_from_laser = Eigen::Isometry3d::Identity();
+  base_from_laser.translation() = Eigen::Vector3d(sim.base_from_laser.x, sim.base_from_laser.y, sim.lidar_height);
+  base_from_laser.linear() = Eigen::AngleAxisd(sim.base_from_laser.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return base_from_laser * sim.camera_mount.LidarFromCamera();
+}
 
 // One free place per square of the lattice (the one nearest its centre), in
 // the robot's reachable region, visited nearest first from the start.
@@ -68,7 +100,7 @@ MappingResult MapWorld(const world::World& room, const sim::SimConfig& config, c
   world.children.clear();  // mapped empty, before class
   sim::SimConfig sim_config = config;
   sim_config.seed = options.seed;
-  sim_config.camera_enabled = false;
+  sim_config.camera_enabled = options.camera;
   sim::Simulator simulator(world, sim_config);
   const double radius = sim_config.base.footprint_radius;
   // The route driver plans 8 cm wider than the robot (route_driver.cc): so does the tour.
@@ -78,7 +110,14 @@ MappingResult MapWorld(const world::World& room, const sim::SimConfig& config, c
   slam::OnlineSlamOptions slam_options;
   slam_options.map_from_base_at_start = world.robot_start;
   slam::OnlineSlam slam(slam_config, nullptr, slam_options);
-  SlamFeed feed(&slam, sim_config.base_from_laser);
+  // The depth layer on a grid round the start wider than any room (the
+  // map's extent is known only at the end); cut to the map's then.
+  nav::DepthObstacleLayer depth(options.depth);
+  const double half = 40.0;
+  const double resolution = slam_config.resolution;
+  depth.SetLimits(MapLimits(resolution, world.robot_start.translation() - Eigen::Vector2d(half, half),
+                            static_cast<int>(2 * half / resolution), static_cast<int>(2 * half / resolution)));
+  SlamFeed feed(&slam, sim_config.base_from_laser, options.camera ? &depth : nullptr, BaseFromCamera(sim_config));
   sim::RouteDriver driver(simulator.clearance(), radius, options.speed, sim::Random(options.seed).Fork(99));
   driver.SetRoute(tour);
   const double control_period = 0.1;
@@ -108,11 +147,49 @@ MappingResult MapWorld(const world::World& room, const sim::SimConfig& config, c
   }
   result.alignment_rms = in_map.empty() ? 0.0 : std::sqrt(squares / static_cast<double>(in_map.size()));
   result.archive = std::move(archive);
+  if (options.camera) {
+    std::vector<nav::DepthMark> marks;
+    const MapLimits& on_map = result.grid->limits;
+    for (const nav::DepthMark& m : depth.Marks()) {
+      if (on_map.Contains(on_map.CellOf(m.at))) marks.push_back(m);
+    }
+    result.depth_marks = std::make_shared<const std::vector<nav::DepthMark>>(std::move(marks));
+  }
   result.sim_seconds = simulator.now();
   result.scans = feed.scans;
   result.waypoints = static_cast<int>(tour.size());
   result.waypoints_reached = std::min(driver.goals_reached(), result.waypoints);
   return result;
+}
+
+std::string DepthMarksText(const std::vector<nav::DepthMark>& marks) {
+  std::string text = "classmate depth marks v1 " + std::to_string(marks.size()) + "\n";
+  char line[96];
+  for (const nav::DepthMark& m : marks) {
+    std::snprintf(line, sizeof line, "%.4f %.4f %.4f %.4f\n", m.at.x(), m.at.y(), static_cast<double>(m.z_lo),
+                  static_cast<double>(m.z_hi));
+    text += line;
+  }
+  return text;
+}
+
+std::vector<nav::DepthMark> ParseDepthMarks(const std::string& text) {
+  std::istringstream in(text);
+  std::string a, b, c, d;
+  long long n = -1;
+  if (!(in >> a >> b >> c >> d >> n) || a != "classmate" || b != "depth" || c != "marks" || d != "v1" || n < 0 ||
+      n > 100000000) {
+    throw std::runtime_error("not a depth marks file (no \"classmate depth marks v1 N\" header)");
+  }
+  std::vector<nav::DepthMark> marks(static_cast<std::size_t>(n));
+  for (long long i = 0; i < n; ++i) {
+    double x, y, lo, hi;
+    if (!(in >> x >> y >> lo >> hi) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(lo) || !std::isfinite(hi)) {
+      throw std::runtime_error("depth marks file cut short or damaged at mark " + std::to_string(i + 1));
+    }
+    marks[static_cast<std::size_t>(i)] = {Eigen::Vector2d(x, y), static_cast<float>(lo), static_cast<float>(hi)};
+  }
+  return marks;
 }
 
 double MapCoverage(const OccupancyGrid& map, const world::World& world, double radius, double body_height) {

@@ -14,6 +14,7 @@
 
 #include "engine/common/grid.h"
 #include "engine/common/map_archive.h"
+#include "engine/nav/depth_obstacle_layer.h"
 #include "engine/sim/simulator.h"
 #include "engine/slam/slam_config.h"
 #include "engine/world/world.h"
@@ -26,6 +27,11 @@ struct MappingOptions {
   double waypoint_clearance = 0.3;  ///< m beyond the robot's radius that a waypoint keeps from obstacles
   double speed = 0.3;             ///< m/s of the route driver
   double max_duration = 900.0;    ///< s of simulated driving at most
+  /// The RGB-D camera runs while mapping and its frames build a depth layer
+  /// (nav::DepthObstacleLayer) at the poses SLAM gives live, as the
+  /// console's navigator, fed all along, would hold it when a mission starts.
+  bool camera = true;
+  nav::DepthConfig depth;
 };
 
 struct MappingResult {
@@ -43,6 +49,9 @@ struct MappingResult {
   int waypoints = 0;
   int waypoints_reached = 0;
   bool from_cache = false;
+  /// What the camera saw above or below the laser's plane (table tops,
+  /// toys), on the map; empty with MappingOptions::camera off.
+  std::shared_ptr<const std::vector<nav::DepthMark>> depth_marks;
 };
 
 /// @throws std::runtime_error when the map comes out empty.
@@ -51,6 +60,11 @@ MappingResult MapWorld(const world::World& world, const sim::SimConfig& config, 
 
 /// Known-free cells of `map` (<= 25 %) among the cells ground truth holds
 /// free for a disc of `radius`, as a fraction (how much of the room the map covers).
+/// The depth marks as text (a header line, then "x y z_lo z_hi" per mark) and
+/// back; @throws std::runtime_error on a file that is not one, or cut short.
+std::string DepthMarksText(const std::vector<nav::DepthMark>& marks);
+std::vector<nav::DepthMark> ParseDepthMarks(const std::string& text);
+
 double MapCoverage(const OccupancyGrid& map, const world::World& world, double radius, double body_height);
 
 }  // namespace classmate::experiment

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 
 #include "engine/experiment/geometry.h"
@@ -16,7 +17,7 @@ namespace classmate::experiment {
 namespace {
 
 // Bump when the mapping drive or the map it leaves changes: old cache files are then not reused.
-constexpr const char* kMapCacheVersion = "classmate navigation experiment map v1";
+constexpr const char* kMapCacheVersion = "classmate navigation experiment map v2";  // v2: + depth marks
 
 std::uint64_t Fnv1a(const std::string& text, std::uint64_t hash = 1469598103934665603ull) {
   for (const unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
@@ -51,6 +52,8 @@ void ReadAlignment(const std::string& path, MappingResult* m) {
   m->waypoints_reached = j.at("waypoints_reached").get<int>();
 }
 
+std::string DepthPath(const std::string& cache_path) { return cache_path + ".depth.txt"; }
+
 MappingResult CachedOrNewMap(const NavigationExperiment& e, const LogCallback& log) {
   const std::string path = e.cache_dir.empty() ? std::string() : MapCachePath(e);
   if (!path.empty() && std::filesystem::exists(path)) {
@@ -60,6 +63,13 @@ MappingResult CachedOrNewMap(const NavigationExperiment& e, const LogCallback& l
       ReadAlignment(AlignmentPath(path), &result);
       result.archive = loaded.archive;
       result.grid = loaded.grid;
+      if (e.mapping.camera) {
+        std::ostringstream text;
+        std::ifstream in(DepthPath(path), std::ios::binary);
+        if (!in) throw std::runtime_error("no " + DepthPath(path));
+        text << in.rdbuf();
+        result.depth_marks = std::make_shared<const std::vector<nav::DepthMark>>(ParseDepthMarks(text.str()));
+      }
       result.from_cache = true;
       if (log) log("map from the cache: " + path);
       return result;
@@ -73,6 +83,7 @@ MappingResult CachedOrNewMap(const NavigationExperiment& e, const LogCallback& l
     std::filesystem::create_directories(e.cache_dir);
     slam::SaveMapFiles(*result.archive, path);
     WriteAlignment(AlignmentPath(path), result);
+    if (result.depth_marks) io::WriteFileAtomically(DepthPath(path), DepthMarksText(*result.depth_marks));
     if (log) log("map cached in " + path);
   }
   return result;
@@ -93,15 +104,16 @@ NavigationExperiment DefaultNavigationExperiment(const world::World& world, int 
   e.sampler.robot_radius = costmap.footprint.Padded(costmap.footprint_padding).CircumscribedRadius();
   e.sampler.nominal_speed = 0.45;
   e.mapping.seed = seed;
+  e.mapping.depth = costmap.depth;  // the navigator's depth layer, built while mapping
   return e;
 }
 
 std::string MapCachePath(const NavigationExperiment& e) {
   const MappingOptions& m = e.mapping;
   char key[256];
-  std::snprintf(key, sizeof key, "|seed %llu|spacing %.6g|clearance %.6g|speed %.6g|max %.6g|radius %.6g",
+  std::snprintf(key, sizeof key, "|seed %llu|spacing %.6g|clearance %.6g|speed %.6g|max %.6g|radius %.6g|camera %d",
                 static_cast<unsigned long long>(m.seed), m.waypoint_spacing, m.waypoint_clearance, m.speed,
-                m.max_duration, e.sim.base.footprint_radius);
+                m.max_duration, e.sim.base.footprint_radius, m.camera ? 1 : 0);
   char name[32];
   std::snprintf(name, sizeof name, "map-%016llx.cmap",
                 static_cast<unsigned long long>(Fnv1a(kMapCacheVersion + e.world_key + key)));
@@ -134,6 +146,7 @@ NavigationReport RunNavigationExperiment(const NavigationExperiment& e, const Na
   context.navigator = e.navigator;
   context.footprint = e.footprint;
   context.map = report.mapping.grid;
+  context.depth_marks = report.mapping.depth_marks;
   context.map_from_world = report.mapping.world_from_map.inverse();
   context.options = e.runner;
   const slam::SlamConfig slam_config = e.slam;

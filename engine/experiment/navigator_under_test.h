@@ -20,6 +20,9 @@ class NavigatorUnderTest {
   virtual void AddScan(double stamp, const Rigid2& map_from_laser, const LaserScan& scan) = 0;
   /// An RGB-D frame; `map_from_camera` is its optical frame in the map (z up from the floor).
   virtual void AddDepth(double stamp, const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame) = 0;
+  /// What the camera saw while the room was mapped (after SetMap); a
+  /// navigator without a depth layer ignores it.
+  virtual void AddDepthMarks(const std::vector<nav::DepthMark>& marks) { (void)marks; }
   virtual nav::MissionStatus Start(const nav::Mission& mission, const Rigid2& map_from_base) = 0;
   virtual void Cancel() = 0;
   virtual void OnRobotStopped(const std::string& why) = 0;
@@ -40,6 +43,7 @@ class NavigatorAdapter : public NavigatorUnderTest {
   void AddScan(double stamp, const Rigid2& map_from_laser, const LaserScan& scan) override {
     navigator_.AddScan(stamp, map_from_laser, scan);
   }
+  void AddDepthMarks(const std::vector<nav::DepthMark>& marks) override { navigator_.AddDepthMarks(marks); }
   void AddDepth(double stamp, const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame) override {
     navigator_.AddDepth(stamp, map_from_camera, frame);
   }

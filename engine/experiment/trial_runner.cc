@@ -177,6 +177,7 @@ TrialResult TrialRunner::Run(const TrialSpec& spec) const {
   const std::unique_ptr<NavigatorUnderTest> navigator = navigators_(context_.navigator);
   const std::unique_ptr<BaseGuard> guard = guards_ ? guards_() : std::make_unique<DirectDrive>();
   navigator->SetMap(*context_.map);
+  if (context_.depth_marks) navigator->AddDepthMarks(*context_.depth_marks);
   navigator->SetZones(InMap(map_from_world, spec.zones));
   TrialMonitor monitor(obstacles_, context_.footprint, spec, options.monitor);
   NavigatorClock clock;

@@ -60,6 +60,9 @@ struct TrialContext {
   nav::NavigatorConfig navigator;
   nav::Polygon2 footprint;     ///< the robot's body in base_link (ground truth)
   std::shared_ptr<const OccupancyGrid> map;  ///< the navigator's static layer
+  /// What the camera saw while the room was mapped, handed to each trial's
+  /// navigator after SetMap (MappingResult::depth_marks).
+  std::shared_ptr<const std::vector<nav::DepthMark>> depth_marks;
   /// Where the world is in the map frame (MappingResult::world_from_map inverted):
   /// the navigator and the pose source get the start, the goal and the zones
   /// where the map has them; ground truth stays in the world frame.

@@ -28,6 +28,34 @@ void DepthObstacleLayer::SetLimits(const MapLimits& limits) {
   }
 }
 
+std::vector<DepthMark> DepthObstacleLayer::Marks() const {
+  std::vector<DepthMark> marks;
+  for (int y = 0; y < limits_.height; ++y) {
+    for (int x = 0; x < limits_.width; ++x) {
+      const std::size_t i = limits_.Index({x, y});
+      if (evidence_[i] > 0) marks.push_back({limits_.CenterOf({x, y}), z_lo_[i], z_hi_[i]});
+    }
+  }
+  return marks;
+}
+
+void DepthObstacleLayer::AddMarks(const std::vector<DepthMark>& marks) {
+  const auto mark = static_cast<std::uint8_t>(std::clamp(config_.clear_after, 1, 255));
+  for (const DepthMark& m : marks) {
+    const Eigen::Array2i cell = limits_.CellOf(m.at);
+    if (!limits_.Contains(cell)) continue;
+    const std::size_t i = limits_.Index(cell);
+    if (evidence_[i] == 0) {
+      z_lo_[i] = m.z_lo;
+      z_hi_[i] = m.z_hi;
+    } else {
+      z_lo_[i] = std::min(z_lo_[i], m.z_lo);
+      z_hi_[i] = std::max(z_hi_[i], m.z_hi);
+    }
+    evidence_[i] = mark;
+  }
+}
+
 void DepthObstacleLayer::Reset(std::size_t i) {
   evidence_[i] = 0;
   z_lo_[i] = z_hi_[i] = 0.0f;

@@ -48,6 +48,12 @@ struct DepthConfig {
   double noise_sigmas = 3.0;
 };
 
+/// One marked cell, in the map: what the layer remembers of it.
+struct DepthMark {
+  Eigen::Vector2d at = Eigen::Vector2d::Zero();  ///< the cell's centre
+  float z_lo = 0.0f, z_hi = 0.0f;                ///< heights its points held, m
+};
+
 /// A disc the depth layer leaves alone (a person the tracker follows).
 struct DepthExclusion {
   Eigen::Vector2d center = Eigen::Vector2d::Zero();
@@ -66,6 +72,12 @@ class DepthObstacleLayer {
   void AddFrame(const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame,
                 const std::vector<DepthExclusion>& exclude = {});
   void Clear();
+  /// What the layer holds, to hand to another (a navigator that starts in a
+  /// room the camera saw while it was mapped) ...
+  std::vector<DepthMark> Marks() const;
+  /// ... which takes it as if it had seen it: a mark in every cell holding
+  /// one (heights merged with what is there), cleared as any other.
+  void AddMarks(const std::vector<DepthMark>& marks);
 
   bool Marked(std::size_t index) const { return evidence_[index] > 0; }
   std::size_t CountMarked() const;

@@ -79,6 +79,8 @@ class LayeredCostmap {
   /// `map_from_camera` (optical frame; z up from the floor), leaving `exclude` alone.
   void AddDepth(const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame,
                 const std::vector<DepthExclusion>& exclude = {});
+  /// Depth marks seen before, by another layer (DepthObstacleLayer::AddMarks).
+  void AddDepthMarks(const std::vector<DepthMark>& marks) { depth_.AddMarks(marks); }
   void ClearObstacles();
   /// Composes the layers and inflates; returns the master costmap.
   const Costmap& Update();

@@ -5,7 +5,9 @@
 namespace classmate::nav {
 
 NavRuntime::NavRuntime(NavigatorConfig config, SendCommand send, PublishStatus publish, NavRuntimeOptions options)
-    : options_(options), send_(std::move(send)), publish_(std::move(publish)), navigator_(std::move(config)) {
+    : options_(options),
+      laser_height_(config.costmap.depth.laser_height),
+      send_(std::move(send)), publish_(std::move(publish)), navigator_(std::move(config)) {
   if (options_.start_thread) thread_ = std::thread([this] { Loop(); });
 }
 
@@ -47,6 +49,13 @@ void NavRuntime::AddScan(const LaserScan& scan, const Rigid2& base_from_laser) {
   // has; at most a few are kept (the newest matter).
   if (pending_scans_.size() >= 4) pending_scans_.erase(pending_scans_.begin());
   pending_scans_.emplace_back(scan, base_from_laser);
+  base_from_laser_ = base_from_laser;
+}
+
+void NavRuntime::AddDepth(std::shared_ptr<const RgbdFrame> frame, const Eigen::Isometry3d& laser_from_camera) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  pending_depth_ = std::move(frame);
+  laser_from_camera_ = laser_from_camera;
 }
 
 void NavRuntime::SetLinkUp(bool up) {
@@ -111,6 +120,14 @@ void NavRuntime::StepOnce(double now) {
     for (const auto& [scan, base_from_laser] : pending_scans_) navigator_.AddScan(scan.stamp, *pose * base_from_laser, scan);
   }
   pending_scans_.clear();
+  if (pose && pending_depth_) {
+    const Rigid2 map_from_laser = *pose * base_from_laser_;
+    Eigen::Isometry3d lifted = Eigen::Isometry3d::Identity();
+    lifted.translation() = Eigen::Vector3d(map_from_laser.x, map_from_laser.y, laser_height_);
+    lifted.linear() = Eigen::AngleAxisd(map_from_laser.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    navigator_.AddDepth(pending_depth_->stamp, lifted * laser_from_camera_, *pending_depth_);
+  }
+  pending_depth_.reset();
   const Outcome before = navigator_.status().outcome;
   Velocity2 command;
   bool send = false;

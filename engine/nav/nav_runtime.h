@@ -19,6 +19,8 @@
 #include <optional>
 #include <thread>
 
+#include <Eigen/Geometry>
+
 #include "engine/nav/navigator.h"
 
 namespace classmate::nav {
@@ -45,6 +47,10 @@ class NavRuntime {
   void SetZones(const ZoneSet& zones);
   void AddOdometry(const OdometryReading& reading);
   void AddScan(const LaserScan& scan, const Rigid2& base_from_laser);
+  /// An RGB-D frame for the depth layer; the newest is kept until the next
+  /// cycle places it with the pose then and the LiDAR's mounting (its height
+  /// is the depth layer's laser_height: the protocol's mounting is planar).
+  void AddDepth(std::shared_ptr<const RgbdFrame> frame, const Eigen::Isometry3d& laser_from_camera);
   void SetLinkUp(bool up);
 
   /// Starts a mission on the control thread; the refusal of an unreachable
@@ -63,6 +69,7 @@ class NavRuntime {
   void PublishLocked();
 
   NavRuntimeOptions options_;
+  double laser_height_;  ///< m above the floor (the depth layer's laser_height); before navigator_, which takes the config
   SendCommand send_;
   PublishStatus publish_;
 
@@ -72,6 +79,9 @@ class NavRuntime {
   Rigid2 map_from_odom_;
   std::optional<OdometryReading> odometry_;
   std::vector<std::pair<LaserScan, Rigid2>> pending_scans_;  ///< with map_from_laser unknown until stepped
+  std::shared_ptr<const RgbdFrame> pending_depth_;
+  Eigen::Isometry3d laser_from_camera_ = Eigen::Isometry3d::Identity();
+  Rigid2 base_from_laser_;  ///< from the newest scan
   bool link_up_ = true;
   double link_lost_at_ = -1.0;
   bool sent_stop_ = true;

@@ -393,6 +393,15 @@ void Navigator::AddDepth(double stamp, const Eigen::Isometry3d& map_from_camera,
   impl_->costmap_dirty = true;
 }
 
+void Navigator::AddDepthMarks(const std::vector<DepthMark>& marks) {
+  impl_->costmap.AddDepthMarks(marks);
+  impl_->costmap_dirty = true;
+  if (impl_->have_map) {
+    impl_->costmap.Update();
+    impl_->costmap_dirty = false;
+  }
+}
+
 MissionStatus Navigator::Start(const Mission& mission, const Rigid2& map_from_base) {
   Impl& m = *impl_;
   m.mission = mission;

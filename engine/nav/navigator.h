@@ -126,6 +126,10 @@ class Navigator {
   /// passes over or under), taken at `map_from_camera` (optical frame in the
   /// map, z up from the floor). Points by the people the tracker follows are left out.
   void AddDepth(double stamp, const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame);
+  /// What the camera saw before, in this map (the depth layer of the drive
+  /// that mapped the room): low toys near the robot are below the camera's
+  /// view, and a navigator that starts there knows them only so. After SetMap.
+  void AddDepthMarks(const std::vector<DepthMark>& marks);
 
   /// Starts a mission, replacing any. Returns its status: kUnreachable with
   /// the reason (goal in a wall or a no-go zone, outside the map, no path)

@@ -24,6 +24,7 @@ class TinyNavigator {
   void AddDepth(double, const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame) {
     costmap_.AddDepth(map_from_camera, frame);
   }
+  void AddDepthMarks(const std::vector<nav::DepthMark>& marks) { costmap_.AddDepthMarks(marks); }
   nav::MissionStatus Start(const nav::Mission& mission, const Rigid2& map_from_base);
   void Cancel() { End(nav::Outcome::kCancelled, "cancelled"); }
   void OnRobotStopped(const std::string& why) { End(nav::Outcome::kStopped, why); }

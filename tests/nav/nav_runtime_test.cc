@@ -7,6 +7,8 @@
 #include <thread>
 #include <vector>
 
+#include "tests/nav/depth_test_util.h"
+
 namespace classmate::nav {
 namespace {
 
@@ -73,6 +75,31 @@ TEST(NavRuntime, DrivesOnMapFromOdomTimesOdometryAndWaitsOutALinkLoss) {
   EXPECT_EQ(runtime.status().outcome, Outcome::kStopped);
   EXPECT_EQ(runtime.status().reason, "link lost");
   EXPECT_EQ(rec.published.back(), Outcome::kStopped);
+}
+
+TEST(NavRuntime, AFrameFromTheCameraClosesWhatTheLaserPassesOver) {
+  // A box of toys 10 cm high, below the LiDAR's plane, 1.5 m ahead: only the
+  // camera sees it. The frame comes as the link hands it on, with the
+  // camera's mounting on the LiDAR; the runtime places it at the next cycle.
+  const std::vector<testing::Box3> toys = {{{2.85, 0.85, 0.0}, {3.15, 1.15, 0.10}}};
+  const Rigid2 base(1.5, 1.0, 0.0);
+  Eigen::Isometry3d lidar_up = Eigen::Isometry3d::Identity();
+  lidar_up.translation().z() = 0.2;  // the depth layer's laser_height
+  const Eigen::Isometry3d laser_from_camera = lidar_up.inverse() * testing::CameraOnRobot(Rigid2(0.0, 0.0, 0.0));
+  for (const bool camera : {false, true}) {
+    NavRuntimeOptions options;
+    options.start_thread = false;
+    NavRuntime runtime({}, [](const Velocity2&) {}, [](const MissionStatus&) {}, options);
+    runtime.SetMap(EmptyRoom(), Rigid2(0.0, 0.0, 0.0));
+    runtime.AddOdometry(Odom(0.0, base.x, base.y));
+    if (camera) {
+      runtime.AddDepth(std::make_shared<const RgbdFrame>(testing::RenderDepth(testing::CameraOnRobot(base), toys)),
+                       laser_from_camera);
+    }
+    runtime.StepOnce(0.0);
+    const MissionStatus s = runtime.Start(GoTo(3.0, 1.0));
+    EXPECT_EQ(s.outcome, camera ? Outcome::kUnreachable : Outcome::kActive) << s.reason;
+  }
 }
 
 TEST(NavRuntime, SendsOneStopWhenAMissionEndsThenNothing) {
