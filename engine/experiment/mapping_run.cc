@@ -26,26 +26,30 @@ class SlamFeed : public sim::SensorSink {
     slam_->AddOdometry(odom);
     odom_from_base_ = odom.odom_from_base;
   }
-  // A frame goes where the console would put it live: the newest
-  // snapshot's map_from_odom times the newest odometry.
+  // A frame's points in the height band, in the base frame (z up from the
+  // floor: the base is planar, so the pose in the map moves them only in
+  // x, y), with the odometry then; they are placed on the optimised
+  // trajectory when the map is done (PlaceFrames), so the result does not
+  // depend on when global SLAM's optimisations land.
   void OnRgbd(const RgbdFrame& frame, const FrameTruth& truth) override {
     (void)truth;
     if (depth_ == nullptr) return;
-    const std::shared_ptr<const slam::SlamSnapshot> snapshot = slam_->LatestSnapshot();
-    if (!snapshot) return;
-    const Rigid2 map_from_base = snapshot->map_from_odom * odom_from_base_;
-    Eigen::Isometry3d lifted = Eigen::Isometry3d::Identity();
-    lifted.translation() = Eigen::Vector3d(map_from_base.x, map_from_base.y, 0.0);
-    lifted.linear() = Eigen::AngleAxisd(map_from_base.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    depth_->AddFrame(lifted * base_from_camera_, frame);
-    ++frames;
+    frames.push_back({frame.stamp, odom_from_base_, depth_->Points(base_from_camera_, frame)});
   }
   void OnScan(const LaserScan& scan, const ScanTruth& truth) override {
     truths[scan.stamp] = truth.map_from_base;
+    odometry_at_scan[scan.stamp] = odom_from_base_;
     slam_->AddScan(scan, base_from_laser_);
     if (++scans % 50 == 0) slam_->Flush();  // bounded queues, whatever the speed of this machine
   }
-  int scans = 0, frames = 0;
+  struct Frame {
+    double stamp;
+    Rigid2 odom_from_base;
+    std::vector<Eigen::Vector3d> points;  ///< base frame
+  };
+  std::vector<Frame> frames;
+  std::map<double, Rigid2> odometry_at_scan;  ///< the newest odometry when each scan came
+  int scans = 0;
   std::map<double, Rigid2> truths;  // the true pose at every scan stamp
 
  private:
@@ -55,6 +59,30 @@ class SlamFeed : public sim::SensorSink {
   Eigen::Isometry3d base_from_camera_;
   Rigid2 odom_from_base_;
 };
+
+// Every frame's points at the optimised pose of the node before it, moved on
+// by the odometry since that node.
+void PlaceFrames(const SlamFeed& feed, const MapArchive& archive, nav::DepthObstacleLayer* depth) {
+  std::vector<const ArchivedNode*> nodes;
+  for (const ArchivedNode& node : archive.nodes) {
+    if (feed.odometry_at_scan.count(node.stamp) != 0) nodes.push_back(&node);
+  }
+  std::sort(nodes.begin(), nodes.end(), [](const ArchivedNode* a, const ArchivedNode* b) { return a->stamp < b->stamp; });
+  for (const SlamFeed::Frame& frame : feed.frames) {
+    const auto after = std::upper_bound(nodes.begin(), nodes.end(), frame.stamp,
+                                        [](double stamp, const ArchivedNode* node) { return stamp < node->stamp; });
+    if (after == nodes.begin()) continue;  // before the first node: no pose yet
+    const ArchivedNode& node = **(after - 1);
+    const Rigid2 map_from_base =
+        node.map_from_base * feed.odometry_at_scan.at(node.stamp).inverse() * frame.odom_from_base;
+    std::vector<Eigen::Vector3d> points = frame.points;
+    for (Eigen::Vector3d& p : points) {
+      const Eigen::Vector2d xy = map_from_base * Eigen::Vector2d(p.head<2>());
+      p.head<2>() = xy;
+    }
+    depth->MarkPoints(points);
+  }
+}
 
 Eigen::Isometry3d BaseFromCamera(const sim::SimConfig& sim) {
   Eigen::Isometry3d base_from_laser = Eigen::Isometry3d::Identity();
@@ -110,13 +138,9 @@ MappingResult MapWorld(const world::World& room, const sim::SimConfig& config, c
   slam::OnlineSlamOptions slam_options;
   slam_options.map_from_base_at_start = world.robot_start;
   slam::OnlineSlam slam(slam_config, nullptr, slam_options);
-  // The depth layer on a grid round the start wider than any room (the
-  // map's extent is known only at the end); cut to the map's then.
+  // The depth layer: its points are taken frame by frame, its grid is the
+  // map's, known at the end.
   nav::DepthObstacleLayer depth(options.depth);
-  const double half = 40.0;
-  const double resolution = slam_config.resolution;
-  depth.SetLimits(MapLimits(resolution, world.robot_start.translation() - Eigen::Vector2d(half, half),
-                            static_cast<int>(2 * half / resolution), static_cast<int>(2 * half / resolution)));
   SlamFeed feed(&slam, sim_config.base_from_laser, options.camera ? &depth : nullptr, BaseFromCamera(sim_config));
   sim::RouteDriver driver(simulator.clearance(), radius, options.speed, sim::Random(options.seed).Fork(99));
   driver.SetRoute(tour);
@@ -148,12 +172,9 @@ MappingResult MapWorld(const world::World& room, const sim::SimConfig& config, c
   result.alignment_rms = in_map.empty() ? 0.0 : std::sqrt(squares / static_cast<double>(in_map.size()));
   result.archive = std::move(archive);
   if (options.camera) {
-    std::vector<nav::DepthMark> marks;
-    const MapLimits& on_map = result.grid->limits;
-    for (const nav::DepthMark& m : depth.Marks()) {
-      if (on_map.Contains(on_map.CellOf(m.at))) marks.push_back(m);
-    }
-    result.depth_marks = std::make_shared<const std::vector<nav::DepthMark>>(std::move(marks));
+    depth.SetLimits(result.grid->limits);
+    PlaceFrames(feed, *result.archive, &depth);
+    result.depth_marks = std::make_shared<const std::vector<nav::DepthMark>>(depth.Marks());
   }
   result.sim_seconds = simulator.now();
   result.scans = feed.scans;

@@ -98,17 +98,15 @@ void DepthObstacleLayer::ClearSeenThrough(const Eigen::Isometry3d& map_from_came
   }
 }
 
-void DepthObstacleLayer::AddFrame(const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame,
-                                  const std::vector<DepthExclusion>& exclude) {
+std::vector<Eigen::Vector3d> DepthObstacleLayer::Points(const Eigen::Isometry3d& map_from_camera,
+                                                        const RgbdFrame& frame) const {
+  std::vector<Eigen::Vector3d> points;
   const CameraIntrinsics& k = frame.intrinsics;
-  if (limits_.num_cells() == 0 || k.fx <= 0.0 || k.fy <= 0.0 ||
+  if (k.fx <= 0.0 || k.fy <= 0.0 ||
       frame.depth.size() != static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height)) {
-    return;
+    return points;
   }
-  ClearSeenThrough(map_from_camera, frame);
-  std::vector<std::size_t> touched;
   const int stride = std::max(1, config_.stride);
-  const auto mark = static_cast<std::uint8_t>(std::clamp(config_.clear_after, 1, 255));
   for (int v = stride / 2; v < k.height; v += stride) {
     for (int u = stride / 2; u < k.width; u += stride) {
       const std::uint16_t raw = frame.depth[static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) +
@@ -123,24 +121,35 @@ void DepthObstacleLayer::AddFrame(const Eigen::Isometry3d& map_from_camera, cons
           config_.depth_noise_coefficient * z * z * std::abs((map_from_camera.linear() * ray).z());
       const double margin = config_.noise_sigmas * vertical_sigma;
       if (p.z() < config_.min_height + margin || p.z() > config_.max_height - margin) continue;
-      const Eigen::Vector2d xy = p.head<2>();
-      const bool excluded = std::any_of(exclude.begin(), exclude.end(), [&](const DepthExclusion& e) {
-        return (xy - e.center).squaredNorm() <= e.radius * e.radius;
-      });
-      if (excluded) continue;
-      const Eigen::Array2i cell = limits_.CellOf(xy);
-      if (!limits_.Contains(cell)) continue;
-      const std::size_t i = limits_.Index(cell);
-      const auto h = static_cast<float>(p.z());
-      if (evidence_[i] == 0) {
-        z_lo_[i] = z_hi_[i] = h;
-      } else {
-        z_lo_[i] = std::min(z_lo_[i], h);
-        z_hi_[i] = std::max(z_hi_[i], h);
-      }
-      evidence_[i] = mark;
-      touched.push_back(i);
+      points.push_back(p);
     }
+  }
+  return points;
+}
+
+void DepthObstacleLayer::MarkPoints(const std::vector<Eigen::Vector3d>& points,
+                                    const std::vector<DepthExclusion>& exclude) {
+  if (limits_.num_cells() == 0) return;
+  std::vector<std::size_t> touched;
+  const auto mark = static_cast<std::uint8_t>(std::clamp(config_.clear_after, 1, 255));
+  for (const Eigen::Vector3d& p : points) {
+    const Eigen::Vector2d xy = p.head<2>();
+    const bool excluded = std::any_of(exclude.begin(), exclude.end(), [&](const DepthExclusion& e) {
+      return (xy - e.center).squaredNorm() <= e.radius * e.radius;
+    });
+    if (excluded) continue;
+    const Eigen::Array2i cell = limits_.CellOf(xy);
+    if (!limits_.Contains(cell)) continue;
+    const std::size_t i = limits_.Index(cell);
+    const auto h = static_cast<float>(p.z());
+    if (evidence_[i] == 0) {
+      z_lo_[i] = z_hi_[i] = h;
+    } else {
+      z_lo_[i] = std::min(z_lo_[i], h);
+      z_hi_[i] = std::max(z_hi_[i], h);
+    }
+    evidence_[i] = mark;
+    touched.push_back(i);
   }
   // What reaches across the laser's plane is the laser's (walls, legs,
   // children: the obstacle layer clears them when they go, the tracker
@@ -149,6 +158,17 @@ void DepthObstacleLayer::AddFrame(const Eigen::Isometry3d& map_from_camera, cons
   for (const std::size_t i : touched) {
     if (evidence_[i] > 0 && z_lo_[i] <= top && z_hi_[i] >= bottom) Reset(i);
   }
+}
+
+void DepthObstacleLayer::AddFrame(const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame,
+                                  const std::vector<DepthExclusion>& exclude) {
+  const CameraIntrinsics& k = frame.intrinsics;
+  if (limits_.num_cells() == 0 || k.fx <= 0.0 || k.fy <= 0.0 ||
+      frame.depth.size() != static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height)) {
+    return;
+  }
+  ClearSeenThrough(map_from_camera, frame);
+  MarkPoints(Points(map_from_camera, frame), exclude);
 }
 
 }  // namespace classmate::nav

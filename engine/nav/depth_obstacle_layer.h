@@ -72,6 +72,12 @@ class DepthObstacleLayer {
   void AddFrame(const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame,
                 const std::vector<DepthExclusion>& exclude = {});
   void Clear();
+  /// The two halves of AddFrame's marking: the frame's points (every
+  /// stride-th pixel) in the height band, in the frame `map_from_camera`
+  /// maps to (z up from the floor) ...
+  std::vector<Eigen::Vector3d> Points(const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame) const;
+  /// ... and marking them, in the map (what spans the laser's plane left to the laser).
+  void MarkPoints(const std::vector<Eigen::Vector3d>& points, const std::vector<DepthExclusion>& exclude = {});
   /// What the layer holds, to hand to another (a navigator that starts in a
   /// room the camera saw while it was mapped) ...
   std::vector<DepthMark> Marks() const;

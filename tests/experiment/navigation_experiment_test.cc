@@ -67,11 +67,36 @@ TEST(NavigationExperiment, AMapKeptInTheCacheGivesTheSameTrialsAgain) {
   ASSERT_EQ(second.mapping.grid->cells, first.mapping.grid->cells);
   EXPECT_EQ(second.results[0].path_length, first.results[0].path_length);
   EXPECT_EQ(second.results[0].time_s, first.results[0].time_s);
+  // What the camera saw while mapping comes back with the map.
+  ASSERT_TRUE(first.mapping.depth_marks && second.mapping.depth_marks);
+  EXPECT_EQ(second.mapping.depth_marks->size(), first.mapping.depth_marks->size());
+  // A depth file cut in half: the map is made again, not half used.
+  {
+    const std::string depth = MapCachePath(e) + ".depth.txt";
+    const auto size = std::filesystem::file_size(depth);
+    std::filesystem::resize_file(depth, size / 2);
+    const NavigationReport third = RunNavigationExperiment(e, TinyNavigators(), {});
+    EXPECT_FALSE(third.mapping.from_cache);
+    EXPECT_EQ(third.mapping.depth_marks->size(), first.mapping.depth_marks->size());
+  }
   // Another room (or seed) is another file.
   NavigationExperiment other = e;
   other.world_key += "# another room\n";
   EXPECT_NE(MapCachePath(other), MapCachePath(e));
   std::filesystem::remove_all(dir);
+}
+
+TEST(DepthMarks, SurviveTheirTextAndADamagedFileIsAnError) {
+  const std::vector<nav::DepthMark> marks = {{Eigen::Vector2d(1.025, -2.475), 0.05f, 0.12f},
+                                             {Eigen::Vector2d(3.5, 4.0), 0.5f, 0.55f}};
+  const std::vector<nav::DepthMark> back = ParseDepthMarks(DepthMarksText(marks));
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_NEAR(back[0].at.x(), 1.025, 1e-9);
+  EXPECT_NEAR(back[1].z_hi, 0.55f, 1e-6);
+  const std::string text = DepthMarksText(marks);
+  EXPECT_THROW(ParseDepthMarks(text.substr(0, text.size() - 12)), std::runtime_error);
+  EXPECT_THROW(ParseDepthMarks("P5\n640 480\n"), std::runtime_error);
+  EXPECT_TRUE(ParseDepthMarks(DepthMarksText({})).empty());
 }
 
 TEST(NavigationReport, TheNavigatorsTimePerCycleAndItsReplanningRateAreSummedOverTrials) {

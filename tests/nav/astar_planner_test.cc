@@ -43,7 +43,8 @@ TEST(AStarPlanner, MatchesDijkstraOnRandomGrids) {
   std::mt19937 rng(7);
   AStarPlanner planner;
   int found = 0, unreachable = 0;
-  for (int trial = 0; trial < 60; ++trial) {
+  // 300 queries on one planner: past the wrap of its byte-sized generation (127).
+  for (int trial = 0; trial < 300; ++trial) {
     const testing::RandomQuery query = testing::RandomGridQuery(&rng, 40, 30, 0.3);
     const Costmap& map = query.map;
     const Eigen::Array2i &s = query.start, &g = query.goal;

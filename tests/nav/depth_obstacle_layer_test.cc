@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "tests/nav/depth_test_util.h"
 
 namespace classmate::nav {
@@ -35,6 +37,56 @@ TEST(DepthObstacleLayer, MarksATableTopAboveTheLaserAndAToyBelowItButNotTheFloor
   EXPECT_FALSE(MarkedAt(layer, 1.0, 0.0));  // floor
   EXPECT_FALSE(MarkedAt(layer, 1.0, -0.6));
   EXPECT_FALSE(MarkedAt(layer, 2.0, 1.2));
+}
+
+TEST(DepthObstacleLayer, MarksHandedToAnotherLayerCloseTheSameCells) {
+  DepthObstacleLayer seen;
+  seen.SetLimits(Limits());
+  const Eigen::Isometry3d camera = CameraOnRobot(Rigid2(0, 0, 0));
+  seen.AddFrame(camera, RenderDepth(camera, {kTableTop, kToy}));
+  ASSERT_GT(seen.CountMarked(), 0u);
+  DepthObstacleLayer later;  // another navigator, on a grid shifted by whole cells
+  later.SetLimits(MapLimits(0.05, Eigen::Vector2d(-1.5, -2.5), 120, 100));
+  later.AddMarks(seen.Marks());
+  EXPECT_EQ(later.CountMarked(), seen.CountMarked());
+  EXPECT_TRUE(MarkedAt(later, 1.22, 0.6));  // the toy
+  EXPECT_TRUE(MarkedAt(later, 1.52, 0.0));  // the table top
+  EXPECT_FALSE(MarkedAt(later, 1.0, 0.0));
+}
+
+TEST(DepthObstacleLayer, AMatSeenFromAfarIsNotMarkedByTheCamerasNoise) {
+  // A 2.5 cm mat 2.2-3.0 m ahead and a 10 cm toy box beside it, seen with
+  // the D455's depth noise (sigma 0.005 z^2).
+  const Box3 mat{{2.2, -0.8, 0.0}, {3.0, 0.4, 0.025}};
+  const Box3 toy{{2.4, 0.6, 0.0}, {2.7, 0.9, 0.10}};
+  const Eigen::Isometry3d camera = CameraOnRobot(Rigid2(0, 0, 0));
+  std::mt19937 rng(3);
+  const auto marks = [&](double sigmas) {
+    DepthConfig config;
+    config.noise_sigmas = sigmas;
+    DepthObstacleLayer layer(config);
+    layer.SetLimits(Limits());
+    for (int k = 0; k < 5; ++k) {
+      RgbdFrame frame = RenderDepth(camera, {mat, toy});
+      for (std::uint16_t& d : frame.depth) {
+        if (d == 0) continue;
+        const double z = d / 1000.0;
+        std::normal_distribution<double> noise(0.0, 0.005 * z * z);
+        d = static_cast<std::uint16_t>(std::lround(1000.0 * std::max(0.01, z + noise(rng))));
+      }
+      layer.AddFrame(camera, frame);
+    }
+    int on_mat = 0;
+    for (double x = 2.225; x < 3.0; x += 0.05)
+      for (double y = -0.775; y < 0.4; y += 0.05) on_mat += MarkedAt(layer, x, y);
+    return std::make_pair(on_mat, MarkedAt(layer, 2.42, 0.75) || MarkedAt(layer, 2.47, 0.75));
+  };
+  const auto [noisy_mat, noisy_toy] = marks(0.0);
+  EXPECT_GT(noisy_mat, 0);  // without the margin the noise marks the mat
+  const auto [mat_marks, toy_seen] = marks(3.0);
+  EXPECT_EQ(mat_marks, 0);
+  EXPECT_TRUE(toy_seen);
+  (void)noisy_toy;
 }
 
 TEST(DepthObstacleLayer, AMarkOutOfViewStaysAndOneSeenThroughGoes) {

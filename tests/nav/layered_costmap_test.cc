@@ -73,6 +73,41 @@ TEST(LayeredCostmap, AScanMarksAChildAndALaterScanClearsIt) {
   EXPECT_EQ(CostAt(costmap, 5.97, 2.0), kLethalObstacle);
 }
 
+TEST(LayeredCostmap, AMarkNoScanRenewsExpiresAfterItsPersistence) {
+  // A child seen 1 m ahead; then no beam reaches that cell again (another
+  // child, a table leg in the way: the beams there return nothing valid).
+  LayeredCostmap costmap;
+  costmap.SetStaticMap(Room());
+  LaserScan scan = RingScan(std::numeric_limits<float>::infinity());
+  for (int i = 179; i <= 181; ++i) scan.ranges[i] = 1.0f;
+  scan.stamp = 0.0;
+  costmap.AddScan(Rigid2(2.02, 2.02, 0.0), scan);
+  for (int i = 175; i <= 185; ++i) scan.ranges[i] = 0.0f;  // below range_min: neither marks nor clears
+  for (const double t : {1.0, 2.0, 3.0, 4.0}) {
+    scan.stamp = t;
+    costmap.AddScan(Rigid2(2.02, 2.02, 0.0), scan);
+  }
+  costmap.Update();
+  EXPECT_EQ(CostAt(costmap, 3.02, 2.02), kLethalObstacle);  // still held 4 s on
+  scan.stamp = 5.5;
+  costmap.AddScan(Rigid2(2.02, 2.02, 0.0), scan);
+  costmap.Update();
+  EXPECT_LT(CostAt(costmap, 3.02, 2.02), kInscribedObstacle);  // gone after obstacle_persistence (5 s)
+  EXPECT_EQ(CostAt(costmap, 5.97, 2.0), kLethalObstacle);      // the map's walls stay
+}
+
+TEST(LayeredCostmap, WhatBlocksNamesTheLayerAndTheCell) {
+  LayeredCostmap costmap;
+  costmap.SetStaticMap(Room());
+  ZoneSet zones;
+  zones.no_go.push_back({"rug", {{1.0, 1.0}, {1.5, 1.0}, {1.5, 1.5}, {1.0, 1.5}}});
+  costmap.SetZones(zones);
+  costmap.Update();
+  EXPECT_NE(costmap.WhatBlocks({1.25, 1.25}).find("a no-go zone at"), std::string::npos);
+  EXPECT_NE(costmap.WhatBlocks({5.9, 2.0}).find("the map's wall at"), std::string::npos);
+  EXPECT_EQ(costmap.WhatBlocks({3.0, 3.0}), "");
+}
+
 TEST(LayeredCostmap, ALoneReturnMarksNothingUnlessItComesAgain) {
   LayeredCostmap costmap;
   costmap.SetStaticMap(Room());

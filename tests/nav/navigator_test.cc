@@ -387,6 +387,23 @@ TEST(Navigator, PassesAChildStandingBesideItsWayWithTheClearanceItKeeps) {
   EXPECT_GT(min_distance, 0.2);  // the robot's centre never came within 0.2 m of the child's surface
 }
 
+TEST(Navigator, AChildStandingAtItsSideDoesNotHoldItUp) {
+  // The child stands 0.45 m from the robot's centre, closer than the
+  // controller keeps when it drives up to a person (0.15 m beyond the
+  // padded footprint); moving on, away from the child, is still allowed: a
+  // child who waits for the robot to go must not be waited for in turn.
+  RoomSim sim;
+  sim.people.push_back({Eigen::Vector2d(1.5, 2.95), Eigen::Vector2d::Zero(), 0.15});
+  Navigator nav;
+  nav.SetMap(sim.map());
+  const Rigid2 start(1.5, 2.5, 0.0);
+  ASSERT_EQ(nav.Start(GoTo(3.0, 2.5, 0.0), start).outcome, Outcome::kActive) << nav.status().reason;
+  double min_distance = 1e9;
+  const Rigid2 end = sim.Run(&nav, start, 15.0, nullptr, &min_distance);
+  EXPECT_EQ(nav.status().outcome, Outcome::kReached) << nav.status().reason << " at " << end.x << ", " << end.y;
+  EXPECT_GE(min_distance, 0.30 - 0.01);  // never nearer the child than where it started
+}
+
 TEST(Navigator, CancelAndStopEndTheMission) {
   RoomSim sim;
   Navigator nav;

@@ -106,6 +106,30 @@ TEST(Simulator, SensorsFireAtTheirRatesWithTruthAtEveryStamp) {
   }
 }
 
+TEST(Simulator, TheBumperStopsTheBaseAtTheToyNotACellBeforeIt) {
+  // A toy drum (r 0.12 m, 0.12 m high) ahead; the base (r 0.2 m) drives at
+  // it. The bumper fires when the body touches the drum: its exact
+  // geometry, not the 5 cm clearance grid (which grows solids up to a cell
+  // and stopped the base 5 cm short).
+  SimConfig config = testing::NoiselessConfig();
+  config.camera_enabled = false;
+  Simulator sim(testing::FlatWorld("objects:\n  - {type: cylinder, class: toy, name: drum, pose: [1.0, 0.03], radius: 0.12, height: 0.12}\n"),
+                config);
+  testing::Capture capture;
+  double gap = 1e9;
+  bool bumped = false;
+  for (int k = 0; k < 600 && !bumped; ++k) {
+    sim.SetVelocityCommand(0.2, 0.0);
+    sim.AdvanceTo(sim.now() + 0.01, &capture);
+    const WorldState s = sim.State();
+    gap = (s.map_from_base.translation() - Eigen::Vector2d(1.0, 0.03)).norm() - 0.12 - config.base.footprint_radius;
+    bumped = s.bumped;
+  }
+  ASSERT_TRUE(bumped);
+  EXPECT_LT(gap, 0.01);
+  EXPECT_GE(gap, 0.0);
+}
+
 TEST(Simulator, RejectsBadConfiguration) {
   const world::World w = Classroom();
   SimConfig c;
