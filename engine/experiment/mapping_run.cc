@@ -84,12 +84,6 @@ void PlaceFrames(const SlamFeed& feed, const MapArchive& archive, nav::DepthObst
   }
 }
 
-Eigen::Isometry3d BaseFromCamera(const sim::SimConfig& sim) {
-  Eigen::Isometry3d base_from_laser = Eigen::Isometry3d::Identity();
-  base_from_laser.translation() = Eigen::Vector3d(sim.base_from_laser.x, sim.base_from_laser.y, sim.lidar_height);
-  base_from_laser.linear() = Eigen::AngleAxisd(sim.base_from_laser.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return base_from_laser * sim.camera_mount.LidarFromCamera();
-}
 
 // One free place per square of the lattice (the one nearest its centre), in
 // the robot's reachable region, visited nearest first from the start.
@@ -141,7 +135,7 @@ MappingResult MapWorld(const world::World& room, const sim::SimConfig& config, c
   // The depth layer: its points are taken frame by frame, its grid is the
   // map's, known at the end.
   nav::DepthObstacleLayer depth(options.depth);
-  SlamFeed feed(&slam, sim_config.base_from_laser, options.camera ? &depth : nullptr, BaseFromCamera(sim_config));
+  SlamFeed feed(&slam, sim_config.base_from_laser, options.camera ? &depth : nullptr, sim::BaseFromCamera(sim_config));
   sim::RouteDriver driver(simulator.clearance(), radius, options.speed, sim::Random(options.seed).Fork(99));
   driver.SetRoute(tour);
   const double control_period = 0.1;

@@ -47,7 +47,7 @@ class Feed : public sim::SensorSink {
         clock_(clock),
         guard_(guard),
         base_from_laser_(sim.base_from_laser),
-        base_from_camera_(BaseFromCamera(sim)),
+        base_from_camera_(sim::BaseFromCamera(sim)),
         map_from_odom_(start) {}
 
   void OnOdometry(const OdometryReading& odom) override {
@@ -81,12 +81,6 @@ class Feed : public sim::SensorSink {
   NavigatorUnderTest* navigator_;
   NavigatorClock* clock_;
   BaseGuard* guard_;
-  static Eigen::Isometry3d BaseFromCamera(const sim::SimConfig& sim) {
-    Eigen::Isometry3d base_from_laser = Eigen::Isometry3d::Identity();
-    base_from_laser.translation() = Eigen::Vector3d(sim.base_from_laser.x, sim.base_from_laser.y, sim.lidar_height);
-    base_from_laser.linear() = Eigen::AngleAxisd(sim.base_from_laser.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    return base_from_laser * sim.camera_mount.LidarFromCamera();
-  }
 
   Rigid2 base_from_laser_;
   Eigen::Isometry3d base_from_camera_;

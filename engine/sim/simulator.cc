@@ -62,6 +62,15 @@ Simulator::Simulator(const world::World& world, const SimConfig& config)
 
 Simulator::~Simulator() = default;
 
+Eigen::Isometry3d BaseFromCamera(const SimConfig& config) {
+  Eigen::Isometry3d base_from_laser = Eigen::Isometry3d::Identity();
+  base_from_laser.translation() =
+      Eigen::Vector3d(config.base_from_laser.x, config.base_from_laser.y, config.lidar_height);
+  base_from_laser.linear() =
+      Eigen::AngleAxisd(config.base_from_laser.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return base_from_laser * config.camera_mount.LidarFromCamera();
+}
+
 void Simulator::SetVelocityCommand(double linear, double angular) {
   base_->SetCommand(now(), linear, angular);
 }

@@ -60,6 +60,10 @@ struct CameraShot {
 
 /// Receives the simulator's output. Calls come in stamp order; for one stamp
 /// OnState comes first.
+/// The camera's optical frame on the base, z up from the floor: the LiDAR's
+/// planar mounting lifted to its height, times the camera's on the LiDAR.
+Eigen::Isometry3d BaseFromCamera(const SimConfig& config);
+
 class SensorSink {
  public:
   virtual ~SensorSink() = default;
