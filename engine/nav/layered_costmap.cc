@@ -116,13 +116,7 @@ void LayeredCostmap::AddScan(const Rigid2& map_from_laser, const LaserScan& scan
     if (!scan.IsValid(i)) continue;
     valid[i] = true;
     points[i] = map_from_laser * Eigen::Vector2d(r * dir);
-    const Eigen::Vector2d end = map_from_laser * Eigen::Vector2d(std::min(r, config_.raytrace_max_range) * dir);
-    TraverseRay(limits, origin, end, [&](const Eigen::Array2i& cell) {
-      if (limits.Contains(cell)) obstacles_[limits.Index(cell)] = kFreeSpace;
-    });
   }
-  // Mark the returns an object of two beams or more explains, or that came
-  // again where a lone one was in the scan before.
   const std::size_t n = scan.ranges.size();
   const auto near_neighbour = [&](std::size_t i) {
     const double gap = std::max(config_.neighbour_gap, 3.0 * std::abs(scan.angle_increment) * scan.ranges[i]);
@@ -131,6 +125,23 @@ void LayeredCostmap::AddScan(const Rigid2& map_from_laser, const LaserScan& scan
     }
     return false;
   };
+  // A beam clears the cells it crossed only when a neighbouring beam's
+  // return lies by its own (a surface two beams see): a lone return — seed
+  // 000's random reading, anywhere up to the maximum range — cleared the
+  // unknown line SLAM leaves where a glass pane stands, cell by cell, scan
+  // after scan, until the planner drove through the glass.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!valid[i] || !near_neighbour(i)) continue;
+    const double r = scan.ranges[i];
+    const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+    const Eigen::Vector2d end = map_from_laser * Eigen::Vector2d(std::min(r, config_.raytrace_max_range) * dir);
+    TraverseRay(limits, origin, end, [&](const Eigen::Array2i& cell) {
+      if (limits.Contains(cell)) obstacles_[limits.Index(cell)] = kFreeSpace;
+    });
+  }
+  // Mark the returns an object of two beams or more explains, or that came
+  // again where a lone one was in the scan before.
   const auto came_again = [&](const Eigen::Array2i& cell) {
     return std::any_of(lone_hits_.begin(), lone_hits_.end(),
                        [&](const Eigen::Array2i& c) { return (c - cell).abs().maxCoeff() <= 1; });

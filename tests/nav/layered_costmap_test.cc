@@ -217,6 +217,27 @@ TEST(LayeredCostmap, ABeamWithoutAReturnClearsNothingSoAGlassWallStaysClosed) {
             PlanStatus::kNoPath);
 }
 
+TEST(LayeredCostmap, ALoneRandomReturnBeyondAGlassPaneOpensNothing) {
+  // As above, and now and then one beam through the pane comes back with a
+  // random reading 3 m off (seed 000's U4): no neighbour sees anything
+  // there, so it clears no cell of the pane, scan after scan.
+  OccupancyGrid map = Room();
+  for (int y = 1; y < 79; ++y) map.cells[map.limits.Index({60, y})] = y >= 30 && y < 50 ? -1 : 100;
+  LayeredCostmap costmap;
+  costmap.SetStaticMap(map);
+  for (int k = 0; k < 20; ++k) {
+    LaserScan scan = RingScan(std::numeric_limits<float>::infinity());
+    scan.stamp = 0.1 * k;
+    scan.ranges[175 + k / 2] = 3.0f;  // a different beam through the glass now and then
+    costmap.AddScan(Rigid2(2.0, 2.0, 0.0), scan);
+  }
+  costmap.Update();
+  EXPECT_EQ(CostAt(costmap, 3.02, 2.0), kNoInformation);
+  AStarPlanner planner;
+  EXPECT_EQ(planner.Plan(costmap.costmap(), costmap.limits().CellOf({2.0, 2.0}), costmap.limits().CellOf({4.0, 2.0})).status,
+            PlanStatus::kNoPath);
+}
+
 TEST(LayeredCostmap, AChildsMarkInFrontOfAGlassPaneGoesWhenTheBeamsReturnNothing) {
   OccupancyGrid map = Room();
   for (int y = 1; y < 79; ++y) map.cells[map.limits.Index({60, y})] = y >= 30 && y < 50 ? -1 : 100;
