@@ -61,25 +61,56 @@ class SlamFeed : public sim::SensorSink {
 };
 
 // Every frame's points at the optimised pose of the node before it, moved on
-// by the odometry since that node.
+// by the odometry since that node. A cell is marked only when points of at
+// least kMinFrames frames fall in it: a table top or a toy is seen in many
+// frames of the drive, while a wall's point placed a cell or two off (a
+// frame taken while the robot turned) is seen once, and the live layer
+// would clear it with the next frame that sees through it — here no frame
+// clears, and 800 such one-off marks narrowed the maze's corridors until
+// trials were refused.
+constexpr int kMinFrames = 3;
+
 void PlaceFrames(const SlamFeed& feed, const MapArchive& archive, nav::DepthObstacleLayer* depth) {
   std::vector<const ArchivedNode*> nodes;
   for (const ArchivedNode& node : archive.nodes) {
     if (feed.odometry_at_scan.count(node.stamp) != 0) nodes.push_back(&node);
   }
   std::sort(nodes.begin(), nodes.end(), [](const ArchivedNode* a, const ArchivedNode* b) { return a->stamp < b->stamp; });
-  for (const SlamFeed::Frame& frame : feed.frames) {
+  std::vector<std::vector<Eigen::Vector3d>> placed(feed.frames.size());
+  for (std::size_t f = 0; f < feed.frames.size(); ++f) {
+    const SlamFeed::Frame& frame = feed.frames[f];
     const auto after = std::upper_bound(nodes.begin(), nodes.end(), frame.stamp,
                                         [](double stamp, const ArchivedNode* node) { return stamp < node->stamp; });
     if (after == nodes.begin()) continue;  // before the first node: no pose yet
     const ArchivedNode& node = **(after - 1);
     const Rigid2 map_from_base =
         node.map_from_base * feed.odometry_at_scan.at(node.stamp).inverse() * frame.odom_from_base;
-    std::vector<Eigen::Vector3d> points = frame.points;
-    for (Eigen::Vector3d& p : points) {
+    placed[f] = frame.points;
+    for (Eigen::Vector3d& p : placed[f]) {
       const Eigen::Vector2d xy = map_from_base * Eigen::Vector2d(p.head<2>());
       p.head<2>() = xy;
     }
+  }
+  // Frames that put a point in each cell (each frame counted once).
+  const MapLimits& limits = depth->limits();
+  std::vector<int> frames_in(limits.num_cells(), 0), last_frame(limits.num_cells(), -1);
+  for (std::size_t f = 0; f < placed.size(); ++f) {
+    for (const Eigen::Vector3d& p : placed[f]) {
+      const Eigen::Array2i cell = limits.CellOf(p.head<2>());
+      if (!limits.Contains(cell)) continue;
+      const std::size_t i = limits.Index(cell);
+      if (last_frame[i] == static_cast<int>(f)) continue;
+      last_frame[i] = static_cast<int>(f);
+      ++frames_in[i];
+    }
+  }
+  for (std::vector<Eigen::Vector3d>& points : placed) {
+    points.erase(std::remove_if(points.begin(), points.end(),
+                                [&](const Eigen::Vector3d& p) {
+                                  const Eigen::Array2i cell = limits.CellOf(p.head<2>());
+                                  return !limits.Contains(cell) || frames_in[limits.Index(cell)] < kMinFrames;
+                                }),
+                 points.end());
     depth->MarkPoints(points);
   }
 }

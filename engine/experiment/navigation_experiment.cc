@@ -17,7 +17,7 @@ namespace classmate::experiment {
 namespace {
 
 // Bump when the mapping drive or the map it leaves changes: old cache files are then not reused.
-constexpr const char* kMapCacheVersion = "classmate navigation experiment map v3";  // v3: + depth marks, placed on the optimised trajectory
+constexpr const char* kMapCacheVersion = "classmate navigation experiment map v4";  // v4: depth marks seen in 3 frames or more
 
 std::uint64_t Fnv1a(const std::string& text, std::uint64_t hash = 1469598103934665603ull) {
   for (const unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
