@@ -3,18 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/common/segment_distance.h"
+
 namespace classmate::sim {
-namespace {
-
-double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
-}  // namespace
-
 SolidDistance::SolidDistance(const world::World& world, double z_min, double z_max) : world_(&world) {
   for (const world::Solid& s : world.solids) {
     Shape shape{s.shape, Eigen::Vector2d::Zero()};
@@ -39,7 +30,7 @@ double SolidDistance::Distance(const Eigen::Vector2d& p, double search) const {
   if (floor.size() >= 3) {
     if (!world::InsideFloor(*world_, p)) return 0.0;
     for (std::size_t i = 0, j = floor.size() - 1; i < floor.size(); j = i++) {
-      best = std::min(best, SegmentDistance(p, floor[j], floor[i]));
+      best = std::min(best, PointSegmentDistance(p, floor[j], floor[i]));
     }
   }
   for (const Shape& s : shapes_) {
