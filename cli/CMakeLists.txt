@@ -16,11 +16,12 @@ add_executable(classmate
   eval_relations.cc
   eval_ate.cc
   eval_map.cc
+  eval_rgbd.cc
   plan_command.cc)
 classmate_target_defaults(classmate)
 target_link_libraries(classmate PRIVATE classmate_world)
 target_link_libraries(classmate PRIVATE classmate_sim)
-target_link_libraries(classmate PRIVATE classmate_slam classmate_io classmate_eval classmate_nav classmate_cli_config yaml-cpp)
+target_link_libraries(classmate PRIVATE classmate_slam classmate_rgbd classmate_io classmate_eval classmate_nav classmate_cli_config yaml-cpp)
 
 # `classmate experiment`: its arguments and output, with any navigator
 # (tests give one of their own), and the robot's safety layer as the guard

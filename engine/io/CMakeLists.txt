@@ -1,5 +1,6 @@
 find_package(ZLIB REQUIRED)
 find_package(BZip2 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
 classmate_library(classmate_io
   SOURCES
     log_data.cc
@@ -17,5 +18,8 @@ classmate_library(classmate_io
     session_reader.cc
     session_log.cc
     movingai.cc
+    rgbd_dataset.cc
   PUBLIC_DEPS classmate_common
-  PRIVATE_DEPS ZLIB::ZLIB BZip2::BZip2 yaml-cpp)
+  PRIVATE_DEPS ZLIB::ZLIB BZip2::BZip2 yaml-cpp opencv_core opencv_imgcodecs opencv_imgproc)
+# OpenCV reads the RGB-D datasets' PNG and JPEG images (rgbd_dataset.cc).
+target_include_directories(classmate_io SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -1,0 +1,7 @@
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+classmate_test(rgbd_test
+  SOURCES
+    rgbd_odometry_test.cc
+    rgbd_dataset_test.cc
+  DEPS classmate_rgbd classmate_io classmate_sim classmate_world opencv_core opencv_imgcodecs)
+target_include_directories(rgbd_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
