@@ -113,23 +113,27 @@ DenseResult RefineDense(const PreparedFrame& i, const PreparedFrame& j, const Ei
   const int levels = static_cast<int>(std::min(i.levels.size(), j.levels.size()));
   const double min_cos = std::cos(config.max_normal_angle_deg * M_PI / 180.0);
   int iterations = config.iterations_coarse;
+  Normal last;  // the last full-resolution linearisation: the result's statistics
   for (int l = levels - 1; l >= 0; --l) {
     const PyramidLevel& li = i.levels[static_cast<std::size_t>(l)];
     const PyramidLevel& lj = j.levels[static_cast<std::size_t>(l)];
     const int stride = l == 0 ? std::max(1, config.finest_stride) : 1;
     const double max_distance = config.max_correspondence * (1 + l);
     for (int it = 0; it < iterations; ++it) {
-      const Normal n = Accumulate(li, lj, t, stride, max_distance, min_cos, config.huber, config.depth_noise, false);
+      Normal n = Accumulate(li, lj, t, stride, max_distance, min_cos, config.huber, config.depth_noise, l == 0);
       if (n.n < 6) break;
       const Vector6 delta = Normal::Full(n.h).ldlt().solve(-Eigen::Map<const Vector6>(n.g));
       if (!delta.allFinite()) break;
       t = Exp(delta) * t;
+      if (l == 0) last = n;
       if (delta.head<3>().norm() < 1e-5 && delta.tail<3>().norm() < 1e-5) break;  // 10 um, 0.0006 deg
     }
-    iterations = std::max(3, iterations / 2);
+    iterations = std::max(1, iterations / 2);
   }
-  const Normal final_state = Accumulate(i.levels[0], j.levels[0], t, std::max(1, config.finest_stride),
-                                        config.max_correspondence, min_cos, config.huber, config.depth_noise, true);
+  if (last.sampled == 0)  // no step at full resolution: measure where the estimate is
+    last = Accumulate(i.levels[0], j.levels[0], t, std::max(1, config.finest_stride), config.max_correspondence,
+                      min_cos, config.huber, config.depth_noise, true);
+  const Normal& final_state = last;
   result.i_from_j = t;
   result.information = Normal::Full(final_state.info);
   result.correspondences = final_state.n;

@@ -51,8 +51,8 @@ struct OdometryConfig {
   int wide_min_inliers = 12;      ///< wide pass: fewer agreeing matches, the frames share no view
   // dense stage
   int pyramid_levels = 3;
-  int iterations_coarse = 6;    ///< at the coarsest level; halves (at least 3) per finer level
-  int finest_stride = 2;        ///< pixel step at full resolution
+  int iterations_coarse = 6;    ///< at the coarsest level; halves (at least 1) per finer level
+  int finest_stride = 1;        ///< pixel step at full resolution
   double max_correspondence = 0.07;  ///< m between a point and its projective partner
   double huber = 0.01;               ///< m: residuals above weigh less
   double max_normal_angle_deg = 60.0;
