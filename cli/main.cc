@@ -29,7 +29,8 @@ const Command kCommands[] = {
     {"eval", "score the engine's output against ground truth (docs/evaluation.md):", classmate::cli::RunEval,
      "          relations  the Freiburg relation error (Kuemmerle et al. 2009) of a trajectory\n"
      "          ate        absolute trajectory error of a trajectory against a session's ground truth\n"
-     "          map        an occupancy map against the world's static solids: precision, recall, F1\n"},
+     "          map        an occupancy map against the world's static solids: precision, recall, F1\n"
+     "          rgbd       RGB-D odometry on a TUM, Redwood or ICL-NUIM folder against its reference poses\n"},
     {"plan", "global planners (A*, seed 001's GA) on a Moving AI benchmark map", classmate::cli::RunPlan},
 #ifdef CLASSMATE_HAVE_NAVIGATOR
     {"experiment", "the navigator scored headless in the simulator (docs/experiments.md):", classmate::cli::RunExperiment,

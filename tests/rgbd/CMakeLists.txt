@@ -3,5 +3,8 @@ classmate_test(rgbd_test
   SOURCES
     rgbd_odometry_test.cc
     rgbd_dataset_test.cc
+    eval_rgbd_cli_test.cc
   DEPS classmate_rgbd classmate_io classmate_sim classmate_world opencv_core opencv_imgcodecs)
 target_include_directories(rgbd_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# eval_rgbd_cli_test runs the classmate executable.
+add_dependencies(rgbd_test classmate)

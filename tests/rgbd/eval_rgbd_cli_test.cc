@@ -1,0 +1,49 @@
+// `classmate eval rgbd` as a user runs it: usage errors, a broken folder,
+// and the JSON summary on the shared Redwood sample.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/run_classmate.h"
+#include "tests/shared_data.h"
+
+namespace classmate {
+namespace {
+
+using testing::RunClassmate;
+
+TEST(EvalRgbdCli, BadUsageAndABadFolderAreClearErrors) {
+  EXPECT_EQ(RunClassmate("eval rgbd").exit_code, 2);
+  EXPECT_EQ(RunClassmate("eval rgbd --dataset . --depth-scale -1").exit_code, 2);
+  const auto missing = RunClassmate("eval rgbd --dataset /nonexistent/folder");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("/nonexistent/folder: not a folder"), std::string::npos) << missing.err;
+}
+
+TEST(EvalRgbdCli, RedwoodGivesOneScoredEntryPerConsecutivePair) {
+  CLASSMATE_REQUIRE_SHARED_DATA("rgbd/redwood_sample/trajectory.log");
+  const auto r = RunClassmate("eval rgbd --dataset " + testing::SharedDataPath("rgbd/redwood_sample"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.LastLine());
+  ASSERT_EQ(j.at("pairs").size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const nlohmann::json& p = j["pairs"][k];
+    EXPECT_EQ(p.at("i").get<int>(), static_cast<int>(k));
+    EXPECT_EQ(p.at("j").get<int>(), static_cast<int>(k) + 1);
+    EXPECT_FALSE(p.at("failed").get<bool>());
+    EXPECT_LT(p.at("trans_err_m").get<double>(), 0.0015);
+    EXPECT_LT(p.at("rot_err_deg").get<double>(), 0.08);
+    EXPECT_GT(p.at("ms").get<double>(), 0.0);
+  }
+  const auto list = RunClassmate("eval rgbd --list --dataset " + testing::SharedDataPath("rgbd/icl_nuim_livingroom"));
+  ASSERT_EQ(list.exit_code, 0) << list.err;
+  const nlohmann::json l = nlohmann::json::parse(list.LastLine());
+  EXPECT_EQ(l.at("layout"), "icl-nuim");
+  EXPECT_EQ(l.at("intrinsics").at("fy").get<double>(), -480.0);
+  EXPECT_EQ(l.at("frames").size(), 5u);
+  EXPECT_EQ(l["frames"][0].at("world_from_camera").size(), 16u);
+}
+
+}  // namespace
+}  // namespace classmate
