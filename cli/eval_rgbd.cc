@@ -22,7 +22,8 @@ namespace classmate::cli {
 namespace {
 
 const char kUsage[] =
-    "usage: classmate eval rgbd --dataset DIR [--intrinsics fx,fy,cx,cy] [--depth-scale S] [--list]\n"
+    "usage: classmate eval rgbd --dataset DIR [--intrinsics fx,fy,cx,cy] [--depth-scale S] "
+    "[--list]\n"
     "  --dataset      a TUM RGB-D, Redwood (Open3D) or ICL-NUIM folder (docs/evaluation.md)\n"
     "  --intrinsics   override the layout's intrinsics (pixels)\n"
     "  --depth-scale  override its depth units per metre\n"
@@ -44,11 +45,13 @@ nlohmann::ordered_json Listing(const io::RgbdDataset& d) {
   nlohmann::ordered_json j;
   j["layout"] = d.layout;
   const CameraIntrinsics& k = d.intrinsics;
-  j["intrinsics"] = {{"width", k.width}, {"height", k.height}, {"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}};
+  j["intrinsics"] = {{"width", k.width}, {"height", k.height}, {"fx", k.fx},
+                     {"fy", k.fy},       {"cx", k.cx},         {"cy", k.cy}};
   j["depth_scale"] = d.depth_scale;
   j["frames"] = nlohmann::ordered_json::array();
   for (const io::RgbdDatasetFrame& f : d.frames) {
-    nlohmann::ordered_json e = {{"stamp", f.stamp}, {"color", f.color_path}, {"depth", f.depth_path}};
+    nlohmann::ordered_json e = {
+        {"stamp", f.stamp}, {"color", f.color_path}, {"depth", f.depth_path}};
     if (f.world_from_camera) {
       const Eigen::Matrix4d& m = f.world_from_camera->matrix();
       std::vector<double> rows;
@@ -74,11 +77,16 @@ int RunEvalRgbd(int argc, char** argv) {
     const bool has_value = i + 1 < argc;
     bool ok = true;
     if (a == "--help" || a == "-h") return std::cout << kUsage, 0;
-    if (a == "--dataset" && has_value) dir = argv[++i];
-    else if (a == "--intrinsics" && has_value) intrinsics = argv[++i];
-    else if (a == "--depth-scale" && has_value) ok = ParseNumber(argv[++i], &depth_scale) && depth_scale > 0.0;
-    else if (a == "--list") list = true;
-    else ok = false;
+    if (a == "--dataset" && has_value)
+      dir = argv[++i];
+    else if (a == "--intrinsics" && has_value)
+      intrinsics = argv[++i];
+    else if (a == "--depth-scale" && has_value)
+      ok = ParseNumber(argv[++i], &depth_scale) && depth_scale > 0.0;
+    else if (a == "--list")
+      list = true;
+    else
+      ok = false;
     if (!ok) return std::cerr << "classmate eval rgbd: bad argument '" << a << "'\n" << kUsage, 2;
   }
   if (dir.empty()) return std::cerr << kUsage, 2;
@@ -91,19 +99,22 @@ int RunEvalRgbd(int argc, char** argv) {
     if (list) return std::cout << Listing(dataset).dump() << std::endl, 0;
 
     const rgbd::OdometryConfig config;
-    std::printf("%s: %s layout, %zu frames, fx %.1f fy %.1f cx %.1f cy %.1f, %.0f depth units/m\n", dir.c_str(),
-                dataset.layout.c_str(), dataset.frames.size(), dataset.intrinsics.fx, dataset.intrinsics.fy,
-                dataset.intrinsics.cx, dataset.intrinsics.cy, dataset.depth_scale);
+    std::printf("%s: %s layout, %zu frames, fx %.1f fy %.1f cx %.1f cy %.1f, %.0f depth units/m\n",
+                dir.c_str(), dataset.layout.c_str(), dataset.frames.size(), dataset.intrinsics.fx,
+                dataset.intrinsics.fy, dataset.intrinsics.cx, dataset.intrinsics.cy,
+                dataset.depth_scale);
     using Clock = std::chrono::steady_clock;
     nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
     std::shared_ptr<const rgbd::PreparedFrame> previous;
     double previous_ms = 0.0;
     int failed = 0;
     for (std::size_t j = 0; j < dataset.frames.size(); ++j) {
-      const RgbdFrame frame = io::LoadRgbdFrame(dataset, j);  // reading files is not odometry: not timed
+      const RgbdFrame frame =
+          io::LoadRgbdFrame(dataset, j);  // reading files is not odometry: not timed
       const Clock::time_point t0 = Clock::now();
       std::shared_ptr<const rgbd::PreparedFrame> current = rgbd::Prepare(frame, config);
-      const double prepare_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      const double prepare_ms =
+          std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
       if (j == 0) {
         previous = current, previous_ms = prepare_ms;
         continue;
@@ -111,8 +122,8 @@ int RunEvalRgbd(int argc, char** argv) {
       const Clock::time_point t1 = Clock::now();
       const rgbd::OdometryResult r = rgbd::EstimateOdometry(*previous, *current, config);
       // A pair's time: preparing its new frame, and the first pair both.
-      const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t1).count() + prepare_ms +
-                        (j == 1 ? previous_ms : 0.0);
+      const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t1).count() +
+                        prepare_ms + (j == 1 ? previous_ms : 0.0);
       nlohmann::ordered_json e = {{"i", j - 1}, {"j", j}};
       const auto& ti = dataset.frames[j - 1].world_from_camera;
       const auto& tj = dataset.frames[j].world_from_camera;
@@ -135,10 +146,15 @@ int RunEvalRgbd(int argc, char** argv) {
       if (!r.ok) e["reason"] = r.failure;
       pairs.push_back(e);
       failed += r.ok ? 0 : 1;
-      if (!r.ok) std::printf("  %zu-%zu: failed (%s), %.1f ms\n", j - 1, j, r.failure.c_str(), ms);
-      else if (ti && tj) std::printf("  %zu-%zu: %.2f mm, %.3f deg, %d inliers, overlap %.2f, free space %.3f, %.1f ms\n",
-                                     j - 1, j, trans * 1e3, rot, r.inliers, r.overlap, r.free_space, ms);
-      else std::printf("  %zu-%zu: no reference; %d inliers, overlap %.2f, %.1f ms\n", j - 1, j, r.inliers, r.overlap, ms);
+      if (!r.ok)
+        std::printf("  %zu-%zu: failed (%s), %.1f ms\n", j - 1, j, r.failure.c_str(), ms);
+      else if (ti && tj)
+        std::printf(
+            "  %zu-%zu: %.2f mm, %.3f deg, %d inliers, overlap %.2f, free space %.3f, %.1f ms\n",
+            j - 1, j, trans * 1e3, rot, r.inliers, r.overlap, r.free_space, ms);
+      else
+        std::printf("  %zu-%zu: no reference; %d inliers, overlap %.2f, %.1f ms\n", j - 1, j,
+                    r.inliers, r.overlap, ms);
       previous = current;
     }
     std::printf("%zu pairs, %d failed\n", pairs.size(), failed);

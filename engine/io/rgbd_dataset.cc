@@ -35,7 +35,9 @@ bool Blank(const std::string& line) {
   return first == std::string::npos || line[first] == '#';
 }
 
-std::string Where(const fs::path& path, std::size_t line) { return path.string() + ":" + std::to_string(line + 1); }
+std::string Where(const fs::path& path, std::size_t line) {
+  return path.string() + ":" + std::to_string(line + 1);
+}
 
 Eigen::Isometry3d FromTq(const double* v) {  // tx ty tz qx qy qz qw
   Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
@@ -59,7 +61,8 @@ std::map<std::string, fs::path, decltype(&StemLess)> Images(const fs::path& dir)
   std::map<std::string, fs::path, decltype(&StemLess)> out(&StemLess);
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     const std::string ext = e.path().extension().string();
-    if (e.is_regular_file() && (ext == ".png" || ext == ".jpg" || ext == ".jpeg")) out[e.path().stem().string()] = e.path();
+    if (e.is_regular_file() && (ext == ".png" || ext == ".jpg" || ext == ".jpeg"))
+      out[e.path().stem().string()] = e.path();
   }
   return out;
 }
@@ -81,8 +84,10 @@ std::vector<std::pair<double, std::string>> StampList(const fs::path& path) {
   return out;
 }
 
-std::optional<Eigen::Isometry3d> Interpolate(const std::vector<std::pair<double, Eigen::Isometry3d>>& poses, double t) {
-  auto hi = std::lower_bound(poses.begin(), poses.end(), t, [](const auto& p, double s) { return p.first < s; });
+std::optional<Eigen::Isometry3d> Interpolate(
+    const std::vector<std::pair<double, Eigen::Isometry3d>>& poses, double t) {
+  auto hi = std::lower_bound(poses.begin(), poses.end(), t,
+                             [](const auto& p, double s) { return p.first < s; });
   if (hi == poses.end() || hi == poses.begin()) {
     if (hi != poses.end() && std::abs(hi->first - t) < 1e-6) return hi->second;
     return std::nullopt;
@@ -91,7 +96,9 @@ std::optional<Eigen::Isometry3d> Interpolate(const std::vector<std::pair<double,
   if (hi->first - lo->first > 0.1) return std::nullopt;  // a gap in the motion capture
   const double a = (t - lo->first) / (hi->first - lo->first);
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.linear() = Eigen::Quaterniond(lo->second.linear()).slerp(a, Eigen::Quaterniond(hi->second.linear())).toRotationMatrix();
+  out.linear() = Eigen::Quaterniond(lo->second.linear())
+                     .slerp(a, Eigen::Quaterniond(hi->second.linear()))
+                     .toRotationMatrix();
   out.translation() = (1 - a) * lo->second.translation() + a * hi->second.translation();
   return out;
 }
@@ -101,12 +108,16 @@ void ReadTum(const fs::path& root, RgbdDataset* d) {
   d->depth_scale = 5000.0;
   // TUM's calibrated intrinsics per camera; the ROS default otherwise.
   const std::string name = root.filename().string();
-  if (name.find("freiburg1") != std::string::npos) d->intrinsics = {640, 480, 517.3, 516.5, 318.6, 255.3};
-  else if (name.find("freiburg2") != std::string::npos) d->intrinsics = {640, 480, 520.9, 521.0, 325.1, 249.7};
-  else if (name.find("freiburg3") != std::string::npos) d->intrinsics = {640, 480, 535.4, 539.2, 320.1, 247.6};
-  else d->intrinsics = {640, 480, 525.0, 525.0, 319.5, 239.5};
+  if (name.find("freiburg1") != std::string::npos)
+    d->intrinsics = {640, 480, 517.3, 516.5, 318.6, 255.3};
+  else if (name.find("freiburg2") != std::string::npos)
+    d->intrinsics = {640, 480, 520.9, 521.0, 325.1, 249.7};
+  else if (name.find("freiburg3") != std::string::npos)
+    d->intrinsics = {640, 480, 535.4, 539.2, 320.1, 247.6};
+  else
+    d->intrinsics = {640, 480, 525.0, 525.0, 319.5, 239.5};
 
-  if (!fs::exists(root / "rgb.txt")) {  // the flat form: N.png + N_depth.png
+  if (!fs::exists(root / "rgb.txt")) {                       // the flat form: N.png + N_depth.png
     d->intrinsics = {640, 480, 520.9, 521.0, 325.1, 249.7};  // ../shared/data/rgbd's TUM pair
     for (const auto& [stem, path] : Images(root)) {
       if (stem.size() > 6 && stem.compare(stem.size() - 6, 6, "_depth") == 0) continue;
@@ -115,7 +126,8 @@ void ReadTum(const fs::path& root, RgbdDataset* d) {
         d->warnings.push_back(path.string() + ": no " + depth.filename().string() + "; skipped");
         continue;
       }
-      d->frames.push_back({static_cast<double>(d->frames.size()), path.string(), depth.string(), std::nullopt});
+      d->frames.push_back(
+          {static_cast<double>(d->frames.size()), path.string(), depth.string(), std::nullopt});
     }
     return;
   }
@@ -137,14 +149,16 @@ void ReadTum(const fs::path& root, RgbdDataset* d) {
         Fail(Where(path, n) + ": " + e.what());
       }
     }
-    std::sort(truth.begin(), truth.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::sort(truth.begin(), truth.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
   }
   // Each depth image with the colour image nearest in time (TUM's associate.py, 20 ms).
   for (const auto& [stamp, file] : depth) {
     auto it = std::lower_bound(rgb.begin(), rgb.end(), std::make_pair(stamp, std::string()));
     const std::pair<double, std::string>* best = nullptr;
     if (it != rgb.end()) best = &*it;
-    if (it != rgb.begin() && (best == nullptr || stamp - (it - 1)->first < best->first - stamp)) best = &*(it - 1);
+    if (it != rgb.begin() && (best == nullptr || stamp - (it - 1)->first < best->first - stamp))
+      best = &*(it - 1);
     if (best == nullptr || std::abs(best->first - stamp) > 0.02) continue;
     d->frames.push_back({stamp, (root / best->second).string(), (root / file).string(),
                          truth.empty() ? std::nullopt : Interpolate(truth, stamp)});
@@ -159,8 +173,8 @@ void ReadOpen3dCamera(const fs::path& path, RgbdDataset* d) {
     const nlohmann::json j = nlohmann::json::parse(in);
     const auto& m = j.at("intrinsic_matrix");  // column major
     if (!m.is_array() || m.size() != 9) Fail("intrinsic_matrix must hold 9 numbers");
-    d->intrinsics = {j.at("width").get<int>(), j.at("height").get<int>(), m[0].get<double>(), m[4].get<double>(),
-                     m[6].get<double>(), m[7].get<double>()};
+    d->intrinsics = {j.at("width").get<int>(), j.at("height").get<int>(), m[0].get<double>(),
+                     m[4].get<double>(),       m[6].get<double>(),        m[7].get<double>()};
   } catch (const nlohmann::json::exception& e) {
     Fail(path.string() + ": not an Open3D camera file: " + e.what());
   } catch (const RgbdDatasetError& e) {
@@ -183,7 +197,8 @@ std::map<int, Eigen::Isometry3d> ReadOpen3dLog(const fs::path& path) {
     Eigen::Matrix4d m;
     for (int r = 0; r < 4; ++r) {
       const std::string* row = next();
-      if (row == nullptr) Fail(path.string() + ": ends inside the matrix of frame " + std::to_string(i));
+      if (row == nullptr)
+        Fail(path.string() + ": ends inside the matrix of frame " + std::to_string(i));
       std::istringstream s(*row);
       for (int c = 0; c < 4; ++c)
         if (!(s >> m(r, c))) Fail(Where(path, n - 1) + ": expected 4 numbers");
@@ -201,7 +216,8 @@ void ReadRedwood(const fs::path& root, RgbdDataset* d) {
   d->intrinsics = {640, 480, 525.0, 525.0, 319.5, 239.5};  // PrimeSense defaults (Open3D's)
   for (const fs::directory_entry& e : fs::directory_iterator(root)) {
     const std::string name = e.path().filename().string();
-    if (e.path().extension() == ".json" && (name.rfind("camera", 0) == 0 || name.rfind("intrinsic", 0) == 0))
+    if (e.path().extension() == ".json" &&
+        (name.rfind("camera", 0) == 0 || name.rfind("intrinsic", 0) == 0))
       ReadOpen3dCamera(e.path(), d);
   }
   std::vector<std::pair<std::string, std::string>> pairs;  // color, depth
@@ -219,16 +235,19 @@ void ReadRedwood(const fs::path& root, RgbdDataset* d) {
     const auto depth = Images(root / "depth");
     for (const auto& [stem, path] : Images(root / "color")) {
       const auto it = depth.find(stem);
-      if (it == depth.end()) d->warnings.push_back(path.string() + ": no depth image; skipped");
-      else pairs.emplace_back(path.string(), it->second.string());
+      if (it == depth.end())
+        d->warnings.push_back(path.string() + ": no depth image; skipped");
+      else
+        pairs.emplace_back(path.string(), it->second.string());
     }
   }
   std::map<int, Eigen::Isometry3d> poses;
   if (fs::exists(root / "trajectory.log")) poses = ReadOpen3dLog(root / "trajectory.log");
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const auto it = poses.find(static_cast<int>(k));
-    d->frames.push_back({static_cast<double>(k), pairs[k].first, pairs[k].second,
-                         it == poses.end() ? std::nullopt : std::optional<Eigen::Isometry3d>(it->second)});
+    d->frames.push_back(
+        {static_cast<double>(k), pairs[k].first, pairs[k].second,
+         it == poses.end() ? std::nullopt : std::optional<Eigen::Isometry3d>(it->second)});
   }
 }
 
@@ -261,8 +280,9 @@ void ReadIcl(const fs::path& root, RgbdDataset* d) {
       continue;
     }
     const std::size_t k = d->frames.size();
-    d->frames.push_back({static_cast<double>(k), color.string(), it->second.string(),
-                         k < poses.size() ? std::optional<Eigen::Isometry3d>(poses[k]) : std::nullopt});
+    d->frames.push_back(
+        {static_cast<double>(k), color.string(), it->second.string(),
+         k < poses.size() ? std::optional<Eigen::Isometry3d>(poses[k]) : std::nullopt});
   }
   if (poses.size() != d->frames.size())
     d->warnings.push_back(path.string() + ": " + std::to_string(poses.size()) + " poses for " +
@@ -278,13 +298,18 @@ RgbdDataset OpenRgbdDataset(const std::string& dir) {
   RgbdDataset d;
   d.root = dir;
   const bool split = fs::is_directory(root / "color") && fs::is_directory(root / "depth");
-  if (fs::exists(root / "rgb.txt") || fs::exists(root / "depth.txt")) ReadTum(root, &d);
-  else if (split && fs::exists(root / "pose.txt")) ReadIcl(root, &d);
-  else if (split) ReadRedwood(root, &d);
+  if (fs::exists(root / "rgb.txt") || fs::exists(root / "depth.txt"))
+    ReadTum(root, &d);
+  else if (split && fs::exists(root / "pose.txt"))
+    ReadIcl(root, &d);
+  else if (split)
+    ReadRedwood(root, &d);
   else {
     ReadTum(root, &d);  // the flat pair form, if any
     if (d.frames.empty())
-      Fail(dir + ": no RGB-D layout found (TUM: rgb.txt + depth.txt or N.png + N_depth.png; Redwood: color/ + depth/; "
+      Fail(dir +
+           ": no RGB-D layout found (TUM: rgb.txt + depth.txt or N.png + N_depth.png; Redwood: "
+           "color/ + depth/; "
            "ICL-NUIM: color/ + depth/ + pose.txt)");
   }
   if (d.frames.empty()) Fail(dir + ": the " + d.layout + " layout lists no frame with both images");
@@ -292,17 +317,20 @@ RgbdDataset OpenRgbdDataset(const std::string& dir) {
 }
 
 RgbdFrame LoadRgbdFrame(const RgbdDataset& dataset, std::size_t index) {
-  if (index >= dataset.frames.size()) Fail("frame " + std::to_string(index) + " is beyond the dataset's end");
+  if (index >= dataset.frames.size())
+    Fail("frame " + std::to_string(index) + " is beyond the dataset's end");
   const RgbdDatasetFrame& f = dataset.frames[index];
   const cv::Mat color = cv::imread(f.color_path, cv::IMREAD_COLOR);
   if (color.empty()) Fail(f.color_path + ": not a readable image");
   const cv::Mat depth = cv::imread(f.depth_path, cv::IMREAD_ANYDEPTH);
   if (depth.empty()) Fail(f.depth_path + ": not a readable image");
-  if (depth.type() != CV_16UC1) Fail(f.depth_path + ": depth must be a 16-bit single-channel image");
+  if (depth.type() != CV_16UC1)
+    Fail(f.depth_path + ": depth must be a 16-bit single-channel image");
   const int w = dataset.intrinsics.width, h = dataset.intrinsics.height;
   if (color.cols != w || color.rows != h || depth.cols != w || depth.rows != h)
-    Fail(f.color_path + ": images are " + std::to_string(color.cols) + "x" + std::to_string(color.rows) + " / " +
-         std::to_string(depth.cols) + "x" + std::to_string(depth.rows) + ", the camera " + std::to_string(w) + "x" +
+    Fail(f.color_path + ": images are " + std::to_string(color.cols) + "x" +
+         std::to_string(color.rows) + " / " + std::to_string(depth.cols) + "x" +
+         std::to_string(depth.rows) + ", the camera " + std::to_string(w) + "x" +
          std::to_string(h));
   RgbdFrame frame;
   frame.stamp = f.stamp;
@@ -312,7 +340,9 @@ RgbdFrame LoadRgbdFrame(const RgbdDataset& dataset, std::size_t index) {
   cv::cvtColor(color, rgb, cv::COLOR_BGR2RGB);
   frame.rgb.assign(rgb.data, rgb.data + rgb.total() * 3);
   frame.depth.resize(static_cast<std::size_t>(w) * h);
-  for (int r = 0; r < h; ++r) std::copy_n(depth.ptr<std::uint16_t>(r), w, frame.depth.data() + static_cast<std::size_t>(r) * w);
+  for (int r = 0; r < h; ++r)
+    std::copy_n(depth.ptr<std::uint16_t>(r), w,
+                frame.depth.data() + static_cast<std::size_t>(r) * w);
   return frame;
 }
 

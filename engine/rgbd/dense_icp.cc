@@ -16,9 +16,9 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 // The normal equations, accumulated as the 21 entries of J^T J's upper
 // triangle (Eigen's rank update per pixel costs more than the pairing).
 struct Normal {
-  double h[21] = {};       // weighted J^T J, row-major upper triangle
-  double g[6] = {};        // weighted J^T r
-  double info[21] = {};    // unweighted J^T J (only when asked for)
+  double h[21] = {};     // weighted J^T J, row-major upper triangle
+  double g[6] = {};      // weighted J^T r
+  double info[21] = {};  // unweighted J^T J (only when asked for)
   double sum_sq = 0.0;
   int n = 0;
   int sampled = 0;
@@ -39,8 +39,9 @@ struct Normal {
   }
 };
 
-Normal Accumulate(const PyramidLevel& li, const PyramidLevel& lj, const Eigen::Isometry3d& t, int stride,
-                  double max_distance, double min_cos, double huber, double depth_noise, bool information) {
+Normal Accumulate(const PyramidLevel& li, const PyramidLevel& lj, const Eigen::Isometry3d& t,
+                  int stride, double max_distance, double min_cos, double huber, double depth_noise,
+                  bool information) {
   Normal out;
   const Eigen::Matrix3f r = t.rotation().cast<float>();
   const Eigen::Vector3f tr = t.translation().cast<float>();
@@ -49,7 +50,8 @@ Normal Accumulate(const PyramidLevel& li, const PyramidLevel& lj, const Eigen::I
   const float cx = static_cast<float>(c.cx), cy = static_cast<float>(c.cy);
   const float max_d2 = static_cast<float>(max_distance * max_distance);
   const float fmin_cos = static_cast<float>(min_cos);
-  const float max_distance_f = static_cast<float>(max_distance), noise_f = static_cast<float>(depth_noise);
+  const float max_distance_f = static_cast<float>(max_distance),
+              noise_f = static_cast<float>(depth_noise);
   const int wj = lj.camera.width, hj = lj.camera.height;
   for (int v = 0; v < hj; v += stride) {
     for (int u = 0; u < wj; u += stride) {
@@ -59,7 +61,7 @@ Normal Accumulate(const PyramidLevel& li, const PyramidLevel& lj, const Eigen::I
       const Eigen::Vector3f p = r * lj.vertices[static_cast<std::size_t>(index)] + tr;
       if (p.z() <= 0.0f) continue;
       const float fu = fx * p.x() / p.z() + cx + 0.5f, fv = fy * p.y() / p.z() + cy + 0.5f;
-      if (!(fu >= 0.0f && fv >= 0.0f)) continue;  // also NaN
+      if (!(fu >= 0.0f && fv >= 0.0f)) continue;                       // also NaN
       const int pu = static_cast<int>(fu), pv = static_cast<int>(fv);  // rounded: both are >= 0
       if (pu >= c.width || pv >= c.height) continue;
       const int k = pv * c.width + pu;
@@ -106,8 +108,8 @@ Eigen::Isometry3d Exp(const Vector6& delta) {
 
 }  // namespace
 
-DenseResult RefineDense(const PreparedFrame& i, const PreparedFrame& j, const Eigen::Isometry3d& start,
-                        const OdometryConfig& config) {
+DenseResult RefineDense(const PreparedFrame& i, const PreparedFrame& j,
+                        const Eigen::Isometry3d& start, const OdometryConfig& config) {
   DenseResult result;
   Eigen::Isometry3d t = start;
   const int levels = static_cast<int>(std::min(i.levels.size(), j.levels.size()));
@@ -120,26 +122,31 @@ DenseResult RefineDense(const PreparedFrame& i, const PreparedFrame& j, const Ei
     const int stride = l == 0 ? std::max(1, config.finest_stride) : 1;
     const double max_distance = config.max_correspondence * (1 + l);
     for (int it = 0; it < iterations; ++it) {
-      Normal n = Accumulate(li, lj, t, stride, max_distance, min_cos, config.huber, config.depth_noise, l == 0);
+      Normal n = Accumulate(li, lj, t, stride, max_distance, min_cos, config.huber,
+                            config.depth_noise, l == 0);
       if (n.n < 6) break;
       const Vector6 delta = Normal::Full(n.h).ldlt().solve(-Eigen::Map<const Vector6>(n.g));
       if (!delta.allFinite()) break;
       t = Exp(delta) * t;
       if (l == 0) last = n;
-      if (delta.head<3>().norm() < 1e-5 && delta.tail<3>().norm() < 1e-5) break;  // 10 um, 0.0006 deg
+      if (delta.head<3>().norm() < 1e-5 && delta.tail<3>().norm() < 1e-5)
+        break;  // 10 um, 0.0006 deg
     }
     iterations = std::max(1, iterations / 2);
   }
   if (last.sampled == 0)  // no step at full resolution: measure where the estimate is
-    last = Accumulate(i.levels[0], j.levels[0], t, std::max(1, config.finest_stride), config.max_correspondence,
-                      min_cos, config.huber, config.depth_noise, true);
+    last = Accumulate(i.levels[0], j.levels[0], t, std::max(1, config.finest_stride),
+                      config.max_correspondence, min_cos, config.huber, config.depth_noise, true);
   const Normal& final_state = last;
   result.i_from_j = t;
   result.information = Normal::Full(final_state.info);
   result.correspondences = final_state.n;
-  result.overlap = final_state.sampled > 0 ? static_cast<double>(final_state.n) / final_state.sampled : 0.0;
+  result.overlap =
+      final_state.sampled > 0 ? static_cast<double>(final_state.n) / final_state.sampled : 0.0;
   result.rms_m = final_state.n > 0 ? std::sqrt(final_state.sum_sq / final_state.n) : 0.0;
-  result.free_space = final_state.seen > 0 ? static_cast<double>(final_state.in_free_space) / final_state.seen : 0.0;
+  result.free_space = final_state.seen > 0
+                          ? static_cast<double>(final_state.in_free_space) / final_state.seen
+                          : 0.0;
   return result;
 }
 

@@ -21,7 +21,7 @@ struct DenseResult {
   double free_space = 0.0;
 };
 
-DenseResult RefineDense(const PreparedFrame& i, const PreparedFrame& j, const Eigen::Isometry3d& start,
-                        const OdometryConfig& config);
+DenseResult RefineDense(const PreparedFrame& i, const PreparedFrame& j,
+                        const Eigen::Isometry3d& start, const OdometryConfig& config);
 
 }  // namespace classmate::rgbd

@@ -26,7 +26,8 @@ std::vector<float> DepthInMetres(const RgbdFrame& frame, const OdometryConfig& c
   const double per_unit = 1.0 / frame.depth_scale;
   for (std::size_t i = 0; i < z.size(); ++i) {
     const double d = frame.depth[i] * per_unit;
-    if (frame.depth[i] != 0 && d >= config.min_depth && d <= config.max_depth) z[i] = static_cast<float>(d);
+    if (frame.depth[i] != 0 && d >= config.min_depth && d <= config.max_depth)
+      z[i] = static_cast<float>(d);
   }
   return z;
 }
@@ -50,7 +51,8 @@ std::vector<float> HalveDepth(const std::vector<float>& z, int width, int height
           ++n;
         }
       }
-      if (n > 0 && SameSurface(lo, hi)) out[static_cast<std::size_t>(v) * w + u] = sum / static_cast<float>(n);
+      if (n > 0 && SameSurface(lo, hi))
+        out[static_cast<std::size_t>(v) * w + u] = sum / static_cast<float>(n);
     }
   }
   return out;
@@ -74,9 +76,12 @@ PyramidLevel MakeLevel(const Pinhole& camera, const std::vector<float>& z) {
       const std::size_t i = static_cast<std::size_t>(v) * w + u;
       const float c = z[i];
       const float l = z[i - 1], r = z[i + 1], t = z[i - w], b = z[i + w];
-      if (std::isnan(c) || std::isnan(l) || std::isnan(r) || std::isnan(t) || std::isnan(b)) continue;
-      if (!SameSurface(l, c) || !SameSurface(r, c) || !SameSurface(t, c) || !SameSurface(b, c)) continue;
-      Eigen::Vector3f n = (level.vertices[i + 1] - level.vertices[i - 1]).cross(level.vertices[i + w] - level.vertices[i - w]);
+      if (std::isnan(c) || std::isnan(l) || std::isnan(r) || std::isnan(t) || std::isnan(b))
+        continue;
+      if (!SameSurface(l, c) || !SameSurface(r, c) || !SameSurface(t, c) || !SameSurface(b, c))
+        continue;
+      Eigen::Vector3f n = (level.vertices[i + 1] - level.vertices[i - 1])
+                              .cross(level.vertices[i + w] - level.vertices[i - w]);
       const float norm = n.norm();
       if (!(norm > 0.0f)) continue;
       n /= norm;
@@ -98,13 +103,14 @@ void DetectFeatures(const RgbdFrame& frame, const OdometryConfig& config, const 
   cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;
-  cv::Ptr<cv::ORB> orb = cv::ORB::create(config.max_features, 1.2f, 8, 31, 0, 2, cv::ORB::HARRIS_SCORE, 31,
-                                           config.fast_threshold);
+  cv::Ptr<cv::ORB> orb = cv::ORB::create(config.max_features, 1.2f, 8, 31, 0, 2,
+                                         cv::ORB::HARRIS_SCORE, 31, config.fast_threshold);
   orb->detectAndCompute(grey, cv::noArray(), keypoints, descriptors);
   std::vector<std::size_t> order(keypoints.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return keypoints[a].response > keypoints[b].response; });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return keypoints[a].response > keypoints[b].response;
+  });
   std::vector<int> quick, all;
   for (std::size_t k : order) {
     const int u = static_cast<int>(std::lround(keypoints[k].pt.x));
@@ -126,7 +132,8 @@ void DetectFeatures(const RgbdFrame& frame, const OdometryConfig& config, const 
   }
   auto copy_rows = [&](const std::vector<int>& rows, cv::Mat* to) {
     to->create(static_cast<int>(rows.size()), descriptors.cols, descriptors.type());
-    for (std::size_t r = 0; r < rows.size(); ++r) descriptors.row(rows[r]).copyTo(to->row(static_cast<int>(r)));
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      descriptors.row(rows[r]).copyTo(to->row(static_cast<int>(r)));
   };
   copy_rows(quick, &out->quick.descriptors);
   copy_rows(all, &out->all.descriptors);
@@ -141,10 +148,13 @@ Pinhole Pinhole::HalfSize() const {
 
 std::shared_ptr<const PreparedFrame> Prepare(const RgbdFrame& frame, const OdometryConfig& config) {
   const CameraIntrinsics& k = frame.intrinsics;
-  const std::size_t pixels = static_cast<std::size_t>(std::max(k.width, 0)) * static_cast<std::size_t>(std::max(k.height, 0));
-  if (k.width <= 0 || k.height <= 0 || k.fx == 0.0 || k.fy == 0.0 || !std::isfinite(k.fx) || !std::isfinite(k.fy))
+  const std::size_t pixels = static_cast<std::size_t>(std::max(k.width, 0)) *
+                             static_cast<std::size_t>(std::max(k.height, 0));
+  if (k.width <= 0 || k.height <= 0 || k.fx == 0.0 || k.fy == 0.0 || !std::isfinite(k.fx) ||
+      !std::isfinite(k.fy))
     throw std::invalid_argument("rgbd: degenerate intrinsics");
-  if (frame.depth.size() != pixels) throw std::invalid_argument("rgbd: depth image does not match the intrinsics' size");
+  if (frame.depth.size() != pixels)
+    throw std::invalid_argument("rgbd: depth image does not match the intrinsics' size");
   if (!frame.rgb.empty() && frame.rgb.size() != pixels * 3)
     throw std::invalid_argument("rgbd: colour image does not match the intrinsics' size");
   if (!(frame.depth_scale > 0.0)) throw std::invalid_argument("rgbd: depth scale must be positive");

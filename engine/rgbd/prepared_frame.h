@@ -34,7 +34,7 @@ struct PyramidLevel {
 
 class PreparedFrame {
  public:
-  std::vector<PyramidLevel> levels;        ///< [0] full resolution
+  std::vector<PyramidLevel> levels;  ///< [0] full resolution
   /// ORB features with depth, strongest first, in the optical frame; two
   /// sets: the strongest few away from depth edges for the quick match of
   /// near frames, and all of them for a wide baseline.

@@ -32,17 +32,18 @@
 namespace classmate::rgbd {
 
 struct OdometryConfig {
-  double min_depth = 0.2;   ///< m; nearer readings are ignored
-  double max_depth = 4.0;   ///< m; further readings are ignored (noise grows with z^2)
+  double min_depth = 0.2;  ///< m; nearer readings are ignored
+  double max_depth = 4.0;  ///< m; further readings are ignored (noise grows with z^2)
   // sparse stage
   // Two passes: the quick one (the strongest features, mutual matches) serves
   // frames close in time; when it finds too few, the wide one (every
   // feature, the ratio test alone) looks for a wide baseline's few true
   // matches among many false ones.
-  int max_features = 3000;     ///< ORB keypoints per frame
-  int quick_features = 800;    ///< the strongest of them, off depth edges, for the quick pass
-  int fast_threshold = 10;     ///< ORB's FAST corner threshold (OpenCV's default 20 finds too few on bare walls)
-  double ratio_test = 0.8;     ///< best / second-best Hamming distance, quick pass
+  int max_features = 3000;   ///< ORB keypoints per frame
+  int quick_features = 800;  ///< the strongest of them, off depth edges, for the quick pass
+  /// ORB's FAST corner threshold (OpenCV's default 20 finds too few on bare walls).
+  int fast_threshold = 10;
+  double ratio_test = 0.8;       ///< best / second-best Hamming distance, quick pass
   double wide_ratio_test = 0.9;  ///< wide pass
   int ransac_iterations = 500;
   double inlier_distance = 0.02;  ///< m, plus the depth noise term below
@@ -51,12 +52,12 @@ struct OdometryConfig {
   int wide_min_inliers = 12;      ///< wide pass: fewer agreeing matches, the frames share no view
   // dense stage
   int pyramid_levels = 3;
-  int iterations_coarse = 6;    ///< at the coarsest level; halves (at least 1) per finer level
-  int finest_stride = 1;        ///< pixel step at full resolution
+  int iterations_coarse = 6;         ///< at the coarsest level; halves (at least 1) per finer level
+  int finest_stride = 1;             ///< pixel step at full resolution
   double max_correspondence = 0.07;  ///< m between a point and its projective partner
   double huber = 0.01;               ///< m: residuals above weigh less
   double max_normal_angle_deg = 60.0;
-  double min_overlap = 0.15;   ///< share of valid pixels that must find a partner
+  double min_overlap = 0.15;  ///< share of valid pixels that must find a partner
   /// At most this share of j's points may lie in space i saw empty (a
   /// repeating floor pattern agrees on a false motion; visibility does not).
   double max_free_space = 0.03;
@@ -99,8 +100,10 @@ struct OdometryResult {
 
 /// The motion between prepared frames i and j. `prior` (e.g. from wheel
 /// odometry), when given, starts ICP where the sparse stage finds too few
-/// matches (a bare wall); without one such a pair fails.
-OdometryResult EstimateOdometry(const PreparedFrame& i, const PreparedFrame& j, const OdometryConfig& config,
+/// matches (a bare wall); without one such a pair fails. Throws
+/// std::invalid_argument for a configuration Validate() refuses.
+OdometryResult EstimateOdometry(const PreparedFrame& i, const PreparedFrame& j,
+                                const OdometryConfig& config,
                                 const Eigen::Isometry3d* prior = nullptr);
 
 }  // namespace classmate::rgbd

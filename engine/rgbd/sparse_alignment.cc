@@ -5,10 +5,10 @@
 #include "engine/rgbd/sparse_alignment.h"
 
 #include <algorithm>
-#include <cstdint>
 #include <cmath>
-#include <opencv2/core.hpp>
+#include <cstdint>
 #include <iterator>
+#include <opencv2/core.hpp>
 #include <random>
 
 namespace classmate::rgbd {
@@ -27,7 +27,8 @@ std::vector<Match> MatchFeatures(const Features& i, const Features& j, double ra
   std::vector<Match> out;
   if (i.descriptors.rows < 2 || j.descriptors.rows < 2) return out;
   cv::Mat distance;  // CV_32S, j.rows x i.rows
-  cv::batchDistance(j.descriptors, i.descriptors, distance, CV_32S, cv::noArray(), cv::NORM_HAMMING);
+  cv::batchDistance(j.descriptors, i.descriptors, distance, CV_32S, cv::noArray(),
+                    cv::NORM_HAMMING);
   std::vector<int> column_best(static_cast<std::size_t>(i.descriptors.rows), -1);
   if (mutual) {
     std::vector<int> column_min(static_cast<std::size_t>(i.descriptors.rows), INT32_MAX);
@@ -53,7 +54,8 @@ std::vector<Match> MatchFeatures(const Features& i, const Features& j, double ra
     }
     if (first > ratio * second) continue;
     if (mutual && column_best[static_cast<std::size_t>(best)] != r) continue;
-    out.push_back({i.points[static_cast<std::size_t>(best)], j.points[static_cast<std::size_t>(r)]});
+    out.push_back(
+        {i.points[static_cast<std::size_t>(best)], j.points[static_cast<std::size_t>(r)]});
   }
   return out;
 }
@@ -63,10 +65,12 @@ float Threshold(const OdometryConfig& config, const Eigen::Vector3f& p) {
   return static_cast<float>(config.inlier_distance + config.depth_noise * z * z);
 }
 
-std::vector<int> Inliers(const std::vector<Match>& matches, const Eigen::Isometry3f& t, const OdometryConfig& config) {
+std::vector<int> Inliers(const std::vector<Match>& matches, const Eigen::Isometry3f& t,
+                         const OdometryConfig& config) {
   std::vector<int> in;
   for (std::size_t k = 0; k < matches.size(); ++k) {
-    if ((t * matches[k].q - matches[k].p).norm() < Threshold(config, matches[k].p)) in.push_back(static_cast<int>(k));
+    if ((t * matches[k].q - matches[k].p).norm() < Threshold(config, matches[k].p))
+      in.push_back(static_cast<int>(k));
   }
   return in;
 }
@@ -89,7 +93,8 @@ bool Compatible(const Match& a, const Match& b, const OdometryConfig& config) {
 }
 
 // For every match, the others it is compatible with.
-std::vector<std::vector<int>> CompatibilityLists(const std::vector<Match>& matches, const OdometryConfig& config) {
+std::vector<std::vector<int>> CompatibilityLists(const std::vector<Match>& matches,
+                                                 const OdometryConfig& config) {
   std::vector<std::vector<int>> lists(matches.size());
   for (std::size_t a = 0; a < matches.size(); ++a) {
     for (std::size_t b = a + 1; b < matches.size(); ++b) {
@@ -103,7 +108,8 @@ std::vector<std::vector<int>> CompatibilityLists(const std::vector<Match>& match
 
 }  // namespace
 
-Eigen::Isometry3d FitRigid(const std::vector<Eigen::Vector3f>& src, const std::vector<Eigen::Vector3f>& dst) {
+Eigen::Isometry3d FitRigid(const std::vector<Eigen::Vector3f>& src,
+                           const std::vector<Eigen::Vector3f>& dst) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   const std::size_t n = std::min(src.size(), dst.size());
   if (n < 3) return t;
@@ -118,7 +124,8 @@ Eigen::Isometry3d FitRigid(const std::vector<Eigen::Vector3f>& src, const std::v
 
 namespace {
 
-SparseResult Align(const std::vector<Match>& matches, int min_inliers, const OdometryConfig& config) {
+SparseResult Align(const std::vector<Match>& matches, int min_inliers,
+                   const OdometryConfig& config) {
   SparseResult result;
   result.matches = static_cast<int>(matches.size());
   if (matches.size() < 3 || static_cast<int>(matches.size()) < min_inliers) return result;
@@ -136,7 +143,8 @@ SparseResult Align(const std::vector<Match>& matches, int min_inliers, const Odo
   for (int it = 0; it < budget; ++it) {
     const std::size_t a = pick(rng);
     const std::vector<int>& ca = compatible[a];
-    if (ca.size() + 1 < static_cast<std::size_t>(min_inliers) || ca.size() + 1 <= best.size()) continue;
+    if (ca.size() + 1 < static_cast<std::size_t>(min_inliers) || ca.size() + 1 <= best.size())
+      continue;
     const int b = ca[std::uniform_int_distribution<std::size_t>(0, ca.size() - 1)(rng)];
     const std::vector<int>& cb = compatible[static_cast<std::size_t>(b)];
     common.clear();
@@ -145,7 +153,8 @@ SparseResult Align(const std::vector<Match>& matches, int min_inliers, const Odo
     const int c = common[std::uniform_int_distribution<std::size_t>(0, common.size() - 1)(rng)];
     const Match& mb = matches[static_cast<std::size_t>(b)];
     const Match& mc = matches[static_cast<std::size_t>(c)];
-    if ((mb.p - matches[a].p).cross(mc.p - matches[a].p).norm() < 0.05f * 0.05f) continue;  // collinear
+    if ((mb.p - matches[a].p).cross(mc.p - matches[a].p).norm() < 0.05f * 0.05f)
+      continue;  // collinear
     const Eigen::Isometry3d t = FitRigid({matches[a].q, mb.q, mc.q}, {matches[a].p, mb.p, mc.p});
     std::vector<int> in = Inliers(matches, t.cast<float>(), config);
     if (in.size() <= best.size()) continue;
@@ -175,10 +184,13 @@ SparseResult Align(const std::vector<Match>& matches, int min_inliers, const Odo
 
 }  // namespace
 
-SparseResult AlignFeatures(const PreparedFrame& i, const PreparedFrame& j, const OdometryConfig& config) {
-  SparseResult quick = Align(MatchFeatures(i.quick, j.quick, config.ratio_test, true), config.min_inliers, config);
+SparseResult AlignFeatures(const PreparedFrame& i, const PreparedFrame& j,
+                           const OdometryConfig& config) {
+  SparseResult quick =
+      Align(MatchFeatures(i.quick, j.quick, config.ratio_test, true), config.min_inliers, config);
   if (quick.ok) return quick;
-  SparseResult wide = Align(MatchFeatures(i.all, j.all, config.wide_ratio_test, false), config.wide_min_inliers, config);
+  SparseResult wide = Align(MatchFeatures(i.all, j.all, config.wide_ratio_test, false),
+                            config.wide_min_inliers, config);
   wide.wide = true;
   return wide;
 }

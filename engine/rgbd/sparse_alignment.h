@@ -20,10 +20,12 @@ struct SparseResult {
 
 /// Matches j's features to i's and finds i_from_j: the quick pass, then
 /// the wide one if the quick one fails. Deterministic (a fixed seed).
-SparseResult AlignFeatures(const PreparedFrame& i, const PreparedFrame& j, const OdometryConfig& config);
+SparseResult AlignFeatures(const PreparedFrame& i, const PreparedFrame& j,
+                           const OdometryConfig& config);
 
 /// Least-squares rigid motion dst ≈ T * src (Umeyama without scale); the
 /// identity for fewer than 3 points.
-Eigen::Isometry3d FitRigid(const std::vector<Eigen::Vector3f>& src, const std::vector<Eigen::Vector3f>& dst);
+Eigen::Isometry3d FitRigid(const std::vector<Eigen::Vector3f>& src,
+                           const std::vector<Eigen::Vector3f>& dst);
 
 }  // namespace classmate::rgbd

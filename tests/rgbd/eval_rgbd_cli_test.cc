@@ -18,12 +18,14 @@ TEST(EvalRgbdCli, BadUsageAndABadFolderAreClearErrors) {
   EXPECT_EQ(RunClassmate("eval rgbd --dataset . --depth-scale -1").exit_code, 2);
   const auto missing = RunClassmate("eval rgbd --dataset /nonexistent/folder");
   EXPECT_EQ(missing.exit_code, 1);
-  EXPECT_NE(missing.err.find("/nonexistent/folder: not a folder"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("/nonexistent/folder: not a folder"), std::string::npos)
+      << missing.err;
 }
 
 TEST(EvalRgbdCli, RedwoodGivesOneScoredEntryPerConsecutivePair) {
   CLASSMATE_REQUIRE_SHARED_DATA("rgbd/redwood_sample/trajectory.log");
-  const auto r = RunClassmate("eval rgbd --dataset " + testing::SharedDataPath("rgbd/redwood_sample"));
+  const auto r =
+      RunClassmate("eval rgbd --dataset " + testing::SharedDataPath("rgbd/redwood_sample"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.LastLine());
   ASSERT_EQ(j.at("pairs").size(), 4u);
@@ -36,7 +38,8 @@ TEST(EvalRgbdCli, RedwoodGivesOneScoredEntryPerConsecutivePair) {
     EXPECT_LT(p.at("rot_err_deg").get<double>(), 0.08);
     EXPECT_GT(p.at("ms").get<double>(), 0.0);
   }
-  const auto list = RunClassmate("eval rgbd --list --dataset " + testing::SharedDataPath("rgbd/icl_nuim_livingroom"));
+  const auto list = RunClassmate("eval rgbd --list --dataset " +
+                                 testing::SharedDataPath("rgbd/icl_nuim_livingroom"));
   ASSERT_EQ(list.exit_code, 0) << list.err;
   const nlohmann::json l = nlohmann::json::parse(list.LastLine());
   EXPECT_EQ(l.at("layout"), "icl-nuim");

@@ -4,12 +4,12 @@
 #include "engine/io/rgbd_dataset.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <unistd.h>
 
 #include "tests/shared_data.h"
 
@@ -21,8 +21,9 @@ namespace fs = std::filesystem;
 class Folder : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("classmate_rgbd_" + std::to_string(::getpid()) + "_" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    root_ = fs::temp_directory_path() /
+            ("classmate_rgbd_" + std::to_string(::getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(root_);
     fs::create_directories(root_);
   }
@@ -84,7 +85,8 @@ TEST_F(Folder, RedwoodLayoutReadsCameraPosesAndNumericOrder) {
 TEST_F(Folder, ATrajectoryCutInHalfIsAnErrorNamingTheFile) {
   Images("color/0.jpg", "depth/0.png");
   const std::string log = kLog;
-  Write("trajectory.log", log.substr(0, log.find("1 0 0 0.2") + 10));  // frame 1: header and one row
+  Write("trajectory.log",
+        log.substr(0, log.find("1 0 0 0.2") + 10));  // frame 1: header and one row
   Expect("trajectory.log: ends inside the matrix of frame 1");
   Write("trajectory.log", log.substr(0, log.find("1 0 0 0.2") + 5));  // cut inside a row
   Expect("trajectory.log:7: expected 4 numbers");
@@ -153,14 +155,16 @@ TEST_F(Folder, ACorruptOrWrongImageFailsToLoadWithItsName) {
   Write("camera.json", kCamera);
   const std::string cut = (root_ / "depth/0.png").string();
   fs::resize_file(cut, fs::file_size(cut) / 2);
-  cv::imwrite((root_ / "depth/1.png").string(), cv::Mat(6, 8, CV_8UC1, cv::Scalar(7)));  // 8-bit depth
+  cv::imwrite((root_ / "depth/1.png").string(),
+              cv::Mat(6, 8, CV_8UC1, cv::Scalar(7)));  // 8-bit depth
   const RgbdDataset d = OpenRgbdDataset(root_.string());
   ASSERT_EQ(d.frames.size(), 3u);
   try {
     LoadRgbdFrame(d, 0);
     ADD_FAILURE() << "a half PNG loaded";
   } catch (const RgbdDatasetError& e) {
-    EXPECT_NE(std::string(e.what()).find("0.png: not a readable image"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("0.png: not a readable image"), std::string::npos)
+        << e.what();
   }
   try {
     LoadRgbdFrame(d, 1);

@@ -30,14 +30,16 @@ Error Compare(const Eigen::Isometry3d& truth, const Eigen::Isometry3d& estimate)
 class SimulatedClassroom : public ::testing::Test {
  protected:
   SimulatedClassroom()
-      : world_(world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml")),
+      : world_(
+            world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml")),
         camera_(world_, sim::CameraProfile::RealsenseD455(640, 480, 15), sim::Random(7)) {}
 
   // The camera on a robot at (x, y, theta) in the map.
   Eigen::Isometry3d CameraAt(double x, double y, double theta_deg) const {
     Eigen::Isometry3d map_from_base = Eigen::Isometry3d::Identity();
     map_from_base.translation() = Eigen::Vector3d(x, y, 0.0);
-    map_from_base.linear() = Eigen::AngleAxisd(theta_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    map_from_base.linear() =
+        Eigen::AngleAxisd(theta_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     return map_from_base * sim::BaseFromCamera(sim::SimConfig{});
   }
   RgbdFrame Render(const Eigen::Isometry3d& map_from_camera) {
@@ -76,19 +78,22 @@ TEST_F(SimulatedClassroom, FramesThatShareNoViewAreAFailureNotAPose) {
   const OdometryResult r = EstimateOdometry(*fa, *fb, config_);
   // Twin chairs and tables may agree on a false motion; the dense check
   // then refuses it. Either way: a failure with its reason, never a pose.
-  EXPECT_FALSE(r.ok) << r.inliers << " inliers of " << r.feature_matches << ", overlap " << r.overlap << ", rms "
-                     << r.rms_m << ", free space " << r.free_space << ", wide " << r.used_prior << "\n" << r.i_from_j.matrix();
+  EXPECT_FALSE(r.ok) << r.inliers << " inliers of " << r.feature_matches << ", overlap "
+                     << r.overlap << ", rms " << r.rms_m << ", free space " << r.free_space
+                     << ", wide " << r.used_prior << "\n"
+                     << r.i_from_j.matrix();
   EXPECT_FALSE(r.failure.empty());
 }
 
 // Across the room, facing every way: a small motion is recovered, and the
 // view behind the robot is never taken for the view ahead.
 TEST_F(SimulatedClassroom, AcrossTheRoomSmallMotionsHoldAndOppositeViewsFail) {
-  const double poses[][3] = {{1.5, 1.2, 30},  {4.5, 1.2, 80},   {7.6, 1.3, 140}, {1.4, 5.6, -40},
-                             {4.5, 3.8, 200}, {7.5, 3.4, 250},  {2.4, 4.4, 300}, {7.0, 6.1, -100}};
+  const double poses[][3] = {{1.5, 1.2, 30},  {4.5, 1.2, 80},  {7.6, 1.3, 140}, {1.4, 5.6, -40},
+                             {4.5, 3.8, 200}, {7.5, 3.4, 250}, {2.4, 4.4, 300}, {7.0, 6.1, -100}};
   int held = 0;
   for (const auto& p : poses) {
-    const Eigen::Isometry3d a = CameraAt(p[0], p[1], p[2]), b = CameraAt(p[0] + 0.05, p[1] - 0.03, p[2] + 2.0);
+    const Eigen::Isometry3d a = CameraAt(p[0], p[1], p[2]),
+                            b = CameraAt(p[0] + 0.05, p[1] - 0.03, p[2] + 2.0);
     const auto fa = Prepare(Render(a), config_), fb = Prepare(Render(b), config_);
     const OdometryResult r = EstimateOdometry(*fa, *fb, config_);
     if (r.ok) {
@@ -99,8 +104,8 @@ TEST_F(SimulatedClassroom, AcrossTheRoomSmallMotionsHoldAndOppositeViewsFail) {
     }
     const auto back = Prepare(Render(CameraAt(p[0], p[1], p[2] + 180.0)), config_);
     const OdometryResult wrong = EstimateOdometry(*fa, *back, config_);
-    EXPECT_FALSE(wrong.ok) << p[0] << ", " << p[1] << ", " << p[2] << ": " << wrong.inliers << " inliers, free space "
-                           << wrong.free_space;
+    EXPECT_FALSE(wrong.ok) << p[0] << ", " << p[1] << ", " << p[2] << ": " << wrong.inliers
+                           << " inliers, free space " << wrong.free_space;
   }
   EXPECT_GE(held, 7);  // a view of bare wall may find too few features; it says so
 }
@@ -132,6 +137,9 @@ TEST(RgbdOdometry, RefusesABrokenFrameOrConfiguration) {
   bad.min_inliers = 2;
   EXPECT_NE(bad.Validate().find("max_depth"), std::string::npos);
   EXPECT_NE(bad.Validate().find("min_inliers"), std::string::npos);
+  frame.intrinsics.fy = 100.0;
+  const auto prepared = Prepare(frame, OdometryConfig{});
+  EXPECT_THROW(EstimateOdometry(*prepared, *prepared, bad), std::invalid_argument);
 }
 
 // ---- real data ----
@@ -151,7 +159,9 @@ std::vector<PairScore> Consecutive(const std::string& relative) {
     if (previous) {
       PairScore s;
       s.result = EstimateOdometry(*previous, *current, config);
-      s.error = Compare(d.frames[j - 1].world_from_camera->inverse() * *d.frames[j].world_from_camera, s.result.i_from_j);
+      s.error =
+          Compare(d.frames[j - 1].world_from_camera->inverse() * *d.frames[j].world_from_camera,
+                  s.result.i_from_j);
       out.push_back(s);
     }
     previous = current;
@@ -181,7 +191,8 @@ TEST(RgbdOdometryRealData, IclNuimOverlappingPairsHoldAndDisjointOnesFail) {
     EXPECT_LT(pairs[k].error.deg, 1.5) << "pair " << k;
   }
   for (std::size_t k : {1u, 2u}) {  // 2-3 and 3-4 share no view
-    EXPECT_FALSE(pairs[k].result.ok) << "pair " << k << " gave a pose " << pairs[k].error.m << " m off";
+    EXPECT_FALSE(pairs[k].result.ok)
+        << "pair " << k << " gave a pose " << pairs[k].error.m << " m off";
     EXPECT_FALSE(pairs[k].result.failure.empty());
   }
 }
