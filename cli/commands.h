@@ -10,6 +10,7 @@ int RunSlam(int argc, char** argv);
 int RunSlamConfig(int argc, char** argv);
 int RunEval(int argc, char** argv);
 int RunPlan(int argc, char** argv);
+int RunCalibrate(int argc, char** argv);
 /// Only in a build whose engine/nav has the navigator (cli/CMakeLists.txt).
 int RunExperiment(int argc, char** argv);
 

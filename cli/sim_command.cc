@@ -16,6 +16,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "engine/io/camera_mount_file.h"
 #include "engine/io/session_reader.h"
 #include "engine/io/session_writer.h"
 #include "engine/sim/route_driver.h"
@@ -45,6 +46,7 @@ const char kUsage[] =
     "  --camera-mount X,Y,Z,ROLL,PITCH,YAW  camera in the LiDAR frame (seed 001's epsilon\n"
     "                       and delta; m and degrees, positive pitch looks down;\n"
     "                       default 0.05,0,0.45,0,5,0)\n"
+    "  --camera-mount-file F  the same from a camera mount file (`classmate calibrate --write`)\n"
     "  --depth-noise C      depth sigma = C * z^2 (default 0.005)\n"
     "  --range-noise S      LiDAR Gaussian range sigma in m (default: the profile's)\n"
     "  --lidar-errors S,PS,L,PG,PD,PR  seed 000's error sources: U1 sigma (m), U2 short-return\n"
@@ -155,6 +157,18 @@ int Parse(int argc, char** argv, Options* o) {
       for (std::size_t k = 0; ok && k < 6; ++k) {
         ok = ParseNumber(v[k], &o->lidar_errors[k]) && o->lidar_errors[k] >= 0 &&
              (k == 2 ? o->lidar_errors[k] > 0 && o->lidar_errors[k] < 100 : o->lidar_errors[k] <= 1);
+      }
+    } else if (a == "--camera-mount-file") {
+      ok = value(&s);
+      if (ok) {
+        try {
+          const MountPose m = io::ReadCameraMountFile(s).mount;
+          const double v[6] = {m.x, m.y, m.z, m.roll_deg, m.pitch_deg, m.yaw_deg};
+          std::copy(v, v + 6, o->camera_mount);
+        } catch (const io::CameraMountFileError& e) {
+          std::cerr << "classmate sim: " << e.what() << "\n";
+          return 2;
+        }
       }
     } else if (a == "--camera-mount") {
       ok = value(&s);

@@ -75,7 +75,7 @@ classmate_library(classmate_net_sim
 
 add_executable(classmate-robot robot_main.cc)
 classmate_target_defaults(classmate-robot)
-target_link_libraries(classmate-robot PRIVATE classmate_net classmate_net_sim classmate_world CLI11::CLI11)
+target_link_libraries(classmate-robot PRIVATE classmate_net classmate_net_sim classmate_world classmate_io CLI11::CLI11)
 target_compile_options(classmate-robot PRIVATE ${CLASSMATE_ASIO_WARNING_FIX})
 
 

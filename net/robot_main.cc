@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 
+#include "engine/io/camera_mount_file.h"
 #include "engine/world/world_loader.h"
 #include "net/builtin_robot.h"
 #include "net/handshake.h"
@@ -36,6 +37,9 @@ int main(int argc, char** argv) {
                  "pairing key (at least 16 characters); default: $CLASSMATE_PAIRING_KEY, else a new random key is printed");
   app.add_option("--seed", seed, "simulator random seed");
   app.add_option("--name", name, "robot name shown to consoles");
+  std::string mount_file;
+  app.add_option("--camera-mount-file", mount_file,
+                 "the simulated robot's camera mount (`classmate calibrate --write`; default 0.05,0,0.45,0,5,0)");
   CLI11_PARSE(app, argc, argv);
   // Malformed input from the network is handled (and logged once per
   // connection) by the daemon; protobuf's own parse complaints would let any
@@ -58,8 +62,17 @@ int main(int argc, char** argv) {
     hold = true;  // start the recording when the first console is there
   } else {
     try {
-      backend = MakeSimulatedRobot(classmate::world::LoadWorldFile(world), seed);
-    } catch (const std::exception& e) {  // WorldFormatError, or a bad simulator configuration
+      classmate::sim::SimConfig sim_config;
+      sim_config.seed = seed;
+      if (!mount_file.empty()) {
+        const classmate::MountPose m = classmate::io::ReadCameraMountFile(mount_file).mount;
+        sim_config.camera_mount.epsilon = Eigen::Vector3d(m.x, m.y, m.z);
+        sim_config.camera_mount.roll_deg = m.roll_deg;
+        sim_config.camera_mount.pitch_deg = m.pitch_deg;
+        sim_config.camera_mount.yaw_deg = m.yaw_deg;
+      }
+      backend = MakeSimulatedRobot(classmate::world::LoadWorldFile(world), sim_config);
+    } catch (const std::exception& e) {  // WorldFormatError, CameraMountFileError, a bad simulator configuration
       std::cerr << "classmate-robot: " << e.what() << "\n";
       return 2;
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/common/camera_mount.h"
 #include "engine/sim/texture.h"
 
 namespace classmate::sim {
@@ -41,14 +42,7 @@ CameraIntrinsics CameraProfile::Intrinsics() const {
 }
 
 Eigen::Matrix3d CameraMount::Delta() const {
-  const Eigen::Matrix3d body =
-      (Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(pitch_deg * kDeg, Eigen::Vector3d::UnitY()) *
-       Eigen::AngleAxisd(roll_deg * kDeg, Eigen::Vector3d::UnitX()))
-          .toRotationMatrix();
-  Eigen::Matrix3d body_from_optical;
-  body_from_optical << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  return body * body_from_optical;
+  return LaserFromOpticalRotation(roll_deg * kDeg, pitch_deg * kDeg, yaw_deg * kDeg);
 }
 
 Eigen::Isometry3d CameraMount::LidarFromCamera() const {
