@@ -28,7 +28,7 @@ int RunEval(int argc, char** argv) {
          "       classmate eval ate --trajectory T.txt --session S.cms [--frame start|world]\n"
          "       classmate eval map --map M.yaml (--world W.yaml | --session S.cms) [--laser-height H]\n"
          "                          [--frame start|world]\n"
-         "       classmate eval rgbd --dataset DIR [--intrinsics fx,fy,cx,cy] [--depth-scale S] [--list]\n"
+         "       classmate eval rgbd --dataset DIR|S.cms [--intrinsics fx,fy,cx,cy] [--depth-scale S] [--list]\n"
          "`classmate eval <subcommand> --help` describes one; docs/evaluation.md defines the metrics.\n";
   return sub == "--help" || sub == "-h" ? 0 : 2;
 }

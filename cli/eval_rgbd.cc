@@ -1,33 +1,43 @@
-// classmate eval rgbd --dataset DIR [--intrinsics fx,fy,cx,cy] [--depth-scale S] [--list]
+// classmate eval rgbd --dataset DIR|S.cms [--intrinsics fx,fy,cx,cy] [--depth-scale S] [--list]
 // RGB-D odometry (engine/rgbd) over consecutive frames of a TUM, Redwood or
-// ICL-NUIM folder, each pair scored against the dataset's reference poses.
+// ICL-NUIM folder, or of a session, each pair scored against the reference poses.
 // The last stdout line is JSON: {"pairs": [{"i", "j", "trans_err_m",
 // "rot_err_deg", "failed", "ms"}]} (errors null where there is no reference).
 // --list prints the folder's index as JSON instead (scripts/bench_rgbd.py
 // runs Open3D on exactly the frames this tool reads).
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 
 #include "cli/args.h"
 #include "cli/eval_commands.h"
 #include "engine/io/rgbd_dataset.h"
+#include "engine/io/session_reader.h"
 #include "engine/rgbd/rgbd_odometry.h"
 
 namespace classmate::cli {
 namespace {
 
 const char kUsage[] =
-    "usage: classmate eval rgbd --dataset DIR [--intrinsics fx,fy,cx,cy] [--depth-scale S] "
-    "[--list]\n"
-    "  --dataset      a TUM RGB-D, Redwood (Open3D) or ICL-NUIM folder (docs/evaluation.md)\n"
+    "usage: classmate eval rgbd --dataset DIR|SESSION.cms [--intrinsics fx,fy,cx,cy] "
+    "[--depth-scale S]\n"
+    "                           [--list] [--prior odometry|none]\n"
+    "  --dataset      a TUM RGB-D, Redwood (Open3D) or ICL-NUIM folder (docs/evaluation.md), or a\n"
+    "                 session (its frames' ground truth is the reference)\n"
     "  --intrinsics   override the layout's intrinsics (pixels)\n"
     "  --depth-scale  override its depth units per metre\n"
-    "  --list         print the folder's frames, intrinsics and poses as JSON and stop\n";
+    "  --list         print the folder's frames, intrinsics and poses as JSON and stop\n"
+    "  --prior        odometry (default) | none: for a session, the wheel odometry between two\n"
+    "                 frames gates the odometry's hypotheses, as on the robot (datasets have "
+    "none)\n";
 
 bool ParseIntrinsics(const std::string& s, CameraIntrinsics* k) {
   std::stringstream in(s);
@@ -66,12 +76,153 @@ nlohmann::ordered_json Listing(const io::RgbdDataset& d) {
   return j;
 }
 
+struct SourceFrame {
+  RgbdFrame frame;
+  std::optional<Eigen::Isometry3d> world_from_camera;  ///< the reference pose, if known
+  std::optional<Eigen::Isometry3d> odom_from_camera;   ///< by wheel odometry: the prior, if used
+};
+
+constexpr std::size_t kVerbosePairs = 40;  // one line per pair up to this many
+
+double Quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+// Odometry over consecutive frames of `next`, scored where both have a
+// reference pose; prints the lines and the JSON summary.
+int Evaluate(const std::function<bool(SourceFrame*)>& next) {
+  const rgbd::OdometryConfig config;
+  bool verbose = true;
+  using Clock = std::chrono::steady_clock;
+  nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
+  std::shared_ptr<const rgbd::PreparedFrame> previous;
+  double previous_ms = 0.0;
+  int failed = 0;
+  SourceFrame source;
+  std::optional<Eigen::Isometry3d> previous_pose, previous_odom;
+  std::vector<double> trans_errors, rot_errors, times;
+  for (std::size_t j = 0; next(&source); ++j) {  // reading files is not odometry: not timed
+    const Clock::time_point t0 = Clock::now();
+    std::shared_ptr<const rgbd::PreparedFrame> current = rgbd::Prepare(source.frame, config);
+    const double prepare_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    if (j == 0) {
+      previous = current, previous_ms = prepare_ms, previous_pose = source.world_from_camera;
+      previous_odom = source.odom_from_camera;
+      continue;
+    }
+    const Clock::time_point t1 = Clock::now();
+    std::optional<Eigen::Isometry3d> prior;
+    if (previous_odom && source.odom_from_camera)
+      prior = previous_odom->inverse() * *source.odom_from_camera;
+    const rgbd::OdometryResult r =
+        rgbd::EstimateOdometry(*previous, *current, config, prior ? &*prior : nullptr);
+    // A pair's time: preparing its new frame, and the first pair both.
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t1).count() +
+                      prepare_ms + (j == 1 ? previous_ms : 0.0);
+    nlohmann::ordered_json e = {{"i", j - 1}, {"j", j}};
+    const std::optional<Eigen::Isometry3d>& ti = previous_pose;
+    const std::optional<Eigen::Isometry3d>& tj = source.world_from_camera;
+    double trans = 0.0, rot = 0.0;
+    if (ti && tj && r.ok) {
+      const Eigen::Isometry3d error = (ti->inverse() * *tj).inverse() * r.i_from_j;
+      trans = error.translation().norm();
+      rot = Eigen::AngleAxisd(error.linear()).angle() * 180.0 / M_PI;
+      trans_errors.push_back(trans);
+      rot_errors.push_back(rot);
+      e["trans_err_m"] = Rounded(trans, 1e6);
+      e["rot_err_deg"] = Rounded(rot, 1e4);
+    } else {
+      e["trans_err_m"] = nullptr;
+      e["rot_err_deg"] = nullptr;
+    }
+    e["failed"] = !r.ok;
+    e["ms"] = Rounded(ms, 1e2);
+    e["inliers"] = r.inliers;
+    e["overlap"] = Rounded(r.overlap, 1e3);
+    e["free_space"] = Rounded(r.free_space, 1e3);
+    if (!r.ok) e["reason"] = r.failure;
+    pairs.push_back(e);
+    times.push_back(ms);
+    failed += r.ok ? 0 : 1;
+    if (!verbose) {
+    } else if (!r.ok)
+      std::printf("  %zu-%zu: failed (%s), %.1f ms\n", j - 1, j, r.failure.c_str(), ms);
+    else if (ti && tj)
+      std::printf(
+          "  %zu-%zu: %.2f mm, %.3f deg, %d inliers, overlap %.2f, free space %.3f, %.1f ms\n",
+          j - 1, j, trans * 1e3, rot, r.inliers, r.overlap, r.free_space, ms);
+    else
+      std::printf("  %zu-%zu: no reference; %d inliers, overlap %.2f, %.1f ms\n", j - 1, j,
+                  r.inliers, r.overlap, ms);
+    previous = current;
+    previous_pose = source.world_from_camera;
+    previous_odom = source.odom_from_camera;
+    verbose = verbose && pairs.size() < kVerbosePairs;
+  }
+  std::printf("%zu pairs, %d failed", pairs.size(), failed);
+  if (!trans_errors.empty())
+    std::printf("; error median %.2f mm / %.3f deg, p95 %.2f mm / %.3f deg",
+                Quantile(trans_errors, 0.5) * 1e3, Quantile(rot_errors, 0.5),
+                Quantile(trans_errors, 0.95) * 1e3, Quantile(rot_errors, 0.95));
+  if (!times.empty())
+    std::printf("; %.1f ms a pair (median), %.1f frames/s", Quantile(times, 0.5),
+                1000.0 / Quantile(times, 0.5));
+  std::printf("\n");
+  std::cout << nlohmann::ordered_json{{"pairs", pairs}}.dump() << std::endl;
+  return 0;
+}
+
+// The 2D pose as a 3D one (z up, the floor at z = 0).
+Eigen::Isometry3d To3d(const Rigid2& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::AngleAxisd(p.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  t.translation() = Eigen::Vector3d(p.x, p.y, 0.0);
+  return t;
+}
+
+// The odometry pose at `stamp` from the last reading before it, moved on at
+// its velocities (readings come at 50 Hz: at most 20 ms of arc).
+Rigid2 OdometryAt(const OdometryReading& o, double stamp) {
+  const double dt = stamp - o.stamp, dtheta = o.angular_velocity * dt, d = o.linear_velocity * dt;
+  return o.odom_from_base * Rigid2(d * std::cos(0.5 * dtheta), d * std::sin(0.5 * dtheta), dtheta);
+}
+
+// The camera on the base, from the session's META: lidar.base_from_laser,
+// lidar.height and camera.lidar_from_camera (docs/sessions.md).
+Eigen::Isometry3d BaseFromCamera(const io::SessionReader& reader) {
+  const io::SessionMeta& meta = reader.meta();
+  Eigen::Isometry3d base_from_laser = To3d(meta.base_from_laser.value_or(Rigid2()));
+  base_from_laser.translation().z() = meta.lidar_height.value_or(0.0);
+  Eigen::Isometry3d laser_from_camera = Eigen::Isometry3d::Identity();
+  const nlohmann::json j = nlohmann::json::parse(reader.meta_json(), nullptr, false);
+  if (j.is_object() && j.contains("camera") && j["camera"].contains("lidar_from_camera")) {
+    const nlohmann::json& m = j["camera"]["lidar_from_camera"];
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c)
+        laser_from_camera.linear()(r, c) = m.at("delta").at(r).at(c).get<double>();
+      laser_from_camera.translation()(r) = m.at("epsilon").at(r).get<double>();
+    }
+  } else {
+    throw std::runtime_error(
+        "the session's META has no camera.lidar_from_camera; give --prior none");
+  }
+  return base_from_laser * laser_from_camera;
+}
+
+// A Classmate session (docs/sessions.md) rather than a folder.
+bool IsSession(const std::string& path) {
+  std::error_code error;
+  return std::filesystem::is_regular_file(path, error);
+}
+
 }  // namespace
 
 int RunEvalRgbd(int argc, char** argv) {
   std::string dir, intrinsics;
   double depth_scale = 0.0;
   bool list = false;
+  bool use_prior = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -85,12 +236,43 @@ int RunEvalRgbd(int argc, char** argv) {
       ok = ParseNumber(argv[++i], &depth_scale) && depth_scale > 0.0;
     else if (a == "--list")
       list = true;
-    else
+    else if (a == "--prior" && has_value) {
+      const std::string v = argv[++i];
+      ok = v == "odometry" || v == "none";
+      use_prior = v == "odometry";
+    } else
       ok = false;
     if (!ok) return std::cerr << "classmate eval rgbd: bad argument '" << a << "'\n" << kUsage, 2;
   }
   if (dir.empty()) return std::cerr << kUsage, 2;
   try {
+    if (IsSession(dir)) {
+      if (list || !intrinsics.empty() || depth_scale > 0.0)
+        return std::cerr << "classmate eval rgbd: --list, --intrinsics and --depth-scale are for "
+                            "dataset folders; a session says its own\n",
+               2;
+      io::SessionReader reader(dir);
+      const Eigen::Isometry3d base_from_camera = BaseFromCamera(reader);
+      std::printf(
+          "%s: a session; its RGB-D frames against their ground truth (map_from_camera)%s\n",
+          dir.c_str(), use_prior ? ", wheel odometry as the prior" : ", no prior");
+      io::SessionRecord record;
+      std::optional<OdometryReading> odom;
+      return Evaluate([&](SourceFrame* out) {
+        while (reader.Next(&record)) {
+          if (record.type == io::SessionChunk::kOdom) odom = record.odometry;
+          if (record.type != io::SessionChunk::kRgbd) continue;
+          out->frame = std::move(record.frame);
+          out->world_from_camera.reset();
+          out->odom_from_camera.reset();
+          if (record.has_truth) out->world_from_camera = record.frame_truth.map_from_camera;
+          if (use_prior && odom)
+            out->odom_from_camera = To3d(OdometryAt(*odom, out->frame.stamp)) * base_from_camera;
+          return true;
+        }
+        return false;
+      });
+    }
     io::RgbdDataset dataset = io::OpenRgbdDataset(dir);
     if (!intrinsics.empty() && !ParseIntrinsics(intrinsics, &dataset.intrinsics))
       return std::cerr << "classmate eval rgbd: --intrinsics wants fx,fy,cx,cy (fx, fy not 0)\n", 2;
@@ -98,68 +280,18 @@ int RunEvalRgbd(int argc, char** argv) {
     for (const std::string& w : dataset.warnings) std::cerr << "warning: " << w << "\n";
     if (list) return std::cout << Listing(dataset).dump() << std::endl, 0;
 
-    const rgbd::OdometryConfig config;
     std::printf("%s: %s layout, %zu frames, fx %.1f fy %.1f cx %.1f cy %.1f, %.0f depth units/m\n",
                 dir.c_str(), dataset.layout.c_str(), dataset.frames.size(), dataset.intrinsics.fx,
                 dataset.intrinsics.fy, dataset.intrinsics.cx, dataset.intrinsics.cy,
                 dataset.depth_scale);
-    using Clock = std::chrono::steady_clock;
-    nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
-    std::shared_ptr<const rgbd::PreparedFrame> previous;
-    double previous_ms = 0.0;
-    int failed = 0;
-    for (std::size_t j = 0; j < dataset.frames.size(); ++j) {
-      const RgbdFrame frame =
-          io::LoadRgbdFrame(dataset, j);  // reading files is not odometry: not timed
-      const Clock::time_point t0 = Clock::now();
-      std::shared_ptr<const rgbd::PreparedFrame> current = rgbd::Prepare(frame, config);
-      const double prepare_ms =
-          std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-      if (j == 0) {
-        previous = current, previous_ms = prepare_ms;
-        continue;
-      }
-      const Clock::time_point t1 = Clock::now();
-      const rgbd::OdometryResult r = rgbd::EstimateOdometry(*previous, *current, config);
-      // A pair's time: preparing its new frame, and the first pair both.
-      const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t1).count() +
-                        prepare_ms + (j == 1 ? previous_ms : 0.0);
-      nlohmann::ordered_json e = {{"i", j - 1}, {"j", j}};
-      const auto& ti = dataset.frames[j - 1].world_from_camera;
-      const auto& tj = dataset.frames[j].world_from_camera;
-      double trans = 0.0, rot = 0.0;
-      if (ti && tj && r.ok) {
-        const Eigen::Isometry3d error = (ti->inverse() * *tj).inverse() * r.i_from_j;
-        trans = error.translation().norm();
-        rot = Eigen::AngleAxisd(error.linear()).angle() * 180.0 / M_PI;
-        e["trans_err_m"] = Rounded(trans, 1e6);
-        e["rot_err_deg"] = Rounded(rot, 1e4);
-      } else {
-        e["trans_err_m"] = nullptr;
-        e["rot_err_deg"] = nullptr;
-      }
-      e["failed"] = !r.ok;
-      e["ms"] = Rounded(ms, 1e2);
-      e["inliers"] = r.inliers;
-      e["overlap"] = Rounded(r.overlap, 1e3);
-      e["free_space"] = Rounded(r.free_space, 1e3);
-      if (!r.ok) e["reason"] = r.failure;
-      pairs.push_back(e);
-      failed += r.ok ? 0 : 1;
-      if (!r.ok)
-        std::printf("  %zu-%zu: failed (%s), %.1f ms\n", j - 1, j, r.failure.c_str(), ms);
-      else if (ti && tj)
-        std::printf(
-            "  %zu-%zu: %.2f mm, %.3f deg, %d inliers, overlap %.2f, free space %.3f, %.1f ms\n",
-            j - 1, j, trans * 1e3, rot, r.inliers, r.overlap, r.free_space, ms);
-      else
-        std::printf("  %zu-%zu: no reference; %d inliers, overlap %.2f, %.1f ms\n", j - 1, j,
-                    r.inliers, r.overlap, ms);
-      previous = current;
-    }
-    std::printf("%zu pairs, %d failed\n", pairs.size(), failed);
-    std::cout << nlohmann::ordered_json{{"pairs", pairs}}.dump() << std::endl;
-    return 0;
+    std::size_t next = 0;
+    return Evaluate([&](SourceFrame* out) {
+      if (next >= dataset.frames.size()) return false;
+      out->frame = io::LoadRgbdFrame(dataset, next);
+      out->world_from_camera = dataset.frames[next].world_from_camera;
+      ++next;
+      return true;
+    });
   } catch (const std::exception& ex) {
     std::cerr << "classmate eval rgbd: " << ex.what() << "\n";
     return 1;

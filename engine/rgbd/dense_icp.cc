@@ -39,9 +39,48 @@ struct Normal {
   }
 };
 
+// The photometric term (Open3D's and DVO's hybrid): j's grey level at its
+// pixel against i's where the point projects (bilinear), scaled by `scale`
+// metres per grey level so that it weighs like depth. It holds the motion
+// along a floor and between parallel walls, where point-to-plane has
+// nothing to hold (a bare corridor, a view of floor and far walls).
+void AddPhotometric(const PyramidLevel& li, const PyramidLevel& lj, int index,
+                    const Eigen::Vector3f& p, float xu, float xv, double scale, bool near_start,
+                    Normal* out) {
+  const int w = li.camera.width;
+  if (li.intensity.empty() || lj.intensity.empty()) return;
+  if (!(xu >= 1.0f && xv >= 1.0f && xu < static_cast<float>(w - 2) &&
+        xv < static_cast<float>(li.camera.height - 2)))
+    return;
+  const int u0 = static_cast<int>(xu), v0 = static_cast<int>(xv);
+  const float au = xu - static_cast<float>(u0), av = xv - static_cast<float>(v0);
+  const std::size_t a = static_cast<std::size_t>(v0) * w + u0;
+  auto bilinear = [&](const std::vector<float>& m) {
+    return (1 - av) * ((1 - au) * m[a] + au * m[a + 1]) +
+           av * ((1 - au) * m[a + w] + au * m[a + w + 1]);
+  };
+  const float gu = bilinear(li.grad_u), gv = bilinear(li.grad_v);
+  const double res = bilinear(li.intensity) - lj.intensity[static_cast<std::size_t>(index)];
+  const float iz = 1.0f / p.z();
+  const float fx = static_cast<float>(li.camera.fx), fy = static_cast<float>(li.camera.fy);
+  const Eigen::Vector3f jp(gu * fx * iz, gv * fy * iz,
+                           -(gu * fx * p.x() + gv * fy * p.y()) * iz * iz);
+  const Eigen::Vector3f pj = p.cross(jp);
+  const double jac[6] = {scale * pj.x(), scale * pj.y(), scale * pj.z(),
+                         scale * jp.x(), scale * jp.y(), scale * jp.z()};
+  // A tenth of the grey range: beyond it a pixel saw something else (Huber),
+  // or, near the start, something that moved (Tukey at a fifth).
+  const double r = std::abs(res);
+  double kernel = r <= 0.1 ? 1.0 : 0.1 / r;
+  if (near_start)
+    kernel = r < 0.2 ? (1.0 - (r / 0.2) * (r / 0.2)) * (1.0 - (r / 0.2) * (r / 0.2)) : 0.0;
+  Normal::Add(out->h, jac, kernel);
+  for (int e = 0; e < 6; ++e) out->g[e] += kernel * scale * res * jac[e];
+}
+
 Normal Accumulate(const PyramidLevel& li, const PyramidLevel& lj, const Eigen::Isometry3d& t,
-                  int stride, double max_distance, double min_cos, double huber, double depth_noise,
-                  bool information) {
+                  int stride, double max_distance, double min_cos, double huber, double tukey,
+                  double depth_noise, double photometric, bool information) {
   Normal out;
   const Eigen::Matrix3f r = t.rotation().cast<float>();
   const Eigen::Vector3f tr = t.translation().cast<float>();
@@ -65,6 +104,8 @@ Normal Accumulate(const PyramidLevel& li, const PyramidLevel& lj, const Eigen::I
       const int pu = static_cast<int>(fu), pv = static_cast<int>(fv);  // rounded: both are >= 0
       if (pu >= c.width || pv >= c.height) continue;
       const int k = pv * c.width + pu;
+      if (photometric > 0.0)
+        AddPhotometric(li, lj, index, p, fu - 0.5f, fv - 0.5f, photometric, tukey > 0.0, &out);
       if (information) {
         // Visibility: i saw through the place where j's point now lies.
         const float zi = li.vertices[static_cast<std::size_t>(k)].z();
@@ -86,7 +127,14 @@ Normal Accumulate(const PyramidLevel& li, const PyramidLevel& lj, const Eigen::I
       const double a = std::abs(res);
       // Depth noise grows with z^2: a far point's residual is mostly noise.
       const double noise = 1.0 + depth_noise * target.z() * target.z() / 0.005;
-      const double w = (a <= huber ? 1.0 : huber / a) / (noise * noise);
+      // Tukey's biweight (when asked) ignores what moved: a child walking
+      // through the view; Huber only weighs it less, and near points weigh most.
+      double kernel = a <= huber ? 1.0 : huber / a;
+      if (tukey > 0.0) {
+        const double x = a / tukey;
+        kernel = x < 1.0 ? (1.0 - x * x) * (1.0 - x * x) : 0.0;
+      }
+      const double w = kernel / (noise * noise);
       Normal::Add(out.h, jac, w);
       if (information) Normal::Add(out.info, jac, 1.0);
       for (int e = 0; e < 6; ++e) out.g[e] += w * res * jac[e];
@@ -109,7 +157,9 @@ Eigen::Isometry3d Exp(const Vector6& delta) {
 }  // namespace
 
 DenseResult RefineDense(const PreparedFrame& i, const PreparedFrame& j,
-                        const Eigen::Isometry3d& start, const OdometryConfig& config) {
+                        const Eigen::Isometry3d& start, const OdometryConfig& config,
+                        bool near_start) {
+  const double tukey = near_start ? config.tukey : 0.0;
   DenseResult result;
   Eigen::Isometry3d t = start;
   const int levels = static_cast<int>(std::min(i.levels.size(), j.levels.size()));
@@ -122,8 +172,8 @@ DenseResult RefineDense(const PreparedFrame& i, const PreparedFrame& j,
     const int stride = l == 0 ? std::max(1, config.finest_stride) : 1;
     const double max_distance = config.max_correspondence * (1 + l);
     for (int it = 0; it < iterations; ++it) {
-      Normal n = Accumulate(li, lj, t, stride, max_distance, min_cos, config.huber,
-                            config.depth_noise, l == 0);
+      Normal n = Accumulate(li, lj, t, stride, max_distance, min_cos, config.huber, tukey,
+                            config.depth_noise, config.photometric, l == 0);
       if (n.n < 6) break;
       const Vector6 delta = Normal::Full(n.h).ldlt().solve(-Eigen::Map<const Vector6>(n.g));
       if (!delta.allFinite()) break;
@@ -136,7 +186,8 @@ DenseResult RefineDense(const PreparedFrame& i, const PreparedFrame& j,
   }
   if (last.sampled == 0)  // no step at full resolution: measure where the estimate is
     last = Accumulate(i.levels[0], j.levels[0], t, std::max(1, config.finest_stride),
-                      config.max_correspondence, min_cos, config.huber, config.depth_noise, true);
+                      config.max_correspondence, min_cos, config.huber, tukey, config.depth_noise,
+                      config.photometric, true);
   const Normal& final_state = last;
   result.i_from_j = t;
   result.information = Normal::Full(final_state.info);

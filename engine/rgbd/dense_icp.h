@@ -21,7 +21,12 @@ struct DenseResult {
   double free_space = 0.0;
 };
 
+/// `near_start`: the start is the sparse stage's answer, within a few
+/// centimetres of the truth for what is static; ICP then uses Tukey's
+/// biweight (OdometryConfig::tukey) and ignores what moved. From a mere
+/// prior it uses Huber's, whose basin is wider.
 DenseResult RefineDense(const PreparedFrame& i, const PreparedFrame& j,
-                        const Eigen::Isometry3d& start, const OdometryConfig& config);
+                        const Eigen::Isometry3d& start, const OdometryConfig& config,
+                        bool near_start = true);
 
 }  // namespace classmate::rgbd

@@ -93,6 +93,43 @@ PyramidLevel MakeLevel(const Pinhole& camera, const std::vector<float>& z) {
   return level;
 }
 
+// Grey levels in [0, 1]: the full image, then 2x2 means per level.
+std::vector<float> GreyLevels(const RgbdFrame& frame) {
+  std::vector<float> grey(frame.depth.size());
+  for (std::size_t i = 0; i < grey.size(); ++i) {
+    const std::uint8_t* c = &frame.rgb[3 * i];
+    grey[i] = (0.299f * c[0] + 0.587f * c[1] + 0.114f * c[2]) / 255.0f;
+  }
+  return grey;
+}
+
+std::vector<float> HalveGrey(const std::vector<float>& g, int width, int height) {
+  const int w = width / 2, h = height / 2;
+  std::vector<float> out(static_cast<std::size_t>(w) * h);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const std::size_t a = static_cast<std::size_t>(2 * v) * width + 2 * u;
+      out[static_cast<std::size_t>(v) * w + u] =
+          0.25f * (g[a] + g[a + 1] + g[a + width] + g[a + width + 1]);
+    }
+  }
+  return out;
+}
+
+void SetIntensity(std::vector<float> grey, PyramidLevel* level) {
+  const int w = level->camera.width, h = level->camera.height;
+  level->grad_u.assign(grey.size(), 0.0f);
+  level->grad_v.assign(grey.size(), 0.0f);
+  for (int v = 1; v + 1 < h; ++v) {
+    for (int u = 1; u + 1 < w; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * w + u;
+      level->grad_u[i] = 0.5f * (grey[i + 1] - grey[i - 1]);
+      level->grad_v[i] = 0.5f * (grey[i + w] - grey[i - w]);
+    }
+  }
+  level->intensity = std::move(grey);
+}
+
 void DetectFeatures(const RgbdFrame& frame, const OdometryConfig& config, const PyramidLevel& full,
                     PreparedFrame* out) {
   const int w = frame.intrinsics.width, h = frame.intrinsics.height;
@@ -162,13 +199,17 @@ std::shared_ptr<const PreparedFrame> Prepare(const RgbdFrame& frame, const Odome
   auto out = std::make_shared<PreparedFrame>();
   Pinhole camera{k.width, k.height, k.fx, k.fy, k.cx, k.cy};
   std::vector<float> z = DepthInMetres(frame, config);
+  std::vector<float> grey;
+  if (!frame.rgb.empty()) grey = GreyLevels(frame);
   for (int l = 0; l < std::max(config.pyramid_levels, 1); ++l) {
     if (l > 0) {
       if (camera.width < 16 || camera.height < 16) break;
       z = HalveDepth(z, camera.width, camera.height);
+      if (!grey.empty()) grey = HalveGrey(grey, camera.width, camera.height);
       camera = camera.HalfSize();
     }
     out->levels.push_back(MakeLevel(camera, z));
+    if (!grey.empty()) SetIntensity(grey, &out->levels.back());
   }
   DetectFeatures(frame, config, out->levels[0], out.get());
   return out;

@@ -29,6 +29,9 @@ struct PyramidLevel {
   std::vector<Eigen::Vector3f> vertices;  ///< optical frame, m
   std::vector<Eigen::Vector3f> normals;   ///< unit, facing the camera
   int valid = 0;                          ///< pixels with a vertex and a normal
+  /// Grey level in [0, 1] and its central-difference gradient per pixel
+  /// (empty for a frame without colour): ICP's photometric term.
+  std::vector<float> intensity, grad_u, grad_v;
   bool Valid(int index) const { return !std::isnan(normals[static_cast<std::size_t>(index)].x()); }
 };
 

@@ -36,6 +36,9 @@ std::string OdometryConfig::Validate() const {
   if (pyramid_levels < 1 || pyramid_levels > 6) why << "pyramid_levels must be in 1..6; ";
   if (iterations_coarse < 1 || finest_stride < 1)
     why << "iterations_coarse and finest_stride must be >= 1; ";
+  if (!(tukey >= 0.0) || !(photometric >= 0.0)) why << "tukey and photometric must be >= 0; ";
+  if (!(prior_gate_m > 0.0) || !(prior_gate_fraction >= 0.0) || !(prior_gate_deg > 0.0))
+    why << "prior_gate_m and prior_gate_deg must be > 0, prior_gate_fraction >= 0; ";
   if (!(max_correspondence > 0.0) || !(huber > 0.0))
     why << "max_correspondence and huber must be > 0; ";
   if (!(max_normal_angle_deg > 0.0 && max_normal_angle_deg <= 180.0))
@@ -56,7 +59,7 @@ OdometryResult EstimateOdometry(const PreparedFrame& i, const PreparedFrame& j,
   if (const std::string bad = config.Validate(); !bad.empty())
     throw std::invalid_argument("rgbd: " + bad);
   OdometryResult result;
-  const SparseResult sparse = AlignFeatures(i, j, config);
+  const SparseResult sparse = AlignFeatures(i, j, config, prior);
   result.feature_matches = sparse.matches;
   result.inliers = sparse.inliers;
   Eigen::Isometry3d start;
@@ -73,7 +76,7 @@ OdometryResult EstimateOdometry(const PreparedFrame& i, const PreparedFrame& j,
     return result;
   }
 
-  const DenseResult dense = RefineDense(i, j, start, config);
+  const DenseResult dense = RefineDense(i, j, start, config, !result.used_prior);
   result.i_from_j = dense.i_from_j;
   result.information = dense.information;
   result.overlap = dense.overlap;
@@ -85,6 +88,10 @@ OdometryResult EstimateOdometry(const PreparedFrame& i, const PreparedFrame& j,
   if (dense.overlap < config.min_overlap) {
     why << "too little overlap: " << dense.overlap << " of the pixels find a partner ("
         << config.min_overlap << " needed)";
+  } else if (prior != nullptr && !NearPrior(dense.i_from_j, *prior, config)) {
+    const Eigen::Isometry3d off = prior->inverse() * dense.i_from_j;
+    why << "the motion disagrees with the prior by " << off.translation().norm() << " m, "
+        << AngleDeg(off.linear()) << " deg";
   } else if (dense.free_space > config.max_free_space) {
     why << "the motion puts " << dense.free_space
         << " of the points in space the other view saw empty (at most " << config.max_free_space

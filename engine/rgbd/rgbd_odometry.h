@@ -55,7 +55,20 @@ struct OdometryConfig {
   int iterations_coarse = 6;         ///< at the coarsest level; halves (at least 1) per finer level
   int finest_stride = 1;             ///< pixel step at full resolution
   double max_correspondence = 0.07;  ///< m between a point and its projective partner
-  double huber = 0.01;               ///< m: residuals above weigh less
+  double huber = 0.01;               ///< m: residuals above weigh less (ICP from a prior)
+  /// m: from the sparse answer ICP uses Tukey's biweight, residuals above
+  /// this count nothing (a child walking through the view); 0: Huber always.
+  double tukey = 0.03;
+  /// Weight of the photometric term, metres per grey level (0..1): 0.05
+  /// makes a tenth of the grey range count as 5 mm of depth. 0: geometry only.
+  double photometric = 0.05;
+  // With a prior (wheel odometry): motions further from it than this are
+  // not hypotheses, and a result further from it fails. A child filling a
+  // quarter of the view and walking with the robot otherwise outvotes the
+  // room, in features and in depth alike.
+  double prior_gate_m = 0.03;        ///< m ...
+  double prior_gate_fraction = 0.1;  ///< ... plus this share of the prior's translation
+  double prior_gate_deg = 2.0;
   double max_normal_angle_deg = 60.0;
   double min_overlap = 0.15;  ///< share of valid pixels that must find a partner
   /// At most this share of j's points may lie in space i saw empty (a
@@ -98,9 +111,10 @@ struct OdometryResult {
   bool used_prior = false;  ///< the sparse stage failed and the prior started ICP
 };
 
-/// The motion between prepared frames i and j. `prior` (e.g. from wheel
-/// odometry), when given, starts ICP where the sparse stage finds too few
-/// matches (a bare wall); without one such a pair fails. Throws
+/// The motion between prepared frames i and j. `prior` (i_from_j from
+/// wheel odometry), when given, gates the hypotheses (prior_gate_*) and
+/// starts ICP where the sparse stage finds too few matches (a bare wall);
+/// without one such a pair fails. Throws
 /// std::invalid_argument for a configuration Validate() refuses.
 OdometryResult EstimateOdometry(const PreparedFrame& i, const PreparedFrame& j,
                                 const OdometryConfig& config,

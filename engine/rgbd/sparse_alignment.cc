@@ -124,8 +124,8 @@ Eigen::Isometry3d FitRigid(const std::vector<Eigen::Vector3f>& src,
 
 namespace {
 
-SparseResult Align(const std::vector<Match>& matches, int min_inliers,
-                   const OdometryConfig& config) {
+SparseResult Align(const std::vector<Match>& matches, int min_inliers, const OdometryConfig& config,
+                   const Eigen::Isometry3d* prior) {
   SparseResult result;
   result.matches = static_cast<int>(matches.size());
   if (matches.size() < 3 || static_cast<int>(matches.size()) < min_inliers) return result;
@@ -156,6 +156,7 @@ SparseResult Align(const std::vector<Match>& matches, int min_inliers,
     if ((mb.p - matches[a].p).cross(mc.p - matches[a].p).norm() < 0.05f * 0.05f)
       continue;  // collinear
     const Eigen::Isometry3d t = FitRigid({matches[a].q, mb.q, mc.q}, {matches[a].p, mb.p, mc.p});
+    if (prior != nullptr && !NearPrior(t, *prior, config)) continue;  // e.g. a child walking by
     std::vector<int> in = Inliers(matches, t.cast<float>(), config);
     if (in.size() <= best.size()) continue;
     best = std::move(in);
@@ -177,20 +178,29 @@ SparseResult Align(const std::vector<Match>& matches, int min_inliers,
     t = Refit(matches, best);
   }
   result.inliers = static_cast<int>(best.size());
-  result.ok = result.inliers >= min_inliers;
+  result.ok = result.inliers >= min_inliers && (prior == nullptr || NearPrior(t, *prior, config));
   result.i_from_j = t;
   return result;
 }
 
 }  // namespace
 
+bool NearPrior(const Eigen::Isometry3d& t, const Eigen::Isometry3d& prior,
+               const OdometryConfig& config) {
+  const Eigen::Isometry3d d = prior.inverse() * t;
+  const double gate_m =
+      config.prior_gate_m + config.prior_gate_fraction * prior.translation().norm();
+  return d.translation().norm() <= gate_m &&
+         Eigen::AngleAxisd(d.linear()).angle() <= config.prior_gate_deg * M_PI / 180.0;
+}
+
 SparseResult AlignFeatures(const PreparedFrame& i, const PreparedFrame& j,
-                           const OdometryConfig& config) {
-  SparseResult quick =
-      Align(MatchFeatures(i.quick, j.quick, config.ratio_test, true), config.min_inliers, config);
+                           const OdometryConfig& config, const Eigen::Isometry3d* prior) {
+  SparseResult quick = Align(MatchFeatures(i.quick, j.quick, config.ratio_test, true),
+                             config.min_inliers, config, prior);
   if (quick.ok) return quick;
   SparseResult wide = Align(MatchFeatures(i.all, j.all, config.wide_ratio_test, false),
-                            config.wide_min_inliers, config);
+                            config.wide_min_inliers, config, prior);
   wide.wide = true;
   return wide;
 }

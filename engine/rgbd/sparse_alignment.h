@@ -20,8 +20,13 @@ struct SparseResult {
 
 /// Matches j's features to i's and finds i_from_j: the quick pass, then
 /// the wide one if the quick one fails. Deterministic (a fixed seed).
+/// With a `prior` (wheel odometry), only motions near it are hypotheses.
 SparseResult AlignFeatures(const PreparedFrame& i, const PreparedFrame& j,
-                           const OdometryConfig& config);
+                           const OdometryConfig& config, const Eigen::Isometry3d* prior = nullptr);
+
+/// Whether `t` lies within the prior gate of OdometryConfig around `prior`.
+bool NearPrior(const Eigen::Isometry3d& t, const Eigen::Isometry3d& prior,
+               const OdometryConfig& config);
 
 /// Least-squares rigid motion dst ≈ T * src (Umeyama without scale); the
 /// identity for fewer than 3 points.

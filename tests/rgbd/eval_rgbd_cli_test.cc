@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "tests/run_classmate.h"
@@ -46,6 +47,36 @@ TEST(EvalRgbdCli, RedwoodGivesOneScoredEntryPerConsecutivePair) {
   EXPECT_EQ(l.at("intrinsics").at("fy").get<double>(), -480.0);
   EXPECT_EQ(l.at("frames").size(), 5u);
   EXPECT_EQ(l["frames"][0].at("world_from_camera").size(), 16u);
+}
+
+// A simulated session is a dataset whose reference is the ground truth, and
+// whose wheel odometry is the prior.
+TEST(EvalRgbdCli, ASessionIsScoredAgainstItsGroundTruth) {
+  const std::string base =
+      (std::filesystem::temp_directory_path() / ("classmate_evrgbd_" + std::to_string(::getpid())))
+          .string();
+  const std::string world = std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml";
+  ASSERT_EQ(RunClassmate("sim --world " + world + " --duration 4 --seed 2 --children 0 --out " +
+                         base + ".cms")
+                .exit_code,
+            0);
+  for (const char* prior : {"odometry", "none"}) {
+    const auto r =
+        RunClassmate("eval rgbd --prior " + std::string(prior) + " --dataset " + base + ".cms");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.LastLine());
+    ASSERT_EQ(j.at("pairs").size(), 60u) << prior;  // 61 frames at 15 Hz
+    int good = 0;
+    for (const nlohmann::json& p : j["pairs"]) {
+      if (p.at("failed").get<bool>()) continue;
+      EXPECT_LT(p.at("trans_err_m").get<double>(), 0.02) << prior << " pair " << p.at("j");
+      good += p.at("trans_err_m").get<double>() < 0.005 ? 1 : 0;
+    }
+    EXPECT_GE(good, 50) << prior;
+  }
+  EXPECT_EQ(RunClassmate("eval rgbd --prior sometimes --dataset " + base + ".cms").exit_code, 2);
+  EXPECT_EQ(RunClassmate("eval rgbd --list --dataset " + base + ".cms").exit_code, 2);
+  std::filesystem::remove(base + ".cms");
 }
 
 }  // namespace

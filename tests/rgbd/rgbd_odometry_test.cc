@@ -42,10 +42,11 @@ class SimulatedClassroom : public ::testing::Test {
         Eigen::AngleAxisd(theta_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     return map_from_base * sim::BaseFromCamera(sim::SimConfig{});
   }
-  RgbdFrame Render(const Eigen::Isometry3d& map_from_camera) {
+  RgbdFrame Render(const Eigen::Isometry3d& map_from_camera,
+                   const std::vector<sim::ChildBody>& children = {}) {
     RgbdFrame frame;
     FrameTruth truth;
-    camera_.Render(0.0, map_from_camera, {}, &frame, &truth);
+    camera_.Render(0.0, map_from_camera, children, &frame, &truth);
     return frame;
   }
 
@@ -108,6 +109,39 @@ TEST_F(SimulatedClassroom, AcrossTheRoomSmallMotionsHoldAndOppositeViewsFail) {
                            << " inliers, free space " << wrong.free_space;
   }
   EXPECT_GE(held, 7);  // a view of bare wall may find too few features; it says so
+}
+
+// A child filling the view's middle, walking ahead of the robot faster
+// than it drives: with the wheel odometry as the prior the estimate is the
+// robot's motion or a failure, never the child's; a prior that disagrees
+// with what the camera sees (a wheel slipping) is a failure too.
+TEST_F(SimulatedClassroom, WithAPriorAChildWalkingAheadCannotCarryTheEstimateAway) {
+  const Eigen::Isometry3d a = CameraAt(4.5, 4.5, -120.0),
+                          b = CameraAt(4.485, 4.474, -120.0);  // 3 cm
+  // 0.8 m in front, 35 cm in radius, walking 5 cm a frame: without a prior
+  // the estimate follows the child (5 cm off the robot's motion).
+  const Eigen::Vector2d ahead(4.5 - 0.8 * 0.5, 4.5 - 0.8 * 0.866);
+  const Eigen::Vector2d step(-0.5 * 0.05, -0.866 * 0.05);
+  sim::ChildBody child;
+  child.radius = 0.35, child.height = 1.1, child.color = {150, 80, 50}, child.object_id = 900;
+  child.center = ahead;
+  const auto fa = Prepare(Render(a, {child}), config_);
+  child.center = ahead + step;
+  const auto fb = Prepare(Render(b, {child}), config_);
+  const Eigen::Isometry3d truth = a.inverse() * b;
+  const OdometryResult r = EstimateOdometry(*fa, *fb, config_, &truth);
+  if (r.ok) {
+    const Error e = Compare(truth, r.i_from_j);
+    EXPECT_LT(e.m, 0.01);
+    EXPECT_LT(e.deg, 0.3);
+  } else {
+    EXPECT_FALSE(r.failure.empty());
+  }
+  Eigen::Isometry3d slipped = truth;
+  slipped.translation() +=
+      truth.linear() * Eigen::Vector3d(0.0, 0.0, 0.15);  // 15 cm further than driven
+  const OdometryResult s = EstimateOdometry(*fa, *fb, config_, &slipped);
+  EXPECT_FALSE(s.ok) << "a pose " << Compare(truth, s.i_from_j).m << " m from the truth";
 }
 
 TEST_F(SimulatedClassroom, AFrameIsItsOwnIdentity) {
