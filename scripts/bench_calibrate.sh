@@ -17,6 +17,7 @@ RUNS=(
   "playroom        5  0.02,0.04,0.5,-1,3,4"
   "corridor_rooms  5  0.1,0,0.35,0,12,0"
   "maze            5  -0.03,-0.05,0.55,2,6,-5"
+  "corridor        2  0.08,-0.03,0.42,1.5,8,-2"
 )
 echo "commit $(git -C "$ROOT" rev-parse --short HEAD), $(nproc) cores"
 echo "| world | seed | true mount | estimate | error x, y, z (mm) | error roll, pitch, yaw (deg) | formal sigma z (mm), yaw (deg) | views | calibrate s |"
@@ -24,8 +25,10 @@ echo "|---|---|---|---|---|---|---|---|---|"
 for run in "${RUNS[@]}"; do
   read -r world seed mount <<<"$run"
   session=$OUT/${world}_$seed.cms
+  route=()
+  [ "$world" = corridor ] && route=(--route west,east)  # its random walk stays near the start
   "$CLASSMATE" sim --world "$ROOT/resources/worlds/$world.yaml" --duration 60 --seed "$seed" \
-    --camera-mount "$mount" --out "$session" >/dev/null
+    --camera-mount "$mount" "${route[@]}" --out "$session" >/dev/null
   start=$(date +%s.%N)
   out=$("$CLASSMATE" calibrate --input "$session")
   end=$(date +%s.%N)

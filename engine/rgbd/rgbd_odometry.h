@@ -59,8 +59,9 @@ struct OdometryConfig {
   /// m: from the sparse answer ICP uses Tukey's biweight, residuals above
   /// this count nothing (a child walking through the view); 0: Huber always.
   double tukey = 0.03;
-  /// Weight of the photometric term, metres per grey level (0..1): 0.05
-  /// makes a tenth of the grey range count as 5 mm of depth. 0: geometry only.
+  /// Weight of the photometric term (at the coarser pyramid levels), metres
+  /// per grey level (0..1): 0.05 makes a tenth of the grey range count as
+  /// 5 mm of depth. 0: geometry only.
   double photometric = 0.05;
   // With a prior (wheel odometry): motions further from it than this are
   // not hypotheses, and a result further from it fails. A child filling a
