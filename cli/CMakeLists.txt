@@ -17,6 +17,7 @@ add_executable(classmate
   eval_ate.cc
   eval_map.cc
   eval_rgbd.cc
+  eval_camera.cc
   calibrate_command.cc
   plan_command.cc)
 classmate_target_defaults(classmate)

@@ -1,4 +1,4 @@
-// classmate eval <relations | ate | map | rgbd> ...: scores of the engine's output
+// classmate eval <relations | ate | map | rgbd | camera> ...: scores of the engine's output
 // against ground truth (docs/evaluation.md). The last line on stdout is JSON.
 
 #include <cstring>
@@ -23,12 +23,14 @@ int RunEval(int argc, char** argv) {
   if (sub == "ate") return RunEvalAte(argc - 1, argv + 1);
   if (sub == "map") return RunEvalMap(argc - 1, argv + 1);
   if (sub == "rgbd") return RunEvalRgbd(argc - 1, argv + 1);
+  if (sub == "camera") return RunEvalCamera(argc - 1, argv + 1);
   std::ostream& out = sub == "--help" || sub == "-h" ? std::cout : std::cerr;
   out << "usage: classmate eval relations --trajectory T.txt --relations FILE.relations\n"
          "       classmate eval ate --trajectory T.txt --session S.cms [--frame start|world]\n"
          "       classmate eval map --map M.yaml (--world W.yaml | --session S.cms) [--laser-height H]\n"
          "                          [--frame start|world]\n"
          "       classmate eval rgbd --dataset DIR|S.cms [--intrinsics fx,fy,cx,cy] [--depth-scale S] [--list]\n"
+         "       classmate eval camera --session S.cms [--world W.yaml]\n"
          "`classmate eval <subcommand> --help` describes one; docs/evaluation.md defines the metrics.\n";
   return sub == "--help" || sub == "-h" ? 0 : 2;
 }

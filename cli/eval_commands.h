@@ -10,6 +10,7 @@ int RunEvalRelations(int argc, char** argv);
 int RunEvalAte(int argc, char** argv);
 int RunEvalMap(int argc, char** argv);
 int RunEvalRgbd(int argc, char** argv);
+int RunEvalCamera(int argc, char** argv);
 
 /// `v` rounded to 1 / per_unit (1e6: micrometres), as the double nearest the
 /// rounded decimal, which JSON then prints short.

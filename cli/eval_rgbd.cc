@@ -145,16 +145,17 @@ int Evaluate(const std::function<bool(SourceFrame*)>& next) {
     pairs.push_back(e);
     times.push_back(ms);
     failed += r.ok ? 0 : 1;
-    if (!verbose) {
-    } else if (!r.ok)
-      std::printf("  %zu-%zu: failed (%s), %.1f ms\n", j - 1, j, r.failure.c_str(), ms);
-    else if (ti && tj)
-      std::printf(
-          "  %zu-%zu: %.2f mm, %.3f deg, %d inliers, overlap %.2f, free space %.3f, %.1f ms\n",
-          j - 1, j, trans * 1e3, rot, r.inliers, r.overlap, r.free_space, ms);
-    else
-      std::printf("  %zu-%zu: no reference; %d inliers, overlap %.2f, %.1f ms\n", j - 1, j,
-                  r.inliers, r.overlap, ms);
+    if (verbose) {
+      if (!r.ok)
+        std::printf("  %zu-%zu: failed (%s), %.1f ms\n", j - 1, j, r.failure.c_str(), ms);
+      else if (ti && tj)
+        std::printf(
+            "  %zu-%zu: %.2f mm, %.3f deg, %d inliers, overlap %.2f, free space %.3f, %.1f ms\n",
+            j - 1, j, trans * 1e3, rot, r.inliers, r.overlap, r.free_space, ms);
+      else
+        std::printf("  %zu-%zu: no reference; %d inliers, overlap %.2f, %.1f ms\n", j - 1, j,
+                    r.inliers, r.overlap, ms);
+    }
     previous = current;
     previous_pose = source.world_from_camera;
     previous_odom = source.odom_from_camera;

@@ -30,7 +30,8 @@ const Command kCommands[] = {
      "          relations  the Freiburg relation error (Kuemmerle et al. 2009) of a trajectory\n"
      "          ate        absolute trajectory error of a trajectory against a session's ground truth\n"
      "          map        an occupancy map against the world's static solids: precision, recall, F1\n"
-     "          rgbd       RGB-D odometry on a TUM, Redwood or ICL-NUIM folder against its reference poses\n"},
+     "          rgbd       RGB-D odometry on a TUM, Redwood or ICL-NUIM folder against its reference poses\n"
+     "          camera     the depth layer against the obstacles the laser misses, on a simulated session\n"},
     {"calibrate", "the camera's mount on the LiDAR from a recorded drive (seed 001's eq. 2)", classmate::cli::RunCalibrate},
     {"plan", "global planners (A*, seed 001's GA) on a Moving AI benchmark map", classmate::cli::RunPlan},
 #ifdef CLASSMATE_HAVE_NAVIGATOR

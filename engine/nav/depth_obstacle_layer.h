@@ -54,6 +54,11 @@ struct DepthMark {
   float z_lo = 0.0f, z_hi = 0.0f;                ///< heights its points held, m
 };
 
+/// How far beyond a tracked person's radius the depth layer leaves alone
+/// (arms, a coat, the track's lag), as the navigator and `classmate eval
+/// camera` apply it.
+inline constexpr double kPersonDepthMargin = 0.2;  ///< m
+
 /// A disc the depth layer leaves alone (a person the tracker follows).
 struct DepthExclusion {
   Eigen::Vector2d center = Eigen::Vector2d::Zero();

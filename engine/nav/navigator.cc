@@ -14,9 +14,6 @@ namespace classmate::nav {
 namespace {
 
 constexpr double kDegree = M_PI / 180.0;
-// m round a tracked person that the depth layer leaves to the tracker (a
-// child's arms and the track's lag).
-constexpr double kPersonDepthMargin = 0.2;
 // m an exit from a no-go zone keeps beyond the footprint's reach of the zone
 // and of obstacles (PlanEscape).
 constexpr double kEscapeRoom = 0.15;

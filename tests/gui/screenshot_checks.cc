@@ -14,11 +14,23 @@ bool IsColour(QRgb p, Colour c, int tolerance) {
 }
 
 namespace {
+// `reach` 1: a sample also hits when a neighbouring pixel has the colour — a
+// wall a pixel or two thick on screen (a 40 m corridor in a 440-pixel view)
+// is drawn on the pixel beside where its rounded centre line falls.
+bool Hits(const QImage& shot, const QPoint& p, Colour c, int reach) {
+  for (int dy = -reach; dy <= reach; ++dy)
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const QPoint q(p.x() + dx, p.y() + dy);
+      if (shot.rect().contains(q) && IsColour(shot.pixel(q), c)) return true;
+    }
+  return false;
+}
+
 int CountMisses(const QImage& shot, const std::vector<QPoint>& points, Colour c,
-                std::ostringstream* why, const char* what) {
+                std::ostringstream* why, const char* what, int reach) {
   int misses = 0;
   for (const QPoint& p : points) {
-    if (!shot.rect().contains(p) || !IsColour(shot.pixel(p), c)) {
+    if (!Hits(shot, p, c, reach)) {
       if (misses++ < 3) {
         const QRgb px = shot.rect().contains(p) ? shot.pixel(p) : 0;
         *why << what << " pixel (" << p.x() << "," << p.y() << ") is rgb(" << qRed(px) << ","
@@ -39,8 +51,8 @@ CheckResult CheckMapPixels(const QImage& shot, const std::vector<QPoint>& wall_p
     r.why = "no sample points";
     return r;
   }
-  const int wall_misses = CountMisses(shot, wall_pixels, palette::kWall, &why, "wall");
-  const int free_misses = CountMisses(shot, free_pixels, palette::kFree, &why, "free");
+  const int wall_misses = CountMisses(shot, wall_pixels, palette::kWall, &why, "wall", 1);
+  const int free_misses = CountMisses(shot, free_pixels, palette::kFree, &why, "free", 0);
   r.ok = wall_misses <= max_misses && free_misses <= max_misses;
   why << wall_misses << "/" << wall_pixels.size() << " wall and " << free_misses << "/"
       << free_pixels.size() << " free samples missed";
