@@ -79,5 +79,29 @@ TEST(EvalRgbdCli, ASessionIsScoredAgainstItsGroundTruth) {
   std::filesystem::remove(base + ".cms");
 }
 
+// The depth layer against what the laser misses: the classroom's table tops
+// and toys found, the free floor left free; a session without the camera
+// has nothing to score.
+TEST(EvalCameraCli, TheClassroomsOverhangsAreFoundAndItsFloorLeftFree) {
+  const std::string base =
+      (std::filesystem::temp_directory_path() / ("classmate_evcam_" + std::to_string(::getpid()))).string();
+  const std::string world = std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml";
+  ASSERT_EQ(RunClassmate("sim --world " + world + " --duration 12 --seed 3 --out " + base + ".cms").exit_code, 0);
+  const auto r = RunClassmate("eval camera --session " + base + ".cms");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.LastLine());
+  EXPECT_GT(j.at("missed_by_laser").at("seen").get<int>(), 100);
+  EXPECT_GT(j["missed_by_laser"].at("recall").get<double>(), 0.9);
+  EXPECT_GT(j.at("free_floor_seen").get<int>(), 1000);
+  EXPECT_LT(j.at("false_rate").get<double>(), 0.02);
+  ASSERT_EQ(RunClassmate("sim --world " + world + " --duration 2 --no-camera --out " + base + "_2.cms").exit_code, 0);
+  const auto none = RunClassmate("eval camera --session " + base + "_2.cms");
+  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_NE(none.err.find("no RGB-D frame"), std::string::npos) << none.err;
+  EXPECT_EQ(RunClassmate("eval camera").exit_code, 2);
+  std::filesystem::remove(base + ".cms");
+  std::filesystem::remove(base + "_2.cms");
+}
+
 }  // namespace
 }  // namespace classmate
