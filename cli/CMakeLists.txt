@@ -19,6 +19,7 @@ add_executable(classmate
   eval_rgbd.cc
   eval_camera.cc
   calibrate_command.cc
+  cloud_command.cc
   plan_command.cc)
 classmate_target_defaults(classmate)
 target_link_libraries(classmate PRIVATE classmate_world)

@@ -189,28 +189,6 @@ Rigid2 OdometryAt(const OdometryReading& o, double stamp) {
   return o.odom_from_base * Rigid2(d * std::cos(0.5 * dtheta), d * std::sin(0.5 * dtheta), dtheta);
 }
 
-// The camera on the base, from the session's META: lidar.base_from_laser,
-// lidar.height and camera.lidar_from_camera (docs/sessions.md).
-Eigen::Isometry3d BaseFromCamera(const io::SessionReader& reader) {
-  const io::SessionMeta& meta = reader.meta();
-  Eigen::Isometry3d base_from_laser = To3d(meta.base_from_laser.value_or(Rigid2()));
-  base_from_laser.translation().z() = meta.lidar_height.value_or(0.0);
-  Eigen::Isometry3d laser_from_camera = Eigen::Isometry3d::Identity();
-  const nlohmann::json j = nlohmann::json::parse(reader.meta_json(), nullptr, false);
-  if (j.is_object() && j.contains("camera") && j["camera"].contains("lidar_from_camera")) {
-    const nlohmann::json& m = j["camera"]["lidar_from_camera"];
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c)
-        laser_from_camera.linear()(r, c) = m.at("delta").at(r).at(c).get<double>();
-      laser_from_camera.translation()(r) = m.at("epsilon").at(r).get<double>();
-    }
-  } else {
-    throw std::runtime_error(
-        "the session's META has no camera.lidar_from_camera; give --prior none");
-  }
-  return base_from_laser * laser_from_camera;
-}
-
 // A Classmate session (docs/sessions.md) rather than a folder.
 bool IsSession(const std::string& path) {
   std::error_code error;
@@ -253,7 +231,11 @@ int RunEvalRgbd(int argc, char** argv) {
                             "dataset folders; a session says its own\n",
                2;
       io::SessionReader reader(dir);
-      const Eigen::Isometry3d base_from_camera = BaseFromCamera(reader);
+      const std::optional<Eigen::Isometry3d> mount = io::BaseFromCamera(reader.meta());
+      if (use_prior && !mount)
+        throw std::runtime_error(dir +
+                                 ": the META does not give the camera's mount; give --prior none");
+      const Eigen::Isometry3d base_from_camera = mount.value_or(Eigen::Isometry3d::Identity());
       std::printf(
           "%s: a session; its RGB-D frames against their ground truth (map_from_camera)%s\n",
           dir.c_str(), use_prior ? ", wheel odometry as the prior" : ", no prior");

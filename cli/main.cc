@@ -32,6 +32,7 @@ const Command kCommands[] = {
      "          map        an occupancy map against the world's static solids: precision, recall, F1\n"
      "          rgbd       RGB-D odometry on a TUM, Redwood or ICL-NUIM folder against its reference poses\n"
      "          camera     the depth layer against the obstacles the laser misses, on a simulated session\n"},
+    {"cloud", "the 3D map: a session's RGB-D frames on the SLAM trajectory, voxel-filtered, as PLY", classmate::cli::RunCloud},
     {"calibrate", "the camera's mount on the LiDAR from a recorded drive (seed 001's eq. 2)", classmate::cli::RunCalibrate},
     {"plan", "global planners (A*, seed 001's GA) on a Moving AI benchmark map", classmate::cli::RunPlan},
 #ifdef CLASSMATE_HAVE_NAVIGATOR

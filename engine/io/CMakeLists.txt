@@ -20,6 +20,7 @@ classmate_library(classmate_io
     movingai.cc
     rgbd_dataset.cc
     camera_mount_file.cc
+    ply_file.cc
   PUBLIC_DEPS classmate_common
   PRIVATE_DEPS ZLIB::ZLIB BZip2::BZip2 yaml-cpp opencv_core opencv_imgcodecs opencv_imgproc)
 # OpenCV reads the RGB-D datasets' PNG and JPEG images (rgbd_dataset.cc).

@@ -15,6 +15,15 @@ SessionReader::SessionReader(const std::string& path) : file_(path, kSessionFile
   ParseMeta(chunk_.offset);
 }
 
+std::optional<Eigen::Isometry3d> BaseFromCamera(const SessionMeta& meta) {
+  if (!meta.laser_from_camera) return std::nullopt;
+  const Rigid2 b = meta.base_from_laser.value_or(Rigid2());
+  Eigen::Isometry3d base_from_laser = Eigen::Isometry3d::Identity();
+  base_from_laser.linear() = Eigen::AngleAxisd(b.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  base_from_laser.translation() = Eigen::Vector3d(b.x, b.y, meta.lidar_height.value_or(0.0));
+  return base_from_laser * *meta.laser_from_camera;
+}
+
 void SessionReader::ParseMeta(std::uint64_t offset) {
   using nlohmann::json;
   // contains() and at() rather than find() and value(): GCC's
@@ -39,6 +48,15 @@ void SessionReader::ParseMeta(std::uint64_t offset) {
         meta_.base_from_laser = Rigid2(m.at(0).get<double>(), m.at(1).get<double>(), m.at(2).get<double>());
       }
       if (lidar.contains("height")) meta_.lidar_height = lidar.at("height").get<double>();
+    }
+    if (j.contains("camera") && j.at("camera").contains("lidar_from_camera")) {
+      const json& m = j.at("camera").at("lidar_from_camera");
+      Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) t.linear()(r, c) = m.at("delta").at(r).at(c).get<double>();
+        t.translation()(r) = m.at("epsilon").at(r).get<double>();
+      }
+      meta_.laser_from_camera = t;
     }
     // A live recording may have no object table.
     if (j.contains("objects")) {

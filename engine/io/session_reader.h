@@ -6,6 +6,7 @@
 // Every chunk before the problem is still delivered, so a recording cut
 // short by a crash can be replayed up to its last complete chunk.
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -33,8 +34,15 @@ struct SessionMeta {
   std::string world_file;                 ///< world.file; empty if not given
   std::optional<Rigid2> base_from_laser;  ///< lidar.base_from_laser [x, y, yaw]
   std::optional<double> lidar_height;     ///< lidar.height, m above the floor
+  /// camera.lidar_from_camera (seed 001's delta, epsilon), if the session says it.
+  std::optional<Eigen::Isometry3d> laser_from_camera;
   std::vector<SessionObject> objects;     ///< empty without an object table
 };
+
+/// The camera's optical frame on the base (z up from the floor): the laser's
+/// mounting lifted to its height, times laser_from_camera; none when the
+/// META does not give the camera's mount.
+std::optional<Eigen::Isometry3d> BaseFromCamera(const SessionMeta& meta);
 
 /// One chunk, decoded. Only the member matching `type` is filled.
 struct SessionRecord {

@@ -10,6 +10,7 @@ classmate_library(classmate_rgbd
     dense_icp.cc
     rgbd_odometry.cc
     mount_calibration.cc
+    voxel_cloud.cc
   PUBLIC_DEPS classmate_common Eigen3::Eigen
   PRIVATE_DEPS opencv_core opencv_imgproc opencv_features2d Ceres::ceres)
 target_include_directories(classmate_rgbd SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
