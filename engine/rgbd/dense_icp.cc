@@ -80,7 +80,9 @@ void AddPhotometric(const PyramidLevel& li, const PyramidLevel& lj, int index,
 
 Normal Accumulate(const PyramidLevel& li, const PyramidLevel& lj, const Eigen::Isometry3d& t,
                   int stride, double max_distance, double min_cos, double huber, double tukey,
-                  double depth_noise, double photometric, bool information) {
+                  double depth_noise, double photometric, bool information,
+                  const std::vector<std::uint8_t>* skip = nullptr,
+                  std::vector<std::uint8_t>* movers = nullptr, double mover_m = 0.0) {
   Normal out;
   const Eigen::Matrix3f r = t.rotation().cast<float>();
   const Eigen::Vector3f tr = t.translation().cast<float>();
@@ -96,6 +98,7 @@ Normal Accumulate(const PyramidLevel& li, const PyramidLevel& lj, const Eigen::I
     for (int u = 0; u < wj; u += stride) {
       const int index = v * wj + u;
       if (!lj.Valid(index)) continue;
+      if (skip != nullptr && (*skip)[static_cast<std::size_t>(index)] != 0) continue;
       ++out.sampled;
       const Eigen::Vector3f p = r * lj.vertices[static_cast<std::size_t>(index)] + tr;
       if (p.z() <= 0.0f) continue;
@@ -122,6 +125,8 @@ Normal Accumulate(const PyramidLevel& li, const PyramidLevel& lj, const Eigen::I
       if (d.squaredNorm() > max_d2) continue;
       if ((r * lj.normals[static_cast<std::size_t>(index)]).dot(n) < fmin_cos) continue;
       const double res = n.dot(d);
+      if (movers != nullptr && std::abs(res) > mover_m)
+        (*movers)[static_cast<std::size_t>(index)] = 1;
       const Eigen::Vector3f pn = p.cross(n);
       const double jac[6] = {pn.x(), pn.y(), pn.z(), n.x(), n.y(), n.z()};
       const double a = std::abs(res);
@@ -158,7 +163,7 @@ Eigen::Isometry3d Exp(const Vector6& delta) {
 
 DenseResult RefineDense(const PreparedFrame& i, const PreparedFrame& j,
                         const Eigen::Isometry3d& start, const OdometryConfig& config,
-                        bool near_start) {
+                        bool near_start, bool mask_movers) {
   const double tukey = near_start ? config.tukey : 0.0;
   DenseResult result;
   Eigen::Isometry3d t = start;
@@ -171,12 +176,24 @@ DenseResult RefineDense(const PreparedFrame& i, const PreparedFrame& j,
     const PyramidLevel& lj = j.levels[static_cast<std::size_t>(l)];
     const int stride = l == 0 ? std::max(1, config.finest_stride) : 1;
     const double max_distance = config.max_correspondence * (1 + l);
+    // From a start the prior vouches for, what disagrees with it by more
+    // than the mover gate is left out of the whole level: a child's points,
+    // which the static room does not explain, cannot then pull the estimate
+    // over step by step. (Without a prior the start may be a centimetre off,
+    // and the gate would drop the room's own points: Redwood 0.35 -> 0.55 mm.)
+    std::vector<std::uint8_t> movers;
+    if (near_start && mask_movers && config.mover_gate > 0.0) {
+      movers.assign(lj.vertices.size(), 0);
+      Accumulate(li, lj, t, stride, max_distance, min_cos, config.huber, tukey, config.depth_noise,
+                 0.0, false, nullptr, &movers, config.mover_gate);
+    }
     // The photometric term at the coarse levels only: there it holds what
     // geometry cannot; at full resolution depth alone is as precise and 12 %
     // cheaper (callgrind, Redwood: 3.30 against 3.75 G instructions).
     for (int it = 0; it < iterations; ++it) {
       Normal n = Accumulate(li, lj, t, stride, max_distance, min_cos, config.huber, tukey,
-                            config.depth_noise, l > 0 ? config.photometric : 0.0, l == 0);
+                            config.depth_noise, l > 0 ? config.photometric : 0.0, l == 0,
+                            movers.empty() ? nullptr : &movers);
       if (n.n < 6) break;
       const Vector6 delta = Normal::Full(n.h).ldlt().solve(-Eigen::Map<const Vector6>(n.g));
       if (!delta.allFinite()) break;

@@ -24,9 +24,11 @@ struct DenseResult {
 /// `near_start`: the start is the sparse stage's answer, within a few
 /// centimetres of the truth for what is static; ICP then uses Tukey's
 /// biweight (OdometryConfig::tukey) and ignores what moved. From a mere
-/// prior it uses Huber's, whose basin is wider.
+/// prior it uses Huber's, whose basin is wider. `mask_movers`: the start is
+/// also within the prior's gate; points farther than mover_gate from their
+/// partner at a level's start stay out of that level.
 DenseResult RefineDense(const PreparedFrame& i, const PreparedFrame& j,
                         const Eigen::Isometry3d& start, const OdometryConfig& config,
-                        bool near_start = true);
+                        bool near_start = true, bool mask_movers = false);
 
 }  // namespace classmate::rgbd

@@ -36,6 +36,7 @@ std::string OdometryConfig::Validate() const {
   if (pyramid_levels < 1 || pyramid_levels > 6) why << "pyramid_levels must be in 1..6; ";
   if (iterations_coarse < 1 || finest_stride < 1)
     why << "iterations_coarse and finest_stride must be >= 1; ";
+  if (!(mover_gate >= 0.0)) why << "mover_gate must be >= 0; ";
   if (!(tukey >= 0.0) || !(photometric >= 0.0)) why << "tukey and photometric must be >= 0; ";
   if (!(prior_gate_m > 0.0) || !(prior_gate_fraction >= 0.0) || !(prior_gate_deg > 0.0))
     why << "prior_gate_m and prior_gate_deg must be > 0, prior_gate_fraction >= 0; ";
@@ -76,7 +77,7 @@ OdometryResult EstimateOdometry(const PreparedFrame& i, const PreparedFrame& j,
     return result;
   }
 
-  const DenseResult dense = RefineDense(i, j, start, config, !result.used_prior);
+  const DenseResult dense = RefineDense(i, j, start, config, !result.used_prior, prior != nullptr);
   result.i_from_j = dense.i_from_j;
   result.information = dense.information;
   result.overlap = dense.overlap;

@@ -59,6 +59,10 @@ struct OdometryConfig {
   /// m: from the sparse answer ICP uses Tukey's biweight, residuals above
   /// this count nothing (a child walking through the view); 0: Huber always.
   double tukey = 0.03;
+  /// m: with a prior, from the sparse answer, points farther than this from
+  /// their partner at a level's start stay out of that level (what moved);
+  /// 0: none.
+  double mover_gate = 0.01;
   /// Weight of the photometric term (at the coarser pyramid levels), metres
   /// per grey level (0..1): 0.05 makes a tenth of the grey range count as
   /// 5 mm of depth. 0: geometry only.
