@@ -134,6 +134,20 @@ TEST(RobotDaemon, ExplainsABadWorldAndAShortKey) {
   EXPECT_EQ(short_key.Wait(), 2);
   Daemon nothing({"--port", "0"});
   EXPECT_EQ(nothing.Wait(), 2);
+  // A camera mount file cut in half (classmate calibrate --write's format).
+  const std::string mount = ::testing::TempDir() + "classmate_mount_" + std::to_string(::getpid()) + ".yaml";
+  std::ofstream(mount) << "camera_mount: {x: 0.05, y: 0, z: 0.4";
+  Daemon bad_mount({"--world", kWorld, "--port", "0", "--pairing-key", kTestKey, "--camera-mount-file", mount});
+  EXPECT_EQ(bad_mount.Wait(), 2);
+  std::remove(mount.c_str());
+}
+
+TEST(RobotDaemon, StartsOnTheCameraMountFileItIsGiven) {
+  const std::string mount = ::testing::TempDir() + "classmate_mount_ok_" + std::to_string(::getpid()) + ".yaml";
+  std::ofstream(mount) << "camera_mount: {x: 0.07, y: -0.01, z: 0.42, roll_deg: 0, pitch_deg: 9, yaw_deg: 0}\n";
+  Daemon daemon({"--world", kWorld, "--port", "0", "--pairing-key", kTestKey, "--camera-mount-file", mount});
+  ASSERT_GT(daemon.port(), 0) << "the daemon did not start";
+  std::remove(mount.c_str());
 }
 
 
