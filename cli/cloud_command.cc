@@ -24,6 +24,7 @@
 #include "engine/nav/obstacle_tracker.h"
 #include "engine/rgbd/voxel_cloud.h"
 #include "engine/slam/slam_2d.h"
+#include "engine/world/floor_plan.h"
 #include "engine/world/world_loader.h"
 
 namespace classmate::cli {
@@ -35,13 +36,6 @@ const char kUsage[] =
     "and\n"
     "           odometry; truth: the simulator's ground truth (a simulated session)\n"
     "  --voxel  voxel edge, m (default 0.02; 0.005..0.5)\n";
-
-Eigen::Isometry3d To3d(const Rigid2& p) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::AngleAxisd(p.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  t.translation() = Eigen::Vector3d(p.x, p.y, 0.0);
-  return t;
-}
 
 // The trajectory's pose at `stamp`, interpolated between the scans around it
 // (none across a gap over 0.5 s, nor outside the trajectory).
@@ -100,10 +94,7 @@ int RunCloud(int argc, char** argv) {
     const std::optional<Eigen::Isometry3d> base_from_camera = io::BaseFromCamera(reader.meta());
     if (poses == "truth" && !reader.meta().world_file.empty()) {
       const world::World world = world::LoadWorldFile(reader.meta().world_file);
-      const Eigen::AlignedBox2d box = world.Bounds();
-      const MapLimits limits(0.05, box.min() - Eigen::Vector2d(0.5, 0.5),
-                             static_cast<int>(std::ceil((box.sizes().x() + 1.0) / 0.05)),
-                             static_cast<int>(std::ceil((box.sizes().y() + 1.0) / 0.05)));
+      const MapLimits limits = world::CoveringLimits(world, 0.05, 0.5);
       tracker.SetMap(
           eval::ReferenceMap(world, limits, Rigid2(), reader.meta().lidar_height.value_or(0.2)));
     }
@@ -127,7 +118,7 @@ int RunCloud(int argc, char** argv) {
       if (poses == "truth") {
         if (record.has_truth) map_from_camera = record.frame_truth.map_from_camera;
       } else if (const std::optional<Rigid2> p = PoseAt(trajectory, record.frame.stamp)) {
-        map_from_camera = To3d(*p) * *base_from_camera;
+        map_from_camera = Lift(*p) * *base_from_camera;
       }
       if (!map_from_camera) {
         ++unplaced;

@@ -77,11 +77,7 @@ int RunEvalCamera(int argc, char** argv) {
       throw std::runtime_error(session_path + ": names no world file; give --world");
     const world::World world = world::LoadWorldFile(world_path);
     const nav::DepthConfig depth;
-    const Eigen::AlignedBox2d box = world.Bounds();
-    const double res = 0.05;
-    const MapLimits limits(res, box.min() - Eigen::Vector2d(0.5, 0.5),
-                           static_cast<int>(std::ceil((box.sizes().x() + 1.0) / res)),
-                           static_cast<int>(std::ceil((box.sizes().y() + 1.0) / res)));
+    const MapLimits limits = world::CoveringLimits(world, 0.05, 0.5);
 
     // The truth: what stands between the floor and the robot's height, what
     // of it the laser's plane cuts, and what of that is glass.

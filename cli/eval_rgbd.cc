@@ -174,19 +174,10 @@ int Evaluate(const std::function<bool(SourceFrame*)>& next) {
   return 0;
 }
 
-// The 2D pose as a 3D one (z up, the floor at z = 0).
-Eigen::Isometry3d To3d(const Rigid2& p) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::AngleAxisd(p.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  t.translation() = Eigen::Vector3d(p.x, p.y, 0.0);
-  return t;
-}
-
 // The odometry pose at `stamp` from the last reading before it, moved on at
 // its velocities (readings come at 50 Hz: at most 20 ms of arc).
 Rigid2 OdometryAt(const OdometryReading& o, double stamp) {
-  const double dt = stamp - o.stamp, dtheta = o.angular_velocity * dt, d = o.linear_velocity * dt;
-  return o.odom_from_base * Rigid2(d * std::cos(0.5 * dtheta), d * std::sin(0.5 * dtheta), dtheta);
+  return o.odom_from_base * ArcMotion(o.linear_velocity, o.angular_velocity, stamp - o.stamp);
 }
 
 // A Classmate session (docs/sessions.md) rather than a folder.
@@ -250,7 +241,7 @@ int RunEvalRgbd(int argc, char** argv) {
           out->odom_from_camera.reset();
           if (record.has_truth) out->world_from_camera = record.frame_truth.map_from_camera;
           if (use_prior && odom)
-            out->odom_from_camera = To3d(OdometryAt(*odom, out->frame.stamp)) * base_from_camera;
+            out->odom_from_camera = Lift(OdometryAt(*odom, out->frame.stamp)) * base_from_camera;
           return true;
         }
         return false;

@@ -4,6 +4,7 @@
 // (see docs/architecture.md, "Frames of reference").
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace classmate {
@@ -41,5 +42,21 @@ struct Rigid2 {
 
 /// Relative motion b expressed in a: inverse(a) * b.
 inline Rigid2 Between(const Rigid2& a, const Rigid2& b) { return a.inverse() * b; }
+
+/// The base's motion over `dt` seconds at constant velocities (v m/s along
+/// its x, w rad/s), as the chord of the arc: where it is then, seen from
+/// where it is now (dt < 0: where it was).
+inline Rigid2 ArcMotion(double v, double w, double dt) {
+  const double dtheta = w * dt, d = v * dt;
+  return {d * std::cos(0.5 * dtheta), d * std::sin(0.5 * dtheta), dtheta};
+}
+
+/// The planar transform in 3D (z up), lifted by `z`.
+inline Eigen::Isometry3d Lift(const Rigid2& p, double z = 0.0) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::AngleAxisd(p.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  t.translation() = Eigen::Vector3d(p.x, p.y, z);
+  return t;
+}
 
 }  // namespace classmate

@@ -17,11 +17,7 @@ SessionReader::SessionReader(const std::string& path) : file_(path, kSessionFile
 
 std::optional<Eigen::Isometry3d> BaseFromCamera(const SessionMeta& meta) {
   if (!meta.laser_from_camera) return std::nullopt;
-  const Rigid2 b = meta.base_from_laser.value_or(Rigid2());
-  Eigen::Isometry3d base_from_laser = Eigen::Isometry3d::Identity();
-  base_from_laser.linear() = Eigen::AngleAxisd(b.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  base_from_laser.translation() = Eigen::Vector3d(b.x, b.y, meta.lidar_height.value_or(0.0));
-  return base_from_laser * *meta.laser_from_camera;
+  return Lift(meta.base_from_laser.value_or(Rigid2()), meta.lidar_height.value_or(0.0)) * *meta.laser_from_camera;
 }
 
 void SessionReader::ParseMeta(std::uint64_t offset) {

@@ -225,9 +225,8 @@ std::vector<Eigen::Vector3d> LaserPointsAt(const LaserScan& scan, const Rigid2& 
     if (!scan.IsValid(i)) continue;
     const double a = scan.AngleOf(i), range = scan.ranges[i];
     const double dt = scan.stamp + static_cast<double>(i) * scan.time_increment - stamp;
-    // The base at the beam's time, seen from the base at `stamp` (an arc at constant v, w).
-    const double dtheta = w * dt, d = v * dt;
-    const Rigid2 then_in_now(d * std::cos(0.5 * dtheta), d * std::sin(0.5 * dtheta), dtheta);
+    // The base at the beam's time, seen from the base at `stamp`.
+    const Rigid2 then_in_now = ArcMotion(v, w, dt);
     const Eigen::Vector2d p =
         laser_from_base * (then_in_now * (base_from_laser * Eigen::Vector2d(range * std::cos(a),
                                                                             range * std::sin(a))));

@@ -46,13 +46,15 @@ Eigen::AlignedBox2d GridBounds(const Solid& s, const Rigid2& grid_from_world) {
 
 }  // namespace
 
-FloorPlan RasterizeFloorPlan(const World& world, double resolution, double z_min, double z_max) {
+MapLimits CoveringLimits(const World& world, double resolution, double margin) {
   const Eigen::AlignedBox2d bounds = world.Bounds();
-  const double margin = 2.0 * resolution;
-  const MapLimits limits(resolution, bounds.min() - Eigen::Vector2d(margin, margin),
-                         static_cast<int>(std::ceil((bounds.sizes().x() + 2 * margin) / resolution)),
-                         static_cast<int>(std::ceil((bounds.sizes().y() + 2 * margin) / resolution)));
-  return RasterizeFloorPlan(world, limits, Rigid2(), z_min, z_max);
+  return MapLimits(resolution, bounds.min() - Eigen::Vector2d(margin, margin),
+                   static_cast<int>(std::ceil((bounds.sizes().x() + 2 * margin) / resolution)),
+                   static_cast<int>(std::ceil((bounds.sizes().y() + 2 * margin) / resolution)));
+}
+
+FloorPlan RasterizeFloorPlan(const World& world, double resolution, double z_min, double z_max) {
+  return RasterizeFloorPlan(world, CoveringLimits(world, resolution, 2.0 * resolution), Rigid2(), z_min, z_max);
 }
 
 FloorPlan RasterizeFloorPlan(const World& world, const MapLimits& limits, const Rigid2& world_from_grid,

@@ -28,6 +28,10 @@ struct FloorPlan {
   Eigen::Vector2d CellCenter(int col, int row) const { return limits.CenterOf({col, row}); }
 };
 
+/// Cells of `resolution` covering the world's floor and solids with
+/// `margin` metres to spare on every side, in the world's frame.
+MapLimits CoveringLimits(const World& world, double resolution, double margin);
+
 /// Rasterizes the static solids that overlap [z_min, z_max] (e.g. 0..2 m for a
 /// floor plan, or a thin band at the laser height) on cells covering the
 /// world, in the world's (map) frame.
