@@ -30,7 +30,7 @@ target_link_libraries(classmate PRIVATE classmate_slam classmate_rgbd classmate_
 # (tests give one of their own), and the robot's safety layer as the guard
 # between navigator and wheels (classmate_safety: plain C++, no sockets).
 classmate_library(classmate_cli_experiment
-  SOURCES experiment.cc experiment_navigation.cc experiment_barn.cc safety_guard.cc
+  SOURCES experiment.cc experiment_navigation.cc experiment_barn.cc experiment_localization.cc safety_guard.cc
   PUBLIC_DEPS classmate_experiment classmate_safety classmate_safety_sim
   PRIVATE_DEPS classmate_io classmate_world)
 

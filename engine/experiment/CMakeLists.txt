@@ -15,4 +15,5 @@ classmate_library(classmate_experiment
     barn_course.cc
     barn_run.cc
     report_json.cc
-  PUBLIC_DEPS classmate_sim classmate_slam classmate_nav classmate_eval classmate_world classmate_common Eigen3::Eigen)
+    localization_experiment.cc
+  PUBLIC_DEPS classmate_localization classmate_sim classmate_slam classmate_nav classmate_eval classmate_world classmate_common Eigen3::Eigen)

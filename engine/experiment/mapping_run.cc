@@ -33,6 +33,7 @@ class SlamFeed : public sim::SensorSink {
   // depend on when global SLAM's optimisations land.
   void OnRgbd(const RgbdFrame& frame, const FrameTruth& truth) override {
     (void)truth;
+    if (on_frame) on_frame(frame, odom_from_base_);
     if (depth_ == nullptr) return;
     frames.push_back({frame.stamp, odom_from_base_, depth_->Points(base_from_camera_, frame)});
   }
@@ -48,6 +49,7 @@ class SlamFeed : public sim::SensorSink {
     std::vector<Eigen::Vector3d> points;  ///< base frame
   };
   std::vector<Frame> frames;
+  std::function<void(const RgbdFrame&, const Rigid2&)> on_frame;
   std::map<double, Rigid2> odometry_at_scan;  ///< the newest odometry when each scan came
   int scans = 0;
   std::map<double, Rigid2> truths;  // the true pose at every scan stamp
@@ -70,24 +72,15 @@ class SlamFeed : public sim::SensorSink {
 // trials were refused.
 constexpr int kMinFrames = 3;
 
-void PlaceFrames(const SlamFeed& feed, const MapArchive& archive, nav::DepthObstacleLayer* depth) {
-  std::vector<const ArchivedNode*> nodes;
-  for (const ArchivedNode& node : archive.nodes) {
-    if (feed.odometry_at_scan.count(node.stamp) != 0) nodes.push_back(&node);
-  }
-  std::sort(nodes.begin(), nodes.end(), [](const ArchivedNode* a, const ArchivedNode* b) { return a->stamp < b->stamp; });
+void PlaceFrames(const SlamFeed& feed, const std::vector<PlacedNode>& nodes, nav::DepthObstacleLayer* depth) {
   std::vector<std::vector<Eigen::Vector3d>> placed(feed.frames.size());
   for (std::size_t f = 0; f < feed.frames.size(); ++f) {
     const SlamFeed::Frame& frame = feed.frames[f];
-    const auto after = std::upper_bound(nodes.begin(), nodes.end(), frame.stamp,
-                                        [](double stamp, const ArchivedNode* node) { return stamp < node->stamp; });
-    if (after == nodes.begin()) continue;  // before the first node: no pose yet
-    const ArchivedNode& node = **(after - 1);
-    const Rigid2 map_from_base =
-        node.map_from_base * feed.odometry_at_scan.at(node.stamp).inverse() * frame.odom_from_base;
+    const std::optional<Rigid2> map_from_base = PlaceOnMap(nodes, frame.stamp, frame.odom_from_base);
+    if (!map_from_base) continue;  // before the first node: no pose yet
     placed[f] = frame.points;
     for (Eigen::Vector3d& p : placed[f]) {
-      const Eigen::Vector2d xy = map_from_base * Eigen::Vector2d(p.head<2>());
+      const Eigen::Vector2d xy = *map_from_base * Eigen::Vector2d(p.head<2>());
       p.head<2>() = xy;
     }
   }
@@ -167,6 +160,7 @@ MappingResult MapWorld(const world::World& room, const sim::SimConfig& config, c
   // map's, known at the end.
   nav::DepthObstacleLayer depth(options.depth);
   SlamFeed feed(&slam, sim_config.base_from_laser, options.camera ? &depth : nullptr, sim::BaseFromCamera(sim_config));
+  feed.on_frame = options.on_frame;
   sim::RouteDriver driver(simulator.clearance(), radius, options.speed, sim::Random(options.seed).Fork(99));
   driver.SetRoute(tour);
   const double control_period = 0.1;
@@ -195,10 +189,16 @@ MappingResult MapWorld(const world::World& room, const sim::SimConfig& config, c
     squares += ((result.world_from_map * in_map[i]).translation() - in_world[i].translation()).squaredNorm();
   }
   result.alignment_rms = in_map.empty() ? 0.0 : std::sqrt(squares / static_cast<double>(in_map.size()));
+  for (const ArchivedNode& node : archive->nodes) {
+    const auto odom = feed.odometry_at_scan.find(node.stamp);
+    if (odom != feed.odometry_at_scan.end()) result.nodes.push_back({node.stamp, node.map_from_base, odom->second});
+  }
+  std::sort(result.nodes.begin(), result.nodes.end(),
+            [](const PlacedNode& a, const PlacedNode& b) { return a.stamp < b.stamp; });
   result.archive = std::move(archive);
   if (options.camera) {
     depth.SetLimits(result.grid->limits);
-    PlaceFrames(feed, *result.archive, &depth);
+    PlaceFrames(feed, result.nodes, &depth);
     result.depth_marks = std::make_shared<const std::vector<nav::DepthMark>>(depth.Marks());
   }
   result.sim_seconds = simulator.now();
@@ -206,6 +206,14 @@ MappingResult MapWorld(const world::World& room, const sim::SimConfig& config, c
   result.waypoints = static_cast<int>(tour.size());
   result.waypoints_reached = std::min(driver.goals_reached(), result.waypoints);
   return result;
+}
+
+std::optional<Rigid2> PlaceOnMap(const std::vector<PlacedNode>& nodes, double stamp, const Rigid2& odom_from_base) {
+  const auto after = std::upper_bound(nodes.begin(), nodes.end(), stamp,
+                                      [](double t, const PlacedNode& node) { return t < node.stamp; });
+  if (after == nodes.begin()) return std::nullopt;
+  const PlacedNode& node = *(after - 1);
+  return node.map_from_base * node.odom_from_base.inverse() * odom_from_base;
 }
 
 std::string DepthMarksText(const std::vector<nav::DepthMark>& marks) {

@@ -10,7 +10,10 @@
 // ends where it would streamed live (docs/slam.md).
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <memory>
+#include <vector>
 
 #include "engine/common/grid.h"
 #include "engine/common/map_archive.h"
@@ -32,6 +35,16 @@ struct MappingOptions {
   /// console's navigator, fed all along, would hold it when a mission starts.
   bool camera = true;
   nav::DepthConfig depth;
+  /// Called with every camera frame of the drive and the odometry pose
+  /// then (with `camera` on); PlaceOnMap() puts it on the finished map.
+  std::function<void(const RgbdFrame& frame, const Rigid2& odom_from_base)> on_frame;
+};
+
+/// A graph node of the finished map with the odometry pose at its scan.
+struct PlacedNode {
+  double stamp = 0.0;
+  Rigid2 map_from_base;
+  Rigid2 odom_from_base;
 };
 
 struct MappingResult {
@@ -52,7 +65,14 @@ struct MappingResult {
   /// What the camera saw above or below the laser's plane (table tops,
   /// toys), on the map; empty with MappingOptions::camera off.
   std::shared_ptr<const std::vector<nav::DepthMark>> depth_marks;
+  /// The map's nodes in stamp order, for PlaceOnMap().
+  std::vector<PlacedNode> nodes;
 };
+
+/// map_from_base at `stamp` of the mapping drive: the optimised pose of the
+/// node before it, moved on by the odometry since (`odom_from_base` at
+/// `stamp`); nullopt before the first node.
+std::optional<Rigid2> PlaceOnMap(const std::vector<PlacedNode>& nodes, double stamp, const Rigid2& odom_from_base);
 
 /// @throws std::runtime_error when the map comes out empty.
 MappingResult MapWorld(const world::World& world, const sim::SimConfig& config, const slam::SlamConfig& slam,

@@ -23,6 +23,14 @@ DiffDrive::DiffDrive(const DiffDriveParams& params, const Rigid2& start) : param
   state_.map_from_base = start;
 }
 
+void DiffDrive::Place(const Rigid2& map_from_base) {
+  state_.map_from_base = map_from_base;
+  state_.linear_velocity = state_.angular_velocity = 0.0;
+  state_.left_wheel_speed = state_.right_wheel_speed = 0.0;
+  wheel_linear_ = wheel_angular_ = target_linear_ = target_angular_ = 0.0;
+  queue_.clear();
+}
+
 void DiffDrive::SetCommand(double stamp, double linear, double angular) {
   linear = std::clamp(linear, -params_.max_linear_speed, params_.max_linear_speed);
   angular = std::clamp(angular, -params_.max_angular_speed, params_.max_angular_speed);

@@ -57,6 +57,10 @@ class DiffDrive {
   /// not made and the wheels stop (a bumper).
   void Step(double now, double dt, const CollisionFn& collides);
 
+  /// The base is lifted and set down at `map_from_base`, standing: its
+  /// wheels do not turn, so its odometry does not see the move.
+  void Place(const Rigid2& map_from_base);
+
   const BaseState& state() const { return state_; }
   const DiffDriveParams& params() const { return params_; }
 

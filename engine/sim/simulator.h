@@ -84,6 +84,9 @@ class Simulator {
   /// Velocity command (base_link, m/s and rad/s) issued now; it takes effect
   /// after the base's command latency.
   void SetVelocityCommand(double linear, double angular);
+  /// Someone picks the robot up and sets it down at `map_from_base` (the
+  /// kidnapped robot): the wheels do not see it, nor does the odometry.
+  void Carry(const Rigid2& map_from_base) { base_->Place(map_from_base); }
   /// Runs physics and sensors up to time t (seconds since start).
   void AdvanceTo(double t, SensorSink* sink);
   void Advance(double dt, SensorSink* sink) { AdvanceTo(now() + dt, sink); }

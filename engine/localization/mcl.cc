@@ -1,0 +1,128 @@
+#include "engine/localization/mcl.h"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace classmate::localization {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::shared_ptr<const RangeField> FieldOf(const std::shared_ptr<const OccupancyGrid>& map) {
+  if (!map || map->empty()) throw std::invalid_argument("MonteCarloLocalizer: the map is empty");
+  return std::make_shared<const RangeField>(*map);
+}
+
+}  // namespace
+
+const char* ModelName(ObservationModel model) {
+  switch (model) {
+    case ObservationModel::kFused: return "fused";
+    case ObservationModel::kLaser: return "laser";
+    case ObservationModel::kVisual: return "visual";
+    case ObservationModel::kAmcl: return "amcl";
+  }
+  return "?";
+}
+
+bool ModelByName(const std::string& name, ObservationModel* out) {
+  for (ObservationModel m : {ObservationModel::kFused, ObservationModel::kLaser, ObservationModel::kVisual,
+                             ObservationModel::kAmcl}) {
+    if (name == ModelName(m)) return *out = m, true;
+  }
+  return false;
+}
+
+MonteCarloLocalizer::MonteCarloLocalizer(std::shared_ptr<const OccupancyGrid> map, const MclConfig& config,
+                                         std::shared_ptr<const LandmarkMap> landmarks,
+                                         const Eigen::Isometry3d& base_from_camera)
+    : config_(config),
+      map_(std::move(map)),
+      field_(FieldOf(map_)),
+      filter_(field_, config.filter),
+      beam_model_(config.beam),
+      field_model_(config.field) {
+  if (config_.beams < 1 || config_.tracking_particles < 1) throw std::invalid_argument("MonteCarloLocalizer: bad configuration");
+  if (uses_camera()) {
+    if (!landmarks || landmarks->size() == 0) {
+      throw std::invalid_argument(std::string("MonteCarloLocalizer: the ") + ModelName(config_.model) +
+                                  " model needs a landmark map");
+    }
+    visual_.emplace(std::move(landmarks), base_from_camera, config_.visual);
+  }
+  filter_.InitializeGlobal();
+}
+
+void MonteCarloLocalizer::SetPose(const Rigid2& map_from_base) {
+  filter_.InitializeAt(map_from_base, config_.initial_sigma, config_.tracking_particles);
+}
+
+void MonteCarloLocalizer::StartGlobal() { filter_.InitializeGlobal(); }
+
+void MonteCarloLocalizer::AddOdometry(const OdometryReading& reading) { odometry_.Add(reading); }
+
+void MonteCarloLocalizer::PredictTo(double stamp) {
+  const std::optional<Rigid2> odom = odometry_.PoseAt(stamp);
+  if (!odom) return;  // no odometry yet: the particles stay
+  if (last_stamp_ && stamp > *last_stamp_) filter_.Predict(last_odom_.inverse() * *odom, stamp - *last_stamp_);
+  if (!last_stamp_ || stamp > *last_stamp_) {
+    last_stamp_ = stamp;
+    last_odom_ = *odom;
+  }
+}
+
+void MonteCarloLocalizer::AddScan(const LaserScan& scan, const Rigid2& base_from_laser) {
+  ++stats_.scans;
+  PredictTo(scan.stamp);
+  if (!uses_laser()) return;
+  const Clock::time_point start = Clock::now();
+  const BeamSet beams = SelectBeams(scan, config_.beams);
+  if (!beams.empty()) {
+    if (config_.model == ObservationModel::kAmcl) {
+      filter_.Weigh([&](const Rigid2& p) { return field_model_.LogLikelihood(*field_, p * base_from_laser, beams); },
+                    static_cast<double>(beams.ranges.size()));
+    } else {
+      const std::vector<double> prepared = beam_model_.Prepare(beams);
+      filter_.Weigh(
+          [&](const Rigid2& p) { return beam_model_.LogLikelihood(*field_, p * base_from_laser, beams, prepared); },
+          static_cast<double>(beams.ranges.size()));
+    }
+  }
+  if (filter_.Resample()) ++stats_.resamplings;
+  stats_.last_update_ms = MsSince(start);
+}
+
+void MonteCarloLocalizer::AddFrame(const RgbdFrame& frame) {
+  if (!uses_camera()) return;
+  const Clock::time_point start = Clock::now();
+  const FrameFeatures features = ExtractFeatures(frame, config_.features);
+  stats_.last_features_ms = MsSince(start);
+  AddFeatures(features);
+}
+
+void MonteCarloLocalizer::AddFeatures(const FrameFeatures& features) {
+  if (!uses_camera()) return;
+  ++stats_.frames;
+  PredictTo(features.stamp);
+  const Clock::time_point start = Clock::now();
+  const PoseEstimate estimate = filter_.Estimate();
+  // Fused, the laser localizes globally and the camera joins once the
+  // belief has one mode: its matches are then guided by it.
+  const bool guided = estimate.converged;
+  if (!guided && config_.model == ObservationModel::kFused) return;
+  const std::vector<VisualMatch> matches =
+      visual_->Match(features, guided ? std::optional<Rigid2>(estimate.pose) : std::nullopt);
+  stats_.last_matches = static_cast<int>(matches.size());
+  if (!matches.empty()) {
+    filter_.Weigh([&](const Rigid2& p) { return visual_->LogLikelihood(p, matches, features.intrinsics, guided); },
+                  static_cast<double>(matches.size()), config_.model == ObservationModel::kVisual);
+  }
+  // Fused: the frame's weights wait for the next scan's, and the product is resampled then.
+  if (config_.model == ObservationModel::kVisual && filter_.Resample()) ++stats_.resamplings;
+  stats_.last_update_ms = MsSince(start);
+}
+
+}  // namespace classmate::localization

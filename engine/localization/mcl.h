@@ -1,0 +1,97 @@
+#pragma once
+// Seed 000's localizer, synchronous: odometry, scans and camera frames go
+// in in stamp order; before each observation the particles move by the arc
+// model for the odometry since the last one, then the observation weighs
+// them. The observation model is chosen once:
+//   kFused   — seed 000: the beam model U and the visual model V; a scan and
+//              the frames since the last scan multiply (their logs add)
+//              before the particles are resampled;
+//   kLaser   — U alone (the seed's "before fusion");
+//   kVisual  — V alone;
+//   kAmcl    — ROS AMCL's equivalent: the likelihood field, laser only.
+// The threaded runtime the console drives (ParticleLocalizer) wraps this; an
+// experiment drives it directly, deterministically.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "engine/common/grid.h"
+#include "engine/common/sensor_data.h"
+#include "engine/localization/beam_model.h"
+#include "engine/localization/particle_filter.h"
+#include "engine/localization/visual_model.h"
+#include "engine/slam/odometry_model.h"
+
+namespace classmate::localization {
+
+enum class ObservationModel { kFused, kLaser, kVisual, kAmcl };
+const char* ModelName(ObservationModel model);
+/// "fused", "laser", "visual", "amcl"; false if unknown.
+bool ModelByName(const std::string& name, ObservationModel* out);
+
+struct MclConfig {
+  ObservationModel model = ObservationModel::kFused;
+  ParticleFilterConfig filter;
+  SeedBeamParams beam;
+  LikelihoodFieldParams field;
+  VisualModelParams visual;
+  FeatureOptions features;
+  int beams = 60;  ///< per scan
+  /// The spread around a pose the robot is told it is at (x, y m; theta rad).
+  Eigen::Vector3d initial_sigma = Eigen::Vector3d(0.1, 0.1, 5.0 * M_PI / 180.0);
+  int tracking_particles = 500;  ///< drawn around a given pose
+};
+
+struct MclStats {
+  int scans = 0, frames = 0, resamplings = 0;
+  int last_matches = 0;          ///< visual matches of the last frame
+  double last_update_ms = 0.0;   ///< weighing + resampling, wall clock
+  double last_features_ms = 0.0; ///< ORB extraction of the last frame
+};
+
+class MonteCarloLocalizer {
+ public:
+  /// `landmarks` is needed for kFused and kVisual (else std::invalid_argument).
+  MonteCarloLocalizer(std::shared_ptr<const OccupancyGrid> map, const MclConfig& config,
+                      std::shared_ptr<const LandmarkMap> landmarks = nullptr,
+                      const Eigen::Isometry3d& base_from_camera = Eigen::Isometry3d::Identity());
+
+  /// The robot is at `map_from_base` (with the configured spread).
+  void SetPose(const Rigid2& map_from_base);
+  /// The robot's pose is unknown.
+  void StartGlobal();
+
+  void AddOdometry(const OdometryReading& reading);
+  /// Moves the particles by the odometry up to `stamp`, observing nothing.
+  void AdvanceTo(double stamp) { PredictTo(stamp); }
+  void AddScan(const LaserScan& scan, const Rigid2& base_from_laser);
+  void AddFrame(const RgbdFrame& frame);
+  /// A frame whose features are already extracted (an experiment shares them between filters).
+  void AddFeatures(const FrameFeatures& features);
+
+  PoseEstimate Estimate() const { return filter_.Estimate(); }
+  const ParticleFilter& filter() const { return filter_; }
+  const MclStats& stats() const { return stats_; }
+  const MclConfig& config() const { return config_; }
+  bool uses_laser() const { return config_.model != ObservationModel::kVisual; }
+  bool uses_camera() const { return config_.model == ObservationModel::kFused || config_.model == ObservationModel::kVisual; }
+
+ private:
+  void PredictTo(double stamp);
+
+  MclConfig config_;
+  std::shared_ptr<const OccupancyGrid> map_;
+  std::shared_ptr<const RangeField> field_;
+  ParticleFilter filter_;
+  SeedBeamModel beam_model_;
+  LikelihoodFieldModel field_model_;
+  std::optional<VisualModel> visual_;
+  slam::OdometryBuffer odometry_;
+  std::optional<double> last_stamp_;
+  Rigid2 last_odom_;
+  MclStats stats_;
+};
+
+}  // namespace classmate::localization
