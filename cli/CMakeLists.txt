@@ -24,7 +24,7 @@ add_executable(classmate
 classmate_target_defaults(classmate)
 target_link_libraries(classmate PRIVATE classmate_world)
 target_link_libraries(classmate PRIVATE classmate_sim)
-target_link_libraries(classmate PRIVATE classmate_slam classmate_rgbd classmate_io classmate_eval classmate_nav classmate_cli_config yaml-cpp)
+target_link_libraries(classmate PRIVATE classmate_slam classmate_localization classmate_rgbd classmate_io classmate_eval classmate_nav classmate_cli_config yaml-cpp)
 
 # `classmate experiment`: its arguments and output, with any navigator
 # (tests give one of their own), and the robot's safety layer as the guard

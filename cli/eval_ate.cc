@@ -1,4 +1,4 @@
-// classmate eval ate --trajectory T --session S.cms [--frame start|world] [--max-gap S]
+// classmate eval ate --trajectory T (--session S.cms | --reference R.txt) [--frame start|world] [--max-gap S]
 // Absolute trajectory error of a trajectory file against a simulated
 // session's ground truth (engine/eval/trajectory_error.h, docs/evaluation.md).
 
@@ -17,9 +17,12 @@ namespace classmate::cli {
 namespace {
 
 const char kUsage[] =
-    "usage: classmate eval ate --trajectory T.txt --session S.cms [--frame start|world] [--max-gap S]\n"
+    "usage: classmate eval ate --trajectory T.txt (--session S.cms | --reference R.txt) [--frame start|world]\n"
+    "                          [--max-gap S]\n"
     "  --trajectory  poses 'stamp x y theta' (classmate slam --trajectory)\n"
     "  --session     a simulated session: its STAT chunks are the ground truth\n"
+    "  --reference   a trajectory file in the same map frame as the reference (e.g. the SLAM\n"
+    "                trajectory a localizer's map was built with); compared as is, no --frame\n"
     "  --frame       start (default): the trajectory's map frame is the robot's true start pose,\n"
     "                as a SLAM that starts at the identity has it; world: the world file's frame\n"
     "  --max-gap     longest ground-truth gap to interpolate across, s (default 0.5)\n";
@@ -32,7 +35,7 @@ nlohmann::ordered_json Stats(const eval::ErrorStats& s) {
 }  // namespace
 
 int RunEvalAte(int argc, char** argv) {
-  std::string trajectory_path, session_path;
+  std::string trajectory_path, session_path, reference_path;
   eval::AteOptions options;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -41,21 +44,30 @@ int RunEvalAte(int argc, char** argv) {
     if (a == "--help" || a == "-h") return std::cout << kUsage, 0;
     if (a == "--trajectory" && has_value) trajectory_path = argv[++i];
     else if (a == "--session" && has_value) session_path = argv[++i];
+    else if (a == "--reference" && has_value) reference_path = argv[++i];
     else if (a == "--frame" && has_value) ok = ParseFrame(argv[++i], &options.anchor_at_start);
     else if (a == "--max-gap" && has_value) ok = ParseNumber(argv[++i], &options.max_gap) && options.max_gap > 0.0;
     else ok = false;
     if (!ok) return std::cerr << "classmate eval ate: bad argument '" << a << "'\n" << kUsage, 2;
   }
-  if (trajectory_path.empty() || session_path.empty()) return std::cerr << kUsage, 2;
+  if (trajectory_path.empty() || session_path.empty() == reference_path.empty()) return std::cerr << kUsage, 2;
   try {
     const std::vector<io::StampedPose> trajectory = io::ReadTrajectory(trajectory_path);
-    const io::LogData session = io::ReadLog(session_path);
-    for (const std::string& w : session.warnings) std::cerr << "warning: " << w << "\n";
-    if (session.ground_truth.empty()) {
-      std::cerr << "classmate eval ate: " << session_path << ": no ground truth (STAT chunks); a simulated session is needed\n";
-      return 1;
+    std::vector<io::StampedPose> truth;
+    if (!reference_path.empty()) {
+      truth = io::ReadTrajectory(reference_path);
+      options.anchor_at_start = false;  // one map frame: compared as they are
+      session_path = reference_path;
+    } else {
+      const io::LogData session = io::ReadLog(session_path);
+      for (const std::string& w : session.warnings) std::cerr << "warning: " << w << "\n";
+      if (session.ground_truth.empty()) {
+        std::cerr << "classmate eval ate: " << session_path << ": no ground truth (STAT chunks); a simulated session is needed\n";
+        return 1;
+      }
+      truth = session.ground_truth;
     }
-    const eval::TrajectoryError e = eval::EvaluateTrajectory(trajectory, session.ground_truth, options);
+    const eval::TrajectoryError e = eval::EvaluateTrajectory(trajectory, truth, options);
     std::printf("%s against %s: %d poses matched, %d without ground truth\n", trajectory_path.c_str(),
                 session_path.c_str(), e.matched, e.unmatched);
     std::printf("  as is:   RMSE %.4f m (mean %.4f, median %.4f, max %.4f), rotation RMSE %.3f deg\n",

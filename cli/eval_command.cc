@@ -26,7 +26,7 @@ int RunEval(int argc, char** argv) {
   if (sub == "camera") return RunEvalCamera(argc - 1, argv + 1);
   std::ostream& out = sub == "--help" || sub == "-h" ? std::cout : std::cerr;
   out << "usage: classmate eval relations --trajectory T.txt --relations FILE.relations\n"
-         "       classmate eval ate --trajectory T.txt --session S.cms [--frame start|world]\n"
+         "       classmate eval ate --trajectory T.txt (--session S.cms | --reference R.txt) [--frame start|world]\n"
          "       classmate eval map --map M.yaml (--world W.yaml | --session S.cms) [--laser-height H]\n"
          "                          [--frame start|world]\n"
          "       classmate eval rgbd --dataset DIR|S.cms [--intrinsics fx,fy,cx,cy] [--depth-scale S] [--list]\n"

@@ -28,7 +28,7 @@ namespace {
 void Usage() {
   std::cerr << "usage: classmate slam --input LOG --trajectory OUT.txt [--map OUT.yaml] [--config FILE.yaml]\n"
                "                      [--strict] [--online [--realtime F]] [--initial-pose X,Y,YAW_DEG]\n"
-               "                      [--resume MAP.cmap | --localize MAP] [--memory-log FILE]\n"
+               "                      [--resume MAP.cmap | --localize MAP [--localizer L]] [--memory-log FILE]\n"
                "  LOG: CARMEN log (.clf/.log, optionally .gz), ROS1 bag (.bag) or session (.cms)\n"
                "  --strict: stop at the first malformed record (exit 1) instead of skipping it\n"
                "  --online: exactly the console's engine (threads, collator, snapshots, no batch\n"
@@ -37,6 +37,9 @@ void Usage() {
                "  --memory-log FILE: (--online) resident memory, nodes and submaps every 60 s of data\n"
                "  --resume MAP.cmap: continue mapping on a saved map (online; starts at its last pose\n"
                "            unless --initial-pose)\n"
+               "  --localizer matcher|mcl[:laser|:amcl]: with --localize, scan matching (default) or seed\n"
+               "            000's particle filter with its beam model U (mcl, mcl:laser) or the likelihood\n"
+               "            field (mcl:amcl); a log has no camera for the fused model\n"
                "  --localize MAP: localize on a saved map (.cmap or map_server .yaml; online; global\n"
                "            localization unless --initial-pose); the trajectory is the pose at each scan\n"
                "  --map OUT.yaml: the final map (map_server YAML + PGM; online mapping also OUT.cmap)\n";
@@ -62,6 +65,14 @@ class ProgressBar {
   int last_ = -1;
 };
 
+
+bool ParseLocalizer(const std::string& text, OnlineRunOptions* options) {
+  if (text == "matcher" || text == "mcl" || text == "mcl:laser" || text == "mcl:amcl") {
+    options->localizer = text == "mcl:amcl" ? "amcl" : text == "matcher" ? "matcher" : "laser";
+    return true;
+  }
+  return false;
+}
 
 bool ParsePose(const std::string& text, Rigid2* pose) {
   double v[3];
@@ -153,6 +164,7 @@ int RunSlam(int argc, char** argv) {
       initial_pose = pose;
     } else if (a == "--resume") ok = value(&online_options.resume) && (online = true);
     else if (a == "--localize") ok = value(&online_options.localize) && (online = true);
+    else if (a == "--localizer") ok = value(&text) && ParseLocalizer(text, &online_options);
     else if (a == "--memory-log") ok = value(&online_options.memory_log);
     else if (a == "--help" || a == "-h") return Usage(), 0;
     else ok = false;
@@ -168,6 +180,10 @@ int RunSlam(int argc, char** argv) {
   }
   if ((online_options.realtime_factor > 0.0 || !online_options.memory_log.empty()) && !online) {
     std::cerr << "classmate slam: --realtime and --memory-log need --online\n";
+    return 2;
+  }
+  if (online_options.localize.empty() && (online_options.localizer != "matcher")) {
+    std::cerr << "classmate slam: --localizer needs --localize MAP\n";
     return 2;
   }
   if (!online_options.resume.empty() && !online_options.localize.empty()) {

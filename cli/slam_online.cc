@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "engine/io/log_replay.h"
+#include "engine/localization/particle_localizer.h"
 #include "engine/slam/map_files.h"
 #include "engine/slam/map_localizer.h"
 #include "engine/slam/online_slam.h"
@@ -55,6 +56,14 @@ std::unique_ptr<slam::SlamRuntime> MakeEngine(const slam::SlamConfig& config, co
   auto callback = [recorder](const std::shared_ptr<const slam::SlamSnapshot>& s) { (*recorder)(s); };
   if (!options.localize.empty()) {
     const slam::LoadedMap map = slam::LoadMapFile(options.localize);
+    if (options.localizer != "matcher") {
+      localization::ParticleLocalizerOptions mcl;
+      mcl.mcl.model = options.localizer == "amcl" ? localization::ObservationModel::kAmcl
+                                                  : localization::ObservationModel::kLaser;
+      mcl.initial_map_from_base = options.map_from_base_at_start;
+      mcl.collator_window = config.collator_window;
+      return std::make_unique<localization::ParticleLocalizer>(map.grid, callback, mcl);
+    }
     slam::LocalizerOptions localizer;
     localizer.initial_map_from_base = options.map_from_base_at_start;
     return std::make_unique<slam::MapLocalizer>(config, map.grid, callback, localizer);

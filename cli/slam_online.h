@@ -24,6 +24,9 @@ struct OnlineRunOptions {
   std::optional<Rigid2> map_from_base_at_start;
   std::string resume;    ///< continue mapping on this .cmap
   std::string localize;  ///< localize on this map (.cmap or map_server .yaml)
+  /// With `localize`: "matcher" (slam::MapLocalizer), or seed 000's particle
+  /// filter with the beam model ("laser") or the likelihood field ("amcl").
+  std::string localizer = "matcher";
   std::string save_map;  ///< mapping: write the final map (STEM.cmap, STEM.yaml, STEM.pgm)
   /// Non-empty: every `memory_log_period` seconds of data, a line
   /// "data_s rss_mib nodes submaps trimmed_submaps" is appended here.

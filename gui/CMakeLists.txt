@@ -89,7 +89,7 @@ classmate_library(classmate_gui
     site_panel.h
     site_tool.h
     site_toolbar.h
-  PUBLIC_DEPS classmate_world classmate_slam classmate_nav classmate_net Qt5::Widgets ${VTK_LIBRARIES}
+  PUBLIC_DEPS classmate_world classmate_slam classmate_localization classmate_nav classmate_net Qt5::Widgets ${VTK_LIBRARIES}
   PRIVATE_DEPS classmate_net_sim)
 vtk_module_autoinit(TARGETS classmate_gui MODULES ${VTK_LIBRARIES})
 

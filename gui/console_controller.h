@@ -50,6 +50,9 @@ class ConsoleController : public QObject {
  public:
   /// Makes a runtime (gui/map_session.h).
   using RuntimeFactory = gui::RuntimeFactory;
+  /// Localization modes started from now on use seed 000's particle filter
+  /// (localization::ParticleLocalizer) or, false, scan matching (slam::MapLocalizer).
+  void SetParticleLocalizer(bool on) { config_.localization_particle_filter = on; }
   /// Live mapping (slam::OnlineSlam) with `config`.
   static RuntimeFactory OnlineMapping(const slam::SlamConfig& config = {}) { return MappingRuntime(config); }
 

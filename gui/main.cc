@@ -93,6 +93,10 @@ int main(int argc, char** argv) try {
                               "With --map: localization (the default: the map stays as it is) or continue "
                               "(continue mapping it; a .cmap).",
                               "MODE", "localization");
+  QCommandLineOption localizer_opt("localizer",
+                                   "Localization on a saved map by scan matching (matcher, the default) or by "
+                                   "seed 000's particle filter (particles).",
+                                   "LOCALIZER", "matcher");
   QCommandLineOption layout_opt("layout",
                                 "teacher (the map, places, big buttons) or engineer (every view); default: "
                                 "the one last chosen in View > Layout, at first teacher.",
@@ -102,7 +106,8 @@ int main(int argc, char** argv) try {
                                   "View > Language; at first, the system's).",
                                   "CODE");
   parser.addOptions({world_opt, shot_opt, after_opt, size_opt, robot_opt, key_opt, no_robot_opt, truth_opt,
-                     seed_opt, bench_opt, bench_json_opt, map_opt, mode_opt, language_opt, layout_opt});
+                     seed_opt, bench_opt, bench_json_opt, map_opt, mode_opt, language_opt, layout_opt,
+                     localizer_opt});
   parser.process(app);
 
   const QStringList size = parser.value(size_opt).split('x');
@@ -135,7 +140,11 @@ int main(int argc, char** argv) try {
   const QString language = parser.isSet(language_opt) ? parser.value(language_opt) : classmate::gui::SavedLanguage();
   if (!classmate::gui::InstallLanguage(language)) return Usage("--language expects en or zh_CN");
 
+  const QString localizer = parser.value(localizer_opt);
+  if (localizer != "matcher" && localizer != "particles") return Usage("--localizer expects matcher or particles");
+
   ConsoleController controller;  // outlives the window
+  controller.SetParticleLocalizer(localizer == "particles");
   MainWindow window(&controller, worlds_dir);
   app.on_error = [&window](const QString& message) { window.ShowError(message); };
   window.resize(size[0].toInt(), size[1].toInt());

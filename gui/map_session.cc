@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 
+#include "engine/localization/particle_localizer.h"
 #include "engine/slam/map_localizer.h"
 #include "engine/slam/online_slam.h"
 
@@ -96,6 +97,13 @@ RuntimeFactory MapSession::Factory(const slam::SlamConfig& config) const {
       };
     case slam::SlamMode::kLocalization:
       return [config, grid = grid_, start, start_pose](slam::SnapshotCallback on_snapshot, const Rigid2& anchor) {
+        if (config.localization_particle_filter) {
+          localization::ParticleLocalizerOptions particles;
+          if (start != Start::kUnknown) particles.initial_map_from_base = start_pose(anchor);
+          particles.collator_window = config.collator_window;
+          return std::unique_ptr<slam::SlamRuntime>(
+              std::make_unique<localization::ParticleLocalizer>(grid, std::move(on_snapshot), particles));
+        }
         slam::LocalizerOptions options;
         if (start != Start::kUnknown) options.initial_map_from_base = start_pose(anchor);
         return std::unique_ptr<slam::SlamRuntime>(

@@ -72,6 +72,8 @@ class MonteCarloLocalizer {
   void AddFeatures(const FrameFeatures& features);
 
   PoseEstimate Estimate() const { return filter_.Estimate(); }
+  /// odom_from_base at `stamp` from the odometry received (nullopt before any).
+  std::optional<Rigid2> OdometryAt(double stamp) const { return odometry_.PoseAt(stamp); }
   const ParticleFilter& filter() const { return filter_; }
   const MclStats& stats() const { return stats_; }
   const MclConfig& config() const { return config_; }

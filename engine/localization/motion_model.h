@@ -16,8 +16,8 @@ namespace classmate::localization {
 struct ArcMotionNoise {
   // Variances of the sampled velocities, as in Probabilistic Robotics Table 5.3:
   // var(v) = a1 v^2 + a2 w^2,  var(w) = a3 v^2 + a4 w^2,  var(gamma) = a5 v^2 + a6 w^2.
-  double a1 = 0.02, a2 = 0.005;
-  double a3 = 0.02, a4 = 0.05;
+  double a1 = 0.02, a2 = 0.01;
+  double a3 = 0.05, a4 = 0.2;
   double a5 = 0.005, a6 = 0.01;
   /// Floor on the standard deviations per second of motion, so a robot
   /// standing still still spreads its particles a little (wheel slip,

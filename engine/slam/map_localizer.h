@@ -5,8 +5,8 @@
 // the match is lost — or the pose was never known — a global relocalization
 // searches the whole map over the full circle (branch and bound) on a worker
 // of its own, confirmed by the scans that follow before it is trusted.
-// Seed 000's fused particle filter comes behind the same SlamRuntime
-// interface in a later issue.
+// Seed 000's fused particle filter is the other localizer behind the same
+// SlamRuntime interface (localization::ParticleLocalizer).
 //
 // Threads: the tracking thread ("loc-track": collator, matching, snapshots)
 // and the relocalization worker ("loc-reloc", lower priority), so tracking

@@ -110,6 +110,7 @@ const ConfigField kFields[] = {
     {"localization_lost_after_scans", &C::localization_lost_after_scans, 1, 100000, "consecutive poor scans before the robot is lost"},
     {"relocalization_min_score", &C::relocalization_min_score, 0.0, 1.0, "score of a global relocalization over the whole map"},
     {"relocalization_confirm_scans", &C::relocalization_confirm_scans, 0, 100000, "scans that must match after a relocalization"},
+    {"localization_particle_filter", &C::localization_particle_filter, 0, 1, "localize with seed 000's particle filter (1) instead of scan matching (0)"},
     // Sensor collation.
     {"collator_window", &C::collator_window, 0.0, 10.0, "seconds of sensor time a reading waits for the other channels (online engines; batch waits for odometry)"},
     // Final map.

@@ -143,6 +143,9 @@ struct SlamConfig {
   int localization_lost_after_scans = 10;   ///< consecutive poor scans before the robot is lost
   double relocalization_min_score = 0.60;   ///< global relocalization over the whole map
   int relocalization_confirm_scans = 5;     ///< scans that must then match before it is trusted
+  /// The console's localization mode with seed 000's particle filter
+  /// (localization::ParticleLocalizer, beam model U) instead of MapLocalizer.
+  bool localization_particle_filter = false;
 
   // Sensor collation (sensor time, seconds): in the online engines a reading
   // waits at most this long for the other channels before it is processed

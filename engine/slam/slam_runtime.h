@@ -1,7 +1,8 @@
 #pragma once
 // The interface the console (and `classmate slam --online`) drives, whatever
 // estimates the pose: live mapping (OnlineSlam), tracking on a frozen map
-// (MapLocalizer), and later seed 000's fused particle filter. Readings go in
+// (MapLocalizer), and seed 000's fused particle filter
+// (localization::ParticleLocalizer). Readings go in
 // from any thread and never block on processing; snapshots come out through
 // the callback given at construction, on the runtime's own thread.
 
@@ -24,6 +25,9 @@ class SlamRuntime {
   virtual void AddOdometry(const OdometryReading& reading) = 0;
   /// Thread-safe; returns at once. `base_from_laser`: the LiDAR's mounting.
   virtual void AddScan(const LaserScan& scan, const Rigid2& base_from_laser) = 0;
+  /// Thread-safe; returns at once. Runtimes that use the camera override
+  /// this (seed 000's fused localizer); the others ignore frames.
+  virtual void AddRgbd(const RgbdFrame& frame) { (void)frame; }
   /// Blocks until everything added before the call is processed (global
   /// work included) and a snapshot of it was published.
   virtual void Flush() = 0;

@@ -1,0 +1,98 @@
+// The particle filter behind the console's SlamRuntime interface: readings
+// from another thread, snapshots with the estimate and the tracking state,
+// SetPose and StartGlobal; and `classmate slam --localize --localizer mcl`
+// on a simulated session mapped by `classmate slam`, scored by `eval ate`.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "engine/localization/particle_localizer.h"
+#include "tests/localization/synthetic_room.h"
+#include "tests/run_classmate.h"
+
+namespace classmate::localization {
+namespace {
+
+Rigid2 Loop(double t) {
+  const double a = 0.2 * t;
+  return {4.0 + 1.5 * std::cos(a), 2.6 + 1.5 * std::sin(a), NormalizeAngle(a + M_PI / 2)};
+}
+
+void Feed(ParticleLocalizer* runtime, const RangeField& field, double t0, double t1, std::mt19937_64* rng) {
+  for (int k = static_cast<int>(std::lround(t0 * 50)); k < static_cast<int>(std::lround(t1 * 50)); ++k) {
+    const double t = k / 50.0;
+    OdometryReading o;
+    o.stamp = t;
+    o.odom_from_base = Loop(t);
+    runtime->AddOdometry(o);
+    if (k % 5 == 0) runtime->AddScan(testing::CastScan(field, Loop(t), 0.01, rng, t), Rigid2());
+  }
+  runtime->Flush();
+}
+
+TEST(ParticleLocalizer, LocalizesGloballyAndPublishesSnapshots) {
+  auto map = std::make_shared<const OccupancyGrid>(testing::SyntheticRoom());
+  const RangeField field(*map);
+  std::atomic<int> snapshots{0};
+  ParticleLocalizer runtime(map, [&](const std::shared_ptr<const slam::SlamSnapshot>&) { ++snapshots; });
+  EXPECT_EQ(runtime.mode(), slam::SlamMode::kLocalization);
+  EXPECT_EQ(runtime.LatestSnapshot(), nullptr);
+  std::mt19937_64 rng(9);
+  runtime.AddRgbd(RgbdFrame{});  // the laser model ignores the camera
+  Feed(&runtime, field, 0.0, 0.5, &rng);
+  auto s = runtime.LatestSnapshot();
+  ASSERT_NE(s, nullptr);
+  Feed(&runtime, field, 0.5, 6.0, &rng);
+  s = runtime.LatestSnapshot();
+  EXPECT_EQ(s->tracking, slam::TrackingState::kTracking);
+  const Rigid2 truth = Loop(s->stamp);
+  EXPECT_LT(std::hypot(s->map_from_base.x - truth.x, s->map_from_base.y - truth.y), 0.08);
+  EXPECT_FALSE(s->scan_in_map.empty());
+  EXPECT_EQ(s->map, map);
+  EXPECT_GT(snapshots.load(), 50);
+  EXPECT_EQ(runtime.LatestParticleStats().particles, MclConfig{}.filter.min_particles);
+  // Told to localize globally again: initializing until it converges.
+  runtime.StartGlobal();
+  Feed(&runtime, field, 6.0, 6.1, &rng);
+  EXPECT_NE(runtime.LatestSnapshot()->tracking, slam::TrackingState::kTracking);
+  // Told where it is: tracking from there.
+  runtime.SetPose(Loop(6.1));
+  Feed(&runtime, field, 6.1, 7.0, &rng);
+  s = runtime.LatestSnapshot();
+  EXPECT_EQ(s->tracking, slam::TrackingState::kTracking);
+  EXPECT_LT(std::hypot(s->map_from_base.x - Loop(s->stamp).x, s->map_from_base.y - Loop(s->stamp).y), 0.08);
+}
+
+TEST(ParticleLocalizer, RefusesAnEmptyMapAndACameraModelWithoutLandmarks) {
+  EXPECT_THROW(ParticleLocalizer(nullptr, nullptr), std::invalid_argument);
+  ParticleLocalizerOptions fused;
+  fused.mcl.model = ObservationModel::kFused;
+  EXPECT_THROW(ParticleLocalizer(std::make_shared<const OccupancyGrid>(testing::SyntheticRoom()), nullptr, fused),
+               std::invalid_argument);
+}
+
+TEST(SlamLocalizeCli, TheParticleFilterFollowsTheSlamTrajectoryOnItsMap) {
+  using classmate::testing::RunClassmate;
+  const std::string base = (std::filesystem::temp_directory_path() / "classmate_mcl_cli").string();
+  const std::string world = std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml";
+  ASSERT_EQ(RunClassmate("sim --world " + world + " --duration 30 --seed 5 --no-camera --out " + base + ".cms").exit_code, 0);
+  ASSERT_EQ(RunClassmate("slam --input " + base + ".cms --trajectory " + base + "_slam.txt --map " + base + ".yaml").exit_code, 0);
+  const auto localized = RunClassmate("slam --input " + base + ".cms --localize " + base + ".yaml --localizer mcl" +
+                                      " --initial-pose 0,0,0 --trajectory " + base + "_mcl.txt");
+  ASSERT_EQ(localized.exit_code, 0) << localized.err;
+  const auto ate = RunClassmate("eval ate --trajectory " + base + "_mcl.txt --reference " + base + "_slam.txt");
+  ASSERT_EQ(ate.exit_code, 0) << ate.err;
+  const nlohmann::json j = nlohmann::json::parse(ate.LastLine());
+  EXPECT_GT(j["matched"].get<int>(), 200);
+  EXPECT_LT(j["trans_m"]["median"].get<double>(), 0.05);
+  // --localizer without --localize, and an unknown localizer, are refused.
+  EXPECT_EQ(RunClassmate("slam --input " + base + ".cms --localizer mcl --trajectory /tmp/x.txt").exit_code, 2);
+  EXPECT_EQ(RunClassmate("slam --input " + base + ".cms --localize " + base + ".yaml --localizer sonar --trajectory /tmp/x.txt").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace classmate::localization
