@@ -1,9 +1,10 @@
 # `classmate`: the command-line front of the engine (sim, slam, eval, ...).
-# The --config file format is a library of its own so that tests read it too.
+# The --config and --beam-model file formats are a library of their own so
+# that tests and `classmate experiment` read them too.
 classmate_library(classmate_cli_config
-  SOURCES config_file.cc
-  PUBLIC_DEPS classmate_slam
-  PRIVATE_DEPS yaml-cpp)
+  SOURCES config_file.cc beam_model_file.cc
+  PUBLIC_DEPS classmate_slam classmate_localization
+  PRIVATE_DEPS yaml-cpp classmate_io)
 
 add_executable(classmate
   main.cc
@@ -20,6 +21,7 @@ add_executable(classmate
   eval_camera.cc
   calibrate_command.cc
   cloud_command.cc
+  learn_beam_command.cc
   plan_command.cc)
 classmate_target_defaults(classmate)
 target_link_libraries(classmate PRIVATE classmate_world)
@@ -31,7 +33,7 @@ target_link_libraries(classmate PRIVATE classmate_slam classmate_localization cl
 # between navigator and wheels (classmate_safety: plain C++, no sockets).
 classmate_library(classmate_cli_experiment
   SOURCES experiment.cc experiment_navigation.cc experiment_barn.cc experiment_localization.cc safety_guard.cc
-  PUBLIC_DEPS classmate_experiment classmate_safety classmate_safety_sim
+  PUBLIC_DEPS classmate_experiment classmate_cli_config classmate_safety classmate_safety_sim
   PRIVATE_DEPS classmate_io classmate_world)
 
 # The tool runs the real navigator, so the command is built only once

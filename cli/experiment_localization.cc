@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cli/args.h"
+#include "cli/beam_model_file.h"
 #include "cli/experiment.h"
 #include "engine/experiment/localization_experiment.h"
 #include "engine/experiment/navigation_experiment.h"
@@ -23,7 +24,7 @@ namespace {
 const char kUsage[] =
     "usage: classmate experiment localization --world W.yaml --runs N --seed S --json OUT\n"
     "                [--duration SEC] [--children K | --static] [--models fused,laser,visual,amcl]\n"
-    "                [--seed-errors on|off]\n"
+    "                [--seed-errors on|off] [--beam-model F.json]\n"
     "  --world W      the room (docs/worlds.md); mapped by SLAM first (laser map and visual\n"
     "                 landmarks, no children), never read as the map\n"
     "  --runs N       runs from random starts through random goals among moving children (1..10000)\n"
@@ -32,6 +33,7 @@ const char kUsage[] =
     "  --children K   exactly K children (default: the world's); --static: none\n"
     "  --models LIST  the filters to compare (default all four)\n"
     "  --seed-errors  the LiDAR's dynamic, failure and random errors raised (default on)\n"
+    "  --beam-model F the beam model's q, delta, lambda from `classmate learn-beam-model` (fused, laser)\n"
     "  --json OUT     {\"fused\"|\"laser\"|\"visual\"|\"amcl\": {\"rmse_pct\": {\"1\"..\"4\"}, \"median_error_m\",\n"
     "                 \"p95_error_m\", \"median_heading_deg\", ...}, \"global_converged_2s\",\n"
     "                 \"kidnap_recovered\", \"runs\"}, written atomically; the top-level shares are the\n"
@@ -62,7 +64,7 @@ nlohmann::json ModelJson(const experiment::ModelReport& r) {
 
 int RunLocalizationExperiment(int argc, char** argv) {
   const char* me = "classmate experiment localization";
-  std::string world, json, models_text, seed_errors = "on";
+  std::string world, json, models_text, seed_errors = "on", beam_model;
   double runs = 0, seed = -1, duration = 30, children = -1;
   bool static_world = false;
   for (int i = 1; i < argc; ++i) {
@@ -73,6 +75,7 @@ int RunLocalizationExperiment(int argc, char** argv) {
     if (a == "--world" && has_value) world = argv[++i];
     else if (a == "--json" && has_value) json = argv[++i];
     else if (a == "--models" && has_value) models_text = argv[++i];
+    else if (a == "--beam-model" && has_value) beam_model = argv[++i];
     else if (a == "--seed-errors" && has_value) ok = (seed_errors = argv[++i]) == "on" || seed_errors == "off";
     else if (a == "--static") static_world = true;
     else if (a == "--runs" && has_value) ok = ParseNumber(argv[++i], &runs) && runs >= 1 && runs <= 10000 && runs == std::floor(runs);
@@ -113,6 +116,7 @@ int RunLocalizationExperiment(int argc, char** argv) {
     options.duration = duration;
     options.raise_errors = seed_errors == "on";
     options.mapping = e.mapping;
+    if (!beam_model.empty()) options.mcl.beam = ReadBeamModelFile(beam_model, options.mcl.beam);
     const experiment::LocalizationReport r = experiment::RunLocalizationExperiment(e.world, e.sim, e.slam, options);
     nlohmann::json out;
     std::printf("%s: %d runs, %.1f m driven per run, %.1f children, %zu landmarks, map aligned to %.3f m\n",
@@ -137,6 +141,7 @@ int RunLocalizationExperiment(int argc, char** argv) {
     out["keyframes"] = r.keyframes;
     out["median_features_ms"] = r.median_features_ms;
     out["seed_errors"] = options.raise_errors;
+    out["beam_model"] = BeamModelJson(options.mcl.beam);
     out["duration_s"] = options.duration;
     out["rmse_pct_definition"] =
         "100 x RMSE of the position error of a filter observing once every h seconds, over all runs, / mean "

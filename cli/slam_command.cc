@@ -40,6 +40,7 @@ void Usage() {
                "  --localizer matcher|mcl[:laser|:amcl]: with --localize, scan matching (default) or seed\n"
                "            000's particle filter with its beam model U (mcl, mcl:laser) or the likelihood\n"
                "            field (mcl:amcl); a log has no camera for the fused model\n"
+               "  --beam-model F.json: (mcl) the beam model's q, delta, lambda from learn-beam-model\n"
                "  --localize MAP: localize on a saved map (.cmap or map_server .yaml; online; global\n"
                "            localization unless --initial-pose); the trajectory is the pose at each scan\n"
                "  --map OUT.yaml: the final map (map_server YAML + PGM; online mapping also OUT.cmap)\n";
@@ -165,6 +166,7 @@ int RunSlam(int argc, char** argv) {
     } else if (a == "--resume") ok = value(&online_options.resume) && (online = true);
     else if (a == "--localize") ok = value(&online_options.localize) && (online = true);
     else if (a == "--localizer") ok = value(&text) && ParseLocalizer(text, &online_options);
+    else if (a == "--beam-model") ok = value(&online_options.beam_model);
     else if (a == "--memory-log") ok = value(&online_options.memory_log);
     else if (a == "--help" || a == "-h") return Usage(), 0;
     else ok = false;
@@ -184,6 +186,10 @@ int RunSlam(int argc, char** argv) {
   }
   if (online_options.localize.empty() && (online_options.localizer != "matcher")) {
     std::cerr << "classmate slam: --localizer needs --localize MAP\n";
+    return 2;
+  }
+  if (!online_options.beam_model.empty() && online_options.localizer != "laser") {
+    std::cerr << "classmate slam: --beam-model needs --localizer mcl (the beam model U)\n";
     return 2;
   }
   if (!online_options.resume.empty() && !online_options.localize.empty()) {

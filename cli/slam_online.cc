@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "cli/beam_model_file.h"
 #include "engine/io/log_replay.h"
 #include "engine/localization/particle_localizer.h"
 #include "engine/slam/map_files.h"
@@ -62,6 +63,7 @@ std::unique_ptr<slam::SlamRuntime> MakeEngine(const slam::SlamConfig& config, co
                                                   : localization::ObservationModel::kLaser;
       mcl.initial_map_from_base = options.map_from_base_at_start;
       mcl.collator_window = config.collator_window;
+      if (!options.beam_model.empty()) mcl.mcl.beam = ReadBeamModelFile(options.beam_model, mcl.mcl.beam);
       return std::make_unique<localization::ParticleLocalizer>(map.grid, callback, mcl);
     }
     slam::LocalizerOptions localizer;

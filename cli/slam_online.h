@@ -27,6 +27,7 @@ struct OnlineRunOptions {
   /// With `localize`: "matcher" (slam::MapLocalizer), or seed 000's particle
   /// filter with the beam model ("laser") or the likelihood field ("amcl").
   std::string localizer = "matcher";
+  std::string beam_model;  ///< with localizer "laser": a learn-beam-model file instead of the seed's q
   std::string save_map;  ///< mapping: write the final map (STEM.cmap, STEM.yaml, STEM.pgm)
   /// Non-empty: every `memory_log_period` seconds of data, a line
   /// "data_s rss_mib nodes submaps trimmed_submaps" is appended here.

@@ -1,13 +1,15 @@
 // The particle filter behind the console's SlamRuntime interface: readings
 // from another thread, snapshots with the estimate and the tracking state,
 // SetPose and StartGlobal; and `classmate slam --localize --localizer mcl`
-// on a simulated session mapped by `classmate slam`, scored by `eval ate`.
+// on a simulated session mapped by `classmate slam`, scored by `eval ate`,
+// with seed 000's q and with the q `classmate learn-beam-model` fits.
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "engine/localization/particle_localizer.h"
@@ -89,6 +91,37 @@ TEST(SlamLocalizeCli, TheParticleFilterFollowsTheSlamTrajectoryOnItsMap) {
   const nlohmann::json j = nlohmann::json::parse(ate.LastLine());
   EXPECT_GT(j["matched"].get<int>(), 200);
   EXPECT_LT(j["trans_m"]["median"].get<double>(), 0.05);
+  // The beam model learned from the same drive (EM), then used by the filter.
+  const auto learned = RunClassmate("learn-beam-model --input " + base + ".cms --map " + base + ".yaml --reference " +
+                                    base + "_slam.txt --write " + base + "_beam.json");
+  ASSERT_EQ(learned.exit_code, 0) << learned.err;
+  const nlohmann::json beam = nlohmann::json::parse(learned.LastLine());
+  const double sum = beam["q1"].get<double>() + beam["q2"].get<double>() + beam["q3"].get<double>() + beam["q4"].get<double>();
+  EXPECT_NEAR(sum, 1.0, 1e-9);
+  EXPECT_GT(beam["q1"].get<double>(), 0.5);  // a simulated LiDAR's readings are mostly hits
+  EXPECT_GT(beam["delta"].get<double>(), 0.0);
+  const auto with_learned = RunClassmate("slam --input " + base + ".cms --localize " + base + ".yaml --localizer mcl" +
+                                         " --beam-model " + base + "_beam.json --initial-pose 0,0,0 --trajectory " +
+                                         base + "_em.txt");
+  ASSERT_EQ(with_learned.exit_code, 0) << with_learned.err;
+  const auto em_ate = RunClassmate("eval ate --trajectory " + base + "_em.txt --reference " + base + "_slam.txt");
+  EXPECT_LT(nlohmann::json::parse(em_ate.LastLine())["trans_m"]["median"].get<double>(), 0.05);
+  // A beam model file cut in half is refused with its name; so is one whose q do not sum to 1.
+  const std::string text = testing::ReadBytes(base + "_beam.json");
+  {
+    std::ofstream(base + "_cut.json") << text.substr(0, text.size() / 2);
+    const auto cut = RunClassmate("slam --input " + base + ".cms --localize " + base + ".yaml --localizer mcl" +
+                                  " --beam-model " + base + "_cut.json --trajectory /tmp/x.txt");
+    EXPECT_EQ(cut.exit_code, 1);
+    EXPECT_NE(cut.err.find("_cut.json"), std::string::npos) << cut.err;
+    std::ofstream(base + "_bad.json") << R"({"q1": 0.9, "q2": 0.3, "q3": 0.2, "q4": 0.1, "delta": 0.05, "lambda": 1})";
+    const auto bad = RunClassmate("slam --input " + base + ".cms --localize " + base + ".yaml --localizer mcl" +
+                                  " --beam-model " + base + "_bad.json --trajectory /tmp/x.txt");
+    EXPECT_EQ(bad.exit_code, 1);
+    EXPECT_NE(bad.err.find("sum"), std::string::npos) << bad.err;
+  }
+  EXPECT_EQ(RunClassmate("slam --input " + base + ".cms --localize " + base + ".yaml --beam-model " + base +
+                         "_beam.json --trajectory /tmp/x.txt").exit_code, 2);
   // --localizer without --localize, and an unknown localizer, are refused.
   EXPECT_EQ(RunClassmate("slam --input " + base + ".cms --localizer mcl --trajectory /tmp/x.txt").exit_code, 2);
   EXPECT_EQ(RunClassmate("slam --input " + base + ".cms --localize " + base + ".yaml --localizer sonar --trajectory /tmp/x.txt").exit_code, 2);
