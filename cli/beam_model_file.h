@@ -15,6 +15,7 @@ void WriteBeamModelFile(const std::string& path, const localization::SeedBeamPar
 /// The file's q1..q4, delta and lambda over `base`; @throws std::runtime_error
 /// (naming the file) for a file that cannot be read, is not JSON, lacks a
 /// field or holds one out of bounds.
-localization::SeedBeamParams ReadBeamModelFile(const std::string& path, localization::SeedBeamParams base = {});
+localization::SeedBeamParams ReadBeamModelFile(const std::string& path,
+                                               localization::SeedBeamParams base = {});
 
 }  // namespace classmate::cli

@@ -23,20 +23,27 @@ namespace {
 
 const char kUsage[] =
     "usage: classmate experiment localization --world W.yaml --runs N --seed S --json OUT\n"
-    "                [--duration SEC] [--children K | --static] [--models fused,laser,visual,amcl]\n"
+    "                [--duration SEC] [--children K | --static] [--models "
+    "fused,laser,visual,amcl]\n"
     "                [--seed-errors on|off] [--beam-model F.json]\n"
     "  --world W      the room (docs/worlds.md); mapped by SLAM first (laser map and visual\n"
     "                 landmarks, no children), never read as the map\n"
-    "  --runs N       runs from random starts through random goals among moving children (1..10000)\n"
-    "  --seed S       seed of the mapping drive, the runs and the filters: equal seeds, equal results\n"
-    "  --duration SEC driving per run before the robot is kidnapped (default 30; then 15 s to recover)\n"
+    "  --runs N       runs from random starts through random goals among moving children "
+    "(1..10000)\n"
+    "  --seed S       seed of the mapping drive, the runs and the filters: equal seeds, equal "
+    "results\n"
+    "  --duration SEC driving per run before the robot is kidnapped (default 30; then 15 s to "
+    "recover)\n"
     "  --children K   exactly K children (default: the world's); --static: none\n"
     "  --models LIST  the filters to compare (default all four)\n"
     "  --seed-errors  the LiDAR's dynamic, failure and random errors raised (default on)\n"
-    "  --beam-model F the beam model's q, delta, lambda from `classmate learn-beam-model` (fused, laser)\n"
-    "  --json OUT     {\"fused\"|\"laser\"|\"visual\"|\"amcl\": {\"rmse_pct\": {\"1\"..\"4\"}, \"median_error_m\",\n"
+    "  --beam-model F the beam model's q, delta, lambda from `classmate learn-beam-model` (fused, "
+    "laser)\n"
+    "  --json OUT     {\"fused\"|\"laser\"|\"visual\"|\"amcl\": {\"rmse_pct\": {\"1\"..\"4\"}, "
+    "\"median_error_m\",\n"
     "                 \"p95_error_m\", \"median_heading_deg\", ...}, \"global_converged_2s\",\n"
-    "                 \"kidnap_recovered\", \"runs\"}, written atomically; the top-level shares are the\n"
+    "                 \"kidnap_recovered\", \"runs\"}, written atomically; the top-level shares "
+    "are the\n"
     "                 fused filter's (each model's own are inside it)\n";
 
 nlohmann::json ModelJson(const experiment::ModelReport& r) {
@@ -72,17 +79,29 @@ int RunLocalizationExperiment(int argc, char** argv) {
     const bool has_value = i + 1 < argc;
     bool ok = true;
     if (a == "--help" || a == "-h") return std::cout << kUsage, 0;
-    if (a == "--world" && has_value) world = argv[++i];
-    else if (a == "--json" && has_value) json = argv[++i];
-    else if (a == "--models" && has_value) models_text = argv[++i];
-    else if (a == "--beam-model" && has_value) beam_model = argv[++i];
-    else if (a == "--seed-errors" && has_value) ok = (seed_errors = argv[++i]) == "on" || seed_errors == "off";
-    else if (a == "--static") static_world = true;
-    else if (a == "--runs" && has_value) ok = ParseNumber(argv[++i], &runs) && runs >= 1 && runs <= 10000 && runs == std::floor(runs);
-    else if (a == "--seed" && has_value) ok = ParseNumber(argv[++i], &seed) && seed >= 0 && seed < 9e15 && seed == std::floor(seed);
-    else if (a == "--duration" && has_value) ok = ParseNumber(argv[++i], &duration) && duration >= 5 && duration <= 3600;
-    else if (a == "--children" && has_value) ok = ParseNumber(argv[++i], &children) && children >= 0 && children <= 50 && children == std::floor(children);
-    else ok = false;
+    if (a == "--world" && has_value)
+      world = argv[++i];
+    else if (a == "--json" && has_value)
+      json = argv[++i];
+    else if (a == "--models" && has_value)
+      models_text = argv[++i];
+    else if (a == "--beam-model" && has_value)
+      beam_model = argv[++i];
+    else if (a == "--seed-errors" && has_value)
+      ok = (seed_errors = argv[++i]) == "on" || seed_errors == "off";
+    else if (a == "--static")
+      static_world = true;
+    else if (a == "--runs" && has_value)
+      ok = ParseNumber(argv[++i], &runs) && runs >= 1 && runs <= 10000 && runs == std::floor(runs);
+    else if (a == "--seed" && has_value)
+      ok = ParseNumber(argv[++i], &seed) && seed >= 0 && seed < 9e15 && seed == std::floor(seed);
+    else if (a == "--duration" && has_value)
+      ok = ParseNumber(argv[++i], &duration) && duration >= 5 && duration <= 3600;
+    else if (a == "--children" && has_value)
+      ok = ParseNumber(argv[++i], &children) && children >= 0 && children <= 50 &&
+           children == std::floor(children);
+    else
+      ok = false;
     if (!ok) return std::cerr << me << ": bad argument '" << a << "'\n" << kUsage, 2;
   }
   if (world.empty() || json.empty() || runs < 1 || seed < 0) {
@@ -96,16 +115,19 @@ int RunLocalizationExperiment(int argc, char** argv) {
     while (std::getline(in, name, ',')) {
       localization::ObservationModel m;
       if (!localization::ModelByName(name, &m)) {
-        return std::cerr << me << ": unknown model '" << name << "' (fused, laser, visual, amcl)\n", 2;
+        return std::cerr << me << ": unknown model '" << name << "' (fused, laser, visual, amcl)\n",
+               2;
       }
       options.models.push_back(m);
     }
   }
   std::string why;
-  if (!CanWrite(json, &why)) return std::cerr << me << ": cannot write --json " << json << ": " << why << "\n", 1;
+  if (!CanWrite(json, &why))
+    return std::cerr << me << ": cannot write --json " << json << ": " << why << "\n", 1;
   try {
     const auto s = static_cast<std::uint64_t>(seed);
-    experiment::NavigationExperiment e = experiment::DefaultNavigationExperiment(world::LoadWorldFile(world), 1, s);
+    experiment::NavigationExperiment e =
+        experiment::DefaultNavigationExperiment(world::LoadWorldFile(world), 1, s);
     if (static_world) e.world.children.clear();
     if (children >= 0) {
       const sim::ClearanceMap clearance(e.world, 0.05, 0.04, e.sim.base.body_height);
@@ -117,18 +139,22 @@ int RunLocalizationExperiment(int argc, char** argv) {
     options.raise_errors = seed_errors == "on";
     options.mapping = e.mapping;
     if (!beam_model.empty()) options.mcl.beam = ReadBeamModelFile(beam_model, options.mcl.beam);
-    const experiment::LocalizationReport r = experiment::RunLocalizationExperiment(e.world, e.sim, e.slam, options);
+    const experiment::LocalizationReport r =
+        experiment::RunLocalizationExperiment(e.world, e.sim, e.slam, options);
     nlohmann::json out;
-    std::printf("%s: %d runs, %.1f m driven per run, %.1f children, %zu landmarks, map aligned to %.3f m\n",
-                world.c_str(), r.runs, r.mean_distance_m, r.mean_children, r.landmarks, r.map_alignment_rms);
-    std::printf("%-7s %27s %8s %8s %8s %7s %7s %9s %9s %8s\n", "model", "rmse % at 1/2/3/4 s", "median m", "p95 m",
-                "head deg", "global", "kidnap", "update ms", "particles", "restarts");
+    std::printf(
+        "%s: %d runs, %.1f m driven per run, %.1f children, %zu landmarks, map aligned to %.3f m\n",
+        world.c_str(), r.runs, r.mean_distance_m, r.mean_children, r.landmarks,
+        r.map_alignment_rms);
+    std::printf("%-7s %27s %8s %8s %8s %7s %7s %9s %9s %8s\n", "model", "rmse % at 1/2/3/4 s",
+                "median m", "p95 m", "head deg", "global", "kidnap", "update ms", "particles",
+                "restarts");
     for (const auto& [name, m] : r.models) {
       out[name] = ModelJson(m);
-      std::printf("%-7s %6.3f %6.3f %6.3f %6.3f %8.4f %8.4f %8.3f %7.2f %7.2f %9.2f %9.0f %8d\n", name.c_str(),
-                  m.rmse_pct[0], m.rmse_pct[1], m.rmse_pct[2], m.rmse_pct[3], m.median_error_m, m.p95_error_m,
-                  m.median_heading_deg, m.global_converged, m.kidnap_recovered, m.median_update_ms, m.mean_particles,
-                  m.tracking_restarts);
+      std::printf("%-7s %6.3f %6.3f %6.3f %6.3f %8.4f %8.4f %8.3f %7.2f %7.2f %9.2f %9.0f %8d\n",
+                  name.c_str(), m.rmse_pct[0], m.rmse_pct[1], m.rmse_pct[2], m.rmse_pct[3],
+                  m.median_error_m, m.p95_error_m, m.median_heading_deg, m.global_converged,
+                  m.kidnap_recovered, m.median_update_ms, m.mean_particles, m.tracking_restarts);
     }
     const std::string headline = r.models.count("fused") != 0 ? "fused" : r.models.begin()->first;
     out["global_converged_2s"] = r.models.at(headline).global_converged;
@@ -144,10 +170,11 @@ int RunLocalizationExperiment(int argc, char** argv) {
     out["beam_model"] = BeamModelJson(options.mcl.beam);
     out["duration_s"] = options.duration;
     out["rmse_pct_definition"] =
-        "100 x RMSE of the position error of a filter observing once every h seconds, over all runs, / mean "
+        "100 x RMSE of the position error of a filter observing once every h seconds, over all "
+        "runs, / mean "
         "distance driven per run";
-    std::printf("features %.2f ms per frame; %zu keyframes; mapping %.0f s, wall %.0f s\n", r.median_features_ms,
-                r.keyframes, r.mapping_seconds, r.wall_seconds);
+    std::printf("features %.2f ms per frame; %zu keyframes; mapping %.0f s, wall %.0f s\n",
+                r.median_features_ms, r.keyframes, r.mapping_seconds, r.wall_seconds);
     io::WriteFileAtomically(json, out.dump(2) + "\n");
     std::printf("wrote %s\n", json.c_str());
     return 0;

@@ -21,7 +21,8 @@ namespace classmate::cli {
 namespace {
 
 const char kUsage[] =
-    "usage: classmate learn-beam-model --input LOG --map MAP --reference T.txt [--beams N] [--write F.json]\n"
+    "usage: classmate learn-beam-model --input LOG --map MAP --reference T.txt [--beams N] "
+    "[--write F.json]\n"
     "  --input      CARMEN log, ROS1 bag or session (its scans)\n"
     "  --map        the map the reference trajectory is in (.cmap or map_server .yaml)\n"
     "  --reference  the robot's pose at the scans in that map ('stamp x y theta'; e.g. the SLAM\n"
@@ -42,12 +43,19 @@ int RunLearnBeamModel(int argc, char** argv) {
     const bool has_value = i + 1 < argc;
     bool ok = true;
     if (a == "--help" || a == "-h") return std::cout << kUsage, 0;
-    if (a == "--input" && has_value) input = argv[++i];
-    else if (a == "--map" && has_value) map_path = argv[++i];
-    else if (a == "--reference" && has_value) reference = argv[++i];
-    else if (a == "--write" && has_value) write = argv[++i];
-    else if (a == "--beams" && has_value) ok = ParseNumber(argv[++i], &beams) && beams >= 1 && beams <= 10000 && beams == std::floor(beams);
-    else ok = false;
+    if (a == "--input" && has_value)
+      input = argv[++i];
+    else if (a == "--map" && has_value)
+      map_path = argv[++i];
+    else if (a == "--reference" && has_value)
+      reference = argv[++i];
+    else if (a == "--write" && has_value)
+      write = argv[++i];
+    else if (a == "--beams" && has_value)
+      ok = ParseNumber(argv[++i], &beams) && beams >= 1 && beams <= 10000 &&
+           beams == std::floor(beams);
+    else
+      ok = false;
     if (!ok) return std::cerr << me << ": bad argument '" << a << "'\n" << kUsage, 2;
   }
   if (input.empty() || map_path.empty() || reference.empty()) return std::cerr << kUsage, 2;
@@ -69,18 +77,23 @@ int RunLearnBeamModel(int argc, char** argv) {
       ++used;
     }
     if (samples.empty()) {
-      std::cerr << me << ": no scan of " << input << " lies within the reference trajectory's time span\n";
+      std::cerr << me << ": no scan of " << input
+                << " lies within the reference trajectory's time span\n";
       return 1;
     }
-    const localization::BeamEmResult fixed = localization::LearnSeedBeamParams(samples, z_max, {}, 1);
+    const localization::BeamEmResult fixed =
+        localization::LearnSeedBeamParams(samples, z_max, {}, 1);
     const localization::BeamEmResult learned = localization::LearnSeedBeamParams(samples, z_max);
     const localization::SeedBeamParams& p = learned.params;
-    std::printf("%s: %d scans, %zu readings, z_max %.1f m\n", input.c_str(), used, samples.size(), z_max);
-    std::printf("  seed's q = (0.4, 0.3, 0.2, 0.1), delta 0.05, lambda 1: mean log-likelihood %.4f\n",
-                fixed.mean_log_likelihood);
-    std::printf("  learned q = (%.3f, %.3f, %.3f, %.3f), delta %.4f, lambda %.3f: %.4f (%d iterations%s)\n", p.q1,
-                p.q2, p.q3, p.q4, p.delta, p.lambda, learned.mean_log_likelihood, learned.iterations,
-                learned.converged ? "" : ", not converged");
+    std::printf("%s: %d scans, %zu readings, z_max %.1f m\n", input.c_str(), used, samples.size(),
+                z_max);
+    std::printf(
+        "  seed's q = (0.4, 0.3, 0.2, 0.1), delta 0.05, lambda 1: mean log-likelihood %.4f\n",
+        fixed.mean_log_likelihood);
+    std::printf(
+        "  learned q = (%.3f, %.3f, %.3f, %.3f), delta %.4f, lambda %.3f: %.4f (%d iterations%s)\n",
+        p.q1, p.q2, p.q3, p.q4, p.delta, p.lambda, learned.mean_log_likelihood, learned.iterations,
+        learned.converged ? "" : ", not converged");
     const nlohmann::json j = BeamModelJson(p);
     if (!write.empty()) {
       WriteBeamModelFile(write, p);

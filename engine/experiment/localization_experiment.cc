@@ -21,7 +21,9 @@ constexpr double kDegree = M_PI / 180.0;
 double Percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
-  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size() - 1) + 0.5)));
+  const std::size_t i =
+      std::min(v.size() - 1,
+               static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size() - 1) + 0.5)));
   return v[i];
 }
 
@@ -37,7 +39,7 @@ void RaiseErrors(sim::LidarProfile* lidar) {
 // One filter and what is recorded of it.
 struct Tracked {
   std::unique_ptr<MonteCarloLocalizer> filter;
-  double horizon = 0.0;            ///< 0: every observation
+  double horizon = 0.0;  ///< 0: every observation
   double last_scan = -1e9, last_frame = -1e9;
   std::vector<double> position_errors, heading_errors, update_ms;
   std::optional<double> localized_at;  ///< global / kidnap: first converged and correct
@@ -54,7 +56,8 @@ struct ModelFilters {
 
 class RunFeed : public sim::SensorSink {
  public:
-  RunFeed(std::vector<ModelFilters>* filters, const Rigid2& map_from_world, const LocalizationOptions& options)
+  RunFeed(std::vector<ModelFilters>* filters, const Rigid2& map_from_world,
+          const LocalizationOptions& options)
       : filters_(filters), map_from_world_(map_from_world), options_(options) {
     for (const ModelFilters& m : *filters_) camera_ |= m.track.filter->uses_camera();
   }
@@ -70,7 +73,8 @@ class RunFeed : public sim::SensorSink {
     have_last_ = true;
     const double t = scan.stamp;
     ForEach([&](Tracked& f) {
-      if (kidnapped_ && &f != &Track(f)) return;  // after the kidnapping only the tracking filters run on
+      if (kidnapped_ && &f != &Track(f))
+        return;                    // after the kidnapping only the tracking filters run on
       if (f.localized_at) return;  // localized again after the kidnapping, or globally: done
       if (f.global && t > options_.global_horizon) return;
       if (f.horizon > 0.0 && t - f.last_scan < f.horizon - 1e-6) {
@@ -78,7 +82,8 @@ class RunFeed : public sim::SensorSink {
       } else {
         f.last_scan = t;
         f.filter->AddScan(scan, base_from_laser);
-        if (f.horizon == 0.0 && !f.global && !kidnapped_) f.update_ms.push_back(f.filter->stats().last_update_ms);
+        if (f.horizon == 0.0 && !f.global && !kidnapped_)
+          f.update_ms.push_back(f.filter->stats().last_update_ms);
       }
       const localization::PoseEstimate e = f.filter->Estimate();
       const double position = std::hypot(e.pose.x - here.x, e.pose.y - here.y);
@@ -104,8 +109,11 @@ class RunFeed : public sim::SensorSink {
     (void)truth;
     if (!camera_) return;
     const auto start = std::chrono::steady_clock::now();
-    const localization::FrameFeatures features = localization::ExtractFeatures(frame, options_.mcl.features);
-    features_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    const localization::FrameFeatures features =
+        localization::ExtractFeatures(frame, options_.mcl.features);
+    features_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count());
     ForEach([&](Tracked& f) {
       if (!f.filter->uses_camera() || f.localized_at || (kidnapped_ && &f != &Track(f))) return;
       if (f.global && frame.stamp > options_.global_horizon) return;
@@ -155,7 +163,8 @@ class RunFeed : public sim::SensorSink {
 };
 
 // Random goals reachable from `start`, each at least 1.5 m from the one before.
-std::vector<Eigen::Vector2d> RandomRoute(const FreeSpace& space, const std::vector<Eigen::Vector2d>& cells,
+std::vector<Eigen::Vector2d> RandomRoute(const FreeSpace& space,
+                                         const std::vector<Eigen::Vector2d>& cells,
                                          const Eigen::Vector2d& start, std::mt19937_64* rng) {
   std::uniform_int_distribution<std::size_t> pick(0, cells.size() - 1);
   std::vector<Eigen::Vector2d> route;
@@ -171,8 +180,10 @@ std::vector<Eigen::Vector2d> RandomRoute(const FreeSpace& space, const std::vect
 
 }  // namespace
 
-LocalizationReport RunLocalizationExperiment(const world::World& world, const sim::SimConfig& sim_config,
-                                             const slam::SlamConfig& slam, const LocalizationOptions& options) {
+LocalizationReport RunLocalizationExperiment(const world::World& world,
+                                             const sim::SimConfig& sim_config,
+                                             const slam::SlamConfig& slam,
+                                             const LocalizationOptions& options) {
   if (options.runs < 1 || !(options.duration > 0.0) || options.models.empty()) {
     throw std::invalid_argument("localization experiment: runs, duration and models must be given");
   }
@@ -199,7 +210,8 @@ LocalizationReport RunLocalizationExperiment(const world::World& world, const si
     mapped.push_back({localization::ExtractFeatures(frame, options.mcl.features), odom});
   };
   const MappingResult map = MapWorld(world, sim_config, slam, mapping);
-  const double mapping_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double mapping_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   auto landmarks = std::make_shared<localization::LandmarkMap>();
   for (const MappedFrame& f : mapped) {
     const std::optional<Rigid2> pose = PlaceOnMap(map.nodes, f.features.stamp, f.odom_from_base);
@@ -219,10 +231,12 @@ LocalizationReport RunLocalizationExperiment(const world::World& world, const si
   const double radius = sim_config.base.footprint_radius;
   const FreeSpace space(clearance, radius + 0.08);
   const std::vector<Eigen::Vector2d> cells = space.FreeCells(radius + 0.2);
-  if (cells.empty()) throw std::runtime_error("localization experiment: the room has no free space");
+  if (cells.empty())
+    throw std::runtime_error("localization experiment: the room has no free space");
 
   std::map<std::string, std::vector<double>> pos, head, ms;
-  std::map<std::string, std::array<std::vector<std::pair<double, double>>, 4>> interval_rmse;  // (m, distance)
+  std::map<std::string, std::array<std::vector<std::pair<double, double>>, 4>>
+      interval_rmse;  // (m, distance)
   std::map<std::string, std::vector<double>> converge;
   std::map<std::string, int> converged, recovered, restarts, scored;
   std::map<std::string, double> particles;
@@ -235,7 +249,8 @@ LocalizationReport RunLocalizationExperiment(const world::World& world, const si
     std::uniform_int_distribution<std::size_t> pick(0, cells.size() - 1);
     std::uniform_real_distribution<double> heading(-M_PI, M_PI);
     Eigen::Vector2d start = cells[pick(rng)];
-    for (int tries = 0; tries < 1000 && !space.Connected(start, world.robot_start.translation()); ++tries) {
+    for (int tries = 0; tries < 1000 && !space.Connected(start, world.robot_start.translation());
+         ++tries) {
       start = cells[pick(rng)];
     }
     room.robot_start = Rigid2(start.x(), start.y(), heading(rng));
@@ -253,7 +268,8 @@ LocalizationReport RunLocalizationExperiment(const world::World& world, const si
       mcl.filter.seed = run_seed * 7 + static_cast<std::uint64_t>(model);
       auto make = [&](double horizon) {
         Tracked t;
-        t.filter = std::make_unique<MonteCarloLocalizer>(map.grid, mcl, landmarks, base_from_camera);
+        t.filter =
+            std::make_unique<MonteCarloLocalizer>(map.grid, mcl, landmarks, base_from_camera);
         t.filter->SetPose(start_in_map);
         t.horizon = horizon;
         return t;
@@ -266,7 +282,8 @@ LocalizationReport RunLocalizationExperiment(const world::World& world, const si
     }
     RunFeed feed(&filters, map_from_world, options);
     feed.base_from_laser = config.base_from_laser;
-    sim::RouteDriver driver(simulator.clearance(), radius, options.speed, sim::Random(run_seed).Fork(7));
+    sim::RouteDriver driver(simulator.clearance(), radius, options.speed,
+                            sim::Random(run_seed).Fork(7));
     driver.SetRoute(RandomRoute(space, cells, start, &rng));
     simulator.AdvanceTo(0.0, &feed);
     while (simulator.now() < options.duration) {
@@ -278,7 +295,8 @@ LocalizationReport RunLocalizationExperiment(const world::World& world, const si
     // drive goes on from there.
     const Eigen::Vector2d here = simulator.State().map_from_base.translation();
     Eigen::Vector2d drop = cells[pick(rng)];
-    for (int tries = 0; tries < 1000 && ((drop - here).norm() < 2.0 || !space.Connected(drop, start)); ++tries) {
+    for (int tries = 0;
+         tries < 1000 && ((drop - here).norm() < 2.0 || !space.Connected(drop, start)); ++tries) {
       drop = cells[pick(rng)];
     }
     simulator.Carry(Rigid2(drop.x(), drop.y(), heading(rng)));
@@ -292,20 +310,24 @@ LocalizationReport RunLocalizationExperiment(const world::World& world, const si
     features_ms.insert(features_ms.end(), feed.features_ms.begin(), feed.features_ms.end());
     for (ModelFilters& m : filters) {
       const std::string name = localization::ModelName(m.model);
-      pos[name].insert(pos[name].end(), m.track.position_errors.begin(), m.track.position_errors.end());
-      head[name].insert(head[name].end(), m.track.heading_errors.begin(), m.track.heading_errors.end());
+      pos[name].insert(pos[name].end(), m.track.position_errors.begin(),
+                       m.track.position_errors.end());
+      head[name].insert(head[name].end(), m.track.heading_errors.begin(),
+                        m.track.heading_errors.end());
       ms[name].insert(ms[name].end(), m.track.update_ms.begin(), m.track.update_ms.end());
       for (std::size_t h = 0; h < 4; ++h) {
         double sq = 0.0;
         for (double e : m.interval[h].position_errors) sq += e * e;
-        const double n = static_cast<double>(std::max<std::size_t>(1, m.interval[h].position_errors.size()));
+        const double n =
+            static_cast<double>(std::max<std::size_t>(1, m.interval[h].position_errors.size()));
         interval_rmse[name][h].emplace_back(std::sqrt(sq / n), driven);
       }
       restarts[name] += m.track.filter->filter().global_restarts();
       particles[name] += m.track.particles;
       scored[name] += m.track.scored;
       if (m.global.localized_at) converge[name].push_back(*m.global.localized_at);
-      if (m.global.localized_at && *m.global.localized_at <= options.global_within) ++converged[name];
+      if (m.global.localized_at && *m.global.localized_at <= options.global_within)
+        ++converged[name];
       if (m.track.localized_at) ++recovered[name];
     }
   }
@@ -323,7 +345,8 @@ LocalizationReport RunLocalizationExperiment(const world::World& world, const si
     r.p95_update_ms = Percentile(ms[name], 0.95);
     std::size_t far = 0;
     for (double e : pos[name]) far += e > options.correct_position;
-    r.lost_share = pos[name].empty() ? 0.0 : static_cast<double>(far) / static_cast<double>(pos[name].size());
+    r.lost_share =
+        pos[name].empty() ? 0.0 : static_cast<double>(far) / static_cast<double>(pos[name].size());
     for (std::size_t h = 0; h < 4; ++h) {
       // RMSE over all runs (runs weighted alike) and the mean distance per run.
       double sq = 0.0, d = 0.0;

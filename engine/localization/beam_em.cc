@@ -18,8 +18,8 @@ void AppendBeamSamples(const RangeField& field, const Rigid2& map_from_laser, co
   }
 }
 
-BeamEmResult LearnSeedBeamParams(const std::vector<BeamSample>& samples, double z_max, const SeedBeamParams& initial,
-                                 int max_iterations) {
+BeamEmResult LearnSeedBeamParams(const std::vector<BeamSample>& samples, double z_max,
+                                 const SeedBeamParams& initial, int max_iterations) {
   if (samples.empty()) throw std::invalid_argument("LearnSeedBeamParams: no samples");
   BeamEmResult result;
   SeedBeamParams p = initial;

@@ -17,7 +17,8 @@ BeamSet SelectBeams(const LaserScan& scan, int count, double z_max) {
     if (std::isnan(r) || (std::isfinite(r) && r < scan.range_min)) continue;
     const double a = scan.AngleOf(i);
     out.directions.emplace_back(std::cos(a), std::sin(a));
-    out.ranges.push_back(std::isfinite(r) && r <= scan.range_max ? std::min<double>(r, out.z_max) : out.z_max);
+    out.ranges.push_back(std::isfinite(r) && r <= scan.range_max ? std::min<double>(r, out.z_max)
+                                                                 : out.z_max);
   }
   return out;
 }
@@ -34,9 +35,13 @@ double SeedBeamModel::U2(double z, double z_max) const {
   return eta * p_.lambda * std::exp(-p_.lambda * z);
 }
 
-double SeedBeamModel::U3(double z, double z_max) const { return z >= z_max - p_.max_band ? 1.0 : 0.0; }
+double SeedBeamModel::U3(double z, double z_max) const {
+  return z >= z_max - p_.max_band ? 1.0 : 0.0;
+}
 
-double SeedBeamModel::U4(double z, double z_max) const { return z >= 0.0 && z <= z_max ? 1.0 / z_max : 0.0; }
+double SeedBeamModel::U4(double z, double z_max) const {
+  return z >= 0.0 && z <= z_max ? 1.0 / z_max : 0.0;
+}
 
 std::vector<double> SeedBeamModel::Prepare(const BeamSet& beams) const {
   std::vector<double> rest(beams.ranges.size());
@@ -47,7 +52,8 @@ std::vector<double> SeedBeamModel::Prepare(const BeamSet& beams) const {
   return rest;
 }
 
-double SeedBeamModel::LogLikelihood(const RangeField& field, const Rigid2& map_from_laser, const BeamSet& beams,
+double SeedBeamModel::LogLikelihood(const RangeField& field, const Rigid2& map_from_laser,
+                                    const BeamSet& beams,
                                     const std::vector<double>& prepared) const {
   const Eigen::Vector2d origin(map_from_laser.x, map_from_laser.y);
   const double c = std::cos(map_from_laser.theta), s = std::sin(map_from_laser.theta);
@@ -57,7 +63,9 @@ double SeedBeamModel::LogLikelihood(const RangeField& field, const Rigid2& map_f
     const Eigen::Vector2d dir(c * d.x() - s * d.y(), s * d.x() + c * d.y());
     const double z = beams.ranges[i];
     // U1 is zero for a no-return: no ray to cast.
-    const double u1 = z < beams.z_max - p_.max_band ? U1(z, field.ExpectedRange(origin, dir, beams.z_max), beams.z_max) : 0.0;
+    const double u1 = z < beams.z_max - p_.max_band
+                          ? U1(z, field.ExpectedRange(origin, dir, beams.z_max), beams.z_max)
+                          : 0.0;
     sum += std::log(std::max(p_.q1 * u1 + prepared[i], 1e-300));
   }
   return p_.exponent * sum;
@@ -75,7 +83,8 @@ double LikelihoodFieldModel::LogLikelihood(const RangeField& field, const Rigid2
     const Eigen::Vector2d& d = beams.directions[i];
     const Eigen::Vector2d end(map_from_laser.x + z * (c * d.x() - s * d.y()),
                               map_from_laser.y + z * (s * d.x() + c * d.y()));
-    const double dist = std::min<double>(field.Distance(end, static_cast<float>(p_.max_distance)), p_.max_distance);
+    const double dist =
+        std::min<double>(field.Distance(end, static_cast<float>(p_.max_distance)), p_.max_distance);
     const double e = dist / p_.sigma;
     sum += std::log(p_.z_hit * norm * std::exp(-0.5 * e * e) + uniform);
   }

@@ -44,9 +44,9 @@ BeamSet SelectBeams(const LaserScan& scan, int count, double z_max = 0.0);
 
 struct SeedBeamParams {
   double q1 = 0.4, q2 = 0.3, q3 = 0.2, q4 = 0.1;  ///< seed 000's weights
-  double delta = 0.05;   ///< m: U1's standard deviation
-  double lambda = 1.0;   ///< 1/m: U2's rate
-  double exponent = 0.5; ///< tempering of the beams' independence
+  double delta = 0.05;                            ///< m: U1's standard deviation
+  double lambda = 1.0;                            ///< 1/m: U2's rate
+  double exponent = 0.5;                          ///< tempering of the beams' independence
   /// A reading within this of z_max counts as "no return" for U3 (m).
   double max_band = 0.01;
 };
@@ -62,7 +62,8 @@ class SeedBeamModel {
   double U4(double z, double z_max) const;
   /// q . [U1..U4]
   double BeamProbability(double z, double z_star, double z_max) const {
-    return p_.q1 * U1(z, z_star, z_max) + p_.q2 * U2(z, z_max) + p_.q3 * U3(z, z_max) + p_.q4 * U4(z, z_max);
+    return p_.q1 * U1(z, z_star, z_max) + p_.q2 * U2(z, z_max) + p_.q3 * U3(z, z_max) +
+           p_.q4 * U4(z, z_max);
   }
   /// q2 U2 + q3 U3 + q4 U4 per beam: what does not depend on the pose,
   /// computed once per scan (`Prepare`) rather than once per particle.
@@ -70,7 +71,8 @@ class SeedBeamModel {
   /// log U of the whole scan from `map_from_laser`; `prepared` from Prepare(beams).
   double LogLikelihood(const RangeField& field, const Rigid2& map_from_laser, const BeamSet& beams,
                        const std::vector<double>& prepared) const;
-  double LogLikelihood(const RangeField& field, const Rigid2& map_from_laser, const BeamSet& beams) const {
+  double LogLikelihood(const RangeField& field, const Rigid2& map_from_laser,
+                       const BeamSet& beams) const {
     return LogLikelihood(field, map_from_laser, beams, Prepare(beams));
   }
 
@@ -80,7 +82,7 @@ class SeedBeamModel {
 
 struct LikelihoodFieldParams {
   double z_hit = 0.9, z_rand = 0.1;
-  double sigma = 0.1;         ///< m (AMCL's laser_sigma_hit 0.2 at its 0.05 m maps; ours are sharper)
+  double sigma = 0.1;  ///< m (AMCL's laser_sigma_hit 0.2 at its 0.05 m maps; ours are sharper)
   double max_distance = 2.0;  ///< m: the field is clipped here (AMCL's laser_likelihood_max_dist)
   double exponent = 0.5;
 };
@@ -88,7 +90,8 @@ struct LikelihoodFieldParams {
 class LikelihoodFieldModel {
  public:
   explicit LikelihoodFieldModel(const LikelihoodFieldParams& params = {}) : p_(params) {}
-  double LogLikelihood(const RangeField& field, const Rigid2& map_from_laser, const BeamSet& beams) const;
+  double LogLikelihood(const RangeField& field, const Rigid2& map_from_laser,
+                       const BeamSet& beams) const;
 
  private:
   LikelihoodFieldParams p_;

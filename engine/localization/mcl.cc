@@ -20,23 +20,28 @@ std::shared_ptr<const RangeField> FieldOf(const std::shared_ptr<const OccupancyG
 
 const char* ModelName(ObservationModel model) {
   switch (model) {
-    case ObservationModel::kFused: return "fused";
-    case ObservationModel::kLaser: return "laser";
-    case ObservationModel::kVisual: return "visual";
-    case ObservationModel::kAmcl: return "amcl";
+    case ObservationModel::kFused:
+      return "fused";
+    case ObservationModel::kLaser:
+      return "laser";
+    case ObservationModel::kVisual:
+      return "visual";
+    case ObservationModel::kAmcl:
+      return "amcl";
   }
   return "?";
 }
 
 bool ModelByName(const std::string& name, ObservationModel* out) {
-  for (ObservationModel m : {ObservationModel::kFused, ObservationModel::kLaser, ObservationModel::kVisual,
-                             ObservationModel::kAmcl}) {
+  for (ObservationModel m : {ObservationModel::kFused, ObservationModel::kLaser,
+                             ObservationModel::kVisual, ObservationModel::kAmcl}) {
     if (name == ModelName(m)) return *out = m, true;
   }
   return false;
 }
 
-MonteCarloLocalizer::MonteCarloLocalizer(std::shared_ptr<const OccupancyGrid> map, const MclConfig& config,
+MonteCarloLocalizer::MonteCarloLocalizer(std::shared_ptr<const OccupancyGrid> map,
+                                         const MclConfig& config,
                                          std::shared_ptr<const LandmarkMap> landmarks,
                                          const Eigen::Isometry3d& base_from_camera)
     : config_(config),
@@ -45,11 +50,12 @@ MonteCarloLocalizer::MonteCarloLocalizer(std::shared_ptr<const OccupancyGrid> ma
       filter_(field_, config.filter),
       beam_model_(config.beam),
       field_model_(config.field) {
-  if (config_.beams < 1 || config_.tracking_particles < 1) throw std::invalid_argument("MonteCarloLocalizer: bad configuration");
+  if (config_.beams < 1 || config_.tracking_particles < 1)
+    throw std::invalid_argument("MonteCarloLocalizer: bad configuration");
   if (uses_camera()) {
     if (!landmarks || landmarks->size() == 0) {
-      throw std::invalid_argument(std::string("MonteCarloLocalizer: the ") + ModelName(config_.model) +
-                                  " model needs a landmark map");
+      throw std::invalid_argument(std::string("MonteCarloLocalizer: the ") +
+                                  ModelName(config_.model) + " model needs a landmark map");
     }
     visual_.emplace(std::move(landmarks), base_from_camera, config_.visual);
   }
@@ -67,7 +73,8 @@ void MonteCarloLocalizer::AddOdometry(const OdometryReading& reading) { odometry
 void MonteCarloLocalizer::PredictTo(double stamp) {
   const std::optional<Rigid2> odom = odometry_.PoseAt(stamp);
   if (!odom) return;  // no odometry yet: the particles stay
-  if (last_stamp_ && stamp > *last_stamp_) filter_.Predict(last_odom_.inverse() * *odom, stamp - *last_stamp_);
+  if (last_stamp_ && stamp > *last_stamp_)
+    filter_.Predict(last_odom_.inverse() * *odom, stamp - *last_stamp_);
   if (!last_stamp_ || stamp > *last_stamp_) {
     last_stamp_ = stamp;
     last_odom_ = *odom;
@@ -82,12 +89,17 @@ void MonteCarloLocalizer::AddScan(const LaserScan& scan, const Rigid2& base_from
   const BeamSet beams = SelectBeams(scan, config_.beams);
   if (!beams.empty()) {
     if (config_.model == ObservationModel::kAmcl) {
-      filter_.Weigh([&](const Rigid2& p) { return field_model_.LogLikelihood(*field_, p * base_from_laser, beams); },
-                    static_cast<double>(beams.ranges.size()));
+      filter_.Weigh(
+          [&](const Rigid2& p) {
+            return field_model_.LogLikelihood(*field_, p * base_from_laser, beams);
+          },
+          static_cast<double>(beams.ranges.size()));
     } else {
       const std::vector<double> prepared = beam_model_.Prepare(beams);
       filter_.Weigh(
-          [&](const Rigid2& p) { return beam_model_.LogLikelihood(*field_, p * base_from_laser, beams, prepared); },
+          [&](const Rigid2& p) {
+            return beam_model_.LogLikelihood(*field_, p * base_from_laser, beams, prepared);
+          },
           static_cast<double>(beams.ranges.size()));
     }
   }
@@ -117,8 +129,11 @@ void MonteCarloLocalizer::AddFeatures(const FrameFeatures& features) {
       visual_->Match(features, guided ? std::optional<Rigid2>(estimate.pose) : std::nullopt);
   stats_.last_matches = static_cast<int>(matches.size());
   if (!matches.empty()) {
-    filter_.Weigh([&](const Rigid2& p) { return visual_->LogLikelihood(p, matches, features.intrinsics, guided); },
-                  static_cast<double>(matches.size()), config_.model == ObservationModel::kVisual);
+    filter_.Weigh(
+        [&](const Rigid2& p) {
+          return visual_->LogLikelihood(p, matches, features.intrinsics, guided);
+        },
+        static_cast<double>(matches.size()), config_.model == ObservationModel::kVisual);
   }
   // Fused: the frame's weights wait for the next scan's, and the product is resampled then.
   if (config_.model == ObservationModel::kVisual && filter_.Resample()) ++stats_.resamplings;

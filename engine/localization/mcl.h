@@ -46,9 +46,9 @@ struct MclConfig {
 
 struct MclStats {
   int scans = 0, frames = 0, resamplings = 0;
-  int last_matches = 0;          ///< visual matches of the last frame
-  double last_update_ms = 0.0;   ///< weighing + resampling, wall clock
-  double last_features_ms = 0.0; ///< ORB extraction of the last frame
+  int last_matches = 0;           ///< visual matches of the last frame
+  double last_update_ms = 0.0;    ///< weighing + resampling, wall clock
+  double last_features_ms = 0.0;  ///< ORB extraction of the last frame
 };
 
 class MonteCarloLocalizer {
@@ -78,7 +78,9 @@ class MonteCarloLocalizer {
   const MclStats& stats() const { return stats_; }
   const MclConfig& config() const { return config_; }
   bool uses_laser() const { return config_.model != ObservationModel::kVisual; }
-  bool uses_camera() const { return config_.model == ObservationModel::kFused || config_.model == ObservationModel::kVisual; }
+  bool uses_camera() const {
+    return config_.model == ObservationModel::kFused || config_.model == ObservationModel::kVisual;
+  }
 
  private:
   void PredictTo(double stamp);

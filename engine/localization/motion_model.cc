@@ -27,8 +27,8 @@ Eigen::Vector2d ArcVelocities(const Rigid2& a_from_b, double dt) {
   return {d / dt, dtheta / dt};
 }
 
-Rigid2 SampleArcMotion(const Rigid2& pose, const Rigid2& a_from_b, double dt, const ArcMotionNoise& noise,
-                       std::mt19937_64* rng) {
+Rigid2 SampleArcMotion(const Rigid2& pose, const Rigid2& a_from_b, double dt,
+                       const ArcMotionNoise& noise, std::mt19937_64* rng) {
   if (dt <= 0.0) return pose * a_from_b;
   const Eigen::Vector2d vw = ArcVelocities(a_from_b, dt);
   const double v = vw.x(), w = vw.y();

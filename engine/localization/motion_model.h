@@ -38,7 +38,7 @@ Eigen::Vector2d ArcVelocities(const Rigid2& a_from_b, double dt);
 
 /// One sample of where a particle at `pose` is after the odometry moved by
 /// `a_from_b` in `dt` seconds.
-Rigid2 SampleArcMotion(const Rigid2& pose, const Rigid2& a_from_b, double dt, const ArcMotionNoise& noise,
-                       std::mt19937_64* rng);
+Rigid2 SampleArcMotion(const Rigid2& pose, const Rigid2& a_from_b, double dt,
+                       const ArcMotionNoise& noise, std::mt19937_64* rng);
 
 }  // namespace classmate::localization

@@ -23,23 +23,28 @@ std::uint64_t BinKey(const Rigid2& p, double size, double angle) {
   const auto ix = static_cast<std::int64_t>(std::floor(p.x / size));
   const auto iy = static_cast<std::int64_t>(std::floor(p.y / size));
   const auto it = static_cast<std::int64_t>(std::floor((p.theta + M_PI) / angle));
-  return (static_cast<std::uint64_t>(ix & 0x1fffff) << 43) | (static_cast<std::uint64_t>(iy & 0x1fffff) << 22) |
+  return (static_cast<std::uint64_t>(ix & 0x1fffff) << 43) |
+         (static_cast<std::uint64_t>(iy & 0x1fffff) << 22) |
          static_cast<std::uint64_t>(it & 0x3fffff);
 }
 
 }  // namespace
 
-ParticleFilter::ParticleFilter(std::shared_ptr<const RangeField> field, const ParticleFilterConfig& config)
+ParticleFilter::ParticleFilter(std::shared_ptr<const RangeField> field,
+                               const ParticleFilterConfig& config)
     : field_(std::move(field)), config_(config), rng_(config.seed) {
   if (!field_) throw std::invalid_argument("ParticleFilter: no map");
-  if (config_.min_particles < 1 || config_.max_particles < config_.min_particles || config_.global_particles < 1 ||
-      !(config_.kld_epsilon > 0.0) || !(config_.bin_size > 0.0) || !(config_.bin_angle > 0.0) ||
-      !(config_.alpha_slow >= 0.0 && config_.alpha_slow < config_.alpha_fast && config_.alpha_fast <= 1.0)) {
+  if (config_.min_particles < 1 || config_.max_particles < config_.min_particles ||
+      config_.global_particles < 1 || !(config_.kld_epsilon > 0.0) || !(config_.bin_size > 0.0) ||
+      !(config_.bin_angle > 0.0) ||
+      !(config_.alpha_slow >= 0.0 && config_.alpha_slow < config_.alpha_fast &&
+        config_.alpha_fast <= 1.0)) {
     throw std::invalid_argument("ParticleFilter: bad configuration");
   }
   free_cells_ = field_->FreeCells(config_.free_clearance);
   if (free_cells_.empty()) free_cells_ = field_->FreeCells(0.0);
-  if (free_cells_.empty()) throw std::invalid_argument("ParticleFilter: the map has no known-free cell");
+  if (free_cells_.empty())
+    throw std::invalid_argument("ParticleFilter: the map has no known-free cell");
 }
 
 Rigid2 ParticleFilter::RandomFreePose() {
@@ -77,7 +82,8 @@ void ParticleFilter::InitializeGlobal() {
 }
 
 void ParticleFilter::Predict(const Rigid2& a_from_b, double dt) {
-  for (Particle& p : particles_) p.pose = SampleArcMotion(p.pose, a_from_b, dt, config_.motion, &rng_);
+  for (Particle& p : particles_)
+    p.pose = SampleArcMotion(p.pose, a_from_b, dt, config_.motion, &rng_);
 }
 
 void ParticleFilter::Normalize() {
@@ -142,16 +148,20 @@ bool ParticleFilter::Resample() {
   double sum_sq = 0.0;
   for (const Particle& p : particles_) sum_sq += std::exp(2.0 * p.log_weight);
   const double ess = 1.0 / sum_sq;
-  if (ess >= config_.resample_threshold * static_cast<double>(particles_.size()) && random_share <= 0.0) return false;
+  if (ess >= config_.resample_threshold * static_cast<double>(particles_.size()) &&
+      random_share <= 0.0)
+    return false;
 
   std::vector<double> cdf(particles_.size());
   double acc = 0.0;
-  for (std::size_t i = 0; i < particles_.size(); ++i) cdf[i] = acc += std::exp(particles_[i].log_weight);
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    cdf[i] = acc += std::exp(particles_[i].log_weight);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<Particle> next;
   next.reserve(static_cast<std::size_t>(config_.max_particles));
   std::unordered_set<std::uint64_t> bins;
-  const int floor = exploring_ ? std::max(config_.min_particles, config_.global_min_particles) : config_.min_particles;
+  const int floor = exploring_ ? std::max(config_.min_particles, config_.global_min_particles)
+                               : config_.min_particles;
   int target = floor;
   while (static_cast<int>(next.size()) < std::max(target, floor) &&
          static_cast<int>(next.size()) < std::max(floor, config_.max_particles)) {
@@ -161,7 +171,8 @@ bool ParticleFilter::Resample() {
     } else {
       const double u = unit(rng_) * acc;
       const std::size_t i = std::min<std::size_t>(
-          static_cast<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin()), particles_.size() - 1);
+          static_cast<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin()),
+          particles_.size() - 1);
       p.pose = particles_[i].pose;
     }
     next.push_back(p);
@@ -188,8 +199,9 @@ PoseEstimate ParticleFilter::Estimate() const {
     c.first += std::exp(particles_[i].log_weight);
     c.second = i;
   }
-  const auto heaviest = std::max_element(cells.begin(), cells.end(),
-                                         [](const auto& a, const auto& b) { return a.second.first < b.second.first; });
+  const auto heaviest = std::max_element(
+      cells.begin(), cells.end(),
+      [](const auto& a, const auto& b) { return a.second.first < b.second.first; });
   if (heaviest == cells.end()) return e;
   Rigid2 centre = particles_[heaviest->second.second].pose;
   double share = 0.0;
@@ -211,7 +223,8 @@ PoseEstimate ParticleFilter::Estimate() const {
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   double sw = 0.0;
   for (const Particle& p : particles_) {
-    const Eigen::Vector3d d(p.pose.x - centre.x, p.pose.y - centre.y, NormalizeAngle(p.pose.theta - centre.theta));
+    const Eigen::Vector3d d(p.pose.x - centre.x, p.pose.y - centre.y,
+                            NormalizeAngle(p.pose.theta - centre.theta));
     if (d.head<2>().norm() > config_.mode_radius || std::abs(d.z()) > config_.mode_angle) continue;
     const double w = std::exp(p.log_weight);
     cov += w * d * d.transpose();

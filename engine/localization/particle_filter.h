@@ -34,7 +34,7 @@
 namespace classmate::localization {
 
 struct Particle {
-  Rigid2 pose;          ///< map_from_base
+  Rigid2 pose;  ///< map_from_base
   double log_weight = 0.0;
 };
 
@@ -48,9 +48,9 @@ struct ParticleFilterConfig {
   /// best few particles, which in a symmetric room are often the wrong ones).
   int global_min_particles = 3000;
   double global_tempering = 0.25;
-  double kld_epsilon = 0.05;     ///< KLD's error bound ...
-  double kld_z = 2.33;           ///< ... with probability 1 - delta = 0.99
-  double bin_size = 0.2;         ///< m, KLD's histogram bins
+  double kld_epsilon = 0.05;  ///< KLD's error bound ...
+  double kld_z = 2.33;        ///< ... with probability 1 - delta = 0.99
+  double bin_size = 0.2;      ///< m, KLD's histogram bins
   double bin_angle = 10.0 * M_PI / 180.0;
   double alpha_slow = 0.001, alpha_fast = 0.1;  ///< augmented MCL's averages
   /// Random particles are drawn with probability 1 - ratio / random_ratio
@@ -75,9 +75,9 @@ struct ParticleFilterConfig {
 };
 
 struct PoseEstimate {
-  Rigid2 pose;                                      ///< map_from_base
+  Rigid2 pose;                                           ///< map_from_base
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  ///< x, y, theta
-  double confidence = 0.0;  ///< share of the belief in the mode
+  double confidence = 0.0;                               ///< share of the belief in the mode
   bool converged = false;
   int particles = 0;
 };

@@ -36,7 +36,8 @@ using Item = std::variant<OdometryReading, TimedScan, RgbdFrame, FlushItem, SetP
 }  // namespace
 
 struct ParticleLocalizer::Impl {
-  Impl(std::shared_ptr<const OccupancyGrid> m, slam::SnapshotCallback cb, const ParticleLocalizerOptions& o)
+  Impl(std::shared_ptr<const OccupancyGrid> m, slam::SnapshotCallback cb,
+       const ParticleLocalizerOptions& o)
       : map(std::move(m)),
         on_snapshot(std::move(cb)),
         mcl(map, o.mcl, o.landmarks, o.base_from_camera),
@@ -92,7 +93,7 @@ struct ParticleLocalizer::Impl {
     auto s = std::make_shared<slam::SlamSnapshot>();
     s->sequence = ++sequence;
     s->mode = slam::SlamMode::kLocalization;
-    s->tracking = e.converged ? slam::TrackingState::kTracking
+    s->tracking = e.converged      ? slam::TrackingState::kTracking
                   : ever_converged ? slam::TrackingState::kLost
                                    : slam::TrackingState::kInitializing;
     s->match_score = e.confidence;
@@ -118,7 +119,8 @@ struct ParticleLocalizer::Impl {
     const Clock::time_point now = Clock::now();
     while (!arrivals.empty() && arrivals.front().first < scan.stamp) arrivals.pop_front();
     if (!arrivals.empty() && arrivals.front().first == scan.stamp) {
-      st.latency_ms = std::chrono::duration<double, std::milli>(now - arrivals.front().second).count();
+      st.latency_ms =
+          std::chrono::duration<double, std::milli>(now - arrivals.front().second).count();
       arrivals.pop_front();
       latency.Add(st.latency_ms);
     }
@@ -156,14 +158,16 @@ struct ParticleLocalizer::Impl {
   slam::WorkQueue<Item> queue;
   mutable std::mutex snapshot_mutex;
   std::shared_ptr<const slam::SlamSnapshot> latest;  // guarded by snapshot_mutex
-  ParticleStats particle_stats;                       // guarded by snapshot_mutex
+  ParticleStats particle_stats;                      // guarded by snapshot_mutex
   std::thread thread;
 };
 
-ParticleLocalizer::ParticleLocalizer(std::shared_ptr<const OccupancyGrid> map, slam::SnapshotCallback on_snapshot,
+ParticleLocalizer::ParticleLocalizer(std::shared_ptr<const OccupancyGrid> map,
+                                     slam::SnapshotCallback on_snapshot,
                                      const ParticleLocalizerOptions& options) {
   if (!map || map->empty()) throw std::invalid_argument("ParticleLocalizer: the map is empty");
-  if (!(options.collator_window > 0.0)) throw std::invalid_argument("ParticleLocalizer: collator_window must be positive");
+  if (!(options.collator_window > 0.0))
+    throw std::invalid_argument("ParticleLocalizer: collator_window must be positive");
   impl_ = std::make_unique<Impl>(std::move(map), std::move(on_snapshot), options);
 }
 
@@ -196,7 +200,9 @@ ParticleStats ParticleLocalizer::LatestParticleStats() const {
   return impl_->particle_stats;
 }
 
-void ParticleLocalizer::SetPose(const Rigid2& map_from_base) { impl_->queue.Push(SetPoseItem{map_from_base}); }
+void ParticleLocalizer::SetPose(const Rigid2& map_from_base) {
+  impl_->queue.Push(SetPoseItem{map_from_base});
+}
 
 void ParticleLocalizer::StartGlobal() { impl_->queue.Push(SetPoseItem{std::nullopt}); }
 

@@ -42,7 +42,8 @@ struct ParticleStats {
 
 class ParticleLocalizer : public slam::SlamRuntime {
  public:
-  /// @throws std::invalid_argument (empty map, bad configuration, a camera model without landmarks).
+  /// @throws std::invalid_argument (empty map, bad configuration, a camera model without
+  /// landmarks).
   ParticleLocalizer(std::shared_ptr<const OccupancyGrid> map, slam::SnapshotCallback on_snapshot,
                     const ParticleLocalizerOptions& options = {});
   ~ParticleLocalizer() override;

@@ -8,7 +8,8 @@
 
 namespace classmate::localization {
 
-RangeField::RangeField(const OccupancyGrid& map, int occupied_threshold, int free_threshold) : limits_(map.limits) {
+RangeField::RangeField(const OccupancyGrid& map, int occupied_threshold, int free_threshold)
+    : limits_(map.limits) {
   if (map.empty()) throw std::invalid_argument("RangeField: the map is empty");
   const int w = limits_.width, h = limits_.height;
   // distanceTransform measures to the nearest zero pixel: obstacles are 0.
@@ -31,12 +32,14 @@ RangeField::RangeField(const OccupancyGrid& map, int occupied_threshold, int fre
   }
 }
 
-double RangeField::ExpectedRange(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir, double z_max) const {
+double RangeField::ExpectedRange(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
+                                 double z_max) const {
   // In cell units: sphere tracing while the beam is far from obstacles,
   // then an exact cell walk (Amanatides-Woo) near them; back to sphere
   // tracing if the walk gets far from every obstacle again.
   const double inv = 1.0 / limits_.resolution;
-  const double ox = (origin.x() - limits_.origin.x()) * inv, oy = (origin.y() - limits_.origin.y()) * inv;
+  const double ox = (origin.x() - limits_.origin.x()) * inv,
+               oy = (origin.y() - limits_.origin.y()) * inv;
   const double t_max = z_max * inv;
   const int w = limits_.width, h = limits_.height;
   const double dx = dir.x(), dy = dir.y();
@@ -48,7 +51,9 @@ double RangeField::ExpectedRange(const Eigen::Vector2d& origin, const Eigen::Vec
     const double px = ox + t * dx, py = oy + t * dy;
     int cx = static_cast<int>(std::floor(px)), cy = static_cast<int>(std::floor(py));
     if (cx < 0 || cy < 0 || cx >= w || cy >= h) return z_max;
-    const double d = distance_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(cx)] * inv;
+    const double d = distance_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(w) +
+                               static_cast<std::size_t>(cx)] *
+                     inv;
     if (d >= 2.5) {
       // The point lies within 1/sqrt(2) cell of its cell's centre and an
       // obstacle cell reaches 1/sqrt(2) from its own: a circle of radius
@@ -61,7 +66,8 @@ double RangeField::ExpectedRange(const Eigen::Vector2d& origin, const Eigen::Vec
     double ty = dy != 0 ? t + (sy > 0 ? (cy + 1 - py) : (py - cy)) * dty : kInf;
     double entered = t;
     for (;;) {
-      const std::size_t k = static_cast<std::size_t>(cy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(cx);
+      const std::size_t k =
+          static_cast<std::size_t>(cy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(cx);
       const float dk = distance_[k];
       if (dk == 0.0f) return std::min(entered * limits_.resolution, z_max);
       if (dk * inv >= 4.0) break;  // far from obstacles again

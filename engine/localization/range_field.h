@@ -18,7 +18,8 @@ namespace classmate::localization {
 class RangeField {
  public:
   /// Cells >= `occupied_threshold` percent are obstacles; <= `free_threshold` known free.
-  explicit RangeField(const OccupancyGrid& map, int occupied_threshold = 65, int free_threshold = 25);
+  explicit RangeField(const OccupancyGrid& map, int occupied_threshold = 65,
+                      int free_threshold = 25);
 
   const MapLimits& limits() const { return limits_; }
   /// Metres from p to the nearest occupied cell's centre; `outside` off the map.
@@ -26,10 +27,13 @@ class RangeField {
     const Eigen::Array2i c = limits_.CellOf(p);
     return limits_.Contains(c) ? distance_[limits_.Index(c)] : outside;
   }
-  bool Occupied(const Eigen::Array2i& c) const { return limits_.Contains(c) && distance_[limits_.Index(c)] == 0.0f; }
+  bool Occupied(const Eigen::Array2i& c) const {
+    return limits_.Contains(c) && distance_[limits_.Index(c)] == 0.0f;
+  }
   /// Range along the unit direction `dir` from `origin` to the first occupied
   /// cell, or z_max when there is none within z_max (or the beam leaves the map).
-  double ExpectedRange(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir, double z_max) const;
+  double ExpectedRange(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
+                       double z_max) const;
   /// Centres of the known-free cells at least `clearance` m from any obstacle.
   std::vector<Eigen::Vector2d> FreeCells(double clearance) const;
   bool KnownFree(const Eigen::Vector2d& p) const {
@@ -39,8 +43,8 @@ class RangeField {
 
  private:
   MapLimits limits_;
-  std::vector<float> distance_;       ///< m, 0 in occupied cells
-  std::vector<unsigned char> free_;   ///< known free
+  std::vector<float> distance_;      ///< m, 0 in occupied cells
+  std::vector<unsigned char> free_;  ///< known free
 };
 
 }  // namespace classmate::localization

@@ -88,9 +88,9 @@ class LandmarkMap {
   LandmarkMapOptions options_;
   double cell_ = 0.5;  ///< m, the plane index's cells
   std::vector<Landmark> landmarks_;
-  std::vector<Eigen::Vector3d> sums_;  ///< position sums while building
-  std::unordered_map<std::uint64_t, std::vector<int>> fine_;   ///< merge lookup, merge_radius cells
-  std::unordered_map<std::uint64_t, std::vector<int>> coarse_; ///< Near(), cell_ cells
+  std::vector<Eigen::Vector3d> sums_;                         ///< position sums while building
+  std::unordered_map<std::uint64_t, std::vector<int>> fine_;  ///< merge lookup, merge_radius cells
+  std::unordered_map<std::uint64_t, std::vector<int>> coarse_;  ///< Near(), cell_ cells
 };
 
 }  // namespace classmate::localization

@@ -30,9 +30,9 @@
 namespace classmate::localization {
 
 struct VisualModelParams {
-  double pixel_sigma = 3.0;    ///< px, V1's spread
-  double wrong_match = 0.05;   ///< f: a wrong match's factor
-  double floor = 0.01;         ///< f0: keeps every factor above zero
+  double pixel_sigma = 3.0;   ///< px, V1's spread
+  double wrong_match = 0.05;  ///< f: a wrong match's factor
+  double floor = 0.01;        ///< f0: keeps every factor above zero
   double exponent = 0.5;
   /// Unguided matches (no estimate) are mostly wrong in a room of repeated
   /// textures: they count this much instead.
@@ -50,7 +50,7 @@ struct VisualModelParams {
 struct VisualMatch {
   Eigen::Vector3d landmark;  ///< map frame
   Eigen::Vector2d pixel;
-  double confidence = 0.0;   ///< V2
+  double confidence = 0.0;  ///< V2
 };
 
 class VisualModel {
@@ -61,7 +61,8 @@ class VisualModel {
 
   /// The frame's features matched to the landmarks, guided by `estimate`
   /// (map_from_base) when there is one.
-  std::vector<VisualMatch> Match(const FrameFeatures& features, const std::optional<Rigid2>& estimate) const;
+  std::vector<VisualMatch> Match(const FrameFeatures& features,
+                                 const std::optional<Rigid2>& estimate) const;
   double V1(double pixel_error) const;
   /// log V for a particle at `map_from_base`; `guided`: the matches came
   /// from Match() with an estimate.

@@ -14,14 +14,16 @@ namespace {
 CameraIntrinsics Camera() { return {320, 240, 170.0, 170.0, 160.0, 120.0}; }
 
 // Features of random landmarks seen from a camera at camera_from_map (optical frame).
-FrameFeatures See(const std::vector<Eigen::Vector3d>& world, const std::vector<Descriptor>& descriptors,
+FrameFeatures See(const std::vector<Eigen::Vector3d>& world,
+                  const std::vector<Descriptor>& descriptors,
                   const Eigen::Isometry3d& camera_from_map) {
   FrameFeatures f;
   f.intrinsics = Camera();
   for (std::size_t k = 0; k < world.size(); ++k) {
     const Eigen::Vector3d q = camera_from_map * world[k];
     if (q.z() < 0.3) continue;
-    const Eigen::Vector2f px(static_cast<float>(170.0 * q.x() / q.z() + 160.0), static_cast<float>(170.0 * q.y() / q.z() + 120.0));
+    const Eigen::Vector2f px(static_cast<float>(170.0 * q.x() / q.z() + 160.0),
+                             static_cast<float>(170.0 * q.y() / q.z() + 120.0));
     if (px.x() < 0 || px.y() < 0 || px.x() >= 320 || px.y() >= 240) continue;
     f.pixels.push_back(px);
     f.points.push_back(q.cast<float>());
@@ -50,21 +52,26 @@ struct Scene {
     base_from_camera.linear() = r;
     base_from_camera.translation() = Eigen::Vector3d(0, 0, 0.5);
   }
-  Eigen::Isometry3d CameraFromMap(const Rigid2& base) const { return (Lift(base) * base_from_camera).inverse(); }
+  Eigen::Isometry3d CameraFromMap(const Rigid2& base) const {
+    return (Lift(base) * base_from_camera).inverse();
+  }
 };
 
 TEST(LandmarkMap, MergesWhatIsSeenAgainAndDropsWhatIsSeenOnce) {
   const Scene scene;
   LandmarkMap map;
   const Rigid2 a(0, 0, 0), b(0.2, 0.05, 0.03);
-  map.AddFrame(See(scene.points, scene.descriptors, scene.CameraFromMap(a)), (scene.CameraFromMap(a)).inverse());
+  map.AddFrame(See(scene.points, scene.descriptors, scene.CameraFromMap(a)),
+               (scene.CameraFromMap(a)).inverse());
   const std::size_t first = map.size();
-  map.AddFrame(See(scene.points, scene.descriptors, scene.CameraFromMap(b)), (scene.CameraFromMap(b)).inverse());
+  map.AddFrame(See(scene.points, scene.descriptors, scene.CameraFromMap(b)),
+               (scene.CameraFromMap(b)).inverse());
   EXPECT_EQ(map.size(), first) << "the same points seen again are the same landmarks";
   // One frame of something seen once (a child walking by).
   std::vector<Eigen::Vector3d> child = {{4.0, 0.0, 0.8}};
   std::vector<Descriptor> child_descriptor = {Descriptor{}};
-  map.AddFrame(See(child, child_descriptor, scene.CameraFromMap(a)), scene.CameraFromMap(a).inverse());
+  map.AddFrame(See(child, child_descriptor, scene.CameraFromMap(a)),
+               scene.CameraFromMap(a).inverse());
   map.Finish();
   EXPECT_EQ(map.size(), first);
   EXPECT_FALSE(map.Near({4.5, 0.0}, 3.0).empty());
@@ -74,8 +81,9 @@ TEST(LandmarkMap, MergesWhatIsSeenAgainAndDropsWhatIsSeenOnce) {
 TEST(LandmarkMap, RoundTripsThroughTextAndRefusesACutFile) {
   const Scene scene;
   LandmarkMap map;
-  for (double x : {0.0, 0.1}) map.AddFrame(See(scene.points, scene.descriptors, scene.CameraFromMap(Rigid2(x, 0, 0))),
-                                           scene.CameraFromMap(Rigid2(x, 0, 0)).inverse());
+  for (double x : {0.0, 0.1})
+    map.AddFrame(See(scene.points, scene.descriptors, scene.CameraFromMap(Rigid2(x, 0, 0))),
+                 scene.CameraFromMap(Rigid2(x, 0, 0)).inverse());
   map.Finish();
   const std::string text = map.ToText();
   const LandmarkMap back = LandmarkMap::FromText(text);
@@ -92,8 +100,9 @@ TEST(LandmarkMap, RoundTripsThroughTextAndRefusesACutFile) {
 TEST(VisualModel, MatchesGuidedOrNotAndPrefersTheTruePose) {
   const Scene scene;
   auto map = std::make_shared<LandmarkMap>();
-  for (double x : {0.0, 0.1}) map->AddFrame(See(scene.points, scene.descriptors, scene.CameraFromMap(Rigid2(x, 0, 0))),
-                                            scene.CameraFromMap(Rigid2(x, 0, 0)).inverse());
+  for (double x : {0.0, 0.1})
+    map->AddFrame(See(scene.points, scene.descriptors, scene.CameraFromMap(Rigid2(x, 0, 0))),
+                  scene.CameraFromMap(Rigid2(x, 0, 0)).inverse());
   map->Finish();
   const VisualModel model(map, scene.base_from_camera);
   const Rigid2 truth(0.5, 0.1, 0.05);
@@ -103,7 +112,8 @@ TEST(VisualModel, MatchesGuidedOrNotAndPrefersTheTruePose) {
   const std::size_t enough = std::min<std::size_t>(seen.size() / 2, model.params().max_matches);
   EXPECT_GE(guided.size(), enough);
   EXPECT_GE(unguided.size(), enough);
-  for (const VisualMatch& m : guided) EXPECT_GT(m.confidence, 0.5);  // random descriptors: distinctive
+  for (const VisualMatch& m : guided)
+    EXPECT_GT(m.confidence, 0.5);  // random descriptors: distinctive
   const double at_truth = model.LogLikelihood(truth, guided, seen.intrinsics);
   EXPECT_GT(at_truth, model.LogLikelihood(Rigid2(0.55, 0.1, 0.05), guided, seen.intrinsics));
   EXPECT_GT(at_truth, model.LogLikelihood(Rigid2(0.5, 0.1, 0.07), guided, seen.intrinsics));

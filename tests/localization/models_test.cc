@@ -61,9 +61,11 @@ TEST(SeedBeamModel, PrefersTheTruePoseAndToleratesAChildInTheWay) {
   // A child blocks a sixth of the beams: the truth still wins (U2 explains short readings).
   for (std::size_t i = 0; i < scan.ranges.size() / 6; ++i) scan.ranges[i] = 0.6f;
   const BeamSet blocked = SelectBeams(scan, 60);
-  EXPECT_GT(model.LogLikelihood(field, truth, blocked), model.LogLikelihood(field, Rigid2(4.1, 3.0, 0.3), blocked));
+  EXPECT_GT(model.LogLikelihood(field, truth, blocked),
+            model.LogLikelihood(field, Rigid2(4.1, 3.0, 0.3), blocked));
   const LikelihoodFieldModel amcl;
-  EXPECT_GT(amcl.LogLikelihood(field, truth, beams), amcl.LogLikelihood(field, Rigid2(4.1, 3.0, 0.3), beams));
+  EXPECT_GT(amcl.LogLikelihood(field, truth, beams),
+            amcl.LogLikelihood(field, Rigid2(4.1, 3.0, 0.3), beams));
 }
 
 TEST(SelectBeams, DropsTooNearAndReadsNoReturnAsMaxRange) {
@@ -107,7 +109,8 @@ TEST(RangeField, ExpectedRangeMatchesAnExactCellWalk) {
       }
       exact = t_enter;
     });
-    EXPECT_NEAR(field.ExpectedRange(o, dir, 12.0), exact, 1e-6) << "from " << o.transpose() << " at " << angle;
+    EXPECT_NEAR(field.ExpectedRange(o, dir, 12.0), exact, 1e-6)
+        << "from " << o.transpose() << " at " << angle;
     ++checked;
   }
   EXPECT_GT(checked, 1500);
@@ -115,7 +118,9 @@ TEST(RangeField, ExpectedRangeMatchesAnExactCellWalk) {
   EXPECT_EQ(field.ExpectedRange({4.0, 3.0}, {1.0, 0.0}, 1.0), 1.0);
 }
 
-TEST(RangeField, RejectsAnEmptyMap) { EXPECT_THROW(RangeField(OccupancyGrid{}), std::invalid_argument); }
+TEST(RangeField, RejectsAnEmptyMap) {
+  EXPECT_THROW(RangeField(OccupancyGrid{}), std::invalid_argument);
+}
 
 TEST(BeamEm, RecoversTheMixtureASampleWasDrawnFrom) {
   // Readings drawn from q = (0.6, 0.2, 0.15, 0.05), delta 3 cm, lambda 0.5.
@@ -128,10 +133,15 @@ TEST(BeamEm, RecoversTheMixtureASampleWasDrawnFrom) {
   for (int k = 0; k < 40000; ++k) {
     const double z_star = where(rng), u = unit(rng);
     double z;
-    if (u < 0.6) z = z_star + hit(rng);
-    else if (u < 0.8) do z = short_return(rng); while (z >= z_max);
-    else if (u < 0.95) z = z_max;
-    else z = anywhere(rng);
+    if (u < 0.6)
+      z = z_star + hit(rng);
+    else if (u < 0.8)
+      do z = short_return(rng);
+      while (z >= z_max);
+    else if (u < 0.95)
+      z = z_max;
+    else
+      z = anywhere(rng);
     samples.push_back({z, z_star});
   }
   const BeamEmResult r = LearnSeedBeamParams(samples, z_max);
@@ -155,7 +165,8 @@ TEST(ArcMotion, VelocitiesAreTheIntervalsAverageAndSamplesCentreOnTheOdometry) {
   EXPECT_NEAR(ArcVelocities(ExactArcMotion(-0.3, 0.1, 0.5), 0.5).x(), -0.3, 1e-9);
   // Without noise the sample is the odometry's motion.
   ArcMotionNoise none;
-  none.a1 = none.a2 = none.a3 = none.a4 = none.a5 = none.a6 = none.min_linear = none.min_angular = none.lateral = 0.0;
+  none.a1 = none.a2 = none.a3 = none.a4 = none.a5 = none.a6 = none.min_linear = none.min_angular =
+      none.lateral = 0.0;
   std::mt19937_64 rng(1);
   const Rigid2 start(1.0, 2.0, 0.5);
   const Rigid2 moved = SampleArcMotion(start, delta, 0.2, none, &rng);

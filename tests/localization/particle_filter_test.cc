@@ -2,6 +2,8 @@
 // localization, tracking, a kidnapping, KLD's particle count, and weights
 // that stay finite however small the likelihoods get.
 
+#include "engine/localization/particle_filter.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <random>
 
 #include "engine/localization/mcl.h"
-#include "engine/localization/particle_filter.h"
 #include "tests/localization/synthetic_room.h"
 
 namespace classmate::localization {
@@ -24,15 +25,18 @@ Rigid2 PathAt(double t) {
 }
 
 struct Drive {
-  std::shared_ptr<const OccupancyGrid> map = std::make_shared<const OccupancyGrid>(testing::SyntheticRoom());
+  std::shared_ptr<const OccupancyGrid> map =
+      std::make_shared<const OccupancyGrid>(testing::SyntheticRoom());
   RangeField field{*map};
   std::mt19937_64 rng{7};
   Rigid2 carried;  // where the robot was put down, relative to the path (a kidnapping)
 
   Rigid2 Truth(double t) const { return carried * PathAt(t); }
   // Odometry and scans from t0 to t1 (odometry: the path itself, as the wheels saw it).
-  void Run(MonteCarloLocalizer* mcl, double t0, double t1, const std::function<void(double)>& after_scan = {}) {
-    for (int k = static_cast<int>(std::lround(t0 * 50)); k <= static_cast<int>(std::lround(t1 * 50)); ++k) {
+  void Run(MonteCarloLocalizer* mcl, double t0, double t1,
+           const std::function<void(double)>& after_scan = {}) {
+    for (int k = static_cast<int>(std::lround(t0 * 50));
+         k <= static_cast<int>(std::lround(t1 * 50)); ++k) {
       const double t = k / 50.0;
       OdometryReading o;
       o.stamp = t;
@@ -48,8 +52,12 @@ struct Drive {
   }
 };
 
-double PositionError(const PoseEstimate& e, const Rigid2& truth) { return std::hypot(e.pose.x - truth.x, e.pose.y - truth.y); }
-double HeadingError(const PoseEstimate& e, const Rigid2& truth) { return std::abs(NormalizeAngle(e.pose.theta - truth.theta)); }
+double PositionError(const PoseEstimate& e, const Rigid2& truth) {
+  return std::hypot(e.pose.x - truth.x, e.pose.y - truth.y);
+}
+double HeadingError(const PoseEstimate& e, const Rigid2& truth) {
+  return std::abs(NormalizeAngle(e.pose.theta - truth.theta));
+}
 
 class ModelTest : public ::testing::TestWithParam<ObservationModel> {};
 
@@ -68,7 +76,9 @@ TEST_P(ModelTest, LocalizesGloballyThenTracks) {
   EXPECT_LT(HeadingError(e, drive.Truth(3.0)), 3 * kDegree);
   // Tracking: a belief this sure needs only KLD's floor of particles.
   double worst = 0.0;
-  drive.Run(&mcl, 3.02, 12.0, [&](double t) { worst = std::max(worst, PositionError(mcl.Estimate(), drive.Truth(t))); });
+  drive.Run(&mcl, 3.02, 12.0, [&](double t) {
+    worst = std::max(worst, PositionError(mcl.Estimate(), drive.Truth(t)));
+  });
   EXPECT_LT(worst, 0.08);
   EXPECT_EQ(mcl.Estimate().particles, config.filter.min_particles);
   EXPECT_EQ(mcl.filter().global_restarts(), 0);
@@ -95,7 +105,8 @@ TEST_P(ModelTest, RecoversFromAKidnapping) {
   EXPECT_LT(PositionError(mcl.Estimate(), drive.Truth(20.0)), 0.1);
 }
 
-INSTANTIATE_TEST_SUITE_P(Laser, ModelTest, ::testing::Values(ObservationModel::kLaser, ObservationModel::kAmcl),
+INSTANTIATE_TEST_SUITE_P(Laser, ModelTest,
+                         ::testing::Values(ObservationModel::kLaser, ObservationModel::kAmcl),
                          [](const auto& test) { return std::string(ModelName(test.param)); });
 
 TEST(ParticleFilter, WeightsStayFiniteAndKldGrowsWithTheSpread) {
@@ -127,8 +138,9 @@ TEST(ParticleFilter, RejectsABadConfiguration) {
   EXPECT_THROW(ParticleFilter(field, config), std::invalid_argument);
   EXPECT_THROW(ParticleFilter(nullptr, ParticleFilterConfig{}), std::invalid_argument);
   MclConfig fused;  // the camera models need landmarks
-  EXPECT_THROW(MonteCarloLocalizer(std::make_shared<const OccupancyGrid>(testing::SyntheticRoom()), fused),
-               std::invalid_argument);
+  EXPECT_THROW(
+      MonteCarloLocalizer(std::make_shared<const OccupancyGrid>(testing::SyntheticRoom()), fused),
+      std::invalid_argument);
 }
 
 }  // namespace

@@ -32,8 +32,8 @@ inline OccupancyGrid SyntheticRoom() {
 }
 
 /// A 360-beam scan from `map_from_laser`, Gaussian noise `sigma`, on the grid.
-inline LaserScan CastScan(const localization::RangeField& field, const Rigid2& map_from_laser, double sigma,
-                          std::mt19937_64* rng, double stamp = 0.0) {
+inline LaserScan CastScan(const localization::RangeField& field, const Rigid2& map_from_laser,
+                          double sigma, std::mt19937_64* rng, double stamp = 0.0) {
   LaserScan scan;
   scan.stamp = stamp;
   scan.angle_min = static_cast<float>(-M_PI);
@@ -44,7 +44,8 @@ inline LaserScan CastScan(const localization::RangeField& field, const Rigid2& m
   std::normal_distribution<double> noise(0.0, sigma);
   for (int k = 0; k < 360; ++k) {
     const double a = map_from_laser.theta + scan.AngleOf(static_cast<std::size_t>(k));
-    const double z = field.ExpectedRange({map_from_laser.x, map_from_laser.y}, {std::cos(a), std::sin(a)}, 12.0);
+    const double z =
+        field.ExpectedRange({map_from_laser.x, map_from_laser.y}, {std::cos(a), std::sin(a)}, 12.0);
     scan.ranges.push_back(z >= 12.0 ? LaserScan::kNoReturn : static_cast<float>(z + noise(*rng)));
   }
   return scan;
