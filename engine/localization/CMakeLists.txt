@@ -14,6 +14,7 @@ classmate_library(classmate_localization
     visual_landmarks.cc
     visual_model.cc
     particle_filter.cc
+    global_seed.cc
     particle_localizer.cc
   PUBLIC_DEPS classmate_common classmate_slam Eigen3::Eigen Threads::Threads
   PRIVATE_DEPS opencv_core opencv_features2d)

@@ -1,6 +1,7 @@
 #include "engine/localization/mcl.h"
 
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 namespace classmate::localization {
@@ -87,6 +88,17 @@ void MonteCarloLocalizer::AddScan(const LaserScan& scan, const Rigid2& base_from
   if (!uses_laser()) return;
   const Clock::time_point start = Clock::now();
   const BeamSet beams = SelectBeams(scan, config_.beams);
+  if (filter_.exploring() && config_.propose_every_scans > 0) {
+    if (exploring_scans_++ % config_.propose_every_scans == 0) {
+      if (!seed_) seed_ = std::make_unique<GlobalSeed>(*map_);
+      if (const std::optional<Rigid2> proposal = seed_->Search(scan, base_from_laser)) {
+        filter_.Propose(*proposal, Eigen::Vector3d(0.1, 0.1, 3.0 * M_PI / 180.0), config_.propose_share);
+        ++stats_.proposals;
+      }
+    }
+  } else {
+    exploring_scans_ = 0;
+  }
   if (!beams.empty()) {
     if (config_.model == ObservationModel::kAmcl) {
       filter_.Weigh(
@@ -104,7 +116,35 @@ void MonteCarloLocalizer::AddScan(const LaserScan& scan, const Rigid2& base_from
     }
   }
   if (filter_.Resample()) ++stats_.resamplings;
+  if (!beams.empty() && !filter_.exploring()) {
+    stats_.hit_share = HitShare(beams, filter_.Estimate().pose * base_from_laser);
+    poor_scans_ = stats_.hit_share < config_.min_hit_share ? poor_scans_ + 1 : 0;
+    if (poor_scans_ >= config_.lost_after_scans) {
+      poor_scans_ = 0;
+      ++stats_.lost_restarts;
+      filter_.RestartGlobal();
+    }
+  }
   stats_.last_update_ms = MsSince(start);
+}
+
+double MonteCarloLocalizer::HitShare(const BeamSet& beams, const Rigid2& map_from_laser) const {
+  const Eigen::Vector2d origin(map_from_laser.x, map_from_laser.y);
+  const double c = std::cos(map_from_laser.theta), s = std::sin(map_from_laser.theta);
+  const bool field = config_.model == ObservationModel::kAmcl;
+  const double tolerance = 3.0 * (field ? config_.field.sigma : config_.beam.delta);
+  int returns = 0, hits = 0;
+  for (std::size_t i = 0; i < beams.ranges.size(); ++i) {
+    const double z = beams.ranges[i];
+    if (z >= beams.z_max) continue;
+    ++returns;
+    const Eigen::Vector2d& d = beams.directions[i];
+    const Eigen::Vector2d dir(c * d.x() - s * d.y(), s * d.x() + c * d.y());
+    const double off = field ? field_->Distance(origin + z * dir, 1e9f)
+                             : std::abs(z - field_->ExpectedRange(origin, dir, beams.z_max));
+    hits += off <= tolerance;
+  }
+  return returns == 0 ? 1.0 : static_cast<double>(hits) / returns;
 }
 
 void MonteCarloLocalizer::AddFrame(const RgbdFrame& frame) {

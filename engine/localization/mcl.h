@@ -20,6 +20,7 @@
 #include "engine/common/grid.h"
 #include "engine/common/sensor_data.h"
 #include "engine/localization/beam_model.h"
+#include "engine/localization/global_seed.h"
 #include "engine/localization/particle_filter.h"
 #include "engine/localization/visual_model.h"
 #include "engine/slam/odometry_model.h"
@@ -42,11 +43,28 @@ struct MclConfig {
   /// The spread around a pose the robot is told it is at (x, y m; theta rad).
   Eigen::Vector3d initial_sigma = Eigen::Vector3d(0.1, 0.1, 5.0 * M_PI / 180.0);
   int tracking_particles = 500;  ///< drawn around a given pose
+  /// The belief is wrong, whatever augmented MCL's averages say (they only
+  /// compare the filter with its own past, and a filter told a wrong pose
+  /// has no good past): fewer than this share of a scan's returns lie
+  /// within 3 delta (3 sigma of the likelihood field) of where the map puts
+  /// them from the estimate, for `lost_after_scans` scans in a row. Then the
+  /// filter localizes globally. Children crowding the laser take a share of
+  /// the returns, never most of them for a second.
+  double min_hit_share = 0.3;
+  int lost_after_scans = 10;
+  /// While localizing globally, every this many scans (the first at once) a
+  /// share of the particles is drawn around where the scan alone fits the
+  /// map best (global_seed.h); 0 turns the proposals off.
+  int propose_every_scans = 20;
+  double propose_share = 0.25;
 };
 
 struct MclStats {
   int scans = 0, frames = 0, resamplings = 0;
   int last_matches = 0;           ///< visual matches of the last frame
+  double hit_share = 0.0;         ///< of the last scan's returns, at the estimate
+  int lost_restarts = 0;          ///< global localizations the hit share started
+  int proposals = 0;              ///< scan-matching proposals drawn while localizing globally
   double last_update_ms = 0.0;    ///< weighing + resampling, wall clock
   double last_features_ms = 0.0;  ///< ORB extraction of the last frame
 };
@@ -84,6 +102,7 @@ class MonteCarloLocalizer {
 
  private:
   void PredictTo(double stamp);
+  double HitShare(const BeamSet& beams, const Rigid2& map_from_laser) const;
 
   MclConfig config_;
   std::shared_ptr<const OccupancyGrid> map_;
@@ -96,6 +115,9 @@ class MonteCarloLocalizer {
   std::optional<double> last_stamp_;
   Rigid2 last_odom_;
   MclStats stats_;
+  int poor_scans_ = 0;
+  std::unique_ptr<GlobalSeed> seed_;  ///< built at the first global localization
+  int exploring_scans_ = 0;
 };
 
 }  // namespace classmate::localization

@@ -81,6 +81,19 @@ void ParticleFilter::InitializeGlobal() {
   exploring_ = true;
 }
 
+void ParticleFilter::Propose(const Rigid2& pose, const Eigen::Vector3d& sigma, double share) {
+  if (particles_.empty() || !(share > 0.0)) return;
+  const auto stride = static_cast<std::size_t>(std::max(1.0, std::round(1.0 / std::min(share, 1.0))));
+  const double w = -std::log(static_cast<double>(particles_.size()));
+  std::normal_distribution<double> unit(0.0, 1.0);
+  for (std::size_t i = 0; i < particles_.size(); i += stride) {
+    particles_[i].pose = {pose.x + sigma.x() * unit(rng_), pose.y + sigma.y() * unit(rng_),
+                          NormalizeAngle(pose.theta + sigma.z() * unit(rng_))};
+    particles_[i].log_weight = w;
+  }
+  Normalize();
+}
+
 void ParticleFilter::Predict(const Rigid2& a_from_b, double dt) {
   for (Particle& p : particles_)
     p.pose = SampleArcMotion(p.pose, a_from_b, dt, config_.motion, &rng_);
@@ -140,8 +153,7 @@ bool ParticleFilter::Resample() {
     random_share = std::max(0.0, 1.0 - ratio / config_.random_ratio);
     low_updates_ = ratio < config_.reset_ratio ? low_updates_ + 1 : 0;
     if (low_updates_ >= config_.reset_after) {
-      ++global_restarts_;
-      InitializeGlobal();
+      RestartGlobal();
       return true;
     }
   }

@@ -93,6 +93,15 @@ class ParticleFilter {
   void InitializeAt(const Rigid2& mean, const Eigen::Vector3d& sigma, int count = 0);
   /// Uniform over the free map and every heading.
   void InitializeGlobal();
+  /// InitializeGlobal() because the belief was found wrong (counted in global_restarts()).
+  void RestartGlobal() {
+    ++global_restarts_;
+    InitializeGlobal();
+  }
+  /// Replaces `share` of the particles (every k-th) with a Gaussian sample
+  /// around `pose`, at the mean weight: a proposal from the observation
+  /// (Mixture MCL) while localizing globally.
+  void Propose(const Rigid2& pose, const Eigen::Vector3d& sigma, double share);
   /// Every particle moved by a sample of the arc model for the odometry's
   /// motion `a_from_b` over `dt` s.
   void Predict(const Rigid2& a_from_b, double dt);

@@ -45,7 +45,7 @@ struct FrameFeatures {
 
 struct FeatureOptions {
   int max_features = 500;
-  double min_depth = 0.3, max_depth = 3.5;  ///< m: points outside read NaN
+  double min_depth = 0.3, max_depth = 5.0;  ///< m: points outside read NaN
 };
 
 /// ORB (OpenCV) on the frame's grey image, depth looked up at each keypoint.

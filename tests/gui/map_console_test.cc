@@ -375,6 +375,25 @@ TEST_F(MapConsole, CommandLineStartsLocalizedOnTheMap) {
   EXPECT_TRUE(QFileInfo::exists(kMaps + "/config/Classmate/classmate-console.conf")) << "recent maps not kept";
 }
 
+TEST_F(MapConsole, CommandLineLocalizesWithTheParticleFilter) {
+  controller_->Stop();
+  const QString out = kShots + "/cli_localization_particles.png";
+  QFile::remove(out);
+  const auto console = RunConsole({"--map", kSaved, "--localizer", "particles", "--screenshot", out, "--after", "8",
+                                   "--size", "1200x700"});
+  const QString stdout_text = QString::fromLocal8Bit(console->readAllStandardOutput());
+  EXPECT_EQ(console->exitCode(), 0) << console->readAllStandardError().toStdString();
+  std::printf("%s", qPrintable(stdout_text));
+  // Seed 000's filter started at the map's last pose: converged, so tracking.
+  EXPECT_TRUE(stdout_text.contains("status: Localizing on classroom.cmap — tracking")) << stdout_text.toStdString();
+  const QImage shot(out);
+  ASSERT_FALSE(shot.isNull());
+  EXPECT_GE(testing::CountColour(shot, QRect(0, 0, shot.width() / 2, shot.height() - 100), palette::kOccupied), 500);
+  const auto bad = RunConsole({"--map", kSaved, "--localizer", "sonar"});
+  EXPECT_EQ(bad->exitCode(), 2);
+  EXPECT_TRUE(QString::fromLocal8Bit(bad->readAllStandardError()).contains("--localizer"));
+}
+
 TEST_F(MapConsole, CommandLineBadMapExitsOneWithTheMessage) {
   QFile::remove(kShots + "/x.png");
   const auto cut = RunConsole({"--map", kMaps + "/truncated.cmap", "--screenshot", kShots + "/x.png"});

@@ -61,18 +61,20 @@ TEST(ParticleLocalizer, LocalizesGloballyAndPublishesSnapshots) {
   EXPECT_EQ(s->map, map);
   EXPECT_GT(snapshots.load(), 50);
   EXPECT_EQ(runtime.LatestParticleStats().particles, MclConfig{}.filter.min_particles);
-  // Told to localize globally again: initializing until it converges.
+  // Told to localize globally again: the scan's own proposal (global_seed.h)
+  // finds the robot within a second.
   runtime.StartGlobal();
-  Feed(&runtime, field, 6.0, 6.1, &rng);
-  EXPECT_NE(runtime.LatestSnapshot()->tracking, slam::TrackingState::kTracking);
-  // Told where it is: tracking from there.
-  runtime.SetPose(Loop(6.1));
-  Feed(&runtime, field, 6.1, 7.0, &rng);
+  Feed(&runtime, field, 6.0, 7.0, &rng);
   s = runtime.LatestSnapshot();
   EXPECT_EQ(s->tracking, slam::TrackingState::kTracking);
-  EXPECT_LT(
-      std::hypot(s->map_from_base.x - Loop(s->stamp).x, s->map_from_base.y - Loop(s->stamp).y),
-      0.08);
+  EXPECT_LT(std::hypot(s->map_from_base.x - Loop(s->stamp).x, s->map_from_base.y - Loop(s->stamp).y), 0.08);
+  // Told a wrong pose, 1.5 m off: the scans do not fit there, and it searches and finds the robot.
+  runtime.SetPose(Loop(7.0) * Rigid2(1.5, 0.0, 0.5));
+  Feed(&runtime, field, 7.0, 12.0, &rng);
+  s = runtime.LatestSnapshot();
+  EXPECT_EQ(s->tracking, slam::TrackingState::kTracking);
+  EXPECT_LT(std::hypot(s->map_from_base.x - Loop(s->stamp).x, s->map_from_base.y - Loop(s->stamp).y), 0.08);
+  EXPECT_GE(s->stats.relocalizations, 1);
 }
 
 TEST(ParticleLocalizer, RefusesAnEmptyMapAndACameraModelWithoutLandmarks) {
