@@ -388,7 +388,18 @@ TEST_F(MapConsole, CommandLineLocalizesWithTheParticleFilter) {
   EXPECT_TRUE(stdout_text.contains("status: Localizing on classroom.cmap — tracking")) << stdout_text.toStdString();
   const QImage shot(out);
   ASSERT_FALSE(shot.isNull());
-  EXPECT_GE(testing::CountColour(shot, QRect(0, 0, shot.width() / 2, shot.height() - 100), palette::kOccupied), 500);
+  const QRect map_view(0, 0, shot.width() / 2, shot.height() - 100);
+  EXPECT_GE(testing::CountColour(shot, map_view, palette::kOccupied), 500);
+  // Drawn at the filter's pose, the scan lies on the map's walls (most of it:
+  // children and furniture the map does not hold take some returns).
+  std::vector<QPoint> scan;
+  for (int y = map_view.top(); y <= map_view.bottom(); ++y) {
+    for (int x = map_view.left(); x <= map_view.right(); ++x) {
+      if (testing::IsColour(shot.pixel(x, y), palette::kScan)) scan.emplace_back(x, y);
+    }
+  }
+  ASSERT_GE(scan.size(), 100u);
+  EXPECT_GE(testing::CountPointsOnColour(shot, scan, palette::kOccupied, 3).fraction(), 0.6);
   const auto bad = RunConsole({"--map", kSaved, "--localizer", "sonar"});
   EXPECT_EQ(bad->exitCode(), 2);
   EXPECT_TRUE(QString::fromLocal8Bit(bad->readAllStandardError()).contains("--localizer"));
