@@ -23,19 +23,25 @@ GlobalSeed::GlobalSeed(const OccupancyGrid& map, const GlobalSeedOptions& option
 GlobalSeed::~GlobalSeed() = default;
 
 std::optional<Rigid2> GlobalSeed::Search(const LaserScan& scan, const Rigid2& base_from_laser) const {
+  const MapLimits limits = levels_.front().limits();
+  const Eigen::Vector2d centre = limits.origin + 0.5 * (limits.max() - limits.origin);
+  return SearchNear(scan, base_from_laser, Rigid2(centre.x(), centre.y(), 0.0),
+                    0.5 * (limits.max() - limits.origin).maxCoeff() + limits.resolution, M_PI);
+}
+
+std::optional<Rigid2> GlobalSeed::SearchNear(const LaserScan& scan, const Rigid2& base_from_laser,
+                                             const Rigid2& around, double linear, double angular) const {
   const std::vector<Eigen::Vector2d> points = ScanPoints(scan, base_from_laser);
   if (points.size() < 10) return std::nullopt;
   const slam::PointCloud sparse = slam::VoxelFilter(points, options_.voxel);
-  const slam::ProbabilityGrid& grid = levels_.front();
-  const MapLimits limits = grid.limits();
-  const Eigen::Vector2d centre = limits.origin + 0.5 * (limits.max() - limits.origin);
   slam::BranchAndBoundWindow window;
-  window.linear = 0.5 * (limits.max() - limits.origin).maxCoeff() + grid.resolution();
-  window.angular = M_PI;
-  const auto coarse = slam::MatchBranchAndBound(grid, *stack_, sparse, Rigid2(centre.x(), centre.y(), 0.0), window,
-                                                options_.min_score);
+  window.linear = linear;
+  window.angular = angular;
+  const auto coarse =
+      slam::MatchBranchAndBound(levels_.front(), *stack_, sparse, around, window, options_.min_score);
   if (!coarse) return std::nullopt;
-  const slam::MatchResult refined = slam::MatchMultiResolution(levels_, slam::VoxelFilter(points, 0.05), coarse->pose, {});
+  const slam::MatchResult refined =
+      slam::MatchMultiResolution(levels_, slam::VoxelFilter(points, 0.05), coarse->pose, {});
   if (refined.score < options_.min_score) return std::nullopt;
   return refined.pose;
 }

@@ -7,7 +7,8 @@
 // one particle within 10 cm and 10 degrees of the truth in a classroom, and
 // a robot standing still adds no evidence to sort the rest out; the
 // proposal puts hundreds there. Its pose is only a proposal: the filter
-// weighs its particles with everyone else's.
+// weighs its particles with everyone else's. Searched near a pose instead,
+// it checks a start pose someone gave (a saved pose, a teacher's click).
 
 #include <memory>
 #include <optional>
@@ -39,6 +40,9 @@ class GlobalSeed {
 
   /// map_from_base where the scan fits the map best, if anywhere well enough.
   std::optional<Rigid2> Search(const LaserScan& scan, const Rigid2& base_from_laser) const;
+  /// The same within `linear` m and `angular` rad of `around` (map_from_base).
+  std::optional<Rigid2> SearchNear(const LaserScan& scan, const Rigid2& base_from_laser, const Rigid2& around,
+                                   double linear, double angular) const;
 
  private:
   GlobalSeedOptions options_;

@@ -99,6 +99,16 @@ void MonteCarloLocalizer::AddScan(const LaserScan& scan, const Rigid2& base_from
   } else {
     exploring_scans_ = 0;
   }
+  if (check_window_ && !filter_.exploring()) {
+    if (!seed_) seed_ = std::make_unique<GlobalSeed>(*map_);
+    const std::optional<Rigid2> proposal =
+        seed_->SearchNear(scan, base_from_laser, filter_.Estimate().pose, check_window_->x(), check_window_->y());
+    if (proposal) {
+      filter_.Propose(*proposal, Eigen::Vector3d(0.1, 0.1, 3.0 * M_PI / 180.0), 0.5);
+      ++stats_.proposals;
+    }
+  }
+  check_window_.reset();
   if (!beams.empty()) {
     if (config_.model == ObservationModel::kAmcl) {
       filter_.Weigh(

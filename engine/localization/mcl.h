@@ -80,6 +80,12 @@ class MonteCarloLocalizer {
   void SetPose(const Rigid2& map_from_base);
   /// The robot's pose is unknown.
   void StartGlobal();
+  /// At the next scan, a share of the particles is drawn around where that
+  /// scan fits the map best within `linear` m and `angular` rad of the
+  /// estimate: a start pose someone gave (a saved pose, a teacher's click)
+  /// is checked against what the laser sees. The experiment, which starts
+  /// its filters at the true pose, does not use it.
+  void CheckPoseAtNextScan(double linear, double angular) { check_window_ = Eigen::Vector2d(linear, angular); }
 
   void AddOdometry(const OdometryReading& reading);
   /// Moves the particles by the odometry up to `stamp`, observing nothing.
@@ -118,6 +124,7 @@ class MonteCarloLocalizer {
   int poor_scans_ = 0;
   std::unique_ptr<GlobalSeed> seed_;  ///< built at the first global localization
   int exploring_scans_ = 0;
+  std::optional<Eigen::Vector2d> check_window_;  ///< linear m, angular rad
 };
 
 }  // namespace classmate::localization

@@ -40,12 +40,14 @@ struct ParticleLocalizer::Impl {
        const ParticleLocalizerOptions& o)
       : map(std::move(m)),
         on_snapshot(std::move(cb)),
+        options(o),
         mcl(map, o.mcl, o.landmarks, o.base_from_camera),
         pipeline(
             o.collator_window, [this](const OdometryReading& r) { mcl.AddOdometry(r); },
             [this](const LaserScan& s, const Rigid2& mounting) { Track(s, mounting); }) {
     if (o.initial_map_from_base) {
       mcl.SetPose(*o.initial_map_from_base);
+      mcl.CheckPoseAtNextScan(o.check_linear, o.check_angular);
     } else {
       mcl.StartGlobal();
     }
@@ -77,6 +79,7 @@ struct ParticleLocalizer::Impl {
         const auto& p = std::get<SetPoseItem>(item);
         if (p.map_from_base) {
           mcl.SetPose(*p.map_from_base);
+          mcl.CheckPoseAtNextScan(options.check_linear, options.check_angular);
         } else {
           mcl.StartGlobal();
         }
@@ -146,6 +149,7 @@ struct ParticleLocalizer::Impl {
 
   std::shared_ptr<const OccupancyGrid> map;
   slam::SnapshotCallback on_snapshot;
+  ParticleLocalizerOptions options;
   MonteCarloLocalizer mcl;  // the loop thread only
   slam::SensorPipeline pipeline;
   bool ever_converged = false;

@@ -26,6 +26,10 @@ struct ParticleLocalizerOptions {
   /// Where the robot is at the first scan, if known; otherwise it localizes globally.
   std::optional<Rigid2> initial_map_from_base;
   double collator_window = 0.5;  ///< s the sensor collator waits (slam::SlamConfig's default)
+  /// A given pose (initial_map_from_base, SetPose) is checked against the
+  /// first scan after it within this window (MonteCarloLocalizer::CheckPoseAtNextScan).
+  double check_linear = 1.0;                  ///< m
+  double check_angular = 45.0 * M_PI / 180.0;  ///< rad
   /// The visual landmarks (needed by the fused and visual models) and where the camera sits.
   std::shared_ptr<const LandmarkMap> landmarks;
   Eigen::Isometry3d base_from_camera = Eigen::Isometry3d::Identity();
