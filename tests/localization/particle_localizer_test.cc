@@ -77,6 +77,24 @@ TEST(ParticleLocalizer, LocalizesGloballyAndPublishesSnapshots) {
   EXPECT_GE(s->stats.relocalizations, 1);
 }
 
+TEST(ParticleLocalizer, ChecksTheStartPoseItIsGivenAgainstTheFirstScan) {
+  // Started 0.4 m and 25 degrees from the truth (a saved pose the robot has
+  // since left): the first scan's windowed match finds the robot at once.
+  auto map = std::make_shared<const OccupancyGrid>(testing::SyntheticRoom());
+  const RangeField field(*map);
+  ParticleLocalizerOptions options;
+  options.initial_map_from_base = Loop(0.0) * Rigid2(0.3, -0.25, 25.0 * M_PI / 180.0);
+  ParticleLocalizer runtime(map, nullptr, options);
+  std::mt19937_64 rng(4);
+  Feed(&runtime, field, 0.0, 1.0, &rng);
+  const auto s = runtime.LatestSnapshot();
+  ASSERT_NE(s, nullptr);
+  EXPECT_EQ(s->tracking, slam::TrackingState::kTracking);
+  EXPECT_LT(std::hypot(s->map_from_base.x - Loop(s->stamp).x, s->map_from_base.y - Loop(s->stamp).y), 0.08);
+  EXPECT_LT(std::abs(NormalizeAngle(s->map_from_base.theta - Loop(s->stamp).theta)), 2.0 * M_PI / 180.0);
+  EXPECT_EQ(s->stats.relocalizations, 0);  // found by the check, not by a global search
+}
+
 TEST(ParticleLocalizer, RefusesAnEmptyMapAndACameraModelWithoutLandmarks) {
   EXPECT_THROW(ParticleLocalizer(nullptr, nullptr), std::invalid_argument);
   ParticleLocalizerOptions fused;
