@@ -44,6 +44,7 @@ struct Tracked {
   std::vector<double> position_errors, heading_errors, update_ms;
   std::optional<double> localized_at;  ///< global / kidnap: first converged and correct
   bool global = false;
+  bool tracking = false;  ///< the model's tracking filter (observes every scan, runs on after the kidnapping)
   double particles = 0.0;  ///< summed over the scored scans
   int scored = 0;
 };
@@ -73,7 +74,7 @@ class RunFeed : public sim::SensorSink {
     have_last_ = true;
     const double t = scan.stamp;
     ForEach([&](Tracked& f) {
-      if (kidnapped_ && &f != &Track(f))
+      if (kidnapped_ && !f.tracking)
         return;                    // after the kidnapping only the tracking filters run on
       if (f.localized_at) return;  // localized again after the kidnapping, or globally: done
       if (f.global && t > options_.global_horizon) return;
@@ -115,7 +116,7 @@ class RunFeed : public sim::SensorSink {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
             .count());
     ForEach([&](Tracked& f) {
-      if (!f.filter->uses_camera() || f.localized_at || (kidnapped_ && &f != &Track(f))) return;
+      if (!f.filter->uses_camera() || f.localized_at || (kidnapped_ && !f.tracking)) return;
       if (f.global && frame.stamp > options_.global_horizon) return;
       if (f.horizon > 0.0 && frame.stamp - f.last_frame < f.horizon - 1e-6) return;
       f.last_frame = frame.stamp;
@@ -142,16 +143,6 @@ class RunFeed : public sim::SensorSink {
       f(m.global);
       for (Tracked& i : m.interval) f(i);
     }
-  }
-  // The tracking filter of the model `f` belongs to.
-  Tracked& Track(const Tracked& f) {
-    for (ModelFilters& m : *filters_) {
-      if (&f == &m.track || &f == &m.global) return m.track;
-      for (Tracked& i : m.interval) {
-        if (&f == &i) return m.track;
-      }
-    }
-    return (*filters_)[0].track;
   }
 
   std::vector<ModelFilters>* filters_;
@@ -275,6 +266,7 @@ LocalizationReport RunLocalizationExperiment(const world::World& world,
         return t;
       };
       ModelFilters m{model, make(0.0), make(0.0), {}};
+      m.track.tracking = true;
       m.global.global = true;
       m.global.filter->StartGlobal();
       for (std::size_t h = 0; h < 4; ++h) m.interval[h] = make(options.horizons[h]);

@@ -10,6 +10,7 @@
 
 #include "engine/common/thread_util.h"
 #include "engine/slam/latency_stats.h"
+#include "engine/slam/runtime_items.h"
 #include "engine/slam/sensor_pipeline.h"
 #include "engine/slam/work_queue.h"
 
@@ -19,15 +20,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr std::size_t kTrailLength = 600;  // poses kept for the trajectory view
 
-struct TimedScan {
-  LaserScan scan;
-  Rigid2 base_from_laser;
-  Clock::time_point arrival;
-};
-using Barrier = std::shared_ptr<std::promise<void>>;
-struct FlushItem {
-  Barrier done;
-};
+using slam::Barrier;
+using slam::FlushItem;
+using slam::TimedScan;
 struct SetPoseItem {
   std::optional<Rigid2> map_from_base;  ///< nullopt: global
 };
@@ -66,7 +61,7 @@ struct ParticleLocalizer::Impl {
       if (auto* o = std::get_if<OdometryReading>(&item)) {
         pipeline.AddOdometry(*o);
       } else if (auto* s = std::get_if<TimedScan>(&item)) {
-        arrivals.emplace_back(s->scan.stamp, s->arrival);
+        arrivals.Add(s->scan.stamp, s->arrival);
         pipeline.AddScan(s->scan, s->base_from_laser);
       } else if (auto* f = std::get_if<RgbdFrame>(&item)) {
         // Frames are not collated: a frame is weighed when it comes, the
@@ -120,11 +115,8 @@ struct ParticleLocalizer::Impl {
     st.relocalizations = mcl.filter().global_restarts();
     st.dropped_readings = pipeline.dropped();
     const Clock::time_point now = Clock::now();
-    while (!arrivals.empty() && arrivals.front().first < scan.stamp) arrivals.pop_front();
-    if (!arrivals.empty() && arrivals.front().first == scan.stamp) {
-      st.latency_ms =
-          std::chrono::duration<double, std::milli>(now - arrivals.front().second).count();
-      arrivals.pop_front();
+    if (const std::optional<double> ms = arrivals.Take(scan.stamp, now)) {
+      st.latency_ms = *ms;
       latency.Add(st.latency_ms);
     }
     st.latency_p99_ms = latency.Percentile(0.99);
@@ -154,7 +146,7 @@ struct ParticleLocalizer::Impl {
   slam::SensorPipeline pipeline;
   bool ever_converged = false;
   std::deque<slam::NodePose> trail;
-  std::deque<std::pair<double, Clock::time_point>> arrivals;
+  slam::ScanArrivals arrivals;
   std::uint64_t sequence = 0;
   slam::LatencyWindow latency{1000};
   slam::RateMeter rate{std::chrono::seconds(3)};

@@ -1,11 +1,14 @@
 #pragma once
 // Running figures the engine reports about itself: a latency percentile over
-// the last N samples, and an event rate over a sliding wall-clock window.
+// the last N samples, an event rate over a sliding wall-clock window, and
+// when each scan reached the engine (its arrival -> snapshot latency).
 
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <deque>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace classmate::slam {
@@ -48,6 +51,25 @@ class RateMeter {
  private:
   Clock::duration window_;
   std::deque<Clock::time_point> ticks_;
+};
+
+/// Arrival times of the scans queued for processing, in stamp order.
+class ScanArrivals {
+ public:
+  using Clock = std::chrono::steady_clock;
+  void Add(double stamp, Clock::time_point arrival) { arrivals_.emplace_back(stamp, arrival); }
+  /// Milliseconds from the arrival of the scan stamped `stamp` to `now`, and
+  /// forgets it and every older one; nullopt if it was not recorded.
+  std::optional<double> Take(double stamp, Clock::time_point now) {
+    while (!arrivals_.empty() && arrivals_.front().first < stamp) arrivals_.pop_front();
+    if (arrivals_.empty() || arrivals_.front().first != stamp) return std::nullopt;
+    const double ms = std::chrono::duration<double, std::milli>(now - arrivals_.front().second).count();
+    arrivals_.pop_front();
+    return ms;
+  }
+
+ private:
+  std::deque<std::pair<double, Clock::time_point>> arrivals_;
 };
 
 }  // namespace classmate::slam

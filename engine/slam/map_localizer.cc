@@ -17,6 +17,7 @@
 #include "engine/slam/likelihood_field.h"
 #include "engine/slam/local_slam.h"
 #include "engine/slam/odometry_model.h"
+#include "engine/slam/runtime_items.h"
 #include "engine/slam/scan_matcher.h"
 #include "engine/slam/sensor_pipeline.h"
 #include "engine/slam/work_queue.h"
@@ -28,15 +29,6 @@ using Clock = std::chrono::steady_clock;
 constexpr double kDegree = M_PI / 180.0;
 constexpr std::size_t kTrailLength = 600;  // poses kept for the trajectory view
 
-struct TimedScan {
-  LaserScan scan;
-  Rigid2 base_from_laser;
-  Clock::time_point arrival;
-};
-using Barrier = std::shared_ptr<std::promise<void>>;
-struct FlushItem {
-  Barrier done;
-};
 struct SetPoseItem {
   Rigid2 map_from_base;
 };
@@ -101,7 +93,7 @@ struct MapLocalizer::Impl {
       if (auto* o = std::get_if<OdometryReading>(&item)) {
         pipeline.AddOdometry(*o);
       } else if (auto* s = std::get_if<TimedScan>(&item)) {
-        arrivals.emplace_back(s->scan.stamp, s->arrival);
+        arrivals.Add(s->scan.stamp, s->arrival);
         pipeline.AddScan(s->scan, s->base_from_laser);
       } else if (auto* f = std::get_if<FlushItem>(&item)) {
         pipeline.Flush();
@@ -201,10 +193,8 @@ struct MapLocalizer::Impl {
     st.relocalizations = relocalizations;
     st.dropped_readings = pipeline.dropped();
     const Clock::time_point now = Clock::now();
-    while (!arrivals.empty() && arrivals.front().first < stamp) arrivals.pop_front();
-    if (!arrivals.empty() && arrivals.front().first == stamp) {
-      st.latency_ms = std::chrono::duration<double, std::milli>(now - arrivals.front().second).count();
-      arrivals.pop_front();
+    if (const std::optional<double> ms = arrivals.Take(stamp, now)) {
+      st.latency_ms = *ms;
       latency.Add(st.latency_ms);
     }
     st.latency_p99_ms = latency.Percentile(0.99);
@@ -275,7 +265,7 @@ struct MapLocalizer::Impl {
   double score = -1.0;
   std::vector<Eigen::Vector2d> scan_in_map;
   std::deque<NodePose> trail;
-  std::deque<std::pair<double, Clock::time_point>> arrivals;
+  ScanArrivals arrivals;
   std::uint64_t scans = 0, sequence = 0;
   LatencyWindow latency{1000};
   RateMeter rate{std::chrono::seconds(3)};

@@ -14,6 +14,7 @@
 #include "engine/slam/global_slam.h"
 #include "engine/slam/latency_stats.h"
 #include "engine/slam/local_slam.h"
+#include "engine/slam/runtime_items.h"
 #include "engine/slam/sensor_pipeline.h"
 #include "engine/slam/work_queue.h"
 #include "engine/slam/map_compositor.h"
@@ -23,17 +24,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-struct TimedScan {
-  LaserScan scan;
-  Rigid2 base_from_laser;
-  Clock::time_point arrival;
-};
-/// Set by the thread that pops it, after everything queued before it.
-using Barrier = std::shared_ptr<std::promise<void>>;
-/// Local thread: process what is queued, then pass the barrier to global SLAM.
-struct FlushItem {
-  Barrier done;
-};
+// Barriers (runtime_items.h) are set by the thread that pops them, after
+// everything queued before them; a FlushItem on the local thread is passed
+// on to global SLAM.
 /// Local thread: publish a snapshot of global SLAM's current state.
 struct RefreshItem {
   Barrier done;
@@ -110,7 +103,7 @@ struct OnlineSlam::Impl {
       if (auto* odometry = std::get_if<OdometryReading>(&item)) {
         pipeline.AddOdometry(*odometry);
       } else if (auto* scan = std::get_if<TimedScan>(&item)) {
-        arrivals.emplace_back(scan->scan.stamp, scan->arrival);
+        arrivals.Add(scan->scan.stamp, scan->arrival);
         pipeline.AddScan(scan->scan, scan->base_from_laser);
       } else if (auto* flush = std::get_if<FlushItem>(&item)) {
         pipeline.Flush();
@@ -255,10 +248,8 @@ struct OnlineSlam::Impl {
     st.dropped_readings = pipeline.dropped();
     if (r == nullptr) return;
     const Clock::time_point now = Clock::now();
-    while (!arrivals.empty() && arrivals.front().first < r->stamp) arrivals.pop_front();
-    if (!arrivals.empty() && arrivals.front().first == r->stamp) {
-      st.latency_ms = std::chrono::duration<double, std::milli>(now - arrivals.front().second).count();
-      arrivals.pop_front();
+    if (const std::optional<double> ms = arrivals.Take(r->stamp, now)) {
+      st.latency_ms = *ms;
       latency.Add(st.latency_ms);
       st.latency_p99_ms = latency.Percentile(0.99);
     }
@@ -370,7 +361,7 @@ struct OnlineSlam::Impl {
   // Local thread only.
   LocalSlam local;
   SensorPipeline pipeline;
-  std::deque<std::pair<double, Clock::time_point>> arrivals;
+  ScanArrivals arrivals;
   std::map<int, std::shared_ptr<const Submap>> finished_submaps;
   struct ActiveCopy {
     int version = -1;
