@@ -46,25 +46,41 @@ void VoxelCloud::AddFrame(const RgbdFrame& frame, const Eigen::Isometry3d& map_f
         return (p.head<2>() - d.center).squaredNorm() <= d.radius * d.radius;
       });
       if (excluded) continue;
-      std::uint64_t key = 0;
-      if (!Key(p, config_.voxel, &key)) continue;
-      auto it = voxels_.find(key);
-      if (it == voxels_.end()) {
-        if (voxels_.size() >= config_.max_voxels) {
-          ++dropped_;
-          continue;
-        }
-        it = voxels_.emplace(key, Sum{}).first;
-      }
-      Sum& s = it->second;
-      s.x += static_cast<float>(p.x()), s.y += static_cast<float>(p.y()),
-          s.z += static_cast<float>(p.z());
-      s.r += colour ? frame.rgb[3 * i] : 160;
-      s.g += colour ? frame.rgb[3 * i + 1] : 160;
-      s.b += colour ? frame.rgb[3 * i + 2] : 160;
-      ++s.n;
+      Accumulate(p, colour ? frame.rgb[3 * i] : 160, colour ? frame.rgb[3 * i + 1] : 160,
+                 colour ? frame.rgb[3 * i + 2] : 160);
     }
   }
+}
+
+void VoxelCloud::Accumulate(const Eigen::Vector3d& p, std::uint32_t r, std::uint32_t g, std::uint32_t b) {
+  std::uint64_t key = 0;
+  if (!Key(p, config_.voxel, &key)) return;
+  auto it = voxels_.find(key);
+  if (it == voxels_.end()) {
+    if (voxels_.size() >= config_.max_voxels) {
+      ++dropped_;
+      return;
+    }
+    it = voxels_.emplace(key, Sum{}).first;
+  }
+  Sum& s = it->second;
+  s.x += static_cast<float>(p.x()), s.y += static_cast<float>(p.y()), s.z += static_cast<float>(p.z());
+  s.r += r, s.g += g, s.b += b;
+  ++s.n;
+}
+
+void VoxelCloud::AddPoints(const std::vector<ColouredPoint>& points, const Eigen::Isometry3d& map_from_points) {
+  for (const ColouredPoint& q : points) Accumulate(map_from_points * q.xyz.cast<double>(), q.r, q.g, q.b);
+}
+
+std::size_t VoxelCloud::CountNew(const std::vector<ColouredPoint>& points,
+                                 const Eigen::Isometry3d& map_from_points) const {
+  std::size_t n = 0;
+  for (const ColouredPoint& q : points) {
+    std::uint64_t key = 0;
+    if (Key(map_from_points * q.xyz.cast<double>(), config_.voxel, &key) && voxels_.count(key) == 0) ++n;
+  }
+  return n;
 }
 
 std::vector<ColouredPoint> VoxelCloud::Points() const {

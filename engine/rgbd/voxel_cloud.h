@@ -42,6 +42,15 @@ class VoxelCloud {
   void AddFrame(const RgbdFrame& frame, const Eigen::Isometry3d& map_from_camera,
                 const std::vector<ExcludedDisc>& exclude = {});
 
+  /// Adds points (already filtered) placed by `map_from_points`.
+  void AddPoints(const std::vector<ColouredPoint>& points, const Eigen::Isometry3d& map_from_points);
+  /// How many of `points`, placed by `map_from_points`, fall in no voxel held yet.
+  std::size_t CountNew(const std::vector<ColouredPoint>& points, const Eigen::Isometry3d& map_from_points) const;
+  void Clear() {
+    voxels_.clear();
+    dropped_ = 0;
+  }
+
   /// One point per voxel: the mean position and colour of what fell in it,
   /// in the voxels' order (the same run after run).
   std::vector<ColouredPoint> Points() const;
@@ -53,6 +62,8 @@ class VoxelCloud {
     float x = 0, y = 0, z = 0;
     std::uint32_t r = 0, g = 0, b = 0, n = 0;
   };
+  void Accumulate(const Eigen::Vector3d& p, std::uint32_t r, std::uint32_t g, std::uint32_t b);
+
   VoxelCloudConfig config_;
   std::unordered_map<std::uint64_t, Sum> voxels_;
   std::uint64_t dropped_ = 0;
