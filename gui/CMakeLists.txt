@@ -32,6 +32,7 @@ classmate_library(classmate_gui
     world_geometry.cc
     map_interactor_style.cc
     map_view_2d.cc
+    cloud_layer.cc
     scene_view_3d.cc
     screenshot.cc
     camera_view.cc
@@ -51,6 +52,7 @@ classmate_library(classmate_gui
     teleop.cc
     scripted_drive.cc
     thread_cpu.cc
+    responsiveness_probe.cc
     mapping_bench.cc
     guarded_application.cc
     navigation_session.cc
@@ -89,7 +91,7 @@ classmate_library(classmate_gui
     site_panel.h
     site_tool.h
     site_toolbar.h
-  PUBLIC_DEPS classmate_world classmate_slam classmate_localization classmate_nav classmate_net Qt5::Widgets ${VTK_LIBRARIES}
+  PUBLIC_DEPS classmate_world classmate_slam classmate_localization classmate_nav classmate_cloud classmate_io classmate_net Qt5::Widgets ${VTK_LIBRARIES}
   PRIVATE_DEPS classmate_net_sim)
 vtk_module_autoinit(TARGETS classmate_gui MODULES ${VTK_LIBRARIES})
 

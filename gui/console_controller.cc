@@ -8,6 +8,8 @@
 #include <exception>
 #include <new>
 
+#include "engine/cloud/cloud_mapper.h"
+#include "engine/io/ply_file.h"
 #include "engine/world/world.h"
 #include "engine/world/world_loader.h"
 #include "gui/map_job.h"
@@ -27,11 +29,19 @@ ConsoleController::ConsoleController(QObject* parent)
   connect(throttle_, &RedrawThrottle::snapshotDue, this, &ConsoleController::snapshotReady);
   connect(throttle_, &RedrawThrottle::frameDue, this, &ConsoleController::cameraFrameReady);
   connect(job_, &MapJob::finished, this, &ConsoleController::OnMapJobFinished);
+  // Localization starts again on the edited map once the edits rest (a brush
+  // stroke is many changes; a new runtime for each would be wasted).
+  edits_timer_ = new QTimer(this);
+  edits_timer_->setSingleShot(true);
+  edits_timer_->setInterval(400);
+  connect(edits_timer_, &QTimer::timeout, this, &ConsoleController::ApplyEditsToLocalization);
   connect(site_, &SiteDocument::changed, this, [this] {
     if (navigation_) {
       navigation_->SetZones(site_->site().zones);
-  navigation_->SetMapEdits(site_->site().edits);
       navigation_->SetMapEdits(site_->site().edits);
+    }
+    if (maps_.mode() == slam::SlamMode::kLocalization && site_->site().edits != localization_edits_) {
+      edits_timer_->start();
     }
   });
   connect(site_->undoStack(), &QUndoStack::cleanChanged, this, &ConsoleController::mapStateChanged);
@@ -115,6 +125,19 @@ void ConsoleController::ConnectToRobot(const net::ClientConfig& config, const Ri
 
 void ConsoleController::Attach(std::unique_ptr<RobotLink> link, const Rigid2& map_from_base_at_start) {
   link_ = std::move(link);
+  const std::uint64_t session = ++session_serial_;
+  latest_cloud_.reset();
+  cloud_ = std::make_unique<cloud::CloudMapper>([this, session](std::shared_ptr<const cloud::CloudSnapshot> c) {
+    // The mapper's thread: on to the GUI thread (dropped there if the session has ended).
+    QMetaObject::invokeMethod(
+        this,
+        [this, session, c = std::move(c)] {
+          if (session != session_serial_ || !cloud_) return;
+          latest_cloud_ = c;
+          emit cloudReady(c);
+        },
+        Qt::QueuedConnection);
+  });
   navigation_ = std::make_unique<NavigationSession>(&link_->client());
   navigation_->SetZones(site_->site().zones);
   navigation_->SetMapEdits(site_->site().edits);
@@ -123,11 +146,14 @@ void ConsoleController::Attach(std::unique_ptr<RobotLink> link, const Rigid2& ma
   connect(link_.get(), &RobotLink::statusReceived, navigation_.get(), [nav = navigation_.get()](const LiveStatus& st) {
     nav->OnRobotStatus(st.estop_latched, st.estop_reason, st.mode == "protective stop");
   });
+  UpdateTripPolicy();
   anchor_ = map_from_base_at_start;
   latest_.reset();
   snapshots_arrived_ = 0;
   throttle_->Clear();
   if (!SwapRuntime(factory_, anchor_)) {
+    cloud_.reset();
+    navigation_.reset();
     link_.reset();
     builtin_.reset();
     return;
@@ -150,9 +176,11 @@ bool ConsoleController::SwapRuntime(const RuntimeFactory& factory, const Rigid2&
     // GUI thread (which may be busy) does.
     slam::SnapshotCallback to_gui = bridge->callback();
     NavigationSession* nav = navigation_.get();
+    cloud::CloudMapper* cloud = cloud_.get();
     runtime = factory(
-        [to_gui, nav](const std::shared_ptr<const slam::SlamSnapshot>& snapshot) {
+        [to_gui, nav, cloud](const std::shared_ptr<const slam::SlamSnapshot>& snapshot) {
           if (nav != nullptr && snapshot) nav->OnSnapshot(*snapshot);
+          if (cloud != nullptr && snapshot) cloud->OnSnapshot(snapshot);
           to_gui(snapshot);
         },
         anchor);
@@ -165,6 +193,7 @@ bool ConsoleController::SwapRuntime(const RuntimeFactory& factory, const Rigid2&
           [this](std::shared_ptr<const slam::SlamSnapshot> snapshot) {
             latest_ = snapshot;
             ++snapshots_arrived_;
+            if (navigation_) navigation_->OnTracking(snapshot->tracking);
             if (maps_.Observe(*snapshot)) emit mapStateChanged();
             throttle_->OfferSnapshot(std::move(snapshot));
           });
@@ -174,7 +203,8 @@ bool ConsoleController::SwapRuntime(const RuntimeFactory& factory, const Rigid2&
   maps_.RuntimeStarted();
   latest_.reset();
   throttle_->Clear();
-  feed_ = std::make_unique<RuntimeFeed>(runtime_.get(), navigation_ ? &navigation_->runtime() : nullptr);
+  feed_ = std::make_unique<RuntimeFeed>(runtime_.get(), navigation_ ? &navigation_->runtime() : nullptr,
+                                       cloud_.get());
   link_->SetSensorSink(feed_.get());
   return true;
 }
@@ -216,10 +246,36 @@ void ConsoleController::ReplaceRuntime() {
 
 void ConsoleController::SetRuntimeFactory(RuntimeFactory factory) { factory_ = std::move(factory); }
 
+bool ConsoleController::ExportMasks(const QString& stem) {
+  const OccupancyGrid* map = latest_ && latest_->map ? latest_->map.get() : maps_.grid().get();
+  const QString error = map ? site_->ExportMasks(stem, *map) : tr("there is no map to put the masks on");
+  if (!error.isEmpty()) {
+    Fail(tr("Could not export the masks: %1").arg(error));
+    return false;
+  }
+  return true;
+}
+
+bool ConsoleController::ExportCloud(const QString& path) {
+  if (!latest_cloud_ || !latest_cloud_->points || latest_cloud_->points->empty()) {
+    Fail(tr("There is no 3D map to export yet: the camera has not seen the room."));
+    return false;
+  }
+  try {
+    io::WritePly(path.toStdString(), *latest_cloud_->points);
+  } catch (const std::exception& e) {
+    Fail(tr("Could not export the 3D map: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  return true;
+}
+
 void ConsoleController::Stop() {
   const bool had_session = link_ != nullptr;
   if (link_) link_->Stop();  // joins the io thread: no more readings
   StopRuntime();
+  cloud_.reset();       // after the feed and the runtime that fed it
+  latest_cloud_.reset();
   navigation_.reset();  // after what fed it, before the client it drives through
   link_.reset();
   builtin_.reset();  // after the link that talked to it

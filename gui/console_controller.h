@@ -16,11 +16,13 @@
 
 #include <QObject>
 #include <QString>
+#include <QTimer>
 #include <cstdint>
 #include <functional>
 #include <memory>
 
 #include "engine/common/rigid2.h"
+#include "engine/nav/map_sidecar.h"
 #include "engine/slam/slam_config.h"
 #include "engine/slam/slam_runtime.h"
 #include "gui/map_session.h"
@@ -33,6 +35,11 @@ struct World;
 
 namespace classmate::net {
 class BuiltinRobot;
+}
+
+namespace classmate::cloud {
+class CloudMapper;
+struct CloudSnapshot;
 }
 
 namespace classmate::gui {
@@ -101,7 +108,7 @@ class ConsoleController : public QObject {
   /// errorOccurred, if it cannot start: a job runs, or kMapping): mapOpened()
   /// or errorOccurred() follow. A bad file, or a mode it cannot do, is an
   /// errorOccurred naming the file, and the mode and map stay as they were.
-  bool OpenMap(const QString& path, slam::SlamMode mode);
+  bool OpenMap(const QString& path, slam::SlamMode mode, bool navigate = false);
   /// Saves the map as `path` (.cmap, with .yaml + .pgm beside it; empty: the
   /// map's file) off the GUI thread: the engine's map exported (mapping goes
   /// on), or the map localized on. Returns at once: mapSaved() or
@@ -114,6 +121,13 @@ class ConsoleController : public QObject {
   /// the switch follows); kContinueMapping is on the map localized on (an archive).
   bool SwitchMode(slam::SlamMode mode);
   bool CanSwitchTo(slam::SlamMode mode) const;
+  /// Navigation mode: localization on the map (as kLocalization: the map
+  /// opened, or the one being built exported on the spot) with trips
+  /// allowed once the robot has found its place. In plain localization
+  /// trips are refused; mapping allows them (on the map as it grows).
+  bool SwitchToNavigation();
+  bool CanSwitchToNavigation() const;
+  bool navigating() const { return maps_.navigation(); }
   /// A map file is read or saved, or the map exported.
   bool mapBusy() const;
   MapActivity mapActivity() const;
@@ -142,6 +156,15 @@ class ConsoleController : public QObject {
   SiteAutosave* autosave() const { return autosave_; }
   /// The running runtime, for tests and the benchmark (widgets never call it).
   slam::SlamRuntime* runtime() const { return runtime_.get(); }
+  /// The live 3D map (engine/cloud) newest cloud to reach the GUI thread (null before the first).
+  std::shared_ptr<const cloud::CloudSnapshot> latestCloud() const { return latest_cloud_; }
+  /// The session's cloud mapper (null without a session), for tests.
+  cloud::CloudMapper* cloudMapper() const { return cloud_.get(); }
+  /// Writes the live 3D map as a PLY file (atomically). False (and errorOccurred) when it cannot.
+  bool ExportCloud(const QString& path);
+  /// Writes Nav2's keepout and speed masks of the zones on the current map
+  /// (STEM_keepout.yaml …, SiteDocument::ExportMasks). False (and errorOccurred) when it cannot.
+  bool ExportMasks(const QString& stem);
 
  signals:
   void worldChanged();
@@ -160,6 +183,8 @@ class ConsoleController : public QObject {
   void mapOpened(QString path);
   /// The newest snapshot, at most 15 times a second.
   void snapshotReady(std::shared_ptr<const classmate::slam::SlamSnapshot> snapshot);
+  /// The live 3D map, about once a second while it grows (and empty when a new map starts).
+  void cloudReady(std::shared_ptr<const classmate::cloud::CloudSnapshot> cloud);
   /// The newest camera frame, at most 15 times a second.
   void cameraFrameReady(std::shared_ptr<const classmate::RgbdFrame> frame);
   void linkStateChanged(QString state, QString reason);
@@ -174,10 +199,15 @@ class ConsoleController : public QObject {
   void StopRuntime();
   void RuntimeSwapped();
   /// Switches to `next` once its runtime runs (at once without a session).
-  bool Apply(MapSession next);
+  /// A localization runtime runs on the map with `edits` painted in (null: the site's).
+  bool Apply(MapSession next, const std::vector<nav::MapEdit>* edits = nullptr);
+  /// Localization runs on the map with the teacher's edits: they changed, so it starts again on it.
+  void ApplyEditsToLocalization();
   bool RefuseWhileBusy();
   void OnMapJobFinished(const MapJobResult& result);
   void OnMapRead(const MapJobResult& result);
+  /// The navigator's trips as the mode allows them (NavigationSession::SetTripsAllowed).
+  void UpdateTripPolicy();
   /// Where the robot is in the running runtime's map frame, as well as known.
   Rigid2 LatestPose() const;
   void Fail(const QString& message);
@@ -195,12 +225,15 @@ class ConsoleController : public QObject {
   int job_nodes_ = 0;              // that runtime's nodes when the job started
   QString job_path_;               // the file a job reads
   slam::SlamMode job_mode_ = slam::SlamMode::kLocalization;  // the mode asked for on it
+  bool job_navigation_ = false;  // and navigation mode on it (an open or an export)
   // Declared so that they are destroyed (as Stop() stops them) link first,
   // then the feed and the runtime its io thread called, then the bridge the
   // runtime's thread emitted on, then the robot the link talked to.
   std::unique_ptr<net::BuiltinRobot> builtin_;
   std::unique_ptr<SnapshotBridge> bridge_;
   std::unique_ptr<slam::SlamRuntime> runtime_;
+  // Fed by the feed and the runtime's snapshots; destroyed after both, before the link.
+  std::unique_ptr<cloud::CloudMapper> cloud_;
   std::unique_ptr<RuntimeFeed> feed_;
   std::unique_ptr<RobotLink> link_;
   // Fed by the feed (io thread) and the runtime's snapshots; drives through
@@ -211,6 +244,10 @@ class ConsoleController : public QObject {
   SiteAutosave* autosave_ = nullptr;
   std::shared_ptr<const slam::SlamSnapshot> latest_;
   std::uint64_t snapshots_arrived_ = 0;
+  std::shared_ptr<const cloud::CloudSnapshot> latest_cloud_;
+  std::uint64_t session_serial_ = 0;  // counts the sessions: a cloud queued from an old one is dropped
+  std::vector<nav::MapEdit> localization_edits_;  // the edits the localization runtime runs with
+  QTimer* edits_timer_ = nullptr;
   std::uint64_t runtime_serial_ = 0;  // counts the runtimes started
   Rigid2 anchor_;
 };

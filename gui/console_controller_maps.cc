@@ -1,10 +1,12 @@
 #include "gui/console_controller.h"
 
+#include "engine/cloud/cloud_mapper.h"
 #include "engine/io/map_reader.h"
 #include "engine/io/map_writer.h"
 #include "engine/slam/map_files.h"
 #include "engine/slam/online_slam.h"
 #include "gui/map_job.h"
+#include "gui/navigation_session.h"
 #include "gui/site_document.h"
 
 namespace classmate::gui {
@@ -24,16 +26,23 @@ bool ConsoleController::RefuseWhileBusy() {
   return true;
 }
 
-bool ConsoleController::Apply(MapSession next) {
-  RuntimeFactory factory = next.Factory(config_);
+bool ConsoleController::Apply(MapSession next, const std::vector<nav::MapEdit>* edits) {
+  const std::vector<nav::MapEdit> painted = edits ? *edits : site_->site().edits;
+  RuntimeFactory factory = next.Factory(config_, painted);
   if (link_) {
     const Rigid2 anchor = LatestPose();
     if (!SwapRuntime(factory, anchor)) return false;  // the previous mode and map stay
     anchor_ = anchor;
+    // The 3D map stays in the same map frame (no longer hung on the old
+    // graph's nodes); another map's frame starts it afresh.
+    if (cloud_ && next.frame() == maps_.frame()) cloud_->Detach();
+    if (cloud_ && next.frame() != maps_.frame()) cloud_->Reset();
   }
+  localization_edits_ = next.mode() == slam::SlamMode::kLocalization ? painted : std::vector<nav::MapEdit>();
   maps_ = std::move(next);
   maps_.RuntimeStarted();
   factory_ = std::move(factory);
+  UpdateTripPolicy();
   if (link_) RuntimeSwapped();
   emit mapStateChanged();
   return true;
@@ -48,7 +57,46 @@ bool ConsoleController::NewMap() {
   return true;
 }
 
-bool ConsoleController::OpenMap(const QString& path, slam::SlamMode mode) {
+void ConsoleController::UpdateTripPolicy() {
+  if (!navigation_) return;
+  const bool localization = maps_.mode() == slam::SlamMode::kLocalization;
+  navigation_->SetTripsAllowed(!localization || maps_.navigation(),
+                               tr("the console is in Localization mode, which only finds the robot's place: "
+                                  "switch to Navigation to send it"));
+  navigation_->SetNeedsLocalization(localization && maps_.navigation());
+}
+
+bool ConsoleController::CanSwitchToNavigation() const {
+  if (maps_.mode() == slam::SlamMode::kLocalization) return !maps_.navigation() && !mapBusy();
+  return CanSwitchTo(slam::SlamMode::kLocalization);
+}
+
+bool ConsoleController::SwitchToNavigation() {
+  if (RefuseWhileBusy()) return false;
+  if (maps_.navigation()) return true;
+  if (maps_.mode() == slam::SlamMode::kLocalization) {  // the same localizer goes on
+    maps_.SetNavigation(true);
+    UpdateTripPolicy();
+    emit mapStateChanged();
+    return true;
+  }
+  if (!CanSwitchTo(slam::SlamMode::kLocalization)) {
+    Fail(tr("Cannot switch to Navigation now: there is no map for it."));
+    return false;
+  }
+  if (!SwitchMode(slam::SlamMode::kLocalization)) return false;
+  // At once (no session, or a map opened), or after the export.
+  if (mapBusy()) {
+    job_navigation_ = true;
+  } else {
+    maps_.SetNavigation(true);
+    UpdateTripPolicy();
+    emit mapStateChanged();
+  }
+  return true;
+}
+
+bool ConsoleController::OpenMap(const QString& path, slam::SlamMode mode, bool navigate) {
   if (RefuseWhileBusy()) return false;
   if (mode == slam::SlamMode::kMapping) {
     Fail(tr("Open %1 to localize on it or to continue mapping it.").arg(path));
@@ -62,6 +110,7 @@ bool ConsoleController::OpenMap(const QString& path, slam::SlamMode mode) {
   job_runtime_ = runtime_serial_;
   job_path_ = path;
   job_mode_ = mode;
+  job_navigation_ = navigate && mode == slam::SlamMode::kLocalization;
   job_->Start(std::move(request));
   emit mapStateChanged();
   return true;
@@ -88,10 +137,22 @@ void ConsoleController::OnMapRead(const MapJobResult& result) {
   loaded.grid = result.grid;
   MapSession next = maps_;
   next.Open(loaded, job_path_, job_mode_);
-  if (!Apply(std::move(next))) return;
+  next.SetNavigation(job_navigation_);
+  if (!Apply(std::move(next), &site.edits)) return;
   site_->Adopt(site);
   last_error_.clear();
   emit mapOpened(maps_.file());
+}
+
+void ConsoleController::ApplyEditsToLocalization() {
+  if (maps_.mode() != slam::SlamMode::kLocalization || site_->site().edits == localization_edits_) return;
+  if (mapBusy()) {  // a save or an open first; then again
+    edits_timer_->start();
+    return;
+  }
+  localization_edits_ = site_->site().edits;
+  factory_ = maps_.Factory(config_, localization_edits_);
+  ReplaceRuntime();  // from where the robot is, on the edited map
 }
 
 bool ConsoleController::CanSave() const {
@@ -129,6 +190,7 @@ bool ConsoleController::SaveMap(const QString& path) {
 }
 
 bool ConsoleController::CanSwitchTo(slam::SlamMode mode) const {
+  if (mode == slam::SlamMode::kLocalization && maps_.navigation()) return !mapBusy();  // out of Navigation
   if (mapBusy() || mode == maps_.mode()) return false;
   switch (mode) {
     case slam::SlamMode::kMapping:
@@ -143,6 +205,12 @@ bool ConsoleController::CanSwitchTo(slam::SlamMode mode) const {
 
 bool ConsoleController::SwitchMode(slam::SlamMode mode) {
   if (RefuseWhileBusy()) return false;
+  if (mode == slam::SlamMode::kLocalization && maps_.navigation()) {  // out of Navigation: the same localizer
+    maps_.SetNavigation(false);
+    UpdateTripPolicy();
+    emit mapStateChanged();
+    return true;
+  }
   if (mode == maps_.mode()) return true;
   if (!CanSwitchTo(mode)) {
     Fail(tr("Cannot switch to %1 now: there is no map for it.").arg(QString::fromLatin1(slam::ModeName(mode))));
@@ -161,6 +229,7 @@ bool ConsoleController::SwitchMode(slam::SlamMode mode) {
     request.compose = true;
     request.resolution = config_.map_resolution;
     job_purpose_ = MapActivity::kExporting;
+    job_navigation_ = false;  // SwitchToNavigation sets it after this
     job_runtime_ = runtime_serial_;
     job_nodes_ = latest_ ? latest_->stats.nodes : 0;
     job_->Start(std::move(request));
@@ -210,6 +279,7 @@ void ConsoleController::OnMapJobFinished(const MapJobResult& result) {
       } else if (same_runtime) {
         MapSession next = maps_;
         next.LocalizeOnExported(result.archive, result.grid);
+        next.SetNavigation(job_navigation_);
         Apply(std::move(next));
       }
       break;

@@ -2,7 +2,7 @@
 //   classmate-console [--world FILE] [--robot HOST:PORT] [--no-robot] [--ground-truth]
 //                     [--screenshot OUT.png [--after SECONDS]]
 //                     [--bench-mapping SECONDS --bench-json OUT.json]
-//                     [--map FILE [--mode localization|continue]]
+//                     [--map FILE [--mode localization|navigation|continue]]
 // By default it starts the built-in simulated robot in the world (the
 // classroom) and maps it with the SLAM engine; --robot connects to another
 // robot instead (pairing key from --pairing-key or $CLASSMATE_PAIRING_KEY)
@@ -88,10 +88,15 @@ int main(int argc, char** argv) try {
                                "SECONDS");
   QCommandLineOption bench_json_opt("bench-json", "Where --bench-mapping writes its figures.", "OUT.json",
                                     "bench_console.json");
+  QCommandLineOption bench_cloud_opt("bench-cloud-points",
+                                     "With --bench-mapping: start measuring once the 3D view holds N points of "
+                                     "the live 3D map (the robot drives meanwhile).",
+                                     "N", "0");
   QCommandLineOption map_opt("map", "Start on this saved map (.cmap, or a ROS map_server .yaml).", "FILE");
   QCommandLineOption mode_opt("mode",
-                              "With --map: localization (the default: the map stays as it is) or continue "
-                              "(continue mapping it; a .cmap).",
+                              "With --map: localization (the default: the map stays as it is), navigation "
+                              "(localization, and the robot may be sent places) or continue (continue "
+                              "mapping it; a .cmap).",
                               "MODE", "localization");
   QCommandLineOption localizer_opt("localizer",
                                    "Localization on a saved map by scan matching (matcher, the default) or by "
@@ -106,7 +111,7 @@ int main(int argc, char** argv) try {
                                   "View > Language; at first, the system's).",
                                   "CODE");
   parser.addOptions({world_opt, shot_opt, after_opt, size_opt, robot_opt, key_opt, no_robot_opt, truth_opt,
-                     seed_opt, bench_opt, bench_json_opt, map_opt, mode_opt, language_opt, layout_opt,
+                     seed_opt, bench_opt, bench_json_opt, bench_cloud_opt, map_opt, mode_opt, language_opt, layout_opt,
                      localizer_opt});
   parser.process(app);
 
@@ -130,8 +135,8 @@ int main(int argc, char** argv) try {
   }
   if (parser.isSet(mode_opt) && !parser.isSet(map_opt)) return Usage("--mode needs --map");
   const QString mode_name = parser.value(mode_opt);
-  if (mode_name != "localization" && mode_name != "continue") {
-    return Usage("--mode expects localization or continue");
+  if (mode_name != "localization" && mode_name != "navigation" && mode_name != "continue") {
+    return Usage("--mode expects localization, navigation or continue");
   }
   if (parser.isSet(map_opt) && (parser.isSet(no_robot_opt) || parser.isSet(bench_opt))) {
     return Usage("--map needs a robot to localize or map (not --no-robot or --bench-mapping)");
@@ -186,7 +191,9 @@ int main(int argc, char** argv) try {
     QObject::connect(&controller, &ConsoleController::mapStateChanged, &reading, [&] {
       if (!controller.mapBusy()) reading.quit();
     });
-    if (controller.OpenMap(parser.value(map_opt), mode) && controller.mapBusy()) reading.exec();
+    if (controller.OpenMap(parser.value(map_opt), mode, mode_name == "navigation") && controller.mapBusy()) {
+      reading.exec();
+    }
     if (!opened) {
       std::fprintf(stderr, "classmate-console: %s\n", qPrintable(controller.lastError()));
       return 1;
@@ -215,8 +222,11 @@ int main(int argc, char** argv) try {
   std::unique_ptr<classmate::gui::MappingBench> bench;
   if (parser.isSet(bench_opt)) {
     if (!controller.builtinRobotRunning()) return Usage("--bench-mapping: the built-in robot did not start");
+    bool points_ok = false;
+    const qulonglong cloud_points = parser.value(bench_cloud_opt).toULongLong(&points_ok);
+    if (!points_ok) return Usage("--bench-cloud-points expects a number of points");
     bench = std::make_unique<classmate::gui::MappingBench>(&controller, &window, bench_seconds,
-                                                           parser.value(bench_json_opt));
+                                                           parser.value(bench_json_opt), cloud_points);
     bench->Start();
   }
 

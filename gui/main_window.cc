@@ -24,6 +24,7 @@
 
 #include <memory>
 
+#include "engine/cloud/cloud_mapper.h"
 #include "engine/slam/slam_snapshot.h"
 #include "engine/world/world.h"
 #include "gui/camera_view.h"
@@ -194,6 +195,7 @@ void MainWindow::Rebuild() {
     scene_view_->ShowSnapshot(*latest);
     slam_label_->setText(DescribeSlam(*latest, controller_->maps().name()));
   }
+  if (const auto cloud = controller_->latestCloud()) scene_view_->ShowCloud(cloud->points);
   map_label_->setText(DescribeMapFile(controller_->maps(), controller_->mapActivity()));
   restoreState(state);
   if (!banner.isEmpty()) ShowError(banner);
@@ -232,6 +234,9 @@ void MainWindow::ConnectController() {
     banner_->hide();  // what went wrong before is mended
     statusBar()->clearMessage();
   });
+  connect(c, &ConsoleController::cloudReady, this,
+          [this](std::shared_ptr<const cloud::CloudSnapshot> cloud) { scene_view_->ShowCloud(cloud->points); });
+  connect(c, &ConsoleController::sessionStopped, this, [this] { scene_view_->ShowCloud(nullptr); });
   connect(c, &ConsoleController::cameraFrameReady, this, [this](std::shared_ptr<const RgbdFrame> f) {
     if (camera_view_) camera_view_->SetFrame(*f);
   });
@@ -351,6 +356,11 @@ void MainWindow::BuildMenus() {
     map_view_->SetGroundTruthVisible(on);
     scene_view_->SetGroundTruthVisible(on);
   });
+  QAction* cloud = view->addAction(tr("3D &map from the camera"));
+  cloud->setToolTip(tr("The room's colour point cloud, built from the robot's camera, in the 3D view"));
+  cloud->setCheckable(true);
+  cloud->setChecked(true);
+  connect(cloud, &QAction::toggled, this, [this](bool on) { scene_view_->SetCloudVisible(on); });
   QMenu* layouts = view->addMenu(tr("Lay&out"));
   auto* layout_group = new QActionGroup(layouts);
   teacher_action_ = layouts->addAction(tr("&Teacher"), this, [this] { SetLayout(ConsoleLayout::kTeacher); });

@@ -1,6 +1,6 @@
 #pragma once
-// The Map menu: New map, Open map…, Save map (Ctrl+S), Save map as… and the
-// recent maps. It asks the user (file dialogs, how to use a .cmap, what to
+// The Map menu: New map, Open map…, Save map (Ctrl+S), Save map as…, the
+// recent maps, and exports: Nav2's keepout/speed masks, the 3D map (PLY). It asks the user (file dialogs, how to use a .cmap, what to
 // do with unsaved changes) and calls the controller; the modes and the files
 // are the controller's (ConsoleController's "Maps").
 
@@ -25,6 +25,8 @@ class MapMenu : public QMenu {
 
   QAction* saveAction() const { return save_; }
   QAction* saveAsAction() const { return save_as_; }
+  QAction* exportMasksAction() const { return export_masks_; }
+  QAction* exportCloudAction() const { return export_cloud_; }
 
  private:
   void Update();
@@ -34,10 +36,16 @@ class MapMenu : public QMenu {
   void Save(const std::function<void()>& then = {});
   void SaveAs(const std::function<void()>& then = {});
   void SaveTo(const QString& path, const std::function<void()>& then);
+  void ExportMasksInteractive();
+  void ExportCloudInteractive();
+  /// Where to suggest an export: beside the map's file, named after it.
+  QString Suggestion(const QString& suffix) const;
 
   ConsoleController* controller_;
   QAction* save_ = nullptr;
   QAction* save_as_ = nullptr;
+  QAction* export_masks_ = nullptr;
+  QAction* export_cloud_ = nullptr;
   QMenu* recent_ = nullptr;
 };
 

@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QFileInfo>
+#include <atomic>
 
 #include "engine/localization/particle_localizer.h"
 #include "engine/slam/map_localizer.h"
@@ -16,6 +17,11 @@ RuntimeFactory MappingRuntime(const slam::SlamConfig& config) {
     return std::unique_ptr<slam::SlamRuntime>(
         std::make_unique<slam::OnlineSlam>(config, std::move(on_snapshot), options));
   };
+}
+
+std::uint64_t MapSession::NextFrame() {
+  static std::atomic<std::uint64_t> next{1};
+  return next++;
 }
 
 QString MapSession::name() const {
@@ -38,7 +44,9 @@ void MapSession::Open(const slam::LoadedMap& map, const QString& path, slam::Sla
   } else {
     start_ = Start::kUnknown;
   }
+  if (file != file_) frame_ = NextFrame();
   mode_ = mode;
+  navigation_ = false;
   grid_ = map.grid;
   archive_ = map.archive;
   file_ = file;
@@ -49,6 +57,7 @@ void MapSession::Open(const slam::LoadedMap& map, const QString& path, slam::Sla
 void MapSession::LocalizeOnExported(std::shared_ptr<const MapArchive> archive,
                                     std::shared_ptr<const OccupancyGrid> grid) {
   mode_ = slam::SlamMode::kLocalization;
+  navigation_ = false;
   archive_ = std::move(archive);
   grid_ = std::move(grid);
   start_ = Start::kAtAnchor;  // the map is the one the robot was just mapping: its pose holds
@@ -56,6 +65,7 @@ void MapSession::LocalizeOnExported(std::shared_ptr<const MapArchive> archive,
 
 void MapSession::ContinueOnMap() {
   mode_ = slam::SlamMode::kContinueMapping;
+  navigation_ = false;
   start_ = Start::kAtAnchor;  // where the localizer has the robot
 }
 
@@ -79,7 +89,7 @@ void MapSession::Saved(const QString& native, int nodes) {
   saved_here_ = true;
 }
 
-RuntimeFactory MapSession::Factory(const slam::SlamConfig& config) const {
+RuntimeFactory MapSession::Factory(const slam::SlamConfig& config, const std::vector<nav::MapEdit>& edits) const {
   const Start start = start_;
   const Rigid2 pose = start_pose_;
   auto start_pose = [start, pose](const Rigid2& anchor) { return start == Start::kAtPose ? pose : anchor; };
@@ -95,8 +105,14 @@ RuntimeFactory MapSession::Factory(const slam::SlamConfig& config) const {
         return std::unique_ptr<slam::SlamRuntime>(
             std::make_unique<slam::OnlineSlam>(config, std::move(on_snapshot), options));
       };
-    case slam::SlamMode::kLocalization:
-      return [config, grid = grid_, start, start_pose](slam::SnapshotCallback on_snapshot, const Rigid2& anchor) {
+    case slam::SlamMode::kLocalization: {
+      std::shared_ptr<const OccupancyGrid> grid = grid_;
+      if (grid && !edits.empty()) {
+        auto edited = std::make_shared<OccupancyGrid>(*grid);
+        nav::ApplyEdits(edits, edited.get());
+        grid = std::move(edited);
+      }
+      return [config, grid, start, start_pose](slam::SnapshotCallback on_snapshot, const Rigid2& anchor) {
         if (config.localization_particle_filter) {
           localization::ParticleLocalizerOptions particles;
           if (start != Start::kUnknown) particles.initial_map_from_base = start_pose(anchor);
@@ -109,6 +125,7 @@ RuntimeFactory MapSession::Factory(const slam::SlamConfig& config) const {
         return std::unique_ptr<slam::SlamRuntime>(
             std::make_unique<slam::MapLocalizer>(config, grid, std::move(on_snapshot), options));
       };
+    }
   }
   return MappingRuntime(config);
 }

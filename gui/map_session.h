@@ -11,12 +11,14 @@
 // only read it.
 
 #include <QString>
+#include <cstdint>
 #include <functional>
 #include <memory>
 
 #include "engine/common/grid.h"
 #include "engine/common/map_archive.h"
 #include "engine/common/rigid2.h"
+#include "engine/nav/map_sidecar.h"
 #include "engine/slam/map_files.h"
 #include "engine/slam/slam_config.h"
 #include "engine/slam/slam_runtime.h"
@@ -39,6 +41,11 @@ RuntimeFactory MappingRuntime(const slam::SlamConfig& config);
 class MapSession {
  public:
   slam::SlamMode mode() const { return mode_; }
+  /// Navigation mode: localization on the map (the same runtime) with the
+  /// robot sent on trips; plain localization only finds the robot's place.
+  bool navigation() const { return navigation_; }
+  /// In localization only (other modes keep it false).
+  void SetNavigation(bool on) { navigation_ = on && mode_ == slam::SlamMode::kLocalization; }
   /// The map localization or continued mapping runs on (null when mapping afresh).
   const std::shared_ptr<const OccupancyGrid>& grid() const { return grid_; }
   /// Its pose graph and submaps (null for a map_server map).
@@ -73,8 +80,14 @@ class MapSession {
   /// The map was saved as `native` (.cmap) when the running runtime had `nodes` nodes.
   void Saved(const QString& native, int nodes);
 
-  /// The runtime for the mode, on the map.
-  RuntimeFactory Factory(const slam::SlamConfig& config) const;
+  /// Changes when the map frame does (mapping afresh, another map opened);
+  /// localizing on the map just built, or continuing it, keeps it.
+  std::uint64_t frame() const { return frame_; }
+
+  /// The runtime for the mode, on the map; localization runs on the map
+  /// with `edits` painted in (specks erased, walls painted: what the
+  /// teacher sees and the navigator plans on).
+  RuntimeFactory Factory(const slam::SlamConfig& config, const std::vector<nav::MapEdit>& edits = {}) const;
   /// What the views show until the engine's first snapshot: the saved map,
   /// the robot at its start pose (null when mapping afresh).
   std::shared_ptr<const slam::SlamSnapshot> OpeningSnapshot(const Rigid2& anchor) const;
@@ -84,6 +97,7 @@ class MapSession {
   Rigid2 StartPose(const Rigid2& anchor) const { return start_ == Start::kAtPose ? start_pose_ : anchor; }
 
   slam::SlamMode mode_ = slam::SlamMode::kMapping;
+  bool navigation_ = false;
   std::shared_ptr<const OccupancyGrid> grid_;
   std::shared_ptr<const MapArchive> archive_;
   QString file_;
@@ -93,6 +107,8 @@ class MapSession {
   int saved_nodes_ = 0;  // nodes of the running runtime that a file holds
   Start start_ = Start::kAtAnchor;
   Rigid2 start_pose_;
+  std::uint64_t frame_ = NextFrame();
+  static std::uint64_t NextFrame();
 };
 
 }  // namespace classmate::gui

@@ -103,6 +103,9 @@ MapView2D::MapView2D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   Impl& d = *impl_;
   const Colour bg = palette::kUnknown;
   d.renderer->SetBackground(bg.r / 255.0, bg.g / 255.0, bg.b / 255.0);
+  // No multisampling: VTK's default (8 samples) doubles every frame's cost
+  // on a software renderer (Mesa llvmpipe: measured, docs/benchmarks.md).
+  d.window->SetMultiSamples(0);
   d.window->AddRenderer(d.renderer);
   d.map = std::make_unique<OccupancyLayer>(d.renderer, kMapZ);
   d.overlay = std::make_unique<GroundTruthLayer>(d.renderer, kOverlayZ);

@@ -5,13 +5,16 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
+#include <QVTKOpenGLNativeWidget.h>
 #include <cstdio>
 #include <map>
 
 #include "engine/slam/slam_snapshot.h"
 #include "gui/console_controller.h"
+#include "engine/cloud/cloud_mapper.h"
 #include "gui/main_window.h"
 #include "gui/map_view_2d.h"
+#include "gui/responsiveness_probe.h"
 #include "gui/scene_view_3d.h"
 #include "gui/screenshot.h"
 #include "gui/scripted_drive.h"
@@ -33,9 +36,9 @@ int OccupiedCells(const slam::SlamSnapshot* s) {
 }  // namespace
 
 MappingBench::MappingBench(ConsoleController* controller, MainWindow* window, double seconds,
-                           QString json_path, QObject* parent)
+                           QString json_path, std::size_t cloud_points, QObject* parent)
     : QObject(parent), controller_(controller), window_(window), seconds_(seconds),
-      json_path_(std::move(json_path)) {
+      json_path_(std::move(json_path)), cloud_points_(cloud_points) {
   connect(&poll_, &QTimer::timeout, this, &MappingBench::Poll);
   connect(controller_, &ConsoleController::robotStatusChanged, this,
           [this](const LiveStatus& s) { lease_ = s.lease_held_by_me; });
@@ -50,6 +53,16 @@ void MappingBench::Start() {
 
 void MappingBench::Poll() {
   if (started_) {
+    if (!measuring_started_) {
+      if (window_->sceneView()->cloudPoints() >= cloud_points_) {
+        BeginMeasuring();
+      } else if (driving_.elapsed() > 600000) {
+        std::fprintf(stderr, "classmate-console: --bench-mapping: the 3D map had %zu points after 10 minutes, not %zu\n",
+                     window_->sceneView()->cloudPoints(), cloud_points_);
+        QApplication::exit(1);
+      }
+      return;
+    }
     if (measuring_.elapsed() >= static_cast<qint64>(seconds_ * 1000.0)) Finish();
     return;
   }
@@ -66,16 +79,28 @@ void MappingBench::Begin() {
   started_ = true;
   drive_ = std::make_unique<ScriptedDrive>(controller_, ScriptedDrive::ClassroomLoop(), /*repeat=*/true);
   drive_->Start();
+  driving_.start();
+  probe_ = std::make_unique<ResponsivenessProbe>(
+      std::vector<QVTKOpenGLNativeWidget*>{window_->mapView()->vtkWidget(), window_->sceneView()->vtkWidget()});
+  if (cloud_points_ == 0) BeginMeasuring();
+}
+
+void MappingBench::BeginMeasuring() {
+  measuring_started_ = true;
+  driving_before_ = driving_.elapsed() / 1000.0;
+  probe_->Start();
   threads_at_start_ = ReadThreadCpuTimes();
   process_at_start_ = ReadProcessCpuSeconds();
   redraws_at_start_ = window_->mapView()->redraws();
   scene_redraws_at_start_ = window_->sceneView()->redraws();
+  cloud_points_at_start_ = window_->sceneView()->cloudPoints();
   snapshots_at_start_ = controller_->snapshotsArrived();
   measuring_.start();
 }
 
 void MappingBench::Finish() {
   poll_.stop();
+  probe_->Stop();
   const double wall = measuring_.elapsed() / 1000.0;
   const std::vector<ThreadCpuTime> now = ReadThreadCpuTimes();
   const double process = ReadProcessCpuSeconds() - process_at_start_;
@@ -128,6 +153,17 @@ void MappingBench::Finish() {
   out["drive"] = QJsonObject{{"commands", static_cast<double>(drive_->commandsSent())},
                              {"goals_missed", drive_->goalsMissed()}};
   out["targets_met"] = redraw_hz >= 5.0 && engine <= 25.0;
+  // Issue 12: what a user feels, with the live 3D map in the 3D view.
+  QJsonObject responsiveness = probe_->Report();
+  const auto cloud = controller_->latestCloud();
+  responsiveness["cloud_points_at_start"] = static_cast<double>(cloud_points_at_start_);
+  responsiveness["cloud_points_at_end"] = static_cast<double>(window_->sceneView()->cloudPoints());
+  responsiveness["cloud_keyframes"] = cloud ? cloud->stats.keyframes : 0;
+  responsiveness["driven_before_measuring_s"] = driving_before_;
+  const double frame_p95 = responsiveness["frame_ms"].toObject()["p95"].toDouble(1e9);
+  const double input_p95 = responsiveness["input_latency_ms"].toObject()["p95"].toDouble(1e9);
+  responsiveness["targets_met"] = frame_p95 <= 33.0 && input_p95 <= 50.0;
+  out["responsiveness"] = responsiveness;
   const QByteArray json = QJsonDocument(out).toJson(QJsonDocument::Indented);
   std::fwrite(json.constData(), 1, static_cast<std::size_t>(json.size()), stdout);
   std::fflush(stdout);

@@ -57,7 +57,39 @@ nav::MissionStatus NavigationSession::GoTo(const Rigid2& goal, const QString& na
   return Start(mission);
 }
 
+void NavigationSession::SetTripsAllowed(bool allowed, const QString& why) {
+  trips_allowed_ = allowed;
+  trips_refused_why_ = why;
+  if (!allowed && runtime_->status().active()) Cancel();
+}
+
+void NavigationSession::SetNeedsLocalization(bool needs) {
+  needs_localization_ = needs;
+  lost_since_.invalidate();
+}
+
+void NavigationSession::OnTracking(slam::TrackingState state) {
+  tracking_ = state;
+  if (state != slam::TrackingState::kLost) {
+    lost_since_.invalidate();
+    return;
+  }
+  if (!needs_localization_ || !runtime_->status().active()) return;
+  if (!lost_since_.isValid()) lost_since_.start();
+  if (lost_since_.elapsed() >= static_cast<qint64>(lost_grace * 1000.0)) {
+    OnRobotStopped(tr("the robot lost its place on the map"));
+  }
+}
+
 nav::MissionStatus NavigationSession::Start(const nav::Mission& mission) {
+  if (!trips_allowed_ || (needs_localization_ && tracking_ != slam::TrackingState::kTracking)) {
+    nav::MissionStatus refused;
+    refused.outcome = nav::Outcome::kUnreachable;
+    refused.reason = (!trips_allowed_ ? trips_refused_why_
+                                      : tr("the robot has not found its place on the map yet"))
+                         .toStdString();
+    return refused;
+  }
   client_->AcquireLease();  // the robot takes commands from the lease holder only
   last_mission_ = mission;
   return runtime_->Start(mission);

@@ -45,6 +45,16 @@ class NavigationSession : public QObject {
   void SetZones(const nav::ZoneSet& zones);
   /// The teacher's map edits: the navigator plans on the map with them painted in.
   void SetMapEdits(const std::vector<nav::MapEdit>& edits);
+  /// Whether trips may start now; refused ones carry `why`.
+  void SetTripsAllowed(bool allowed, const QString& why = {});
+  /// Trips need the localizer to know where the robot is: none starts
+  /// until it tracks, and one under way stops once it has been lost for
+  /// `lost_grace` seconds (a robot that does not know where it is must not
+  /// drive on among children).
+  void SetNeedsLocalization(bool needs);
+  /// GUI thread: the localizer's state, from each snapshot.
+  void OnTracking(slam::TrackingState state);
+  double lost_grace = 2.0;
   /// The robot stopped by itself: the mission ends as stopped.
   void OnRobotStopped(const QString& why);
   /// The robot's status (10 Hz): an e-stop ends the mission at once; a
@@ -66,6 +76,11 @@ class NavigationSession : public QObject {
   net::RobotClient* client_;
   std::unique_ptr<nav::NavRuntime> runtime_;
   QElapsedTimer protective_since_;
+  bool trips_allowed_ = true;
+  QString trips_refused_why_;
+  bool needs_localization_ = false;
+  slam::TrackingState tracking_ = slam::TrackingState::kInitializing;
+  QElapsedTimer lost_since_;
   nav::Mission last_mission_;
   std::mutex map_mutex_;  // guards what follows (the engine's and the GUI thread)
   std::shared_ptr<const OccupancyGrid> last_map_;  // the snapshot's, before the edits

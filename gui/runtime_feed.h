@@ -4,11 +4,12 @@
 // never block. It keeps the newest odometry, so that a mode switch anchors
 // the next runtime where the robot is now (the newest snapshot's
 // map_from_odom times it), not where the last snapshot had it. The session's
-// navigator, when there is one, gets the same readings.
+// navigator and the live 3D map, when there are, get the same readings.
 
 #include <mutex>
 #include <optional>
 
+#include "engine/cloud/cloud_mapper.h"
 #include "engine/nav/nav_runtime.h"
 #include "engine/slam/slam_runtime.h"
 #include "gui/sensor_sink.h"
@@ -17,8 +18,8 @@ namespace classmate::gui {
 
 class RuntimeFeed final : public SensorSink {
  public:
-  explicit RuntimeFeed(slam::SlamRuntime* runtime, nav::NavRuntime* navigation = nullptr)
-      : runtime_(runtime), navigation_(navigation) {}
+  RuntimeFeed(slam::SlamRuntime* runtime, nav::NavRuntime* navigation, cloud::CloudMapper* cloud)
+      : runtime_(runtime), navigation_(navigation), cloud_(cloud) {}
 
   void AddOdometry(const OdometryReading& reading) override {
     {
@@ -27,13 +28,16 @@ class RuntimeFeed final : public SensorSink {
     }
     runtime_->AddOdometry(reading);
     if (navigation_ != nullptr) navigation_->AddOdometry(reading);
+    if (cloud_ != nullptr) cloud_->AddOdometry(reading);
   }
   void AddScan(const LaserScan& scan, const Rigid2& base_from_laser) override {
     runtime_->AddScan(scan, base_from_laser);
     if (navigation_ != nullptr) navigation_->AddScan(scan, base_from_laser);
+    if (cloud_ != nullptr) cloud_->AddScan(scan, base_from_laser);
   }
   void AddDepth(const std::shared_ptr<const RgbdFrame>& frame, const Eigen::Isometry3d& laser_from_camera) override {
     if (navigation_ != nullptr) navigation_->AddDepth(frame, laser_from_camera);
+    if (cloud_ != nullptr) cloud_->AddFrame(frame, laser_from_camera);
   }
 
   /// The newest odometry pose (none before the first reading). Thread-safe.
@@ -45,6 +49,7 @@ class RuntimeFeed final : public SensorSink {
  private:
   slam::SlamRuntime* runtime_;
   nav::NavRuntime* navigation_;
+  cloud::CloudMapper* cloud_;
   mutable std::mutex mutex_;
   std::optional<Rigid2> odom_from_base_;  // guarded by mutex_
 };

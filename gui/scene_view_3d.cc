@@ -18,6 +18,7 @@
 
 #include "engine/slam/slam_snapshot.h"
 #include "engine/world/world.h"
+#include "gui/cloud_layer.h"
 #include "gui/occupancy_layer.h"
 #include "gui/palette.h"
 #include "gui/vtk_view_util.h"
@@ -41,6 +42,9 @@ struct SceneView3D::Impl {
   vtkSmartPointer<vtkActor> robot = RobotActor3D();
   vtkNew<vtkPolyData> scan;
   vtkNew<vtkActor> scan_actor;
+  vtkNew<vtkPolyData> trajectory;
+  vtkNew<vtkActor> trajectory_actor;
+  std::unique_ptr<CloudLayer> cloud;
   bool has_robot = false;
   Eigen::Vector2d robot_at = Eigen::Vector2d::Zero();
   bool user_navigated = false;
@@ -58,6 +62,9 @@ SceneView3D::SceneView3D(QWidget* parent) : QWidget(parent), impl_(std::make_uni
   d.renderer->SetBackground(bg.r / 255.0, bg.g / 255.0, bg.b / 255.0);
   d.renderer->SetBackground2(0.55, 0.60, 0.68);
   d.renderer->GradientBackgroundOn();
+  // No multisampling: VTK's default (8 samples) doubles every frame's cost
+  // on a software renderer (Mesa llvmpipe: measured, docs/benchmarks.md).
+  d.window->SetMultiSamples(0);
   d.window->AddRenderer(d.renderer);
   d.map = std::make_unique<OccupancyLayer>(d.renderer, kMapZ, /*clear_unknown=*/true);
   d.robot->VisibilityOff();
@@ -68,6 +75,13 @@ SceneView3D::SceneView3D(QWidget* parent) : QWidget(parent), impl_(std::make_uni
   SetColour(d.scan_actor->GetProperty(), palette::kScan);
   d.scan_actor->GetProperty()->SetPointSize(3.0);
   d.renderer->AddActor(d.scan_actor);
+  vtkNew<vtkPolyDataMapper> trajectory_mapper;
+  trajectory_mapper->SetInputData(d.trajectory);
+  d.trajectory_actor->SetMapper(trajectory_mapper);
+  SetColour(d.trajectory_actor->GetProperty(), palette::kTrajectory);
+  d.trajectory_actor->GetProperty()->SetLineWidth(2.0);
+  d.renderer->AddActor(d.trajectory_actor);
+  d.cloud = std::make_unique<CloudLayer>(d.renderer);
 
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   d.window->GetInteractor()->SetInteractorStyle(style);
@@ -94,6 +108,7 @@ void SceneView3D::ShowSnapshot(const slam::SlamSnapshot& s) {
   d.has_robot = true;
   d.robot_at = s.map_from_base.translation();
   SetVertices(d.scan, s.scan_in_map, kScanZ);
+  ShowTrajectory(s);
   // Follow the map as it grows (a camera that moves with every scan would
   // make the view swim), unless the user has taken the camera.
   if (!d.user_navigated && (uploaded || first)) Fit();
@@ -107,9 +122,36 @@ void SceneView3D::ClearSnapshot() {
   d.robot->VisibilityOff();
   d.has_robot = false;
   SetVertices(d.scan, {}, kScanZ);
+  SetPolyline(d.trajectory, {}, kScanZ);
   if (!d.user_navigated) Fit();
   Render();
 }
+
+// The graph's nodes at their optimised poses, then local SLAM's newest: the path driven.
+void SceneView3D::ShowTrajectory(const slam::SlamSnapshot& s) {
+  std::vector<Eigen::Vector2d> path;
+  if (s.global) {
+    path.reserve(s.global->nodes.size() + s.recent_nodes.size());
+    for (const slam::NodePose& n : s.global->nodes) path.push_back(n.map_from_base.translation());
+  }
+  const int last = s.global ? s.global->last_node : -1;
+  for (const slam::NodePose& n : s.recent_nodes) {
+    if (n.id > last) path.push_back(n.map_from_base.translation());
+  }
+  SetPolyline(impl_->trajectory, path, kMapZ + 0.01);
+}
+
+void SceneView3D::ShowCloud(std::shared_ptr<const std::vector<ColouredPoint>> points) {
+  impl_->cloud->Show(std::move(points));
+  Render();
+}
+
+void SceneView3D::SetCloudVisible(bool visible) {
+  impl_->cloud->SetVisible(visible);
+  Render();
+}
+
+std::size_t SceneView3D::cloudPoints() const { return impl_->cloud->size(); }
 
 void SceneView3D::SetGroundTruth(const world::World* w) {
   Impl& d = *impl_;

@@ -1,6 +1,7 @@
 #pragma once
-// The 3D view: the SLAM map on the floor, the robot at its estimated pose and
-// the latest scan; the world's geometry (walls, furniture, posters, children
+// The 3D view: the SLAM map on the floor, the robot at its estimated pose,
+// its trajectory (the graph's nodes) and the latest scan, and the live 3D
+// map (the RGB-D cloud, in its own colours); the world's geometry (walls, furniture, posters, children
 // where they start) only as the ground-truth overlay, when it is on. It
 // follows the map as it grows until the user moves the camera. Mouse as in
 // ParaView: left drag rotates, middle (or shift+left) pans, right drag and
@@ -9,6 +10,9 @@
 #include <QWidget>
 #include <cstdint>
 #include <memory>
+#include <vector>
+
+#include "engine/common/coloured_point.h"
 
 namespace classmate::world {
 struct World;
@@ -31,6 +35,10 @@ class SceneView3D : public QWidget {
   void ShowSnapshot(const slam::SlamSnapshot& snapshot);
   /// Forgets the snapshot drawn (a new session starts).
   void ClearSnapshot();
+  /// The live 3D map's points (map frame; null: none). Drawn at the next render.
+  void ShowCloud(std::shared_ptr<const std::vector<ColouredPoint>> points);
+  void SetCloudVisible(bool visible);
+  std::size_t cloudPoints() const;
   /// The world the ground-truth overlay shows (null: none).
   void SetGroundTruth(const world::World* world);
   /// Shows or hides the world's geometry (hidden at first).
@@ -43,6 +51,7 @@ class SceneView3D : public QWidget {
  private:
   void Fit();
   void Render();
+  void ShowTrajectory(const slam::SlamSnapshot& snapshot);
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

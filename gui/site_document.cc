@@ -288,19 +288,29 @@ QString SiteDocument::Save(const QString& map_path, const OccupancyGrid* map) {
   }
   try {
     nav::WriteSidecar(path, site_);
-    if (map != nullptr && map->limits.width > 0 && map->limits.height > 0) {
-      nav::LayeredCostmap costmap;
-      costmap.SetStaticMap(*map);
-      costmap.SetZones(site_.zones);
-      costmap.Update();
-      // STEM.site.yaml -> STEM
-      const std::string stem = path.substr(0, path.size() - std::string(".site.yaml").size());
-      nav::WriteNav2FilterMasks(stem, costmap);
-    }
   } catch (const std::exception& e) {
     return QString::fromStdString(e.what());
   }
+  if (map != nullptr && map->limits.width > 0 && map->limits.height > 0) {
+    // STEM.site.yaml -> STEM
+    const std::string stem = path.substr(0, path.size() - std::string(".site.yaml").size());
+    if (const QString error = ExportMasks(QString::fromStdString(stem), *map); !error.isEmpty()) return error;
+  }
   undo_.setClean();
+  return {};
+}
+
+QString SiteDocument::ExportMasks(const QString& stem, const OccupancyGrid& map) const {
+  if (map.limits.width <= 0 || map.limits.height <= 0) return tr("there is no map to put the masks on");
+  try {
+    nav::LayeredCostmap costmap;
+    costmap.SetStaticMap(map);
+    costmap.SetZones(site_.zones);
+    costmap.Update();
+    nav::WriteNav2FilterMasks(stem.toStdString(), costmap);
+  } catch (const std::exception& e) {
+    return QString::fromStdString(e.what());
+  }
   return {};
 }
 

@@ -81,6 +81,10 @@ class SiteDocument : public QObject {
   /// sidecar is there already (it is then emptied, not left stale). Empty on success, else what went wrong (what
   /// was written before stays).
   QString Save(const QString& map_path, const OccupancyGrid* map);
+  /// Writes Nav2's keepout and speed filter masks of the zones on `map`'s
+  /// limits: STEM_keepout.{yaml,pgm}, STEM_speed.{yaml,pgm},
+  /// STEM_filter_info.yaml, each atomically. Empty on success, else what went wrong.
+  QString ExportMasks(const QString& stem, const OccupancyGrid& map) const;
   /// An empty document (a new map), not undoable.
   void Clear();
   /// The whole document replaced (recovery), as one undoable step.

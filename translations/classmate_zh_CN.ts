@@ -70,7 +70,7 @@
 <context>
     <name>ConsoleController</name>
     <message>
-        <location filename="../gui/console_controller.cc" line="+61"/>
+        <location filename="../gui/console_controller.cc" line="+71"/>
         <source>Could not open the world: %1</source>
         <translation>无法打开世界：%1</translation>
     </message>
@@ -95,12 +95,12 @@
         <translation>内置机器人未能启动：%1</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+82"/>
         <source>The SLAM engine did not start: %1</source>
         <translation>SLAM 引擎未能启动：%1</translation>
     </message>
     <message>
-        <location filename="../gui/console_controller_maps.cc" line="+22"/>
+        <location filename="../gui/console_controller_maps.cc" line="+24"/>
         <source>A map is being opened; try again when it is done.</source>
         <translation>正在打开地图，请等它完成后再试。</translation>
     </message>
@@ -110,12 +110,12 @@
         <translation>正在保存地图，请等它完成后再试。</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+77"/>
         <source>Open %1 to localize on it or to continue mapping it.</source>
         <translation>打开 %1 只能用来在上面定位或继续建图。</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Could not open the map: %1</source>
         <translation>无法打开地图：%1</translation>
     </message>
@@ -130,7 +130,7 @@
         <translation>无法打开地图：无法读取它的地点和区域：%1</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+36"/>
         <source>The map has no file yet: choose where to save it (Map ▸ Save map as…).</source>
         <translation>这张地图还没有文件：请选择保存位置（地图 ▸ 地图另存为…）。</translation>
     </message>
@@ -145,12 +145,12 @@
         <translation>%1 是 map_server 地图，只用于定位且没有改动：无需保存。</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+36"/>
         <source>Cannot switch to %1 now: there is no map for it.</source>
         <translation>现在无法切换到 %1：没有可用的地图。</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+35"/>
         <source>Could not save the map: %1</source>
         <translation>无法保存地图：%1</translation>
     </message>
@@ -169,11 +169,41 @@
         <source>Could not localize on the current map: %1</source>
         <translation>无法在当前地图上定位：%1</translation>
     </message>
+    <message>
+        <location filename="../gui/console_controller.cc" line="+63"/>
+        <source>there is no map to put the masks on</source>
+        <translation>没有可以放置掩膜的地图</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Could not export the masks: %1</source>
+        <translation>无法导出掩膜：%1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>There is no 3D map to export yet: the camera has not seen the room.</source>
+        <translation>还没有可导出的三维地图：摄像头还没有看到房间。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Could not export the 3D map: %1</source>
+        <translation>无法导出三维地图：%1</translation>
+    </message>
+    <message>
+        <location filename="../gui/console_controller_maps.cc" line="-214"/>
+        <source>the console is in Localization mode, which only finds the robot&apos;s place: switch to Navigation to send it</source>
+        <translation>控制台处于定位模式，只确定机器人的位置：请切换到导航模式再派它出发</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Cannot switch to Navigation now: there is no map for it.</source>
+        <translation>现在无法切换到导航：没有可用的地图。</translation>
+    </message>
 </context>
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../gui/main_window.cc" line="+62"/>
+        <location filename="../gui/main_window.cc" line="+63"/>
         <source>Classmate console</source>
         <translation>Classmate 控制台</translation>
     </message>
@@ -188,12 +218,12 @@
         <translation>立即让机器人停下 (Space)。在你解除急停之前，它会一直停着。</translation>
     </message>
     <message>
-        <location line="+141"/>
+        <location line="+142"/>
         <source>Map saved to %1 (and for ROS map_server %2)</source>
         <translation>地图已保存到 %1（ROS map_server 版本：%2）</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+26"/>
         <source>Robot %1 (%2): %3</source>
         <translation>机器人 %1（%2）：%3</translation>
     </message>
@@ -293,7 +323,7 @@
         <translation>Ctrl+G</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+10"/>
         <source>Lay&amp;out</source>
         <translation>布局(&amp;O)</translation>
     </message>
@@ -417,6 +447,16 @@
         <source>Could not save the screenshot: %1</source>
         <translation>无法保存截图：%1</translation>
     </message>
+    <message>
+        <location line="-182"/>
+        <source>3D &amp;map from the camera</source>
+        <translation>摄像头三维地图(&amp;M)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The room&apos;s colour point cloud, built from the robot&apos;s camera, in the 3D view</source>
+        <translation>在三维视图中显示由机器人摄像头构建的房间彩色点云</translation>
+    </message>
 </context>
 <context>
     <name>MapMenu</name>
@@ -456,33 +496,28 @@
         <translation>地图另存为(&amp;A)…</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+64"/>
         <source>%1? The map, its places or its zones have changes that are not saved.</source>
         <translation>%1？地图、地点或区域还有未保存的更改。</translation>
     </message>
     <message>
         <location line="+10"/>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>Open map</source>
         <translation>打开地图</translation>
     </message>
     <message>
-        <location line="-8"/>
+        <location line="-7"/>
         <source>Maps (*.cmap *.yaml);;Classmate maps (*.cmap);;ROS map_server maps (*.yaml)</source>
         <translation>地图 (*.cmap *.yaml);;Classmate 地图 (*.cmap);;ROS map_server 地图 (*.yaml)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>What should the robot do on %1?</source>
         <translation>机器人要在 %1 上做什么？</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Localizing keeps the map as it is; continuing mapping extends it.</source>
-        <translation>定位会保持地图不变；继续建图会扩展地图。</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+7"/>
         <source>Localize on this map</source>
         <translation>在这张地图上定位</translation>
     </message>
@@ -492,7 +527,7 @@
         <translation>继续建图</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Open %1</source>
         <translation>打开 %1</translation>
     </message>
@@ -506,11 +541,66 @@
         <source>Classmate maps (*.cmap)</source>
         <translation>Classmate 地图 (*.cmap)</translation>
     </message>
+    <message>
+        <location line="-118"/>
+        <source>Export &amp;masks…</source>
+        <translation>导出掩膜(&amp;M)…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Write the no-go and slow zones as Nav2 keepout and speed masks (also done on every save)</source>
+        <translation>将禁行区和慢行区写成 Nav2 禁入和限速掩膜（每次保存时也会写出）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Write the camera&apos;s 3D map of the room as a PLY point cloud</source>
+        <translation>将摄像头的房间三维地图写成 PLY 点云</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Export masks</source>
+        <translation>导出掩膜</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Nav2 filter masks (*_keepout.yaml)</source>
+        <translation>Nav2 过滤掩膜 (*_keepout.yaml)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Export 3D map</source>
+        <translation>导出三维地图</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Point clouds (*.ply)</source>
+        <translation>点云 (*.ply)</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>Going places and localizing keep the map as it is; continuing mapping extends it.</source>
+        <translation>去各个地点和定位都会保持地图不变；继续建图会扩展地图。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Going places and localizing keep the map as it is.</source>
+        <translation>去各个地点和定位都会保持地图不变。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Go places on this map</source>
+        <translation>在这张地图上去各个地点</translation>
+    </message>
+    <message>
+        <location line="-85"/>
+        <source>Export &amp;3D map…</source>
+        <translation>导出三维地图(&amp;3)…</translation>
+    </message>
 </context>
 <context>
     <name>MapSession</name>
     <message>
-        <location filename="../gui/map_session.cc" line="+21"/>
+        <location filename="../gui/map_session.cc" line="+28"/>
         <source>the current map</source>
         <translation>当前地图</translation>
     </message>
@@ -518,7 +608,7 @@
 <context>
     <name>ModeToolbar</name>
     <message>
-        <location filename="../gui/mode_toolbar.cc" line="+18"/>
+        <location filename="../gui/mode_toolbar.cc" line="+20"/>
         <source>Mode</source>
         <translation>模式</translation>
     </message>
@@ -539,25 +629,35 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+18"/>
+        <location line="+26"/>
         <source>Start a new map</source>
         <translation>新建一张地图</translation>
     </message>
     <message>
-        <location line="-17"/>
-        <source>Localize on the map opened, or on the map being built (exported now); the map stays as it is</source>
-        <translation>在已打开的地图上定位，或在正在建的地图上定位（会立即导出）；地图保持不变</translation>
+        <location line="-21"/>
+        <source>Extend the map localized on (a Classmate map, .cmap)</source>
+        <translation>扩展正在用于定位的地图（须为 Classmate 地图，.cmap）</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>Navigation</source>
+        <translation>导航</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Extend the map localized on (a Classmate map, .cmap)</source>
-        <translation>扩展正在用于定位的地图（须为 Classmate 地图，.cmap）</translation>
+        <source>Localize on the map opened, or on the map being built (exported now); the map stays as it is and the robot is not sent anywhere</source>
+        <translation>在打开的地图或正在构建的地图（立即导出）上定位；地图保持不变，机器人不会被派往任何地方</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Send the robot to places on the map opened, or on the map being built (exported now), once it has found where it is</source>
+        <translation>机器人确定自己的位置后，在打开的地图或正在构建的地图（立即导出）上把它派往各个地点</translation>
     </message>
 </context>
 <context>
     <name>NavigationSession</name>
     <message>
-        <location filename="../gui/navigation_session.cc" line="+74"/>
+        <location filename="../gui/navigation_session.cc" line="+107"/>
         <source>e-stop: %1</source>
         <translation>急停：%1</translation>
     </message>
@@ -565,6 +665,16 @@
         <location line="+6"/>
         <source>protective stop: something stayed too close for %1 s</source>
         <translation>保护性停车：有东西离得太近，持续了 %1 s</translation>
+    </message>
+    <message>
+        <location line="-33"/>
+        <source>the robot lost its place on the map</source>
+        <translation>机器人在地图上迷失了位置</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>the robot has not found its place on the map yet</source>
+        <translation>机器人还没有在地图上找到自己的位置</translation>
     </message>
 </context>
 <context>
@@ -897,6 +1007,11 @@
         <location line="+2"/>
         <source>Set the speed of %1</source>
         <translation>设置 %1 的速度</translation>
+    </message>
+    <message>
+        <location line="+106"/>
+        <source>there is no map to put the masks on</source>
+        <translation>没有可以放置掩膜的地图</translation>
     </message>
 </context>
 <context>

@@ -35,6 +35,10 @@ struct MapEdit {
   double radius = 0.1;  ///< m (brush) or half the width (line)
   bool line = false;
 };
+inline bool operator==(const MapEdit& a, const MapEdit& b) {
+  return a.paint == b.paint && a.points == b.points && a.radius == b.radius && a.line == b.line;
+}
+inline bool operator!=(const MapEdit& a, const MapEdit& b) { return !(a == b); }
 
 struct MapSidecar {
   std::vector<Place> places;

@@ -31,6 +31,15 @@
 #include "gui/mode_toolbar.h"
 #include "gui/recent_maps.h"
 #include "gui/scripted_drive.h"
+#include "gui/screenshot.h"
+#include "gui/navigation_session.h"
+#include "gui/navigation_toolbar.h"
+#include "gui/scene_view_3d.h"
+#include "gui/site_document.h"
+#include "engine/cloud/cloud_mapper.h"
+#include "engine/io/ply_file.h"
+#include "engine/nav/navigator.h"
+#include "engine/world/world.h"
 #include "gui_test_util.h"
 #include "map_console_fixture.h"
 #include "screenshot_checks.h"
@@ -93,6 +102,50 @@ TEST_F(MapConsole, SavesTheMapOffTheGuiThreadAsCmapYamlAndPgm) {
     EXPECT_GE(kept, 0.9);
   }
   testing::Shoot(window_, "map_saved");
+}
+
+// The camera's 3D map grows while the robot maps, is drawn in the 3D view,
+// and exports as a PLY file; an export that cannot be written says so and
+// leaves no file.
+TEST_F(MapConsole, TheCameraBuildsA3DMapThatTheViewShowsAndExportsAsPly) {
+  ASSERT_EQ(controller_->mode(), SlamMode::kMapping);
+  ASSERT_TRUE(RunUntil([] { return controller_->latestCloud() && controller_->latestCloud()->stats.keyframes >= 5; },
+                       30000));
+  const auto cloud = controller_->latestCloud();
+  std::printf("3D map: %zu points, %d keyframes (%llu frames offered, %llu too close, %llu with nothing new)\n",
+              cloud->points->size(), cloud->stats.keyframes,
+              static_cast<unsigned long long>(cloud->stats.frames_offered),
+              static_cast<unsigned long long>(cloud->stats.frames_too_close),
+              static_cast<unsigned long long>(cloud->stats.frames_nothing_new));
+  EXPECT_GE(cloud->points->size(), 20000u);
+  EXPECT_EQ(window_->sceneView()->cloudPoints(), cloud->points->size());
+  // The points lie in the room: inside the world's walls, from the floor to 2.5 m.
+  const Eigen::AlignedBox2d room = controller_->world()->Bounds();
+  int inside = 0;
+  for (const ColouredPoint& p : *cloud->points) {
+    inside += room.exteriorDistance(p.xyz.head<2>().cast<double>()) < 0.1 && p.xyz.z() > -0.1f && p.xyz.z() < 2.6f;
+  }
+  EXPECT_GE(inside, static_cast<int>(0.98 * static_cast<double>(cloud->points->size())));
+  // The 3D view draws them: coloured pixels that the view without the cloud lacks.
+  const QImage with = testing::Shoot(window_, "cloud_3d_view");
+  window_->sceneView()->SetCloudVisible(false);
+  const QImage without = GrabWindow(window_);
+  window_->sceneView()->SetCloudVisible(true);
+  const QRect view(window_->sceneView()->mapTo(window_, QPoint(0, 0)), window_->sceneView()->size());
+  int changed = 0;
+  for (int y = view.top(); y <= view.bottom(); y += 2)
+    for (int x = view.left(); x <= view.right(); x += 2) changed += with.pixel(x, y) != without.pixel(x, y);
+  std::printf("%d sampled pixels of the 3D view are the cloud's\n", changed);
+  EXPECT_GE(changed, 2000);
+
+  const QString ply = kMaps + "/room.ply";
+  ASSERT_TRUE(controller_->ExportCloud(ply)) << controller_->lastError().toStdString();
+  const std::vector<ColouredPoint> read = io::ReadPly(ply.toStdString());
+  EXPECT_EQ(read.size(), controller_->latestCloud()->points->size());
+  EXPECT_FALSE(controller_->ExportCloud(kMaps + "/no/such/folder/room.ply"));
+  EXPECT_TRUE(controller_->lastError().startsWith("Could not export the 3D map")) << controller_->lastError().toStdString();
+  EXPECT_FALSE(QFileInfo::exists(kMaps + "/no/such/folder/room.ply"));
+  QFile::remove(ply);
 }
 
 TEST_F(MapConsole, SaveIntoAnUnwritableDirectoryLeavesNoFileAndMappingGoesOn) {
@@ -304,6 +357,106 @@ TEST_F(MapConsole, ModeToolbarSwitchesAndDisablesWhatMakesNoSense) {
   EXPECT_TRUE(RunUntil([&] { return bar->action(SlamMode::kLocalization)->isEnabled(); }, 20000));
   EXPECT_TRUE(RunUntil([] { return window_->slamStatusText().startsWith("Mapping — "); }, 20000))
       << window_->slamStatusText().toStdString();
+}
+
+// A point between 0.5 and 1.5 m from `from` whose surroundings (0.35 m) the
+// map has seen and holds more likely free than not (a map of a few scans
+// from one place is unsure: 41 %), nearest first; NaN when there is none.
+Eigen::Vector2d FreeFloorNear(const OccupancyGrid& map, const Eigen::Vector2d& from) {
+  auto free_around = [&map](const Eigen::Vector2d& p) {
+    for (double dy = -0.35; dy <= 0.35; dy += 0.05)
+      for (double dx = -0.35; dx <= 0.35; dx += 0.05) {
+        const std::int8_t c = map.at(map.limits.CellOf(p + Eigen::Vector2d(dx, dy)));
+        if (c < 0 || c >= 50) return false;
+      }
+    return true;
+  };
+  for (double r = 0.5; r <= 1.5; r += 0.1)
+    for (int k = 0; k < 24; ++k) {
+      const Eigen::Vector2d p = from + r * Eigen::Vector2d(std::cos(k * M_PI / 12), std::sin(k * M_PI / 12));
+      if (free_around(p)) return p;
+    }
+  return Eigen::Vector2d(NAN, NAN);
+}
+
+// Navigation mode: localization on the map being built (exported), with
+// trips allowed once the robot has found its place; Localization mode only
+// finds it and refuses trips, and switching between the two keeps the localizer.
+TEST_F(MapConsole, NavigationModeSendsTheRobotOnceLocalizedAndLocalizationModeDoesNot) {
+  ModeToolbar* bar = window_->modeToolbar();
+  ASSERT_EQ(controller_->mode(), SlamMode::kMapping);
+  ASSERT_TRUE(RunUntil([] { return controller_->CanSwitchToNavigation(); }, 20000));
+  ASSERT_TRUE(bar->navigationAction()->isEnabled());
+  // Turning in place, the robot maps the room around it and then finds its place on that map.
+  ScriptedDrive turn(controller_, {{0.0, 0.6, 30.0, {}}}, /*repeat=*/false);
+  turn.Start();
+  ASSERT_TRUE(RunUntil([] { return drawn_ && drawn_->stats.nodes >= 8; }, 30000));
+  bar->navigationAction()->trigger();
+  ASSERT_TRUE(RunUntil([] { return controller_->navigating() && !controller_->mapBusy(); }, 60000))
+      << window_->bannerText().toStdString();
+  EXPECT_EQ(controller_->mode(), SlamMode::kLocalization);
+  EXPECT_TRUE(bar->navigationAction()->isChecked());
+  EXPECT_FALSE(bar->action(SlamMode::kLocalization)->isChecked());
+  EXPECT_TRUE(bar->action(SlamMode::kLocalization)->isEnabled());
+  ASSERT_TRUE(RunUntil([] { return EngineSnapshot(drawn_) && drawn_->tracking == slam::TrackingState::kTracking; },
+                       30000));
+  turn.Stop();
+  testing::Settle(500);
+  const Rigid2 at = drawn_->map_from_base;
+  const Eigen::Vector2d goal = FreeFloorNear(*drawn_->map, at.translation());
+  ASSERT_TRUE(std::isfinite(goal.x())) << "no free floor near the robot";
+  const nav::MissionStatus sent = window_->navigationToolbar()->GoTo(goal.x(), goal.y(), at.theta);
+  EXPECT_NE(sent.outcome, nav::Outcome::kUnreachable) << sent.reason;
+  controller_->navigation()->Cancel();
+
+  // Localization: the same localizer goes on; trips are refused with the reason.
+  slam::SlamRuntime* localizer = controller_->runtime();
+  bar->action(SlamMode::kLocalization)->trigger();
+  EXPECT_FALSE(controller_->navigating());
+  EXPECT_EQ(controller_->runtime(), localizer) << "the localizer was restarted";
+  EXPECT_TRUE(bar->action(SlamMode::kLocalization)->isChecked());
+  const nav::MissionStatus refused = window_->navigationToolbar()->GoTo(goal.x(), goal.y(), at.theta);
+  EXPECT_EQ(refused.outcome, nav::Outcome::kUnreachable);
+  EXPECT_NE(refused.reason.find("Navigation"), std::string::npos) << refused.reason;
+  bar->navigationAction()->trigger();
+  EXPECT_TRUE(controller_->navigating());
+  EXPECT_EQ(controller_->runtime(), localizer);
+  testing::Shoot(window_, "mode_navigation");
+}
+
+// The teacher's map edits are painted into the map the localizer matches
+// against, not only into what the views draw and the navigator plans on.
+TEST_F(MapConsole, MapEditsReachTheLocalizersMap) {
+  ASSERT_EQ(controller_->mode(), SlamMode::kLocalization);
+  ASSERT_TRUE(EngineSnapshot(drawn_) && drawn_->map);
+  // A short wall painted on free floor about a metre from the robot.
+  const Rigid2 at = drawn_->map_from_base;
+  const OccupancyGrid& before = *controller_->runtime()->LatestSnapshot()->map;
+  const Eigen::Vector2d centre = FreeFloorNear(before, at.translation());
+  ASSERT_TRUE(std::isfinite(centre.x())) << "no free floor near the robot";
+  slam::SlamRuntime* old = controller_->runtime();
+  nav::MapEdit wall;
+  wall.paint = nav::MapEdit::Paint::kWall;
+  wall.line = true;
+  wall.radius = 0.03;
+  wall.points = {centre + Eigen::Vector2d(-0.2, 0.0), centre + Eigen::Vector2d(0.2, 0.0)};
+  ASSERT_EQ(controller_->site()->AddEdit(wall), "");
+  // Once the edits rest, localization starts again on the edited map, from where the robot is.
+  ASSERT_TRUE(RunUntil([&] { return controller_->runtime() != old && controller_->runtime()->LatestSnapshot(); },
+                       20000));
+  const OccupancyGrid& after = *controller_->runtime()->LatestSnapshot()->map;
+  EXPECT_EQ(after.at(after.limits.CellOf(centre)), 100);
+  EXPECT_EQ(controller_->mode(), SlamMode::kLocalization);
+  EXPECT_TRUE(controller_->navigating()) << "navigation mode stays";
+  ASSERT_TRUE(RunUntil([] { return EngineSnapshot(drawn_) && drawn_->tracking == slam::TrackingState::kTracking; },
+                       30000));
+  // Undone: the localizer's map loses it again.
+  old = controller_->runtime();
+  controller_->site()->undoStack()->undo();
+  ASSERT_TRUE(RunUntil([&] { return controller_->runtime() != old && controller_->runtime()->LatestSnapshot(); },
+                       20000));
+  const OccupancyGrid& undone = *controller_->runtime()->LatestSnapshot()->map;
+  EXPECT_EQ(undone.at(undone.limits.CellOf(centre)), before.at(before.limits.CellOf(centre)));
 }
 
 // A map_server map has no saved pose: the localizer searches the whole map.

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QDir>
+#include <QFileInfo>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QListWidget>
@@ -24,6 +26,7 @@
 #include "net/builtin_robot.h"
 #include "gui/console_controller.h"
 #include "gui/main_window.h"
+#include "gui/map_menu.h"
 #include "gui/map_view_2d.h"
 #include "gui/navigation_session.h"
 #include "gui/navigation_toolbar.h"
@@ -264,6 +267,17 @@ TEST_F(NavigationConsole, ANoGoZoneDrawnWithTheMouseIsKeptOutSavedMaskedAndUndon
     return mask.at(mask.limits.CellOf(centre));
   };
   EXPECT_EQ(masked(), 100);
+  // Map > Export masks writes the same masks, without a save, where asked.
+  ASSERT_TRUE(window_->mapMenu()->exportMasksAction()->isEnabled());
+  const QString stem = dir.filePath("exported/room");
+  EXPECT_FALSE(controller_->ExportMasks(stem)) << "into a folder that does not exist";
+  EXPECT_TRUE(controller_->lastError().contains("masks")) << controller_->lastError().toStdString();
+  ASSERT_TRUE(QDir().mkpath(dir.filePath("exported")));
+  ASSERT_TRUE(controller_->ExportMasks(stem)) << controller_->lastError().toStdString();
+  for (const char* f : {"room_keepout.yaml", "room_keepout.pgm", "room_speed.yaml", "room_filter_info.yaml"})
+    EXPECT_TRUE(QFileInfo::exists(dir.filePath(QString("exported/") + f))) << f;
+  const OccupancyGrid exported = io::ReadRosMap((stem + "_keepout.yaml").toStdString());
+  EXPECT_EQ(exported.at(exported.limits.CellOf(centre)), 100);
   // A wall drawn into the map is in the map_server copy (the .pgm) too.
   nav::MapEdit wall;
   wall.paint = nav::MapEdit::Paint::kWall;
