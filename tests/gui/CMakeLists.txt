@@ -25,7 +25,8 @@ add_executable(gui_test
   remote_console_test.cc
   navigation_console_test.cc
   language_console_test.cc
-  site_recovery_test.cc)
+  site_recovery_test.cc
+  teacher_flow_test.cc)
 classmate_target_defaults(gui_test)
 target_include_directories(gui_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
@@ -37,7 +38,7 @@ target_compile_definitions(gui_test PRIVATE
   CLASSMATE_CONSOLE_BINARY="$<TARGET_FILE:classmate-console>")
 add_dependencies(gui_test classmate-console classmate-robot)
 
-foreach(suite IN ITEMS ConsoleScreenshot ConsoleCommandLine LiveConsole SlamConsole MapConsole RemoteConsole NavigationConsole LanguageConsole SafetyBannerAlerts SiteRecovery)
+foreach(suite IN ITEMS ConsoleScreenshot ConsoleCommandLine LiveConsole SlamConsole MapConsole RemoteConsole NavigationConsole LanguageConsole SafetyBannerAlerts SiteRecovery TeacherFlow)
   add_test(NAME gui_${suite}
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_test> --gtest_filter=${suite}.*)
   set_tests_properties(gui_${suite} PROPERTIES TIMEOUT 400 LABELS gui RESOURCE_LOCK xvfb_console)
@@ -46,3 +47,5 @@ endforeach()
 set_tests_properties(gui_LiveConsole gui_SlamConsole PROPERTIES RUN_SERIAL TRUE)
 # Maps, saves, localizes, continues and starts a console process of its own.
 set_tests_properties(gui_MapConsole PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+# Maps the room, goes places, restarts: the whole teacher flow (a few minutes).
+set_tests_properties(gui_TeacherFlow PROPERTIES RUN_SERIAL TRUE TIMEOUT 900)
