@@ -54,6 +54,7 @@ classmate_library(classmate_gui
     thread_cpu.cc
     responsiveness_probe.cc
     mapping_bench.cc
+    orbit_bench.cc
     guarded_application.cc
     navigation_session.cc
     navigation_toolbar.cc

@@ -4,6 +4,9 @@
 // docs/benchmarks.md), VTK's own point rendering (vtkPolyDataMapper, verts)
 // costs about 0.45 us a point — 300 000 points take 150 ms a frame, a
 // million 440 ms — while a projection on the CPU is about 20 ns a point.
+// Each point is a square as wide as its voxel on screen (1 to 4 pixels),
+// nearest first by the depth test: a point-splatting renderer, as point-
+// cloud viewers draw dense clouds.
 // The projection is kept, as a nearest-point-per-pixel image, until the
 // camera, the view's size or the cloud changes; a frame that only moves the
 // robot (most frames while mapping) composites that image, a pass over the
@@ -28,7 +31,11 @@
 namespace classmate::gui {
 
 namespace {
-constexpr int kSplat = 2;  // pixels a point covers in each direction
+// A point covers the pixels its voxel covers on screen: from 1 x 1 (the
+// room seen whole: more points than pixels) to kMaxSplat x kMaxSplat (seen
+// close up), so the surfaces stay closed without smearing the far ones.
+constexpr int kMaxSplat = 4;
+constexpr float kVoxel = 0.02f;  // m, engine/cloud's default voxel
 }  // namespace
 
 struct CloudLayer::Impl {
@@ -44,7 +51,7 @@ struct CloudLayer::Impl {
   std::array<double, 16> projected_matrix{};
   int width = 0, height = 0;
   std::vector<float> depth;
-  std::vector<std::array<std::uint8_t, 3>> colour;
+  std::vector<std::uint32_t> colour;                 // R, G, B, 255 in memory order
   int min_x = 0, min_y = 0, max_x = -1, max_y = -1;  // the pixels a point fell on
   vtkNew<vtkFloatArray> z;
   vtkNew<vtkUnsignedCharArray> rgba;
@@ -53,17 +60,27 @@ struct CloudLayer::Impl {
   void Composite();
 };
 
-void CloudLayer::Impl::Project(const std::array<double, 16>& m, int w, int h) {
-  width = w, height = h;
-  depth.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 2.0f);
-  colour.resize(depth.size());
-  min_x = w, min_y = h, max_x = -1, max_y = -1;
-  if (!points) return;
-  std::array<float, 16> f;
-  for (int i = 0; i < 16; ++i) f[i] = static_cast<float>(m[i]);
+namespace {
+
+// The nearest point's depth and colour per pixel, and the pixels they cover.
+struct Splats {
+  std::vector<float> depth;
+  std::vector<std::uint32_t> colour;
+  int min_x, min_y, max_x = -1, max_y = -1;
+  void Reset(int w, int h) {
+    depth.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 2.0f);
+    colour.resize(depth.size());
+    min_x = w, min_y = h, max_x = -1, max_y = -1;
+  }
+};
+
+void ProjectRange(const ColouredPoint* begin, const ColouredPoint* end,
+                  const std::array<float, 16>& f, int w, int h, Splats* out) {
   const float half_w = 0.5f * static_cast<float>(w), half_h = 0.5f * static_cast<float>(h);
-  for (const ColouredPoint& p : *points) {
-    const float x = p.xyz.x(), y = p.xyz.y(), zz = p.xyz.z();
+  // A voxel's width in pixels at clip w = 1 (perspective: it shrinks as 1/w).
+  const float voxel_px = kVoxel * std::abs(f[0]) * half_w;
+  for (const ColouredPoint* p = begin; p != end; ++p) {
+    const float x = p->xyz.x(), y = p->xyz.y(), zz = p->xyz.z();
     const float cw = f[12] * x + f[13] * y + f[14] * zz + f[15];
     if (cw <= 1e-6f) continue;  // behind the camera
     const float inv = 1.0f / cw;
@@ -75,19 +92,45 @@ void CloudLayer::Impl::Project(const std::array<double, 16>& m, int w, int h) {
     const int px = static_cast<int>((nx + 1.0f) * half_w),
               py = static_cast<int>((ny + 1.0f) * half_h);
     const float d = 0.5f * (nz + 1.0f);
-    for (int dy = 0; dy < kSplat && py + dy < h; ++dy) {
-      for (int dx = 0; dx < kSplat && px + dx < w; ++dx) {
-        const std::size_t i = static_cast<std::size_t>(py + dy) * static_cast<std::size_t>(w) +
-                              static_cast<std::size_t>(px + dx);
-        if (d >= depth[i]) continue;
-        depth[i] = d;
-        colour[i] = {p.r, p.g, p.b};
+    const int splat = std::clamp(static_cast<int>(voxel_px * inv + 0.5f), 1, kMaxSplat);
+    const std::uint8_t bytes[4] = {p->r, p->g, p->b, 255};
+    std::uint32_t pixel = 0;
+    std::memcpy(&pixel, bytes, 4);
+    for (int dy = 0; dy < splat && py + dy < h; ++dy) {
+      const std::size_t row = static_cast<std::size_t>(py + dy) * static_cast<std::size_t>(w);
+      float* z_row = out->depth.data() + row;
+      std::uint32_t* c_row = out->colour.data() + row;
+      for (int dx = 0; dx < splat && px + dx < w; ++dx) {
+        if (d >= z_row[px + dx]) continue;
+        z_row[px + dx] = d;
+        c_row[px + dx] = pixel;
       }
     }
-    min_x = std::min(min_x, px), min_y = std::min(min_y, py);
-    max_x = std::max(max_x, std::min(w - 1, px + kSplat - 1)),
-    max_y = std::max(max_y, std::min(h - 1, py + kSplat - 1));
+    out->min_x = std::min(out->min_x, px), out->min_y = std::min(out->min_y, py);
+    out->max_x = std::max(out->max_x, std::min(w - 1, px + splat - 1));
+    out->max_y = std::max(out->max_y, std::min(h - 1, py + splat - 1));
   }
+}
+
+}  // namespace
+
+// On the GUI thread: it waits for the frame anyway. (Two threads, each
+// projecting half into its own buffers, measured no faster here: llvmpipe's
+// and Xvfb's threads share the same two cores.)
+void CloudLayer::Impl::Project(const std::array<double, 16>& m, int w, int h) {
+  width = w, height = h;
+  Splats splats;
+  splats.depth = std::move(depth);
+  splats.colour = std::move(colour);
+  splats.Reset(w, h);
+  if (points && !points->empty()) {
+    std::array<float, 16> f;
+    for (int i = 0; i < 16; ++i) f[i] = static_cast<float>(m[i]);
+    ProjectRange(points->data(), points->data() + points->size(), f, w, h, &splats);
+  }
+  depth = std::move(splats.depth);
+  colour = std::move(splats.colour);
+  min_x = splats.min_x, min_y = splats.min_y, max_x = splats.max_x, max_y = splats.max_y;
 }
 
 // Into the frame just rendered: where a point is nearer than what VTK drew.
@@ -123,8 +166,7 @@ void CloudLayer::Impl::Composite() {
       const std::size_t i = row + static_cast<std::size_t>(x);
       const std::size_t b = box_row + static_cast<std::size_t>(x - min_x);
       if (depth[i] >= scene[b]) continue;
-      std::memcpy(out + 4 * b, colour[i].data(), 3);
-      out[4 * b + 3] = 255;
+      std::memcpy(out + 4 * b, &colour[i], 4);
     }
   }
   window->SetRGBACharPixelData(x0, y0, x1, y1, rgba, /*front=*/0);

@@ -1,7 +1,8 @@
 // classmate-console: the teacher's and engineer's console.
 //   classmate-console [--world FILE] [--robot HOST:PORT] [--no-robot] [--ground-truth]
 //                     [--screenshot OUT.png [--after SECONDS]]
-//                     [--bench-mapping SECONDS --bench-json OUT.json]
+//                     [--bench-mapping SECONDS [--bench-cloud-points N] --bench-json OUT.json]
+//                     [--cloud ROOM.ply [--bench-orbit SECONDS --bench-json OUT.json]]
 //                     [--map FILE [--mode localization|navigation|continue]]
 // By default it starts the built-in simulated robot in the world (the
 // classroom) and maps it with the SLAM engine; --robot connects to another
@@ -22,6 +23,7 @@
 #include <memory>
 #include <new>
 
+#include "engine/io/ply_file.h"
 #include "engine/slam/slam_snapshot.h"
 #include "engine/world/world.h"
 #include "gui/console_controller.h"
@@ -29,6 +31,8 @@
 #include "gui/language.h"
 #include "gui/main_window.h"
 #include "gui/mapping_bench.h"
+#include "gui/orbit_bench.h"
+#include "gui/scene_view_3d.h"
 #include "gui/screenshot.h"
 
 namespace {
@@ -92,6 +96,14 @@ int main(int argc, char** argv) try {
                                      "With --bench-mapping: start measuring once the 3D view holds N points of "
                                      "the live 3D map (the robot drives meanwhile).",
                                      "N", "0");
+  QCommandLineOption cloud_opt("cloud",
+                               "Show this 3D map (a PLY point cloud, e.g. from `classmate cloud`) in the 3D view; "
+                               "with --no-robot, nothing replaces it.",
+                               "FILE.ply");
+  QCommandLineOption orbit_opt("bench-orbit",
+                               "Turn the 3D view round the cloud shown for SECONDS as fast as it renders, "
+                               "measure its frame rate, write --bench-json and exit.",
+                               "SECONDS");
   QCommandLineOption map_opt("map", "Start on this saved map (.cmap, or a ROS map_server .yaml).", "FILE");
   QCommandLineOption mode_opt("mode",
                               "With --map: localization (the default: the map stays as it is), navigation "
@@ -111,7 +123,7 @@ int main(int argc, char** argv) try {
                                   "View > Language; at first, the system's).",
                                   "CODE");
   parser.addOptions({world_opt, shot_opt, after_opt, size_opt, robot_opt, key_opt, no_robot_opt, truth_opt,
-                     seed_opt, bench_opt, bench_json_opt, bench_cloud_opt, map_opt, mode_opt, language_opt, layout_opt,
+                     seed_opt, bench_opt, bench_json_opt, bench_cloud_opt, cloud_opt, orbit_opt, map_opt, mode_opt, language_opt, layout_opt,
                      localizer_opt});
   parser.process(app);
 
@@ -133,6 +145,9 @@ int main(int argc, char** argv) try {
   if (parser.isSet(bench_opt) && (parser.isSet(robot_opt) || parser.isSet(no_robot_opt))) {
     return Usage("--bench-mapping runs on the built-in robot");
   }
+  double orbit_seconds = 0.0;
+  if (parser.isSet(orbit_opt) && !seconds_of(orbit_opt, true, &orbit_seconds)) return Usage("--bench-orbit expects seconds");
+  if (parser.isSet(orbit_opt) && !parser.isSet(cloud_opt)) return Usage("--bench-orbit needs --cloud");
   if (parser.isSet(mode_opt) && !parser.isSet(map_opt)) return Usage("--mode needs --map");
   const QString mode_name = parser.value(mode_opt);
   if (mode_name != "localization" && mode_name != "navigation" && mode_name != "continue") {
@@ -157,7 +172,7 @@ int main(int argc, char** argv) try {
     return Usage("--layout expects teacher or engineer");
   }
   // Scripted runs (screenshots, the benchmark) show every view unless asked.
-  const bool scripted = parser.isSet(shot_opt) || parser.isSet(bench_opt);
+  const bool scripted = parser.isSet(shot_opt) || parser.isSet(bench_opt) || parser.isSet(orbit_opt);
   window.SetLayout(parser.isSet(layout_opt)
                        ? (parser.value(layout_opt) == "teacher" ? classmate::gui::ConsoleLayout::kTeacher
                                                                 : classmate::gui::ConsoleLayout::kEngineer)
@@ -166,7 +181,7 @@ int main(int argc, char** argv) try {
                    /*remember=*/!scripted);
   window.show();
   // Unsaved places and zones survive a crash (not for scripted runs, which must not ask).
-  if (!parser.isSet(shot_opt) && !parser.isSet(bench_opt)) {
+  if (!scripted) {
     controller.EnableAutosave(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
                               "/recovery.site.yaml");
     window.OfferRecovery();
@@ -179,7 +194,8 @@ int main(int argc, char** argv) try {
     if (!controller.OpenWorld(world)) std::fprintf(stderr, "classmate-console: %s\n", qPrintable(controller.lastError()));
   }
   // Without a robot the world is all there is to show.
-  window.SetGroundTruthVisible(parser.isSet(truth_opt) || parser.isSet(no_robot_opt));
+  // (Unless a saved 3D map is what is to be shown.)
+  window.SetGroundTruthVisible(parser.isSet(truth_opt) || (parser.isSet(no_robot_opt) && !parser.isSet(cloud_opt)));
   // The session starts on the map (before the robot, whose first scan it meets).
   if (parser.isSet(map_opt)) {
     const auto mode = mode_name == "continue" ? classmate::slam::SlamMode::kContinueMapping
@@ -219,6 +235,20 @@ int main(int argc, char** argv) try {
     controller.StartBuiltinRobot(parser.value(seed_opt).toULongLong());
   }
 
+  if (parser.isSet(cloud_opt)) {
+    try {
+      window.sceneView()->ShowCloud(std::make_shared<const std::vector<classmate::ColouredPoint>>(
+          classmate::io::ReadPly(parser.value(cloud_opt).toStdString())));
+    } catch (const std::exception& e) {  // io::PlyError names the file and what is wrong
+      std::fprintf(stderr, "classmate-console: %s\n", e.what());
+      return 1;
+    }
+  }
+  std::unique_ptr<classmate::gui::OrbitBench> orbit;
+  if (parser.isSet(orbit_opt)) {
+    orbit = std::make_unique<classmate::gui::OrbitBench>(&window, orbit_seconds, parser.value(bench_json_opt));
+    QTimer::singleShot(1000, orbit.get(), [&orbit] { orbit->Start(); });  // the window is drawn first
+  }
   std::unique_ptr<classmate::gui::MappingBench> bench;
   if (parser.isSet(bench_opt)) {
     if (!controller.builtinRobotRunning()) return Usage("--bench-mapping: the built-in robot did not start");
@@ -248,6 +278,7 @@ int main(int argc, char** argv) try {
   const int code = app.exec();
   app.on_error = nullptr;  // the window goes first
   bench.reset();
+  orbit.reset();
   controller.Stop();  // the link stops before the engine it feeds and the robot it talks to
   return code;
 } catch (const std::bad_alloc&) {

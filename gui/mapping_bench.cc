@@ -1,6 +1,7 @@
 #include "gui/mapping_bench.h"
 
 #include <QApplication>
+#include <QDir>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -169,6 +170,7 @@ void MappingBench::Finish() {
   std::fflush(stdout);
 
   int code = 0;
+  QDir().mkpath(QFileInfo(json_path_).path());
   QSaveFile file(json_path_);
   if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.commit()) {
     std::fprintf(stderr, "classmate-console: cannot write %s\n", qPrintable(json_path_));

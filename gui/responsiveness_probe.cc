@@ -88,7 +88,7 @@ void ResponsivenessProbe::Start() {
   running_ = true;
   last_beat_ns_ = 0;
   heartbeat_.start();
-  input_timer_.start();
+  if (input_period_ms_ > 0) input_timer_.start();
 }
 
 void ResponsivenessProbe::Stop() {

@@ -26,7 +26,7 @@ class ResponsivenessProbe : public QObject {
   Q_OBJECT
  public:
   /// Every view's renders are timed; the first (the 2D map) receives the
-  /// wheel events. The views must outlive the probe.
+  /// wheel events (none with `input_period_ms` 0). The views must outlive the probe.
   explicit ResponsivenessProbe(std::vector<QVTKOpenGLNativeWidget*> views,
                                int input_period_ms = 250, QObject* parent = nullptr);
   ~ResponsivenessProbe() override;

@@ -45,6 +45,7 @@ struct SceneView3D::Impl {
   vtkNew<vtkPolyData> trajectory;
   vtkNew<vtkActor> trajectory_actor;
   std::unique_ptr<CloudLayer> cloud;
+  Eigen::AlignedBox2d cloud_bounds;  // the cloud's footprint (empty: none)
   bool has_robot = false;
   Eigen::Vector2d robot_at = Eigen::Vector2d::Zero();
   bool user_navigated = false;
@@ -142,7 +143,15 @@ void SceneView3D::ShowTrajectory(const slam::SlamSnapshot& s) {
 }
 
 void SceneView3D::ShowCloud(std::shared_ptr<const std::vector<ColouredPoint>> points) {
-  impl_->cloud->Show(std::move(points));
+  Impl& d = *impl_;
+  const bool had_bounds = !d.cloud_bounds.isEmpty();
+  d.cloud_bounds.setEmpty();
+  if (points) {
+    for (const ColouredPoint& p : *points) d.cloud_bounds.extend(p.xyz.head<2>().cast<double>());
+  }
+  d.cloud->Show(std::move(points));
+  // A cloud alone (a saved 3D map shown without a robot) is what the view frames.
+  if (!d.user_navigated && d.map->fit_bounds().isEmpty() && (had_bounds || !d.cloud_bounds.isEmpty())) Fit();
   Render();
 }
 
@@ -174,6 +183,13 @@ void SceneView3D::SetGroundTruthVisible(bool visible) {
   Render();
 }
 
+void SceneView3D::Orbit(double degrees) {
+  impl_->user_navigated = true;
+  impl_->renderer->GetActiveCamera()->Azimuth(degrees);
+  impl_->renderer->ResetCameraClippingRange();
+  Render();
+}
+
 void SceneView3D::ResetView() {
   impl_->user_navigated = false;
   Fit();
@@ -185,6 +201,7 @@ void SceneView3D::Fit() {
   Impl& d = *impl_;
   Eigen::AlignedBox2d box = d.map->fit_bounds();
   if (box.isEmpty() && d.ground_truth_visible) box = d.world_bounds;  // no SLAM map: the world
+  if (box.isEmpty()) box = d.cloud_bounds;                              // or the 3D map
   if (box.isEmpty() && d.has_robot) {
     box.extend(d.robot_at - Eigen::Vector2d(3, 3));
     box.extend(d.robot_at + Eigen::Vector2d(3, 3));
@@ -199,7 +216,7 @@ void SceneView3D::Fit() {
   camera->SetPosition(centre.x() - 0.45 * extent, centre.y() - 0.8 * extent, 0.95 * extent);
   camera->SetViewUp(0.0, 0.0, 1.0);
   d.renderer->ResetCamera(box.min().x(), box.max().x(), box.min().y(), box.max().y(), 0.0,
-                          d.ground_truth_visible ? 2.6 : 0.5);
+                          d.ground_truth_visible || !d.cloud_bounds.isEmpty() ? 2.6 : 0.5);
   camera->Zoom(1.1);
   d.renderer->ResetCameraClippingRange();
 }

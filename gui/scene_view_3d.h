@@ -43,6 +43,8 @@ class SceneView3D : public QWidget {
   void SetGroundTruth(const world::World* world);
   /// Shows or hides the world's geometry (hidden at first).
   void SetGroundTruthVisible(bool visible);
+  /// Turns the camera `degrees` round the view's centre (as a drag would; the view stops following the map).
+  void Orbit(double degrees);
   /// Fits what is shown into the view and follows the map again.
   void ResetView();
   QVTKOpenGLNativeWidget* vtkWidget() const;
