@@ -1,5 +1,7 @@
 #include "gui/scene_view_3d.h"
 
+#include <QElapsedTimer>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkActor.h>
@@ -46,6 +48,9 @@ struct SceneView3D::Impl {
   vtkNew<vtkActor> trajectory_actor;
   std::unique_ptr<CloudLayer> cloud;
   Eigen::AlignedBox2d cloud_bounds;  // the cloud's footprint (empty: none)
+  QTimer* pending_timer = nullptr;   // draws `pending` when its turn comes
+  std::shared_ptr<const slam::SlamSnapshot> pending;
+  QElapsedTimer since_draw;
   bool has_robot = false;
   Eigen::Vector2d robot_at = Eigen::Vector2d::Zero();
   bool user_navigated = false;
@@ -83,6 +88,11 @@ SceneView3D::SceneView3D(QWidget* parent) : QWidget(parent), impl_(std::make_uni
   d.trajectory_actor->GetProperty()->SetLineWidth(2.0);
   d.renderer->AddActor(d.trajectory_actor);
   d.cloud = std::make_unique<CloudLayer>(d.renderer);
+  d.pending_timer = new QTimer(this);
+  d.pending_timer->setSingleShot(true);
+  connect(d.pending_timer, &QTimer::timeout, this, [this] {
+    if (std::shared_ptr<const slam::SlamSnapshot> s = std::move(impl_->pending)) Draw(*s);
+  });
 
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   d.window->GetInteractor()->SetInteractorStyle(style);
@@ -99,8 +109,23 @@ SceneView3D::~SceneView3D() = default;
 QVTKOpenGLNativeWidget* SceneView3D::vtkWidget() const { return impl_->widget; }
 std::uint64_t SceneView3D::redraws() const { return impl_->redraws; }
 
-void SceneView3D::ShowSnapshot(const slam::SlamSnapshot& s) {
+void SceneView3D::ShowSnapshot(std::shared_ptr<const slam::SlamSnapshot> snapshot) {
   Impl& d = *impl_;
+  if (!snapshot) return;
+  const qint64 period_ms = static_cast<qint64>(1000.0 / kMaxHz);
+  if (!d.since_draw.isValid() || d.since_draw.elapsed() >= period_ms) {
+    d.pending.reset();
+    d.pending_timer->stop();
+    Draw(*snapshot);
+    return;
+  }
+  d.pending = std::move(snapshot);
+  if (!d.pending_timer->isActive()) d.pending_timer->start(static_cast<int>(period_ms - d.since_draw.elapsed()));
+}
+
+void SceneView3D::Draw(const slam::SlamSnapshot& s) {
+  Impl& d = *impl_;
+  d.since_draw.start();
   const bool uploaded = d.map->Show(s.map, s.map_version);
   d.robot->SetPosition(s.map_from_base.x, s.map_from_base.y, 0.0);
   d.robot->SetOrientation(0.0, 0.0, s.map_from_base.theta * 180.0 / M_PI);
@@ -119,6 +144,8 @@ void SceneView3D::ShowSnapshot(const slam::SlamSnapshot& s) {
 
 void SceneView3D::ClearSnapshot() {
   Impl& d = *impl_;
+  d.pending.reset();
+  d.pending_timer->stop();
   d.map->Clear();
   d.robot->VisibilityOff();
   d.has_robot = false;

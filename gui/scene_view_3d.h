@@ -31,8 +31,13 @@ class SceneView3D : public QWidget {
   explicit SceneView3D(QWidget* parent = nullptr);
   ~SceneView3D() override;
 
-  /// Draws a snapshot (one render); the map is re-uploaded only when its version changed.
-  void ShowSnapshot(const slam::SlamSnapshot& snapshot);
+  /// Draws a snapshot (one render; the map is re-uploaded only when its
+  /// version changed), at most kMaxHz times a second: one that comes sooner
+  /// waits, and a newer one replaces it (the newest is always drawn). The
+  /// 2D map view is the one that follows every scan; on a software renderer
+  /// (Mesa llvmpipe) a 3D frame costs 15-35 ms of the GUI thread.
+  void ShowSnapshot(std::shared_ptr<const slam::SlamSnapshot> snapshot);
+  static constexpr double kMaxHz = 5.0;
   /// Forgets the snapshot drawn (a new session starts).
   void ClearSnapshot();
   /// The live 3D map's points (map frame; null: none). Drawn at the next render.
@@ -54,6 +59,7 @@ class SceneView3D : public QWidget {
   void Fit();
   void Render();
   void ShowTrajectory(const slam::SlamSnapshot& snapshot);
+  void Draw(const slam::SlamSnapshot& snapshot);
 
   struct Impl;
   std::unique_ptr<Impl> impl_;
