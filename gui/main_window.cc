@@ -33,6 +33,7 @@
 #include "gui/language.h"
 #include "gui/map_menu.h"
 #include "gui/map_view_2d.h"
+#include "gui/navigation_session.h"
 #include "gui/navigation_toolbar.h"
 #include "gui/mode_toolbar.h"
 #include "gui/robot_toolbar.h"
@@ -192,7 +193,7 @@ void MainWindow::Rebuild() {
   if (controller_->hasSession() && controller_->link()) OnSessionStarted(controller_->link()->endpoint());
   if (const auto latest = controller_->latestSnapshot()) {
     map_view_->ShowSnapshot(*latest);
-    scene_view_->ShowSnapshot(*latest);
+    scene_view_->ShowSnapshot(latest);
     slam_label_->setText(DescribeSlam(*latest, controller_->maps().name()));
   }
   if (const auto cloud = controller_->latestCloud()) scene_view_->ShowCloud(cloud->points);
@@ -217,7 +218,7 @@ void MainWindow::ConnectController() {
   connect(c, &ConsoleController::snapshotReady, this,
           [this](std::shared_ptr<const slam::SlamSnapshot> s) {
             map_view_->ShowSnapshot(*s);
-            scene_view_->ShowSnapshot(*s);
+            scene_view_->ShowSnapshot(s);
             slam_label_->setText(DescribeSlam(*s, controller_->maps().name()));
           });
   connect(c, &ConsoleController::mapStateChanged, this, [this] {
@@ -234,6 +235,16 @@ void MainWindow::ConnectController() {
     banner_->hide();  // what went wrong before is mended
     statusBar()->clearMessage();
   });
+  // The camera's obstacles (the navigator's depth layer) twice a second.
+  auto* camera_obstacles = new QTimer(this);
+  connect(camera_obstacles, &QTimer::timeout, this, [this] {
+    const NavigationSession* nav = controller_->navigation();
+    if (nav == nullptr) return;
+    std::vector<Eigen::Vector2d> cells;
+    for (const nav::DepthMark& m : nav->cameraObstacles()) cells.push_back(m.at);
+    map_view_->ShowCameraObstacles(cells);
+  });
+  camera_obstacles->start(500);
   connect(c, &ConsoleController::cloudReady, this,
           [this](std::shared_ptr<const cloud::CloudSnapshot> cloud) { scene_view_->ShowCloud(cloud->points); });
   connect(c, &ConsoleController::sessionStopped, this, [this] { scene_view_->ShowCloud(nullptr); });
@@ -392,7 +403,8 @@ void MainWindow::BuildMenus() {
   const std::pair<MapLayer, QString> kLayers[] = {{MapLayer::kMap, tr("SLAM map")},
                                                   {MapLayer::kTrajectory, tr("Trajectory")},
                                                   {MapLayer::kScan, tr("Laser scan")},
-                                                  {MapLayer::kRobot, tr("Robot")}};
+                                                  {MapLayer::kRobot, tr("Robot")},
+                                                  {MapLayer::kCamera, tr("Camera obstacles")}};
   for (const auto& [layer, name] : kLayers) {
     QAction* a = layers->addAction(name);
     a->setCheckable(true);

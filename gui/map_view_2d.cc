@@ -37,7 +37,8 @@ namespace classmate::gui {
 namespace {
 
 // Heights of the layers (the camera looks down the z axis).
-constexpr double kMapZ = 0.0, kOverlayZ = 0.01, kSiteZ = 0.02, kTrajectoryZ = 0.03, kPathZ = 0.035, kScanZ = 0.04, kRobotZ = 0.05;
+constexpr double kMapZ = 0.0, kOverlayZ = 0.01, kSiteZ = 0.02, kTrajectoryZ = 0.03, kPathZ = 0.035, kCameraZ = 0.038,
+                 kScanZ = 0.04, kRobotZ = 0.05;
 
 // A triangle marking the robot in base_link, 0.37 m long; the actor places it.
 vtkSmartPointer<vtkPolyData> RobotMarker() {
@@ -77,13 +78,14 @@ struct MapView2D::Impl {
   std::shared_ptr<const OccupancyGrid> last_map;  // the snapshot's, before the edits
   std::uint64_t last_map_version = 0;
   SiteTool* site_tool = nullptr;
-  vtkNew<vtkPolyData> trajectory, scan, path;
-  vtkSmartPointer<vtkActor> trajectory_actor, scan_actor, robot_actor, path_actor, goal_actor;
+  vtkNew<vtkPolyData> trajectory, scan, path, camera;
+  vtkSmartPointer<vtkActor> trajectory_actor, scan_actor, robot_actor, path_actor, goal_actor, camera_actor;
   MapInteractorStyle* style = nullptr;  // owned by the interactor
   bool goal_tool = false;
   Eigen::Vector2d goal_press = Eigen::Vector2d::Zero();  // where the goal tool went down
   double goal_heading = 0.0;
-  bool layer_visible[4] = {true, true, true, true};  // by MapLayer
+  std::vector<Eigen::Vector2d> camera_cells;  // the camera obstacles drawn
+  bool layer_visible[5] = {true, true, true, true, true};  // by MapLayer
   Eigen::AlignedBox2d world_bounds;                  // empty without a world
   bool has_robot = false;
   Eigen::Vector2d robot = Eigen::Vector2d::Zero();
@@ -116,6 +118,8 @@ MapView2D::MapView2D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   d.trajectory_actor->SetPosition(0.0, 0.0, kTrajectoryZ);
   d.scan_actor = PolyActor(d.scan, palette::kScan);
   d.scan_actor->GetProperty()->SetPointSize(3.0);
+  d.camera_actor = PolyActor(d.camera, palette::kCameraObstacle);
+  d.camera_actor->GetProperty()->SetPointSize(4.0);
   d.robot_actor = PolyActor(RobotMarker(), palette::kRobot);
   d.robot_actor->VisibilityOff();
   d.path_actor = PolyActor(d.path, palette::kPath);
@@ -123,7 +127,8 @@ MapView2D::MapView2D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   d.path_actor->SetPosition(0.0, 0.0, kPathZ);
   d.goal_actor = PolyActor(RobotMarker(), palette::kPath);
   d.goal_actor->VisibilityOff();
-  for (auto* a : {d.trajectory_actor.Get(), d.path_actor.Get(), d.goal_actor.Get(), d.scan_actor.Get(), d.robot_actor.Get()}) {
+  for (auto* a : {d.trajectory_actor.Get(), d.path_actor.Get(), d.goal_actor.Get(), d.camera_actor.Get(),
+                  d.scan_actor.Get(), d.robot_actor.Get()}) {
     d.renderer->AddActor(a);
   }
   d.scale = std::make_unique<ScaleBar>(d.renderer);
@@ -191,6 +196,8 @@ void MapView2D::ClearSnapshot() {
   d.robot_actor->VisibilityOff();
   SetPolyline(d.trajectory, {}, 0.0);
   SetPolyline(d.path, {}, 0.0);
+  d.camera_cells.clear();
+  SetVertices(d.camera, {}, kCameraZ);
   d.goal_actor->VisibilityOff();
   SetVertices(d.scan, {}, kScanZ);
   d.trajectory_of = nullptr;
@@ -310,6 +317,13 @@ Eigen::Vector2d MapView2D::WidgetToMap(const QPointF& p) const {
   return w[3] != 0.0 ? Eigen::Vector2d(w[0] / w[3], w[1] / w[3]) : Eigen::Vector2d::Zero();
 }
 
+// Drawn with the next snapshot's render (ten a second while the robot streams).
+void MapView2D::ShowCameraObstacles(const std::vector<Eigen::Vector2d>& cells) {
+  if (cells == impl_->camera_cells) return;
+  impl_->camera_cells = cells;
+  SetVertices(impl_->camera, cells, kCameraZ);
+}
+
 void MapView2D::SetLayerVisible(MapLayer layer, bool visible) {
   Impl& d = *impl_;
   d.layer_visible[static_cast<int>(layer)] = visible;
@@ -317,6 +331,7 @@ void MapView2D::SetLayerVisible(MapLayer layer, bool visible) {
     case MapLayer::kMap: d.map->SetVisible(visible); break;
     case MapLayer::kTrajectory: d.trajectory_actor->SetVisibility(visible); break;
     case MapLayer::kScan: d.scan_actor->SetVisibility(visible); break;
+    case MapLayer::kCamera: d.camera_actor->SetVisibility(visible); break;
     case MapLayer::kRobot: d.robot_actor->SetVisibility(visible && d.has_robot); break;
   }
   Render();

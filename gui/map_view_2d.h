@@ -31,7 +31,7 @@ namespace classmate::gui {
 class SiteTool;
 
 /// What the map view draws from a snapshot; each can be hidden.
-enum class MapLayer { kMap, kTrajectory, kScan, kRobot };
+enum class MapLayer { kMap, kTrajectory, kScan, kRobot, kCamera };
 
 class MapView2D : public QWidget {
   Q_OBJECT
@@ -47,6 +47,8 @@ class MapView2D : public QWidget {
   void ClearSnapshot();
   /// Draws the mission's planned path and goal (nothing once it ended).
   void ShowMission(const nav::MissionStatus& status, const Eigen::Vector3d& goal);
+  /// The obstacles only the camera sees (cell centres, map frame), in their own colour.
+  void ShowCameraObstacles(const std::vector<Eigen::Vector2d>& cells);
   /// The goal tool: while on, a left click places a goal and a drag from
   /// there sets its heading (goalPicked on release); panning is then the
   /// middle button.

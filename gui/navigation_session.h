@@ -65,6 +65,8 @@ class NavigationSession : public QObject {
   double protective_grace = 5.0;
   void SetLinkUp(bool up);
   nav::MissionStatus status() const { return runtime_->status(); }
+  /// Where the camera sees obstacles the laser does not (thread-safe).
+  std::vector<nav::DepthMark> cameraObstacles() const { return runtime_->CameraObstacles(); }
 
  signals:
   /// GUI thread: the mission's status after every change and at 2 Hz.

@@ -29,6 +29,7 @@ constexpr Colour kRobot{26, 140, 64};
 constexpr Colour kPath{140, 60, 200};       ///< the planned path and the goal
 constexpr Colour kTrajectory{40, 110, 210};
 constexpr Colour kScan{217, 26, 26};
+constexpr Colour kCameraObstacle{240, 140, 20};  ///< what the camera sees and the laser does not
 constexpr Colour kPlace{89, 64, 166};
 constexpr Colour kNoGo{205, 35, 35};        ///< no-go zones and virtual walls
 constexpr Colour kSlowZone{230, 150, 20};   ///< speed-limit zones

@@ -203,7 +203,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../gui/main_window.cc" line="+63"/>
+        <location filename="../gui/main_window.cc" line="+64"/>
         <source>Classmate console</source>
         <translation>Classmate 控制台</translation>
     </message>
@@ -223,7 +223,7 @@
         <translation>地图已保存到 %1（ROS map_server 版本：%2）</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+36"/>
         <source>Robot %1 (%2): %3</source>
         <translation>机器人 %1（%2）：%3</translation>
     </message>
@@ -378,6 +378,11 @@
         <translation>机器人</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>Camera obstacles</source>
+        <translation>摄像头看到的障碍物</translation>
+    </message>
+    <message>
         <location line="+10"/>
         <source>World</source>
         <translation>世界</translation>
@@ -448,7 +453,7 @@
         <translation>无法保存截图：%1</translation>
     </message>
     <message>
-        <location line="-182"/>
+        <location line="-183"/>
         <source>3D &amp;map from the camera</source>
         <translation>摄像头三维地图(&amp;M)</translation>
     </message>

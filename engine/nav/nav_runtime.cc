@@ -105,6 +105,11 @@ MissionStatus NavRuntime::status() const {
   return navigator_.status();
 }
 
+std::vector<DepthMark> NavRuntime::CameraObstacles() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return navigator_.costmap().depth().Marks();
+}
+
 void NavRuntime::PublishLocked() {
   if (publish_) publish_(navigator_.status());
 }

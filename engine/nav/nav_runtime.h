@@ -59,6 +59,9 @@ class NavRuntime {
   void Cancel();
   void OnRobotStopped(const std::string& why);
   MissionStatus status() const;
+  /// The cells the camera marks as obstacles now (the depth layer: what the
+  /// laser does not see — low toys, table tops, overhangs), for the views.
+  std::vector<DepthMark> CameraObstacles() const;
 
   /// One control cycle at `now` (s on a monotonic clock); the thread calls it.
   void StepOnce(double now);

@@ -30,6 +30,8 @@
 #include "gui/map_view_2d.h"
 #include "gui/navigation_session.h"
 #include "gui/navigation_toolbar.h"
+#include "gui/palette.h"
+#include "gui/screenshot.h"
 #include "gui/scripted_drive.h"
 #include "gui/site_document.h"
 #include "gui/site_panel.h"
@@ -302,6 +304,33 @@ TEST_F(NavigationConsole, ANoGoZoneDrawnWithTheMouseIsKeptOutSavedMaskedAndUndon
   controller_->navigation()->Cancel();
   testing::Settle(500);
   testing::Shoot(window_, "site_zone_undone");
+}
+
+// What only the camera sees (the navigator's depth layer: table tops, toys
+// on the floor) is drawn in the map in its own colour, and the layer hides.
+TEST_F(NavigationConsole, CameraObstaclesAreDrawnInTheirOwnColour) {
+  ASSERT_TRUE(RunUntil([] { return controller_->navigation()->cameraObstacles().size() >= 10; }, 30000))
+      << controller_->navigation()->cameraObstacles().size() << " camera obstacle cells";
+  const auto orange_pixels = [](const QImage& shot) {
+    const QRect view(window_->mapView()->mapTo(window_, QPoint(0, 0)), window_->mapView()->size());
+    int n = 0;
+    for (int y = view.top(); y <= view.bottom(); ++y)
+      for (int x = view.left(); x <= view.right(); ++x) {
+        const QColor c = shot.pixelColor(x, y);
+        n += std::abs(c.red() - palette::kCameraObstacle.r) < 12 && std::abs(c.green() - palette::kCameraObstacle.g) < 12 &&
+             std::abs(c.blue() - palette::kCameraObstacle.b) < 12;
+      }
+    return n;
+  };
+  testing::Settle(1500);  // the layer is refreshed twice a second, drawn with the next snapshot
+  const int shown = orange_pixels(testing::Shoot(window_, "camera_obstacles"));
+  std::printf("%zu camera obstacle cells, %d pixels in their colour\n", controller_->navigation()->cameraObstacles().size(),
+              shown);
+  EXPECT_GE(shown, 40);
+  window_->mapView()->SetLayerVisible(MapLayer::kCamera, false);
+  testing::Settle(500);
+  EXPECT_LE(orange_pixels(GrabWindow(window_)), shown / 10);
+  window_->mapView()->SetLayerVisible(MapLayer::kCamera, true);
 }
 
 TEST_F(NavigationConsole, PlacesChosenInTheListInOrderMakeAPatrol) {
