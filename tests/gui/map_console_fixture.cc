@@ -114,8 +114,10 @@ bool MapConsole::EngineGoesOn() {
 
 double MapConsole::ScanOnWalls(const QString& name) {
   window_->mapView()->SetLayerVisible(MapLayer::kScan, false);
+  window_->mapView()->SetLayerVisible(MapLayer::kCamera, false);  // drawn over the walls they stand by
   const QImage shot = Shoot(window_, name);  // no event is processed since drawn_ was drawn
   window_->mapView()->SetLayerVisible(MapLayer::kScan, true);
+  window_->mapView()->SetLayerVisible(MapLayer::kCamera, true);
   std::vector<QPoint> scan;
   for (const Eigen::Vector2d& p : drawn_->scan_in_map) scan.push_back(MapPixel(window_, p));
   const auto on = CountPointsOnColour(shot, scan, palette::kOccupied, 1);

@@ -80,7 +80,8 @@ class SlamConsole : public ::testing::Test {
 
   // How many of the drawn snapshot's scan points, moved by `shift`, fall
   // within 1 px of an occupied-coloured pixel in a screenshot of the map view
-  // with the scan layer hidden (and the map too, if asked): all of them, and
+  // with the scan layer hidden (and the camera's obstacles, drawn over the
+  // walls they stand by; and the map too, if asked): all of them, and
   // those that hit the room's static structure (within 0.1 m of a solid of
   // the world file). The children move: the map does not keep them, and a
   // child next to the robot hides a fifth of the room.
@@ -90,9 +91,11 @@ class SlamConsole : public ::testing::Test {
   static OnWalls ScanOnWalls(const QString& name, const Eigen::Vector2d& shift, bool hide_map) {
     MapView2D* view = window_->mapView();
     view->SetLayerVisible(MapLayer::kScan, false);
+    view->SetLayerVisible(MapLayer::kCamera, false);
     if (hide_map) view->SetLayerVisible(MapLayer::kMap, false);
     const QImage shot = testing::Shoot(window_, name);  // no event is processed since drawn_ was drawn
     view->SetLayerVisible(MapLayer::kScan, true);
+    view->SetLayerVisible(MapLayer::kCamera, true);
     view->SetLayerVisible(MapLayer::kMap, true);
     std::vector<QPoint> all, structure;
     for (const Eigen::Vector2d& p : drawn_->scan_in_map) {
@@ -157,8 +160,9 @@ TEST_F(SlamConsole, GroundTruthOverlayIsOffByDefaultAndDrawsWhenSwitchedOn) {
   // No event is processed between the three screenshots, so only the
   // overlay changes what is drawn. The robot, its trajectory and the scan
   // are hidden: the robot starts at the charging dock, and drawn over its
-  // dot it would hide the overlay there.
-  for (MapLayer layer : {MapLayer::kTrajectory, MapLayer::kScan, MapLayer::kRobot}) {
+  // dot it would hide the overlay there; so are the camera's obstacles,
+  // drawn over the table tops.
+  for (MapLayer layer : {MapLayer::kTrajectory, MapLayer::kScan, MapLayer::kRobot, MapLayer::kCamera}) {
     window_->mapView()->SetLayerVisible(layer, false);
   }
   const QImage off = testing::Shoot(window_, "overlay_off");
@@ -167,7 +171,7 @@ TEST_F(SlamConsole, GroundTruthOverlayIsOffByDefaultAndDrawsWhenSwitchedOn) {
   const QImage on = testing::Shoot(window_, "overlay_on");
   window_->SetGroundTruthVisible(false);
   const QImage off_again = window_->grab().toImage().convertToFormat(QImage::Format_RGB32);
-  for (MapLayer layer : {MapLayer::kTrajectory, MapLayer::kScan, MapLayer::kRobot}) {
+  for (MapLayer layer : {MapLayer::kTrajectory, MapLayer::kScan, MapLayer::kRobot, MapLayer::kCamera}) {
     window_->mapView()->SetLayerVisible(layer, true);
   }
   auto differ = [](const QImage& a, const QImage& b, const std::vector<QPoint>& at) {
@@ -220,8 +224,11 @@ TEST_F(SlamConsole, MapViewKeepsRedrawingWhileTheRobotDrivesWithinTheThrottle) {
   EXPECT_LE(redraws / seconds, 16.0) << "the throttle lets more than 15 redraws a second through";
   // The map image is rebuilt at most 5 times a second: most redraws reuse it.
   EXPECT_LT(window_->mapView()->mapUploads() - uploads, static_cast<std::uint64_t>(redraws));
-  EXPECT_EQ(window_->sceneView()->redraws() - scene_start, static_cast<std::uint64_t>(redraws))
-      << "the 3D view does not redraw with the map";
+  // The 3D view follows too, at most SceneView3D::kMaxHz times a second.
+  const double scene = static_cast<double>(window_->sceneView()->redraws() - scene_start);
+  std::printf("3D view: %.0f redraws = %.1f Hz\n", scene, scene / seconds);
+  EXPECT_GE(scene, std::min(redraws, 0.5 * SceneView3D::kMaxHz * seconds)) << "the 3D view does not redraw with the map";
+  EXPECT_LE(scene / seconds, SceneView3D::kMaxHz + 0.5) << "the 3D view redraws beyond its cap";
 }
 
 }  // namespace
