@@ -65,6 +65,7 @@ void NavigationSession::SetTripsAllowed(bool allowed, const QString& why) {
 
 void NavigationSession::SetNeedsLocalization(bool needs) {
   needs_localization_ = needs;
+  tracking_ = slam::TrackingState::kInitializing;  // until the (maybe new) localizer's next snapshot says
   lost_since_.invalidate();
 }
 

@@ -407,7 +407,17 @@ TEST_F(MapConsole, NavigationModeSendsTheRobotOnceLocalizedAndLocalizationModeDo
   ASSERT_TRUE(std::isfinite(goal.x())) << "no free floor near the robot";
   const nav::MissionStatus sent = window_->navigationToolbar()->GoTo(goal.x(), goal.y(), at.theta);
   EXPECT_NE(sent.outcome, nav::Outcome::kUnreachable) << sent.reason;
-  controller_->navigation()->Cancel();
+  // A localizer that loses the robot stops the trip (here at once: no grace).
+  NavigationSession* nav = controller_->navigation();
+  if (nav->status().active()) {
+    const double grace = nav->lost_grace;
+    nav->lost_grace = 0.0;
+    nav->OnTracking(slam::TrackingState::kLost);
+    nav->lost_grace = grace;
+    EXPECT_EQ(nav->status().outcome, nav::Outcome::kStopped);
+    EXPECT_NE(nav->status().reason.find("lost its place"), std::string::npos) << nav->status().reason;
+  }
+  nav->Cancel();
 
   // Localization: the same localizer goes on; trips are refused with the reason.
   slam::SlamRuntime* localizer = controller_->runtime();
