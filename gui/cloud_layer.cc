@@ -38,11 +38,87 @@ constexpr int kMaxSplat = 4;
 constexpr float kVoxel = 0.02f;  // m, engine/cloud's default voxel
 }  // namespace
 
+namespace {
+
+// The nearest point's depth and colour per pixel, and the pixels they cover.
+struct Splats {
+  std::vector<float> depth;
+  std::vector<std::uint32_t> colour;
+  int min_x, min_y, max_x = -1, max_y = -1;
+  void Reset(int w, int h) {
+    depth.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 2.0f);
+    colour.resize(depth.size());
+    min_x = w, min_y = h, max_x = -1, max_y = -1;
+  }
+};
+
+// The cloud as the projection reads it: one array per coordinate (the
+// transform of a block of points then compiles to vector instructions), the
+// colour packed as the frame's RGBA.
+struct Columns {
+  std::vector<float> x, y, z;
+  std::vector<std::uint32_t> rgba;
+};
+
+void ProjectRange(const Columns& c, std::size_t begin, std::size_t end,
+                  const std::array<float, 16>& f, int w, int h, Splats* out) {
+  const float half_w = 0.5f * static_cast<float>(w), half_h = 0.5f * static_cast<float>(h);
+  // A voxel's width in pixels at clip w = 1 (perspective: it shrinks as 1/w).
+  const float voxel_px = kVoxel * std::abs(f[0]) * half_w;
+  constexpr std::size_t kBlock = 256;
+  float px_f[kBlock], py_f[kBlock], depth[kBlock], size[kBlock];
+  for (std::size_t base = begin; base < end; base += kBlock) {
+    const std::size_t n = std::min(kBlock, end - base);
+    const float* xs = c.x.data() + base;
+    const float* ys = c.y.data() + base;
+    const float* zs = c.z.data() + base;
+    // 1. Transform (no branch: a point out of view gets depth 3, past the far plane's 1).
+    for (std::size_t i = 0; i < n; ++i) {
+      const float x = xs[i], y = ys[i], zz = zs[i];
+      const float cw = f[12] * x + f[13] * y + f[14] * zz + f[15];
+      const float inv = 1.0f / (cw > 1e-6f ? cw : 1e-6f);
+      const float nx = (f[0] * x + f[1] * y + f[2] * zz + f[3]) * inv;
+      const float ny = (f[4] * x + f[5] * y + f[6] * zz + f[7]) * inv;
+      const float nz = (f[8] * x + f[9] * y + f[10] * zz + f[11]) * inv;
+      const bool in = cw > 1e-6f && nx >= -1.0f && nx < 1.0f && ny >= -1.0f && ny < 1.0f &&
+                      nz >= -1.0f && nz <= 1.0f;
+      px_f[i] = (nx + 1.0f) * half_w;
+      py_f[i] = (ny + 1.0f) * half_h;
+      depth[i] = in ? 0.5f * (nz + 1.0f) : 3.0f;
+      size[i] = voxel_px * inv + 0.5f;
+    }
+    // 2. Splat, nearest first by the depth test.
+    for (std::size_t i = 0; i < n; ++i) {
+      const float d = depth[i];
+      if (d > 1.0f) continue;
+      const int px = static_cast<int>(px_f[i]), py = static_cast<int>(py_f[i]);
+      const int splat = std::clamp(static_cast<int>(size[i]), 1, kMaxSplat);
+      const std::uint32_t pixel = c.rgba[base + i];
+      for (int dy = 0; dy < splat && py + dy < h; ++dy) {
+        const std::size_t row = static_cast<std::size_t>(py + dy) * static_cast<std::size_t>(w);
+        float* z_row = out->depth.data() + row;
+        std::uint32_t* c_row = out->colour.data() + row;
+        for (int dx = 0; dx < splat && px + dx < w; ++dx) {
+          if (d >= z_row[px + dx]) continue;
+          z_row[px + dx] = d;
+          c_row[px + dx] = pixel;
+        }
+      }
+      out->min_x = std::min(out->min_x, px), out->min_y = std::min(out->min_y, py);
+      out->max_x = std::max(out->max_x, std::min(w - 1, px + splat - 1));
+      out->max_y = std::max(out->max_y, std::min(h - 1, py + splat - 1));
+    }
+  }
+}
+
+}  // namespace
+
 struct CloudLayer::Impl {
   vtkRenderer* renderer = nullptr;
   vtkNew<vtkCallbackCommand> on_end;
   unsigned long tag = 0;
   std::shared_ptr<const std::vector<ColouredPoint>> points;
+  Columns columns;  // the same points, as the projection reads them
   bool visible = true;
   std::uint64_t version = 0;
   // The projection kept: for each pixel of the renderer's viewport the
@@ -60,60 +136,6 @@ struct CloudLayer::Impl {
   void Composite();
 };
 
-namespace {
-
-// The nearest point's depth and colour per pixel, and the pixels they cover.
-struct Splats {
-  std::vector<float> depth;
-  std::vector<std::uint32_t> colour;
-  int min_x, min_y, max_x = -1, max_y = -1;
-  void Reset(int w, int h) {
-    depth.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 2.0f);
-    colour.resize(depth.size());
-    min_x = w, min_y = h, max_x = -1, max_y = -1;
-  }
-};
-
-void ProjectRange(const ColouredPoint* begin, const ColouredPoint* end,
-                  const std::array<float, 16>& f, int w, int h, Splats* out) {
-  const float half_w = 0.5f * static_cast<float>(w), half_h = 0.5f * static_cast<float>(h);
-  // A voxel's width in pixels at clip w = 1 (perspective: it shrinks as 1/w).
-  const float voxel_px = kVoxel * std::abs(f[0]) * half_w;
-  for (const ColouredPoint* p = begin; p != end; ++p) {
-    const float x = p->xyz.x(), y = p->xyz.y(), zz = p->xyz.z();
-    const float cw = f[12] * x + f[13] * y + f[14] * zz + f[15];
-    if (cw <= 1e-6f) continue;  // behind the camera
-    const float inv = 1.0f / cw;
-    const float nx = (f[0] * x + f[1] * y + f[2] * zz + f[3]) * inv;
-    const float ny = (f[4] * x + f[5] * y + f[6] * zz + f[7]) * inv;
-    const float nz = (f[8] * x + f[9] * y + f[10] * zz + f[11]) * inv;
-    if (!(nx >= -1.0f && nx < 1.0f && ny >= -1.0f && ny < 1.0f && nz >= -1.0f && nz <= 1.0f))
-      continue;
-    const int px = static_cast<int>((nx + 1.0f) * half_w),
-              py = static_cast<int>((ny + 1.0f) * half_h);
-    const float d = 0.5f * (nz + 1.0f);
-    const int splat = std::clamp(static_cast<int>(voxel_px * inv + 0.5f), 1, kMaxSplat);
-    const std::uint8_t bytes[4] = {p->r, p->g, p->b, 255};
-    std::uint32_t pixel = 0;
-    std::memcpy(&pixel, bytes, 4);
-    for (int dy = 0; dy < splat && py + dy < h; ++dy) {
-      const std::size_t row = static_cast<std::size_t>(py + dy) * static_cast<std::size_t>(w);
-      float* z_row = out->depth.data() + row;
-      std::uint32_t* c_row = out->colour.data() + row;
-      for (int dx = 0; dx < splat && px + dx < w; ++dx) {
-        if (d >= z_row[px + dx]) continue;
-        z_row[px + dx] = d;
-        c_row[px + dx] = pixel;
-      }
-    }
-    out->min_x = std::min(out->min_x, px), out->min_y = std::min(out->min_y, py);
-    out->max_x = std::max(out->max_x, std::min(w - 1, px + splat - 1));
-    out->max_y = std::max(out->max_y, std::min(h - 1, py + splat - 1));
-  }
-}
-
-}  // namespace
-
 // On the GUI thread: it waits for the frame anyway. (Two threads, each
 // projecting half into its own buffers, measured no faster here: llvmpipe's
 // and Xvfb's threads share the same two cores.)
@@ -123,10 +145,10 @@ void CloudLayer::Impl::Project(const std::array<double, 16>& m, int w, int h) {
   splats.depth = std::move(depth);
   splats.colour = std::move(colour);
   splats.Reset(w, h);
-  if (points && !points->empty()) {
+  if (!columns.x.empty()) {
     std::array<float, 16> f;
     for (int i = 0; i < 16; ++i) f[i] = static_cast<float>(m[i]);
-    ProjectRange(points->data(), points->data() + points->size(), f, w, h, &splats);
+    ProjectRange(columns, 0, columns.x.size(), f, w, h, &splats);
   }
   depth = std::move(splats.depth);
   colour = std::move(splats.colour);
@@ -190,8 +212,18 @@ std::size_t CloudLayer::size() const { return impl_->points ? impl_->points->siz
 void CloudLayer::SetVisible(bool visible) { impl_->visible = visible; }
 
 void CloudLayer::Show(std::shared_ptr<const std::vector<ColouredPoint>> points) {
-  impl_->points = std::move(points);
-  ++impl_->version;
+  Impl& d = *impl_;
+  d.points = std::move(points);
+  const std::size_t n = d.points ? d.points->size() : 0;
+  Columns& c = d.columns;
+  c.x.resize(n), c.y.resize(n), c.z.resize(n), c.rgba.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const ColouredPoint& p = (*d.points)[i];
+    c.x[i] = p.xyz.x(), c.y[i] = p.xyz.y(), c.z[i] = p.xyz.z();
+    const std::uint8_t bytes[4] = {p.r, p.g, p.b, 255};
+    std::memcpy(&c.rgba[i], bytes, 4);
+  }
+  ++d.version;
 }
 
 }  // namespace classmate::gui
