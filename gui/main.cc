@@ -123,8 +123,8 @@ int main(int argc, char** argv) try {
                                   "View > Language; at first, the system's).",
                                   "CODE");
   parser.addOptions({world_opt, shot_opt, after_opt, size_opt, robot_opt, key_opt, no_robot_opt, truth_opt,
-                     seed_opt, bench_opt, bench_json_opt, bench_cloud_opt, cloud_opt, orbit_opt, map_opt, mode_opt, language_opt, layout_opt,
-                     localizer_opt});
+                     seed_opt, bench_opt, bench_json_opt, bench_cloud_opt, cloud_opt, orbit_opt, map_opt, mode_opt,
+                     language_opt, layout_opt, localizer_opt});
   parser.process(app);
 
   const QStringList size = parser.value(size_opt).split('x');
@@ -146,7 +146,9 @@ int main(int argc, char** argv) try {
     return Usage("--bench-mapping runs on the built-in robot");
   }
   double orbit_seconds = 0.0;
-  if (parser.isSet(orbit_opt) && !seconds_of(orbit_opt, true, &orbit_seconds)) return Usage("--bench-orbit expects seconds");
+  if (parser.isSet(orbit_opt) && !seconds_of(orbit_opt, true, &orbit_seconds)) {
+    return Usage("--bench-orbit expects seconds");
+  }
   if (parser.isSet(orbit_opt) && !parser.isSet(cloud_opt)) return Usage("--bench-orbit needs --cloud");
   if (parser.isSet(mode_opt) && !parser.isSet(map_opt)) return Usage("--mode needs --map");
   const QString mode_name = parser.value(mode_opt);

@@ -26,7 +26,8 @@ MapMenu::MapMenu(ConsoleController* controller, QWidget* parent)
   save_as_ = addAction(tr("Save map &as…"), this, [this] { SaveAs(); });
   addSeparator();
   export_masks_ = addAction(tr("Export &masks…"), this, &MapMenu::ExportMasksInteractive);
-  export_masks_->setToolTip(tr("Write the no-go and slow zones as Nav2 keepout and speed masks (also done on every save)"));
+  export_masks_->setToolTip(
+      tr("Write the no-go and slow zones as Nav2 keepout and speed masks (also done on every save)"));
   export_cloud_ = addAction(tr("Export &3D map…"), this, &MapMenu::ExportCloudInteractive);
   export_cloud_->setToolTip(tr("Write the camera's 3D map of the room as a PLY point cloud"));
   // Remembered here: the controller knows no settings.

@@ -1,8 +1,9 @@
 #pragma once
 // The Map menu: New map, Open map…, Save map (Ctrl+S), Save map as…, the
-// recent maps, and exports: Nav2's keepout/speed masks, the 3D map (PLY). It asks the user (file dialogs, how to use a .cmap, what to
-// do with unsaved changes) and calls the controller; the modes and the files
-// are the controller's (ConsoleController's "Maps").
+// recent maps, and exports: Nav2's keepout/speed masks, the 3D map (PLY).
+// It asks the user (file dialogs, what to do on a map, what to do with
+// unsaved changes) and calls the controller; the modes and the files are
+// the controller's (ConsoleController's "Maps").
 
 #include <QMenu>
 #include <functional>

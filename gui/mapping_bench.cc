@@ -58,7 +58,8 @@ void MappingBench::Poll() {
       if (window_->sceneView()->cloudPoints() >= cloud_points_) {
         BeginMeasuring();
       } else if (driving_.elapsed() > 600000) {
-        std::fprintf(stderr, "classmate-console: --bench-mapping: the 3D map had %zu points after 10 minutes, not %zu\n",
+        std::fprintf(stderr,
+                     "classmate-console: --bench-mapping: the 3D map had %zu points after 10 minutes, not %zu\n",
                      window_->sceneView()->cloudPoints(), cloud_points_);
         QApplication::exit(1);
       }

@@ -501,7 +501,7 @@
         <translation>地图另存为(&amp;A)…</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+65"/>
         <source>%1? The map, its places or its zones have changes that are not saved.</source>
         <translation>%1？地图、地点或区域还有未保存的更改。</translation>
     </message>
@@ -547,12 +547,12 @@
         <translation>Classmate 地图 (*.cmap)</translation>
     </message>
     <message>
-        <location line="-118"/>
+        <location line="-119"/>
         <source>Export &amp;masks…</source>
         <translation>导出掩膜(&amp;M)…</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Write the no-go and slow zones as Nav2 keepout and speed masks (also done on every save)</source>
         <translation>将禁行区和慢行区写成 Nav2 禁入和限速掩膜（每次保存时也会写出）</translation>
     </message>
@@ -662,7 +662,7 @@
 <context>
     <name>NavigationSession</name>
     <message>
-        <location filename="../gui/navigation_session.cc" line="+107"/>
+        <location filename="../gui/navigation_session.cc" line="+108"/>
         <source>e-stop: %1</source>
         <translation>急停：%1</translation>
     </message>

@@ -211,7 +211,10 @@ TEST(TeacherFlow, MapNamePlacesZoneGoStopSaveRestartLoadAndGoToTheDoor) {
   EXPECT_EQ(console->controller->site()->site().places.size(), 3u);
   EXPECT_EQ(console->controller->site()->site().zones.no_go.size(), 1u);
   ASSERT_TRUE(RunUntil(
-      [&] { return console->drawn && console->drawn->sequence > 0 && console->drawn->tracking == slam::TrackingState::kTracking; },
+      [&] {
+        return console->drawn && console->drawn->sequence > 0 &&
+               console->drawn->tracking == slam::TrackingState::kTracking;
+      },
       60000))
       << "the robot did not find its place on the map";
   testing::Shoot(console->window.get(), "flow_7_opened");
