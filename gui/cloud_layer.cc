@@ -117,8 +117,7 @@ struct CloudLayer::Impl {
   vtkRenderer* renderer = nullptr;
   vtkNew<vtkCallbackCommand> on_end;
   unsigned long tag = 0;
-  std::shared_ptr<const std::vector<ColouredPoint>> points;
-  Columns columns;  // the same points, as the projection reads them
+  Columns columns;  // the points shown, as the projection reads them
   bool visible = true;
   std::uint64_t version = 0;
   // The projection kept: for each pixel of the renderer's viewport the
@@ -200,25 +199,24 @@ CloudLayer::CloudLayer(vtkRenderer* renderer) : impl_(std::make_unique<Impl>()) 
   d.on_end->SetClientData(impl_.get());
   d.on_end->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
     auto* impl = static_cast<Impl*>(client);
-    if (impl->visible && impl->points && !impl->points->empty()) impl->Composite();
+    if (impl->visible && !impl->columns.x.empty()) impl->Composite();
   });
   d.tag = renderer->AddObserver(vtkCommand::EndEvent, d.on_end);
 }
 
 CloudLayer::~CloudLayer() { impl_->renderer->RemoveObserver(impl_->tag); }
 
-std::size_t CloudLayer::size() const { return impl_->points ? impl_->points->size() : 0; }
+std::size_t CloudLayer::size() const { return impl_->columns.x.size(); }
 
 void CloudLayer::SetVisible(bool visible) { impl_->visible = visible; }
 
-void CloudLayer::Show(std::shared_ptr<const std::vector<ColouredPoint>> points) {
+void CloudLayer::Show(const std::shared_ptr<const std::vector<ColouredPoint>>& points) {
   Impl& d = *impl_;
-  d.points = std::move(points);
-  const std::size_t n = d.points ? d.points->size() : 0;
+  const std::size_t n = points ? points->size() : 0;
   Columns& c = d.columns;
   c.x.resize(n), c.y.resize(n), c.z.resize(n), c.rgba.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const ColouredPoint& p = (*d.points)[i];
+    const ColouredPoint& p = (*points)[i];
     c.x[i] = p.xyz.x(), c.y[i] = p.xyz.y(), c.z[i] = p.xyz.z();
     const std::uint8_t bytes[4] = {p.r, p.g, p.b, 255};
     std::memcpy(&c.rgba[i], bytes, 4);

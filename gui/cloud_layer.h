@@ -19,8 +19,8 @@ class CloudLayer {
   explicit CloudLayer(vtkRenderer* renderer);
   ~CloudLayer();
 
-  /// Replaces the points drawn (map frame), from the next render on.
-  void Show(std::shared_ptr<const std::vector<ColouredPoint>> points);
+  /// Replaces the points drawn (map frame; copied), from the next render on.
+  void Show(const std::shared_ptr<const std::vector<ColouredPoint>>& points);
   void Clear() { Show(nullptr); }
   void SetVisible(bool visible);
   std::size_t size() const;

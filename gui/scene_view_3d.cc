@@ -176,7 +176,7 @@ void SceneView3D::ShowCloud(std::shared_ptr<const std::vector<ColouredPoint>> po
   if (points) {
     for (const ColouredPoint& p : *points) d.cloud_bounds.extend(p.xyz.head<2>().cast<double>());
   }
-  d.cloud->Show(std::move(points));
+  d.cloud->Show(points);
   // A cloud alone (a saved 3D map shown without a robot) is what the view frames.
   if (!d.user_navigated && d.map->fit_bounds().isEmpty() && (had_bounds || !d.cloud_bounds.isEmpty())) Fit();
   Render();
