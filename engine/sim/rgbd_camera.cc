@@ -129,13 +129,15 @@ void RgbdCamera::Render(double stamp, const Eigen::Isometry3d& map_from_camera,
 }
 
 void RgbdCamera::BuildShading(const Mesh& mesh, std::vector<ShadeInfo>* out) const {
-  const Eigen::Vector3f light = Eigen::Vector3f(0.35f, 0.25f, 0.9f).normalized();
+  const Eigen::Vector3f light = world_.lighting.direction.normalized().cast<float>();
+  const auto ambient = static_cast<float>(world_.lighting.ambient);
+  const auto diffuse = static_cast<float>(world_.lighting.diffuse);
   for (const Surface& f : mesh.surfaces) {
     ShadeInfo si;
     si.kind = f.kind;
     si.object_id = static_cast<std::uint16_t>(f.object_id);
     si.cls = static_cast<std::uint8_t>(world_.objects[static_cast<std::size_t>(f.object_id)].cls);
-    si.brightness = 0.55f + 0.5f * std::max(0.0f, f.normal.dot(light));
+    si.brightness = ambient + diffuse * std::max(0.0f, f.normal.dot(light));
     si.has_depth = f.material == world::Material::kOpaque;
     world::Rgb c = Scale(f.color, si.brightness);
     if (f.material == world::Material::kGlass) {  // a pale blue sheen, no see-through

@@ -107,6 +107,16 @@ struct ChildSpec {
   Rgb color{230, 120, 80};
 };
 
+/// The room's light as the camera shades it: a surface facing `direction`
+/// (towards the light, map frame) gets ambient + diffuse, one facing away
+/// gets ambient. Randomised by the room generator so a detector trained on
+/// generated rooms does not learn one room's lighting.
+struct Lighting {
+  Eigen::Vector3d direction = Eigen::Vector3d(0.35, 0.25, 0.9);
+  double ambient = 0.55;
+  double diffuse = 0.5;
+};
+
 struct World {
   std::string name;
   std::string source_path;               ///< file it was loaded from, if any
@@ -116,6 +126,7 @@ struct World {
   std::vector<Place> places;
   std::vector<ChildSpec> children;
   Rigid2 robot_start;
+  Lighting lighting;
 
   /// Axis-aligned bounds of the floor and every static solid.
   Eigen::AlignedBox2d Bounds() const;

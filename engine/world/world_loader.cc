@@ -541,7 +541,8 @@ World ParseWorld(const std::string& yaml_text, const std::string& file) {
   const Field top(root, "", &file, 1);
 
   top.OnlyKeys(
-      {"version", "name", "floor", "walls", "objects", "posters", "places", "children", "robot"});
+      {"version", "name", "floor", "walls", "objects", "posters", "places", "children", "robot",
+                "lighting"});
 
   World world;
   world.source_path = file;
@@ -567,6 +568,17 @@ World ParseWorld(const std::string& yaml_text, const std::string& file) {
     f.OnlyKeys({"name", "pose"});
     world.places.push_back(Place{f.Required("name").Text(), f.Required("pose").Pose()});
   });
+  if (const Field light = top["lighting"]; light.present()) {
+    light.OnlyKeys({"direction", "ambient", "diffuse"});
+    if (light["direction"].present()) {
+      const std::vector<double> d = light["direction"].Numbers(3, 3);
+      const Eigen::Vector3d v(d[0], d[1], d[2]);
+      if (v.norm() < 1e-6) light["direction"].Fail("expected a non-zero [x, y, z]");
+      world.lighting.direction = v.normalized();
+    }
+    world.lighting.ambient = light["ambient"].InRange(0.0, 2.0, "", world.lighting.ambient);
+    world.lighting.diffuse = light["diffuse"].InRange(0.0, 2.0, "", world.lighting.diffuse);
+  }
   const Field robot = top.Required("robot");
   robot.OnlyKeys({"start"});
   world.robot_start = robot.Required("start").Pose();
