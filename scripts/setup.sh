@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Installs the Debian packages Classmate needs (scripts/debian-packages.txt).
+# Installs the Debian packages Classmate needs (scripts/debian-packages.txt,
+# or the list given: scripts/train_detector.sh passes training-packages.txt).
 # Non-interactive and idempotent: says nothing when everything is there.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-list="${here}/debian-packages.txt"
+list="${1:-${here}/debian-packages.txt}"
 
 mapfile -t wanted < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' "$list" | grep -v '^$')
 missing=()
