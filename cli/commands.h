@@ -12,6 +12,7 @@ int RunEval(int argc, char** argv);
 int RunPlan(int argc, char** argv);
 int RunCalibrate(int argc, char** argv);
 int RunCloud(int argc, char** argv);
+int RunDataset(int argc, char** argv);
 int RunLearnBeamModel(int argc, char** argv);
 /// Only in a build whose engine/nav has the navigator (cli/CMakeLists.txt).
 int RunExperiment(int argc, char** argv);

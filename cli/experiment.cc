@@ -15,6 +15,7 @@ const char kExperimentUsage[] =
     "usage: classmate experiment navigation --world W.yaml --trials N --seed S --json OUT [options]\n"
     "       classmate experiment barn --world barn_NNN.json --json OUT [options]\n"
     "       classmate experiment localization --world W.yaml --runs N --seed S --json OUT [options]\n"
+    "       classmate experiment detection --world W.yaml --runs N --seed S --json OUT [options]\n"
     "  `classmate experiment navigation --help` (or barn --help) lists the options\n";
 
 bool CanWrite(const std::string& path, std::string* why) {
@@ -45,6 +46,7 @@ int RunExperimentWith(int argc, char** argv, const experiment::NavigatorFactory&
   if (which == "navigation") return RunNavigationExperiment(argc - 1, argv + 1, navigators);
   if (which == "barn") return RunBarnExperiment(argc - 1, argv + 1, navigators);
   if (which == "localization") return RunLocalizationExperiment(argc - 1, argv + 1);
+  if (which == "detection") return RunDetectionExperiment(argc - 1, argv + 1);
   std::cerr << "classmate experiment: unknown experiment '" << which << "'\n" << kExperimentUsage;
   return 2;
 }

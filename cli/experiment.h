@@ -12,6 +12,7 @@ int RunExperimentWith(int argc, char** argv, const experiment::NavigatorFactory&
 int RunNavigationExperiment(int argc, char** argv, const experiment::NavigatorFactory& navigators);
 int RunBarnExperiment(int argc, char** argv, const experiment::NavigatorFactory& navigators);
 int RunLocalizationExperiment(int argc, char** argv);
+int RunDetectionExperiment(int argc, char** argv);
 
 /// Whether `path` can be written (its folder exists and may be written): checked
 /// before an experiment runs, so that a long run does not end without its output.

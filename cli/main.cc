@@ -34,6 +34,8 @@ const Command kCommands[] = {
      "          camera     the depth layer against the obstacles the laser misses, on a simulated session\n"},
     {"cloud", "the 3D map: a session's RGB-D frames on the SLAM trajectory, voxel-filtered, as PLY", classmate::cli::RunCloud},
     {"calibrate", "the camera's mount on the LiDAR from a recorded drive (seed 001's eq. 2)", classmate::cli::RunCalibrate},
+    {"dataset", "detection: camera frames of generated rooms with YOLO labels, to train the detector",
+     classmate::cli::RunDataset},
     {"learn-beam-model", "seed 000's beam model U fitted by EM to a log on its map (docs/localization.md)",
      classmate::cli::RunLearnBeamModel},
     {"plan", "global planners (A*, seed 001's GA) on a Moving AI benchmark map", classmate::cli::RunPlan},
@@ -41,7 +43,8 @@ const Command kCommands[] = {
     {"experiment", "the navigator scored headless in the simulator (docs/experiments.md):", classmate::cli::RunExperiment,
      "          navigation  random reachable trials in a room mapped by SLAM: success, collisions, zones\n"
      "          barn        a BARN obstacle course with the challenge's robot, rules and metric\n"
-     "          localization  seed 000's localizer against laser-only, visual-only and AMCL filters\n"},
+     "          localization  seed 000's localizer against laser-only, visual-only and AMCL filters\n"
+     "          detection   seed 001's obstacle detection and recognition: modalities, mAP, tracking\n"},
 #endif
 };
 

@@ -16,4 +16,6 @@ classmate_library(classmate_experiment
     barn_run.cc
     report_json.cc
     localization_experiment.cc
-  PUBLIC_DEPS classmate_localization classmate_sim classmate_slam classmate_nav classmate_eval classmate_world classmate_common Eigen3::Eigen)
+    detection_dataset.cc
+    detection_experiment.cc
+  PUBLIC_DEPS classmate_perception classmate_localization classmate_sim classmate_slam classmate_nav classmate_eval classmate_world classmate_common Eigen3::Eigen)

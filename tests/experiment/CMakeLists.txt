@@ -10,6 +10,7 @@ classmate_test(experiment_test
     barn_test.cc
     experiment_cli_test.cc
     safety_guard_test.cc
+    detection_experiment_test.cc
   DEPS classmate_experiment classmate_cli_experiment classmate_net_sim classmate_world)
 
 # The real navigator through the tool, once engine/nav has it (as cli/CMakeLists.txt decides).
