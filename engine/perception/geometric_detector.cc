@@ -1,6 +1,7 @@
 #include "engine/perception/geometric_detector.h"
 
 #include <pcl/ModelCoefficients.h>
+#include <pcl/console/print.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -99,6 +100,12 @@ std::vector<Obstacle> GeometricDetector::FromDepth(const Eigen::Isometry3d& map_
     }
   }
   if (raw->size() < static_cast<std::size_t>(config_.min_cluster_voxels)) return {};
+  // A view without enough floor is no error: PCL would say so on stderr every frame.
+  static const bool quiet = [] {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    return true;
+  }();
+  (void)quiet;
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   pcl::VoxelGrid<pcl::PointXYZ> grid;
   grid.setInputCloud(raw);
