@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <QAction>
 #include <QDir>
 #include <QFileInfo>
@@ -15,6 +17,7 @@
 #include <QListWidget>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -149,13 +152,20 @@ TEST_F(NavigationConsole, AGoalClickPlansAPathAndTheRobotArrives) {
   ASSERT_TRUE(RunUntil(pick, 20000)) << "no clear floor 1-2 m from the robot in the SLAM map";
   // The goal tool, and a click where the map view draws the goal. A child
   // standing there makes the navigator refuse it (the obstacle layer): the
-  // next candidate then, as a teacher would click elsewhere.
+  // next candidate then, as a teacher would click elsewhere — at least 1 m
+  // from every goal tried, so that one child cannot stand by them all.
   MapView2D* view = window_->mapView();
   QWidget* target = view->vtkWidget();
   Eigen::Vector2d goal;
   bool accepted = false;
-  for (std::size_t i = 0; i < candidates.size() && i < 12 && !accepted; i += 3) {
+  std::vector<Eigen::Vector2d> tried;
+  for (std::size_t i = 0; i < candidates.size() && tried.size() < 8 && !accepted; ++i) {
+    if (std::any_of(tried.begin(), tried.end(),
+                    [&](const Eigen::Vector2d& t) { return (t - candidates[i]).norm() < 1.0; })) {
+      continue;
+    }
     goal = candidates[i];
+    tried.push_back(goal);
     window_->navigationToolbar()->goalAction()->setChecked(true);
     const QPoint pixel = view->MapToWidget(goal).toPoint();
     ASSERT_LT((view->WidgetToMap(pixel) - goal).norm(), 0.05);  // the two conversions agree
