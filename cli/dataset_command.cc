@@ -39,7 +39,8 @@ std::string LabelText(const std::vector<perception::TruthBox>& boxes, int width,
     const float cx = 0.5f * (b.box.x0 + b.box.x1) / static_cast<float>(width);
     const float cy = 0.5f * (b.box.y0 + b.box.y1) / static_cast<float>(height);
     std::snprintf(line, sizeof line, "%d %.6f %.6f %.6f %.6f\n", b.cls, cx, cy,
-                  b.box.width() / static_cast<float>(width), b.box.height() / static_cast<float>(height));
+                  b.box.width() / static_cast<float>(width),
+                  b.box.height() / static_cast<float>(height));
     text += line;
   }
   return text;
@@ -61,13 +62,20 @@ int RunDataset(int argc, char** argv) {
     for (int i = 2; i < argc; ++i) {
       const std::string a = argv[i];
       const bool has_value = i + 1 < argc;
-      if (a == "--rooms" && has_value) rooms = std::stoi(argv[++i]);
-      else if (a == "--frames" && has_value) frames = std::stoi(argv[++i]);
-      else if (a == "--seed" && has_value) seed = std::stoull(argv[++i]);
-      else if (a == "--out" && has_value) out = argv[++i];
-      else if (a == "--world" && has_value) worlds.emplace_back(argv[++i]);
-      else if (a == "--width" && has_value) options.width = std::stoi(argv[++i]);
-      else if (a == "--height" && has_value) options.height = std::stoi(argv[++i]);
+      if (a == "--rooms" && has_value)
+        rooms = std::stoi(argv[++i]);
+      else if (a == "--frames" && has_value)
+        frames = std::stoi(argv[++i]);
+      else if (a == "--seed" && has_value)
+        seed = std::stoull(argv[++i]);
+      else if (a == "--out" && has_value)
+        out = argv[++i];
+      else if (a == "--world" && has_value)
+        worlds.emplace_back(argv[++i]);
+      else if (a == "--width" && has_value)
+        options.width = std::stoi(argv[++i]);
+      else if (a == "--height" && has_value)
+        options.height = std::stoi(argv[++i]);
       else {
         std::cerr << kUsage;
         return 2;
@@ -116,7 +124,8 @@ int RunDataset(int argc, char** argv) {
     int f = 0;
     experiment::RenderDatasetFrames(
         w, seed * 7919u + static_cast<std::uint64_t>(r), frames, options,
-        [&](const RgbdFrame& frame, const FrameTruth&, const std::vector<perception::TruthBox>& boxes) {
+        [&](const RgbdFrame& frame, const FrameTruth&,
+            const std::vector<perception::TruthBox>& boxes) {
           char stem[160];
           std::snprintf(stem, sizeof stem, "%s_%04d", tag.c_str(), f++);
           cv::Mat rgb(frame.intrinsics.height, frame.intrinsics.width, CV_8UC3,
@@ -125,17 +134,20 @@ int RunDataset(int argc, char** argv) {
           cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
           std::vector<std::uint8_t> png;
           cv::imencode(".png", bgr, png);
-          io::WriteFileAtomically((fs::path(out) / "images" / (std::string(stem) + ".png")).string(),
-                                  std::string(png.begin(), png.end()));
-          io::WriteFileAtomically((fs::path(out) / "labels" / (std::string(stem) + ".txt")).string(),
-                                  LabelText(boxes, frame.intrinsics.width, frame.intrinsics.height));
+          io::WriteFileAtomically(
+              (fs::path(out) / "images" / (std::string(stem) + ".png")).string(),
+              std::string(png.begin(), png.end()));
+          io::WriteFileAtomically(
+              (fs::path(out) / "labels" / (std::string(stem) + ".txt")).string(),
+              LabelText(boxes, frame.intrinsics.width, frame.intrinsics.height));
           for (const auto& b : boxes) ++per_class[static_cast<std::size_t>(b.cls)];
           ++written;
         });
   }
   nlohmann::json counts;
   for (int c = 0; c < perception::kNumClasses; ++c) {
-    counts[perception::ClassNames()[static_cast<std::size_t>(c)]] = per_class[static_cast<std::size_t>(c)];
+    counts[perception::ClassNames()[static_cast<std::size_t>(c)]] =
+        per_class[static_cast<std::size_t>(c)];
   }
   manifest["images"] = written;
   manifest["boxes"] = counts;

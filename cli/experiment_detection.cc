@@ -23,8 +23,10 @@ namespace classmate::cli {
 namespace {
 
 const char kUsage[] =
-    "usage: classmate experiment detection --world W.yaml|generated:SEED --runs N --seed S --json OUT\n"
-    "                [--duration SEC] [--children K] [--model M.onnx [--names M.names]] [--no-detector]\n"
+    "usage: classmate experiment detection --world W.yaml|generated:SEED --runs N --seed S --json "
+    "OUT\n"
+    "                [--duration SEC] [--children K] [--model M.onnx [--names M.names]] "
+    "[--no-detector]\n"
     "  --world W      the room (docs/worlds.md), or generated:SEED for a generated one\n"
     "                 (the shipped detector was trained on seeds 1000..1199: score elsewhere)\n"
     "  --runs N       random drives among moving children (1..10000)\n"
@@ -35,15 +37,18 @@ const char kUsage[] =
     "                 --names its class names (default M with .names); a YOLOv5/v8 export needs\n"
     "                 --input WxH (e.g. 640x640)\n"
     "  --no-detector  geometry only (fused_detector is then fused)\n"
-    "  --json OUT     {\"obstacles\", \"modalities\": {\"lidar\"|\"rgbd\"|\"fused\"|\"fused_detector\":\n"
-    "                 {\"recall\", \"precision\"}}, \"map50\", \"child_recall_4m\", \"id_switches_per_100s\", ...}\n";
+    "  --json OUT     {\"obstacles\", \"modalities\": "
+    "{\"lidar\"|\"rgbd\"|\"fused\"|\"fused_detector\":\n"
+    "                 {\"recall\", \"precision\"}}, \"map50\", \"child_recall_4m\", "
+    "\"id_switches_per_100s\", ...}\n";
 
 }  // namespace
 
 int RunDetectionExperiment(int argc, char** argv) {
   const char* me = "classmate experiment detection";
-  std::string world_arg, json, model = std::string(CLASSMATE_RESOURCES_DIR) + "/models/classmate_detector.onnx",
-                               names, input;
+  std::string world_arg, json,
+      model = std::string(CLASSMATE_RESOURCES_DIR) + "/models/classmate_detector.onnx", names,
+      input;
   double runs = 0, seed = -1, duration = 60, children = -1;
   bool no_detector = false;
   for (int i = 1; i < argc; ++i) {
@@ -51,12 +56,18 @@ int RunDetectionExperiment(int argc, char** argv) {
     const bool has_value = i + 1 < argc;
     bool ok = true;
     if (a == "--help" || a == "-h") return std::cout << kUsage, 0;
-    if (a == "--world" && has_value) world_arg = argv[++i];
-    else if (a == "--json" && has_value) json = argv[++i];
-    else if (a == "--model" && has_value) model = argv[++i];
-    else if (a == "--names" && has_value) names = argv[++i];
-    else if (a == "--input" && has_value) input = argv[++i];
-    else if (a == "--no-detector") no_detector = true;
+    if (a == "--world" && has_value)
+      world_arg = argv[++i];
+    else if (a == "--json" && has_value)
+      json = argv[++i];
+    else if (a == "--model" && has_value)
+      model = argv[++i];
+    else if (a == "--names" && has_value)
+      names = argv[++i];
+    else if (a == "--input" && has_value)
+      input = argv[++i];
+    else if (a == "--no-detector")
+      no_detector = true;
     else if (a == "--runs" && has_value)
       ok = ParseNumber(argv[++i], &runs) && runs >= 1 && runs <= 10000 && runs == std::floor(runs);
     else if (a == "--seed" && has_value)
@@ -64,7 +75,8 @@ int RunDetectionExperiment(int argc, char** argv) {
     else if (a == "--duration" && has_value)
       ok = ParseNumber(argv[++i], &duration) && duration >= 5 && duration <= 3600;
     else if (a == "--children" && has_value)
-      ok = ParseNumber(argv[++i], &children) && children >= 0 && children <= 50 && children == std::floor(children);
+      ok = ParseNumber(argv[++i], &children) && children >= 0 && children <= 50 &&
+           children == std::floor(children);
     else
       ok = false;
     if (!ok) return std::cerr << me << ": bad argument '" << a << "'\n" << kUsage, 2;
@@ -89,13 +101,15 @@ int RunDetectionExperiment(int argc, char** argv) {
     }
   }
   std::string why;
-  if (!CanWrite(json, &why)) return std::cerr << me << ": cannot write --json " << json << ": " << why << "\n", 1;
+  if (!CanWrite(json, &why))
+    return std::cerr << me << ": cannot write --json " << json << ": " << why << "\n", 1;
   try {
     world::World w;
     const std::string prefix = "generated:";
     if (world_arg.rfind(prefix, 0) == 0) {
       double room_seed = -1;
-      if (!ParseNumber(world_arg.substr(prefix.size()), &room_seed) || room_seed < 0 || room_seed != std::floor(room_seed)) {
+      if (!ParseNumber(world_arg.substr(prefix.size()), &room_seed) || room_seed < 0 ||
+          room_seed != std::floor(room_seed)) {
         return std::cerr << me << ": --world generated:SEED wants a whole number\n", 2;
       }
       w = world::GenerateRoom(static_cast<std::uint64_t>(room_seed));
@@ -111,13 +125,17 @@ int RunDetectionExperiment(int argc, char** argv) {
     nlohmann::json out;
     out["obstacles"] = r.obstacles;
     out["obstacles_by_class"] = r.obstacles_by_class;
-    std::printf("%s: %d runs, %d frames, %d on-path obstacles\n", world_arg.c_str(), r.runs, r.frames, r.obstacles);
+    std::printf("%s: %d runs, %d frames, %d on-path obstacles\n", world_arg.c_str(), r.runs,
+                r.frames, r.obstacles);
     std::printf("%-15s %7s %9s %9s %7s\n", "modality", "recall", "precision", "reports", "false");
     for (const auto& [name, m] : r.modalities) {
-      out["modalities"][name] = {{"recall", m.recall}, {"precision", m.precision}, {"detected", m.detected},
-                                 {"true_reports", m.true_reports}, {"false_reports", m.false_reports}};
-      std::printf("%-15s %7.4f %9.4f %9d %7d\n", name.c_str(), m.recall, m.precision, m.true_reports + m.false_reports,
-                  m.false_reports);
+      out["modalities"][name] = {{"recall", m.recall},
+                                 {"precision", m.precision},
+                                 {"detected", m.detected},
+                                 {"true_reports", m.true_reports},
+                                 {"false_reports", m.false_reports}};
+      std::printf("%-15s %7.4f %9.4f %9d %7d\n", name.c_str(), m.recall, m.precision,
+                  m.true_reports + m.false_reports, m.false_reports);
     }
     out["recall_by_class"] = r.recall_by_class;
     out["map50"] = r.map50;
@@ -127,17 +145,24 @@ int RunDetectionExperiment(int argc, char** argv) {
     out["id_switches_per_100s"] = r.id_switches_per_100s;
     out["id_switches"] = r.id_switches;
     out["track_seconds"] = r.track_seconds;
-    out["velocity_error_mps"] = {{"median", r.velocity_error_median}, {"p95", r.velocity_error_p95}};
+    out["velocity_error_mps"] = {{"median", r.velocity_error_median},
+                                 {"p95", r.velocity_error_p95}};
     out["detector_ms"] = {{"median", r.detector_ms_median}, {"p95", r.detector_ms_p95}};
     out["perception_ms"] = {{"median", r.step_ms_median}, {"p95", r.step_ms_p95}};
     out["runs"] = r.runs;
     out["frames"] = r.frames;
     out["detector"] = no_detector ? "" : model;
-    std::printf("mAP@0.5 %.4f; child recall within 4 m %.4f (%d boxes); %d id switches in %.0f track-s (%.2f per 100 s)\n",
-                r.map50, r.child_recall_4m, r.child_boxes_4m, r.id_switches, r.track_seconds, r.id_switches_per_100s);
-    std::printf("velocity error of walking children: median %.3f, p95 %.3f m/s; detector %.1f ms, step %.1f ms "
-                "(median); wall %.0f s\n",
-                r.velocity_error_median, r.velocity_error_p95, r.detector_ms_median, r.step_ms_median, r.wall_seconds);
+    std::printf(
+        "mAP@0.5 %.4f; child recall within 4 m %.4f (%d boxes); %d id switches in %.0f track-s "
+        "(%.2f per 100 s)\n",
+        r.map50, r.child_recall_4m, r.child_boxes_4m, r.id_switches, r.track_seconds,
+        r.id_switches_per_100s);
+    std::printf(
+        "velocity error of walking children: median %.3f, p95 %.3f m/s; detector %.1f ms, step "
+        "%.1f ms "
+        "(median); wall %.0f s\n",
+        r.velocity_error_median, r.velocity_error_p95, r.detector_ms_median, r.step_ms_median,
+        r.wall_seconds);
     io::WriteFileAtomically(json, out.dump(2) + "\n");
     std::printf("wrote %s\n", json.c_str());
     return 0;

@@ -32,18 +32,21 @@ void RenderDatasetFrames(const world::World& world, std::uint64_t seed, int fram
   sim::Random rng(seed);
   const sim::ClearanceMap clearance(world, 0.05, 0.04, 1.5);
   const Eigen::AlignedBox2d bounds = world.Bounds();
-  const sim::CameraProfile profile = sim::CameraProfile::RealsenseD455(options.width, options.height);
+  const sim::CameraProfile profile =
+      sim::CameraProfile::RealsenseD455(options.width, options.height);
   sim::RgbdCamera camera(world, profile, sim::Random(seed ^ 0x5bd1e995ull));
   for (int f = 0; f < frames; ++f) {
     Eigen::Vector2d robot;
     if (!FreeSpot(clearance, bounds, options.min_clearance, rng, &robot)) return;
     const double heading = rng.Uniform(-kPi, kPi);
     sim::SimConfig config;
-    config.camera_mount.pitch_deg += rng.Uniform(-options.pitch_jitter_deg, options.pitch_jitter_deg);
+    config.camera_mount.pitch_deg +=
+        rng.Uniform(-options.pitch_jitter_deg, options.pitch_jitter_deg);
     config.camera_mount.epsilon.z() += rng.Uniform(-options.height_jitter, options.height_jitter);
     Eigen::Isometry3d map_from_base = Eigen::Isometry3d::Identity();
     map_from_base.translation() << robot.x(), robot.y(), 0.0;
-    map_from_base.linear() = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    map_from_base.linear() =
+        Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     const Eigen::Isometry3d map_from_camera = map_from_base * sim::BaseFromCamera(config);
 
     std::vector<sim::ChildBody> children;
@@ -76,9 +79,11 @@ void RenderDatasetFrames(const world::World& world, std::uint64_t seed, int fram
 
     RgbdFrame frame;
     FrameTruth truth;
-    camera.Render(static_cast<double>(f) / profile.rate_hz, map_from_camera, children, &frame, &truth);
+    camera.Render(static_cast<double>(f) / profile.rate_hz, map_from_camera, children, &frame,
+                  &truth);
     truth.map_from_base = Rigid2(robot.x(), robot.y(), heading);
-    sink(frame, truth, perception::VisibleBoxes(truth, frame.intrinsics.width, frame.intrinsics.height));
+    sink(frame, truth,
+         perception::VisibleBoxes(truth, frame.intrinsics.width, frame.intrinsics.height));
   }
 }
 

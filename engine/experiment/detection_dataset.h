@@ -25,8 +25,8 @@ struct DatasetFrameOptions {
   double pitch_jitter_deg = 5.0, height_jitter = 0.08;
 };
 
-using DatasetFrameSink =
-    std::function<void(const RgbdFrame& frame, const FrameTruth& truth, const std::vector<perception::TruthBox>& boxes)>;
+using DatasetFrameSink = std::function<void(const RgbdFrame& frame, const FrameTruth& truth,
+                                            const std::vector<perception::TruthBox>& boxes)>;
 
 /// Renders `frames` frames of `world` and hands each to `sink`.
 void RenderDatasetFrames(const world::World& world, std::uint64_t seed, int frames,

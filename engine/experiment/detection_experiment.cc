@@ -22,9 +22,16 @@ using world::ObjectClass;
 
 bool IsObstacleClass(ObjectClass c) {
   switch (c) {
-    case ObjectClass::kTable: case ObjectClass::kChair: case ObjectClass::kShelf: case ObjectClass::kCubby:
-    case ObjectClass::kToy: case ObjectClass::kOther: case ObjectClass::kChild: return true;
-    default: return false;
+    case ObjectClass::kTable:
+    case ObjectClass::kChair:
+    case ObjectClass::kShelf:
+    case ObjectClass::kCubby:
+    case ObjectClass::kToy:
+    case ObjectClass::kOther:
+    case ObjectClass::kChild:
+      return true;
+    default:
+      return false;
   }
 }
 bool IsStructure(ObjectClass c) { return c == ObjectClass::kWall || c == ObjectClass::kGlass; }
@@ -60,7 +67,8 @@ std::vector<StaticObject> SampleObjects(const world::World& w) {
   }
   std::vector<StaticObject> out;
   for (auto& [id, o] : by_id) out.push_back(std::move(o));
-  std::sort(out.begin(), out.end(), [](const StaticObject& a, const StaticObject& b) { return a.id < b.id; });
+  std::sort(out.begin(), out.end(),
+            [](const StaticObject& a, const StaticObject& b) { return a.id < b.id; });
   return out;
 }
 
@@ -74,8 +82,8 @@ struct Corridor {
 };
 
 bool BoxHolds(const Obstacle& o, const Eigen::Vector2d& p, double margin) {
-  return p.x() >= o.min.x() - margin && p.x() <= o.max.x() + margin && p.y() >= o.min.y() - margin &&
-         p.y() <= o.max.y() + margin;
+  return p.x() >= o.min.x() - margin && p.x() <= o.max.x() + margin &&
+         p.y() >= o.min.y() - margin && p.y() <= o.max.y() + margin;
 }
 double BoxDistance(const Obstacle& o, const Eigen::Vector2d& p) {
   const double dx = std::max({o.min.x() - p.x(), 0.0, p.x() - o.max.x()});
@@ -102,9 +110,15 @@ struct ObstacleTally {
 
 class Scorer : public sim::SensorSink {
  public:
-  Scorer(const world::World& w, const DetectionOptions& o, perception::PerceptionPipeline* pipeline,
-         perception::ApAccumulator* ap, DetectionReport* report)
-      : options_(o), pipeline_(pipeline), ap_(ap), report_(report), objects_(SampleObjects(w)) {}
+  Scorer(const world::World& w, const DetectionOptions& o, double camera_rate_hz,
+         perception::PerceptionPipeline* pipeline, perception::ApAccumulator* ap,
+         DetectionReport* report)
+      : options_(o),
+        step_seconds_(o.frame_every / camera_rate_hz),
+        pipeline_(pipeline),
+        ap_(ap),
+        report_(report),
+        objects_(SampleObjects(w)) {}
 
   void OnState(const WorldState& s) override { state_ = s; }
   void OnScan(const LaserScan& scan, const ScanTruth& truth) override {
@@ -120,7 +134,7 @@ class Scorer : public sim::SensorSink {
     ++report_->frames;
     step_ms.push_back(step.total_ms);
     if (pipeline_->has_detector()) detector_ms.push_back(step.detector_ms);
-    const double dt = options_.frame_every / 15.0;
+    const double dt = step_seconds_;
 
     std::unordered_map<int, int> pixels;
     for (const std::uint16_t id : truth.object_ids) {
@@ -128,23 +142,30 @@ class Scorer : public sim::SensorSink {
     }
     auto perceivable = [&](int id) {
       const auto it = pixels.find(id);
-      return (it != pixels.end() && it->second >= options_.min_pixels) || laser_hits_.count(static_cast<std::uint16_t>(id)) != 0;
+      return (it != pixels.end() && it->second >= options_.min_pixels) ||
+             laser_hits_.count(static_cast<std::uint16_t>(id)) != 0;
     };
-    const Corridor corridor{truth.map_from_base.inverse(), options_.corridor_near, options_.corridor_far,
-                            options_.corridor_half_width};
-    const std::array<const std::vector<Obstacle>*, 4> reports = {&step.lidar, &step.depth, &step.fused, &step.recognised};
+    const Corridor corridor{truth.map_from_base.inverse(), options_.corridor_near,
+                            options_.corridor_far, options_.corridor_half_width};
+    const std::array<const std::vector<Obstacle>*, 4> reports = {&step.lidar, &step.depth,
+                                                                 &step.fused, &step.recognised};
 
     // On-path obstacles and who saw them.
     for (const StaticObject& o : objects_) {
       if (IsStructure(o.cls) || !perceivable(o.id)) continue;
-      if (std::none_of(o.samples.begin(), o.samples.end(), [&](const Eigen::Vector2d& p) { return corridor.Contains(p); })) continue;
+      if (std::none_of(o.samples.begin(), o.samples.end(),
+                       [&](const Eigen::Vector2d& p) { return corridor.Contains(p); }))
+        continue;
       ObstacleTally& t = tallies_[o.id];
       t.cls = o.cls;
       ++t.on_path;
       for (std::size_t m = 0; m < 4; ++m) {
-        const bool hit = std::any_of(reports[m]->begin(), reports[m]->end(), [&](const Obstacle& r) {
-          return std::any_of(o.samples.begin(), o.samples.end(), [&](const Eigen::Vector2d& p) { return BoxHolds(r, p, options_.match_margin); });
-        });
+        const bool hit =
+            std::any_of(reports[m]->begin(), reports[m]->end(), [&](const Obstacle& r) {
+              return std::any_of(o.samples.begin(), o.samples.end(), [&](const Eigen::Vector2d& p) {
+                return BoxHolds(r, p, options_.match_margin);
+              });
+            });
         if (hit) ++t.seen[m];
       }
     }
@@ -159,8 +180,10 @@ class Scorer : public sim::SensorSink {
       t.cls = ObjectClass::kChild;
       ++t.on_path;
       for (std::size_t m = 0; m < 4; ++m) {
-        const bool hit = std::any_of(reports[m]->begin(), reports[m]->end(),
-                                     [&](const Obstacle& r) { return BoxDistance(r, c) <= a.radius + options_.match_margin; });
+        const bool hit =
+            std::any_of(reports[m]->begin(), reports[m]->end(), [&](const Obstacle& r) {
+              return BoxDistance(r, c) <= a.radius + options_.match_margin;
+            });
         if (hit) ++t.seen[m];
       }
     }
@@ -171,33 +194,44 @@ class Scorer : public sim::SensorSink {
         if (!corridor.Contains(r.centre2d(), half.norm())) continue;
         bool real = false, structure = false;
         for (const StaticObject& o : objects_) {
-          const bool hit = std::any_of(o.samples.begin(), o.samples.end(), [&](const Eigen::Vector2d& p) { return BoxHolds(r, p, options_.match_margin); });
+          const bool hit = std::any_of(
+              o.samples.begin(), o.samples.end(),
+              [&](const Eigen::Vector2d& p) { return BoxHolds(r, p, options_.match_margin); });
           if (!hit) continue;
           (IsStructure(o.cls) ? structure : real) = true;
           if (real) break;
         }
         for (const AgentTruth& a : state_.agents) {
-          if (!real && BoxDistance(r, a.map_from_agent.translation()) <= a.radius + options_.match_margin) real = true;
+          if (!real &&
+              BoxDistance(r, a.map_from_agent.translation()) <= a.radius + options_.match_margin)
+            real = true;
         }
-        if (real) ++true_reports[m];
-        else if (!structure) ++false_reports[m];
+        if (real)
+          ++true_reports[m];
+        else if (!structure)
+          ++false_reports[m];
       }
     }
     // Recognition.
-    const std::vector<perception::TruthBox> boxes = perception::VisibleBoxes(truth, frame.intrinsics.width, frame.intrinsics.height);
+    const std::vector<perception::TruthBox> boxes =
+        perception::VisibleBoxes(truth, frame.intrinsics.width, frame.intrinsics.height);
     if (pipeline_->has_detector()) {
       ap_->Add(step.boxes, boxes);
       const Eigen::Vector3d camera = truth.map_from_camera.translation();
       for (const perception::TruthBox& b : boxes) {
         if (b.cls != static_cast<int>(perception::DetectedClass::kChild)) continue;
-        const auto agent = std::find_if(state_.agents.begin(), state_.agents.end(), [&](const AgentTruth& a) { return a.object_id == b.object_id; });
+        const auto agent =
+            std::find_if(state_.agents.begin(), state_.agents.end(),
+                         [&](const AgentTruth& a) { return a.object_id == b.object_id; });
         if (agent == state_.agents.end()) continue;
-        if ((agent->map_from_agent.translation() - camera.head<2>()).norm() > options_.child_range) continue;
+        if ((agent->map_from_agent.translation() - camera.head<2>()).norm() > options_.child_range)
+          continue;
         ++child_boxes;
         const float thr = pipeline_->detector()->config().score_threshold;
-        if (std::any_of(step.boxes.begin(), step.boxes.end(), [&](const perception::ImageDetection& d) {
-              return d.cls == b.cls && d.score >= thr && perception::IoU(d.box, b.box) >= 0.5f;
-            })) {
+        if (std::any_of(
+                step.boxes.begin(), step.boxes.end(), [&](const perception::ImageDetection& d) {
+                  return d.cls == b.cls && d.score >= thr && perception::IoU(d.box, b.box) >= 0.5f;
+                })) {
           ++child_hits;
         }
       }
@@ -259,6 +293,7 @@ class Scorer : public sim::SensorSink {
 
  private:
   const DetectionOptions& options_;
+  double step_seconds_;  // between perception steps
   perception::PerceptionPipeline* pipeline_;
   perception::ApAccumulator* ap_;
   DetectionReport* report_;
@@ -275,15 +310,17 @@ class Scorer : public sim::SensorSink {
 DetectionReport RunDetectionExperiment(const world::World& world, const sim::SimConfig& sim_config,
                                        const DetectionOptions& options) {
   if (options.runs < 1 || options.duration <= 0 || options.frame_every < 1) {
-    throw std::invalid_argument("detection experiment: runs, duration and frame_every must be positive");
+    throw std::invalid_argument(
+        "detection experiment: runs, duration and frame_every must be positive");
   }
   const auto t0 = std::chrono::steady_clock::now();
   DetectionReport report;
   std::unique_ptr<perception::YoloDetector> detector;
-  if (!options.detector.model_path.empty()) detector = std::make_unique<perception::YoloDetector>(options.detector);
+  if (!options.detector.model_path.empty())
+    detector = std::make_unique<perception::YoloDetector>(options.detector);
   perception::PerceptionPipeline pipeline(options.pipeline, std::move(detector));
   perception::ApAccumulator ap(perception::kNumClasses);
-  Scorer scorer(world, options, &pipeline, &ap, &report);
+  Scorer scorer(world, options, sim_config.camera.rate_hz, &pipeline, &ap, &report);
   for (int run = 0; run < options.runs; ++run) {
     const std::uint64_t run_seed = options.seed * 1000003u + static_cast<std::uint64_t>(run);
     sim::Random rng(run_seed);
@@ -294,7 +331,8 @@ DetectionReport RunDetectionExperiment(const world::World& world, const sim::Sim
       const sim::ClearanceMap clearance(room, 0.05, 0.04, config.base.body_height);
       const Eigen::AlignedBox2d b = room.Bounds();
       for (int tries = 0; tries < 500; ++tries) {
-        const Eigen::Vector2d p(rng.Uniform(b.min().x(), b.max().x()), rng.Uniform(b.min().y(), b.max().y()));
+        const Eigen::Vector2d p(rng.Uniform(b.min().x(), b.max().x()),
+                                rng.Uniform(b.min().y(), b.max().y()));
         if (clearance.Clearance(p) > 0.35) {
           room.robot_start = Rigid2(p.x(), p.y(), rng.Uniform(-M_PI, M_PI));
           break;
@@ -328,21 +366,25 @@ DetectionReport RunDetectionExperiment(const world::World& world, const sim::Sim
   if (pipeline.has_detector()) {
     report.map50 = ap.MeanAp();
     for (int c = 0; c < perception::kNumClasses; ++c) {
-      if (ap.truths(c) > 0) report.ap50[perception::ClassNames()[static_cast<std::size_t>(c)]] = ap.Ap(c);
+      if (ap.truths(c) > 0)
+        report.ap50[perception::ClassNames()[static_cast<std::size_t>(c)]] = ap.Ap(c);
     }
     report.child_boxes_4m = scorer.child_boxes;
-    report.child_recall_4m = scorer.child_boxes > 0 ? static_cast<double>(scorer.child_hits) / scorer.child_boxes : 0.0;
+    report.child_recall_4m =
+        scorer.child_boxes > 0 ? static_cast<double>(scorer.child_hits) / scorer.child_boxes : 0.0;
   }
   report.id_switches = scorer.switches;
   report.track_seconds = scorer.track_seconds;
-  report.id_switches_per_100s = scorer.track_seconds > 0 ? 100.0 * scorer.switches / scorer.track_seconds : 0.0;
+  report.id_switches_per_100s =
+      scorer.track_seconds > 0 ? 100.0 * scorer.switches / scorer.track_seconds : 0.0;
   report.velocity_error_median = Quantile(scorer.velocity_errors, 0.5);
   report.velocity_error_p95 = Quantile(scorer.velocity_errors, 0.95);
   report.detector_ms_median = Quantile(scorer.detector_ms, 0.5);
   report.detector_ms_p95 = Quantile(scorer.detector_ms, 0.95);
   report.step_ms_median = Quantile(scorer.step_ms, 0.5);
   report.step_ms_p95 = Quantile(scorer.step_ms, 0.95);
-  report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
 }
 

@@ -57,9 +57,9 @@ struct ModalityScore {
 
 struct DetectionReport {
   int obstacles = 0;
-  std::map<std::string, int> obstacles_by_class;  ///< world classes
+  std::map<std::string, int> obstacles_by_class;    ///< world classes
   std::map<std::string, ModalityScore> modalities;  ///< lidar, rgbd, fused, fused_detector
-  std::map<std::string, double> recall_by_class;  ///< fused_detector
+  std::map<std::string, double> recall_by_class;    ///< fused_detector
   double map50 = 0.0;
   std::map<std::string, double> ap50;
   double child_recall_4m = 0.0;

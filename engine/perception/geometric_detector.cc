@@ -33,7 +33,8 @@ double HorizontalExtent(const Obstacle& o) { return (o.max - o.min).head<2>().ma
 
 }  // namespace
 
-std::vector<Obstacle> GeometricDetector::FromScan(const Rigid2& map_from_laser, const LaserScan& scan) const {
+std::vector<Obstacle> GeometricDetector::FromScan(const Rigid2& map_from_laser,
+                                                  const LaserScan& scan) const {
   std::vector<Obstacle> out;
   std::vector<Eigen::Vector3d> cluster;
   Eigen::Vector2d last(0, 0);
@@ -52,7 +53,8 @@ std::vector<Obstacle> GeometricDetector::FromScan(const Rigid2& map_from_laser, 
       continue;
     }
     const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-    const Eigen::Vector2d p = map_from_laser * (static_cast<double>(scan.ranges[i]) * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    const Eigen::Vector2d p = map_from_laser * (static_cast<double>(scan.ranges[i]) *
+                                                Eigen::Vector2d(std::cos(a), std::sin(a)));
     if (!cluster.empty() && (p - last).norm() > config_.cluster_gap) flush();
     cluster.emplace_back(p.x(), p.y(), config_.laser_height);
     last = p;
@@ -62,7 +64,8 @@ std::vector<Obstacle> GeometricDetector::FromScan(const Rigid2& map_from_laser, 
   if (out.size() >= 2 && scan.angle_max - scan.angle_min > 6.2) {
     Obstacle& a = out.front();
     const Obstacle& b = out.back();
-    if ((a.centre2d() - b.centre2d()).norm() < 0.5 * (HorizontalExtent(a) + HorizontalExtent(b)) + config_.cluster_gap) {
+    if ((a.centre2d() - b.centre2d()).norm() <
+        0.5 * (HorizontalExtent(a) + HorizontalExtent(b)) + config_.cluster_gap) {
       Obstacle merged = a;
       merged.min = a.min.cwiseMin(b.min);
       merged.max = a.max.cwiseMax(b.max);
@@ -90,13 +93,17 @@ std::vector<Obstacle> GeometricDetector::FromDepth(const Eigen::Isometry3d& map_
   const int stride = std::max(1, config_.stride);
   for (int v = 0; v < k.height; v += stride) {
     for (int u = 0; u < k.width; u += stride) {
-      const std::uint16_t d = frame.depth[static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) + static_cast<std::size_t>(u)];
+      const std::uint16_t d =
+          frame.depth[static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) +
+                      static_cast<std::size_t>(u)];
       if (d == 0) continue;
       const double z = d / frame.depth_scale;
       if (z > config_.depth_max_range) continue;
-      const Eigen::Vector3d p = R * Eigen::Vector3d((u - k.cx) * z / k.fx, (v - k.cy) * z / k.fy, z) + t;
+      const Eigen::Vector3d p =
+          R * Eigen::Vector3d((u - k.cx) * z / k.fx, (v - k.cy) * z / k.fy, z) + t;
       if (p.z() > config_.max_height + 0.1) continue;
-      raw->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+      raw->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                   static_cast<float>(p.z())));
     }
   }
   if (raw->size() < static_cast<std::size_t>(config_.min_cluster_voxels)) return {};
@@ -134,8 +141,8 @@ std::vector<Obstacle> GeometricDetector::FromDepth(const Eigen::Isometry3d& map_
       pcl::ModelCoefficients coefficients;
       seg.segment(inliers, coefficients);
       if (inliers.indices.size() >= 30 && coefficients.values.size() == 4) {
-        Eigen::Vector4d plane(coefficients.values[0], coefficients.values[1], coefficients.values[2],
-                              coefficients.values[3]);
+        Eigen::Vector4d plane(coefficients.values[0], coefficients.values[1],
+                              coefficients.values[2], coefficients.values[3]);
         plane /= plane.head<3>().norm();
         if (plane.z() < 0) plane = -plane;
         if (std::abs(plane.w()) < 0.1) floor_ = plane;
@@ -190,7 +197,8 @@ std::vector<Obstacle> GeometricDetector::Fuse(const std::vector<Obstacle>& laser
   for (Obstacle& d : out) {
     for (std::size_t i = 0; i < laser.size(); ++i) {
       const Eigen::Vector2d c = laser[i].centre2d();
-      if ((c.array() >= (d.min.head<2>() - m).array()).all() && (c.array() <= (d.max.head<2>() + m).array()).all()) {
+      if ((c.array() >= (d.min.head<2>() - m).array()).all() &&
+          (c.array() <= (d.max.head<2>() + m).array()).all()) {
         d.sources |= kSourceLidar;
         d.min.head<2>() = d.min.head<2>().cwiseMin(laser[i].min.head<2>());
         d.max.head<2>() = d.max.head<2>().cwiseMax(laser[i].max.head<2>());

@@ -25,7 +25,7 @@ namespace classmate::perception {
 
 struct GeometryConfig {
   // laser
-  double cluster_gap = 0.12;     ///< m between consecutive returns of one cluster
+  double cluster_gap = 0.12;  ///< m between consecutive returns of one cluster
   int min_laser_points = 2;
   double laser_max_range = 8.0;  ///< m
   double laser_height = 0.2;     ///< m: a laser cluster's box reaches from the floor to here
@@ -39,13 +39,13 @@ struct GeometryConfig {
   /// the floor within floor_margin + `noise_sigmas` of what it moves at its range.
   double depth_noise_coefficient = 0.005;
   double noise_sigmas = 2.0;
-  double max_height = 1.8;       ///< m: points above are dropped
-  double structure_width = 0.6;  ///< m: wider clusters reaching max_height are structure
+  double max_height = 1.8;          ///< m: points above are dropped
+  double structure_width = 0.6;     ///< m: wider clusters reaching max_height are structure
   double cluster_tolerance = 0.08;  ///< m between voxels of one cluster
   int min_cluster_voxels = 6;
-  bool fit_floor_plane = true;   ///< false: the floor is z = 0 of the map
+  bool fit_floor_plane = true;  ///< false: the floor is z = 0 of the map
   // fusion
-  double join_margin = 0.15;     ///< m around a depth box that takes laser clusters in
+  double join_margin = 0.15;  ///< m around a depth box that takes laser clusters in
 };
 
 class GeometricDetector {
@@ -54,10 +54,12 @@ class GeometricDetector {
 
   std::vector<Obstacle> FromScan(const Rigid2& map_from_laser, const LaserScan& scan) const;
   /// `map_from_camera`: the optical frame (z forward, x right, y down) in the map.
-  std::vector<Obstacle> FromDepth(const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame) const;
+  std::vector<Obstacle> FromDepth(const Eigen::Isometry3d& map_from_camera,
+                                  const RgbdFrame& frame) const;
   /// Depth obstacles absorb the laser clusters in their footprint; the
   /// rest of either stays as it is.
-  std::vector<Obstacle> Fuse(const std::vector<Obstacle>& laser, const std::vector<Obstacle>& depth) const;
+  std::vector<Obstacle> Fuse(const std::vector<Obstacle>& laser,
+                             const std::vector<Obstacle>& depth) const;
 
   /// The floor plane the last FromDepth found, n . p + d = 0 with n up
   /// (n = z, d = 0 when none was fitted).

@@ -25,7 +25,8 @@ std::vector<TruthBox> VisibleBoxes(const FrameTruth& truth, int width, int heigh
   if (truth.object_ids.size() < n || truth.classes.size() < n) return {};
   for (int v = 0; v < height; ++v) {
     for (int u = 0; u < width; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(width) + static_cast<std::size_t>(u);
+      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(width) +
+                            static_cast<std::size_t>(u);
       const std::uint16_t id = truth.object_ids[i];
       if (id == FrameTruth::kNoObject) continue;
       const auto cls = DetectedClassOf(static_cast<world::ObjectClass>(truth.classes[i]));
@@ -53,7 +54,8 @@ std::vector<TruthBox> VisibleBoxes(const FrameTruth& truth, int width, int heigh
     if (std::min(t.box.width(), t.box.height()) < options.min_side) continue;
     out.push_back(t);
   }
-  std::sort(out.begin(), out.end(), [](const TruthBox& a, const TruthBox& b) { return a.object_id < b.object_id; });
+  std::sort(out.begin(), out.end(),
+            [](const TruthBox& a, const TruthBox& b) { return a.object_id < b.object_id; });
   return out;
 }
 

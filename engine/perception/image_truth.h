@@ -22,15 +22,15 @@ float IoU(const ImageBox& a, const ImageBox& b);
 
 struct TruthBox {
   ImageBox box;
-  int cls = 0;            ///< DetectedClass
-  int object_id = 0;      ///< the world object
-  int pixels = 0;         ///< visible pixels
-  bool truncated = false; ///< touches the image border
+  int cls = 0;             ///< DetectedClass
+  int object_id = 0;       ///< the world object
+  int pixels = 0;          ///< visible pixels
+  bool truncated = false;  ///< touches the image border
 };
 
 struct TruthOptions {
-  int min_pixels = 40;     ///< fewer: too little to label
-  float min_side = 4.0f;   ///< px, the box's shorter side
+  int min_pixels = 40;    ///< fewer: too little to label
+  float min_side = 4.0f;  ///< px, the box's shorter side
 };
 
 /// Boxes of the objects of the detector's classes seen in a frame.

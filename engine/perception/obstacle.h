@@ -21,10 +21,10 @@ struct Obstacle {
   Eigen::Vector3d min = Eigen::Vector3d::Zero();  ///< axis-aligned box in the map, m
   Eigen::Vector3d max = Eigen::Vector3d::Zero();
   std::uint8_t sources = 0;
-  int points = 0;      ///< laser returns or depth voxels behind it
-  int cls = -1;        ///< DetectedClass, -1: not recognised
+  int points = 0;           ///< laser returns or depth voxels behind it
+  int cls = -1;             ///< DetectedClass, -1: not recognised
   float confidence = 0.0f;  ///< the detector's score (0 when not recognised)
-  int track_id = -1;   ///< -1: not tracked (yet)
+  int track_id = -1;        ///< -1: not tracked (yet)
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< map, m/s (tracked obstacles)
   bool has_image_box = false;
   ImageBox image_box;  ///< the detector's box, in the frame that recognised it

@@ -1,6 +1,7 @@
 #include "engine/perception/pipeline.h"
 
 #include <chrono>
+#include <cmath>
 
 namespace classmate::perception {
 namespace {
@@ -11,8 +12,12 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-PerceptionPipeline::PerceptionPipeline(PipelineConfig config, std::unique_ptr<YoloDetector> detector)
-    : config_(config), detector_(std::move(detector)), geometry_(config.geometry), tracker_(config.tracker) {}
+PerceptionPipeline::PerceptionPipeline(PipelineConfig config,
+                                       std::unique_ptr<YoloDetector> detector)
+    : config_(config),
+      detector_(std::move(detector)),
+      geometry_(config.geometry),
+      tracker_(config.tracker) {}
 
 PerceptionPipeline::~PerceptionPipeline() = default;
 
@@ -21,7 +26,8 @@ void PerceptionPipeline::AddScan(const Rigid2& map_from_laser, const LaserScan& 
   laser_stamp_ = scan.stamp;
 }
 
-PerceptionStep PerceptionPipeline::AddFrame(const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame) {
+PerceptionStep PerceptionPipeline::AddFrame(const Eigen::Isometry3d& map_from_camera,
+                                            const RgbdFrame& frame) {
   const auto t0 = std::chrono::steady_clock::now();
   PerceptionStep step;
   step.stamp = frame.stamp;
@@ -32,7 +38,8 @@ PerceptionStep PerceptionPipeline::AddFrame(const Eigen::Isometry3d& map_from_ca
     const auto td = std::chrono::steady_clock::now();
     step.boxes = detector_->Detect(frame);
     step.detector_ms = MsSince(td);
-    step.recognised = FuseDetections(step.fused, step.boxes, map_from_camera, frame, config_.fusion);
+    step.recognised =
+        FuseDetections(step.fused, step.boxes, map_from_camera, frame, config_.fusion);
   } else {
     step.recognised = step.fused;
   }

@@ -30,19 +30,20 @@ struct PipelineConfig {
 
 struct PerceptionStep {
   double stamp = 0.0;
-  std::vector<Obstacle> lidar;       ///< the latest scan's clusters
-  std::vector<Obstacle> depth;       ///< the frame's depth clusters
-  std::vector<Obstacle> fused;       ///< both
-  std::vector<ImageDetection> boxes; ///< the detector's, in the frame
-  std::vector<Obstacle> recognised;  ///< fused, labelled, plus what only the detector saw
-  std::vector<Obstacle> tracks;      ///< confirmed tracks of `recognised`
+  std::vector<Obstacle> lidar;        ///< the latest scan's clusters
+  std::vector<Obstacle> depth;        ///< the frame's depth clusters
+  std::vector<Obstacle> fused;        ///< both
+  std::vector<ImageDetection> boxes;  ///< the detector's, in the frame
+  std::vector<Obstacle> recognised;   ///< fused, labelled, plus what only the detector saw
+  std::vector<Obstacle> tracks;       ///< confirmed tracks of `recognised`
   double detector_ms = 0.0, total_ms = 0.0;
 };
 
 class PerceptionPipeline {
  public:
   /// Without a detector the recognised stage is the fused one, unlabelled.
-  explicit PerceptionPipeline(PipelineConfig config = {}, std::unique_ptr<YoloDetector> detector = nullptr);
+  explicit PerceptionPipeline(PipelineConfig config = {},
+                              std::unique_ptr<YoloDetector> detector = nullptr);
   ~PerceptionPipeline();
 
   void AddScan(const Rigid2& map_from_laser, const LaserScan& scan);

@@ -5,8 +5,8 @@
 
 namespace classmate::perception {
 
-bool ProjectBox(const Obstacle& o, const Eigen::Isometry3d& map_from_camera, const CameraIntrinsics& k,
-                ImageBox* out) {
+bool ProjectBox(const Obstacle& o, const Eigen::Isometry3d& map_from_camera,
+                const CameraIntrinsics& k, ImageBox* out) {
   const Eigen::Isometry3d camera_from_map = map_from_camera.inverse();
   float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
   int in_front = 0;
@@ -25,12 +25,13 @@ bool ProjectBox(const Obstacle& o, const Eigen::Isometry3d& map_from_camera, con
   }
   if (in_front == 0) return false;
   const auto w = static_cast<float>(k.width), h = static_cast<float>(k.height);
-  *out = {std::clamp(x0, 0.0f, w), std::clamp(y0, 0.0f, h), std::clamp(x1, 0.0f, w), std::clamp(y1, 0.0f, h)};
+  *out = {std::clamp(x0, 0.0f, w), std::clamp(y0, 0.0f, h), std::clamp(x1, 0.0f, w),
+          std::clamp(y1, 0.0f, h)};
   return out->width() > 0 && out->height() > 0;
 }
 
-bool LiftDetection(const ImageDetection& d, const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame,
-                   const FusionConfig& config, Obstacle* out) {
+bool LiftDetection(const ImageDetection& d, const Eigen::Isometry3d& map_from_camera,
+                   const RgbdFrame& frame, const FusionConfig& config, Obstacle* out) {
   const CameraIntrinsics& k = frame.intrinsics;
   if (k.fx == 0.0 || k.fy == 0.0) return false;
   const int W = k.width, H = k.height;
@@ -40,11 +41,14 @@ bool LiftDetection(const ImageDetection& d, const Eigen::Isometry3d& map_from_ca
   const int v0 = std::clamp(static_cast<int>(d.box.y0 + 0.2f * d.box.height()), 0, H - 1);
   const int v1 = std::clamp(static_cast<int>(d.box.y1 - 0.2f * d.box.height()), v0, H - 1);
   std::vector<float> z;
-  if (frame.depth.size() >= static_cast<std::size_t>(W) * static_cast<std::size_t>(H) && frame.depth_scale > 0) {
+  if (frame.depth.size() >= static_cast<std::size_t>(W) * static_cast<std::size_t>(H) &&
+      frame.depth_scale > 0) {
     const int step = std::max(1, std::max(u1 - u0, v1 - v0) / 24);
     for (int v = v0; v <= v1; v += step) {
       for (int u = u0; u <= u1; u += step) {
-        const std::uint16_t raw = frame.depth[static_cast<std::size_t>(v) * static_cast<std::size_t>(W) + static_cast<std::size_t>(u)];
+        const std::uint16_t raw =
+            frame.depth[static_cast<std::size_t>(v) * static_cast<std::size_t>(W) +
+                        static_cast<std::size_t>(u)];
         if (raw != 0) z.push_back(static_cast<float>(raw / frame.depth_scale));
       }
     }
@@ -52,13 +56,15 @@ bool LiftDetection(const ImageDetection& d, const Eigen::Isometry3d& map_from_ca
   double depth = 0.0;
   std::uint8_t sources = kSourceDetector;
   if (static_cast<int>(z.size()) >= config.min_depth_pixels) {
-    const auto nth = z.begin() + static_cast<std::ptrdiff_t>(config.depth_percentile * static_cast<double>(z.size() - 1));
+    const auto nth = z.begin() + static_cast<std::ptrdiff_t>(config.depth_percentile *
+                                                             static_cast<double>(z.size() - 1));
     std::nth_element(z.begin(), nth, z.end());
     depth = *nth;
     sources |= kSourceDepth;
   } else {
     // Where the box's bottom edge meets the floor (z = 0 in the map).
-    const Eigen::Vector3d ray = map_from_camera.linear() *
+    const Eigen::Vector3d ray =
+        map_from_camera.linear() *
         Eigen::Vector3d((0.5 * (d.box.x0 + d.box.x1) - k.cx) / k.fx, (d.box.y1 - k.cy) / k.fy, 1.0);
     const Eigen::Vector3d c = map_from_camera.translation();
     if (ray.z() >= -1e-6) return false;
@@ -74,7 +80,8 @@ bool LiftDetection(const ImageDetection& d, const Eigen::Isometry3d& map_from_ca
   for (const double zc : {depth, depth + 2.0 * half_w}) {
     for (const double u : us) {
       for (const double v : vs) {
-        const Eigen::Vector3d p = map_from_camera * Eigen::Vector3d((u - k.cx) * zc / k.fx, (v - k.cy) * zc / k.fy, zc);
+        const Eigen::Vector3d p =
+            map_from_camera * Eigen::Vector3d((u - k.cx) * zc / k.fx, (v - k.cy) * zc / k.fy, zc);
         o.min = o.min.cwiseMin(p);
         o.max = o.max.cwiseMax(p);
       }
@@ -93,12 +100,13 @@ bool LiftDetection(const ImageDetection& d, const Eigen::Isometry3d& map_from_ca
 
 std::vector<Obstacle> FuseDetections(const std::vector<Obstacle>& geometric,
                                      const std::vector<ImageDetection>& detections,
-                                     const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame,
-                                     const FusionConfig& config) {
+                                     const Eigen::Isometry3d& map_from_camera,
+                                     const RgbdFrame& frame, const FusionConfig& config) {
   std::vector<Obstacle> out = geometric;
   std::vector<ImageBox> projected(out.size());
   std::vector<bool> visible(out.size(), false);
-  for (std::size_t i = 0; i < out.size(); ++i) visible[i] = ProjectBox(out[i], map_from_camera, frame.intrinsics, &projected[i]);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    visible[i] = ProjectBox(out[i], map_from_camera, frame.intrinsics, &projected[i]);
   for (const ImageDetection& d : detections) {
     Obstacle lifted;
     const bool placed = LiftDetection(d, map_from_camera, frame, config, &lifted);

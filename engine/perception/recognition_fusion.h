@@ -17,11 +17,11 @@
 namespace classmate::perception {
 
 struct FusionConfig {
-  float min_iou = 0.3f;          ///< projected geometric box against the detector's
-  double match_distance = 0.3;   ///< m, lifted centre to a geometric footprint
-  double depth_percentile = 0.3; ///< of the depths in the box's centre
+  float min_iou = 0.3f;           ///< projected geometric box against the detector's
+  double match_distance = 0.3;    ///< m, lifted centre to a geometric footprint
+  double depth_percentile = 0.3;  ///< of the depths in the box's centre
   int min_depth_pixels = 6;
-  double max_range = 6.0;        ///< m: farther lifts are dropped
+  double max_range = 6.0;           ///< m: farther lifts are dropped
   float new_obstacle_score = 0.5f;  ///< a box that matches no geometry must score this much
 };
 
@@ -33,12 +33,12 @@ bool LiftDetection(const ImageDetection& detection, const Eigen::Isometry3d& map
 /// matched none (score >= new_obstacle_score).
 std::vector<Obstacle> FuseDetections(const std::vector<Obstacle>& geometric,
                                      const std::vector<ImageDetection>& detections,
-                                     const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame,
-                                     const FusionConfig& config = {});
+                                     const Eigen::Isometry3d& map_from_camera,
+                                     const RgbdFrame& frame, const FusionConfig& config = {});
 
 /// A map box projected into the image (the rectangle around its corners in
 /// front of the camera), or false when none is in front.
-bool ProjectBox(const Obstacle& o, const Eigen::Isometry3d& map_from_camera, const CameraIntrinsics& k,
-                ImageBox* out);
+bool ProjectBox(const Obstacle& o, const Eigen::Isometry3d& map_from_camera,
+                const CameraIntrinsics& k, ImageBox* out);
 
 }  // namespace classmate::perception

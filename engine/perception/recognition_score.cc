@@ -4,14 +4,16 @@
 
 namespace classmate::perception {
 
-void ApAccumulator::Add(const std::vector<ImageDetection>& detections, const std::vector<TruthBox>& truth) {
+void ApAccumulator::Add(const std::vector<ImageDetection>& detections,
+                        const std::vector<TruthBox>& truth) {
   const int nc = static_cast<int>(truths_.size());
   for (const TruthBox& t : truth) {
     if (t.cls >= 0 && t.cls < nc) ++truths_[static_cast<std::size_t>(t.cls)];
   }
   std::vector<const ImageDetection*> order;
   for (const ImageDetection& d : detections) order.push_back(&d);
-  std::sort(order.begin(), order.end(), [](const ImageDetection* a, const ImageDetection* b) { return a->score > b->score; });
+  std::sort(order.begin(), order.end(),
+            [](const ImageDetection* a, const ImageDetection* b) { return a->score > b->score; });
   std::vector<bool> used(truth.size(), false);
   for (const ImageDetection* d : order) {
     if (d->cls < 0 || d->cls >= nc) continue;
@@ -43,7 +45,8 @@ double ApAccumulator::Ap(int cls) const {
     precision.push_back(static_cast<double>(tp) / (tp + fp));
   }
   // Precision made monotone from the right, integrated over recall.
-  for (std::size_t i = precision.size(); i-- > 1;) precision[i - 1] = std::max(precision[i - 1], precision[i]);
+  for (std::size_t i = precision.size(); i-- > 1;)
+    precision[i - 1] = std::max(precision[i - 1], precision[i]);
   double ap = 0.0, last_recall = 0.0;
   for (std::size_t i = 0; i < recall.size(); ++i) {
     ap += (recall[i] - last_recall) * precision[i];

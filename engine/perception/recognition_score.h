@@ -11,7 +11,10 @@ namespace classmate::perception {
 
 class ApAccumulator {
  public:
-  explicit ApAccumulator(int classes, float iou = 0.5f) : iou_(iou), scored_(static_cast<std::size_t>(classes)), truths_(static_cast<std::size_t>(classes), 0) {}
+  explicit ApAccumulator(int classes, float iou = 0.5f)
+      : iou_(iou),
+        scored_(static_cast<std::size_t>(classes)),
+        truths_(static_cast<std::size_t>(classes), 0) {}
 
   /// One image's detections (any score) against its truth.
   void Add(const std::vector<ImageDetection>& detections, const std::vector<TruthBox>& truth);

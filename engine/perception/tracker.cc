@@ -52,7 +52,8 @@ std::vector<Obstacle> Tracker::Update(double stamp, const std::vector<Obstacle>&
     }
   }
   std::stable_sort(pairs.begin(), pairs.end(), [&](const Pair& a, const Pair& b) {
-    const bool ca = tracks_[a.track].hits >= config_.confirm_hits, cb = tracks_[b.track].hits >= config_.confirm_hits;
+    const bool ca = tracks_[a.track].hits >= config_.confirm_hits,
+               cb = tracks_[b.track].hits >= config_.confirm_hits;
     if (ca != cb) return ca;
     return a.d < b.d;
   });
@@ -74,7 +75,8 @@ std::vector<Obstacle> Tracker::Update(double stamp, const std::vector<Obstacle>&
     t.last_seen = stamp;
     ++t.hits;
     if (d.cls >= 0) {
-      if (t.class_votes.size() <= static_cast<std::size_t>(d.cls)) t.class_votes.resize(static_cast<std::size_t>(d.cls) + 1, 0.0f);
+      if (t.class_votes.size() <= static_cast<std::size_t>(d.cls))
+        t.class_votes.resize(static_cast<std::size_t>(d.cls) + 1, 0.0f);
       t.class_votes[static_cast<std::size_t>(d.cls)] += d.confidence;
     }
   }
@@ -84,7 +86,8 @@ std::vector<Obstacle> Tracker::Update(double stamp, const std::vector<Obstacle>&
     t.id = next_id_++;
     t.obstacle = detections[j];
     t.state << detections[j].centre2d(), 0.0, 0.0;
-    t.covariance = Eigen::Vector4d(r2, r2, 1.0, 1.0).asDiagonal();  // a new track may move at ~1 m/s
+    t.covariance =
+        Eigen::Vector4d(r2, r2, 1.0, 1.0).asDiagonal();  // a new track may move at ~1 m/s
     t.first_seen = t.last_seen = stamp;
     t.hits = 1;
     if (detections[j].cls >= 0) {
@@ -93,9 +96,10 @@ std::vector<Obstacle> Tracker::Update(double stamp, const std::vector<Obstacle>&
     }
     tracks_.push_back(std::move(t));
   }
-  tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
-                               [&](const Track& t) { return stamp - t.last_seen > config_.max_unseen; }),
-                tracks_.end());
+  tracks_.erase(
+      std::remove_if(tracks_.begin(), tracks_.end(),
+                     [&](const Track& t) { return stamp - t.last_seen > config_.max_unseen; }),
+      tracks_.end());
 
   std::vector<Obstacle> out;
   for (const Track& t : tracks_) {
@@ -112,7 +116,8 @@ std::vector<Obstacle> Tracker::Update(double stamp, const std::vector<Obstacle>&
         o.cls = static_cast<int>(best - t.class_votes.begin());
         float total = 0.0f;
         for (const float v : t.class_votes) total += v;
-        o.confidence = o.cls == t.obstacle.cls ? t.obstacle.confidence : *best / std::max(total, 1e-6f);
+        o.confidence =
+            o.cls == t.obstacle.cls ? t.obstacle.confidence : *best / std::max(total, 1e-6f);
       }
     }
     out.push_back(o);

@@ -18,18 +18,18 @@
 namespace classmate::perception {
 
 struct TrackerConfig {
-  double process_noise = 2.0;      ///< m/s^2, white acceleration (a child starts and stops)
+  double process_noise = 2.0;  ///< m/s^2, white acceleration (a child starts and stops)
   /// m, a box centre's error: a child's box moves as more or less of it is
   /// in view, and its laser cluster is the near side of its body
   double measurement_noise = 0.15;
-  double gate = 3.0;               ///< Mahalanobis distance (sigmas)
+  double gate = 3.0;  ///< Mahalanobis distance (sigmas)
   /// m: a footprint size difference of this much costs as much as one sigma
   /// of distance when detections are paired with tracks
   double size_noise = 0.15;
-  double max_gate = 1.0;           ///< m, never associate further
+  double max_gate = 1.0;  ///< m, never associate further
   int confirm_hits = 2;
-  double max_unseen = 1.0;         ///< s
-  double max_speed = 3.0;          ///< m/s, velocities are clamped to this
+  double max_unseen = 1.0;  ///< s
+  double max_speed = 3.0;   ///< m/s, velocities are clamped to this
 };
 
 struct Track {

@@ -1,6 +1,8 @@
 #include "engine/perception/yolo_detector.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/dnn.hpp>
@@ -56,7 +58,8 @@ YoloDetector::YoloDetector(DetectorConfig config) : impl_(std::make_unique<Impl>
     throw DetectorError("the detector's input must be 32..4096 pixels a side");
   }
   impl_->names = ReadClassNames(NamesPathFor(c));
-  if (!std::ifstream(c.model_path)) throw DetectorError("cannot read the model '" + c.model_path + "'");
+  if (!std::ifstream(c.model_path))
+    throw DetectorError("cannot read the model '" + c.model_path + "'");
   try {
     impl_->net = cv::dnn::readNetFromONNX(c.model_path);
   } catch (const cv::Exception& e) {
@@ -79,12 +82,13 @@ YoloDetector::YoloDetector(DetectorConfig config) : impl_(std::make_unique<Impl>
   const int nc = static_cast<int>(impl_->names.size());
   const DetectorConfig::Layout seen = ReadLayout(out, nc);
   impl_->layout = c.layout == DetectorConfig::Layout::kAuto ? seen : c.layout;
-  if (impl_->layout == DetectorConfig::Layout::kAuto || (c.layout != DetectorConfig::Layout::kAuto && seen != c.layout)) {
+  if (impl_->layout == DetectorConfig::Layout::kAuto ||
+      (c.layout != DetectorConfig::Layout::kAuto && seen != c.layout)) {
     std::string shape;
     for (int i = 0; i < out.dims; ++i) shape += (i ? "x" : "") + std::to_string(out.size[i]);
-    throw DetectorError("the model's output " + shape + " is neither YOLOv5's [1, N, 5+" + std::to_string(nc) +
-                        "] nor YOLOv8's [1, 4+" + std::to_string(nc) + ", N] for the " + std::to_string(nc) +
-                        " class names given");
+    throw DetectorError("the model's output " + shape + " is neither YOLOv5's [1, N, 5+" +
+                        std::to_string(nc) + "] nor YOLOv8's [1, 4+" + std::to_string(nc) +
+                        ", N] for the " + std::to_string(nc) + " class names given");
   }
 }
 
@@ -97,7 +101,9 @@ DetectorConfig::Layout YoloDetector::layout() const { return impl_->layout; }
 const DetectorConfig& YoloDetector::config() const { return impl_->config; }
 
 std::vector<ImageDetection> YoloDetector::Detect(const RgbdFrame& frame) {
-  if (frame.rgb.size() < static_cast<std::size_t>(frame.intrinsics.width) * frame.intrinsics.height * 3) return {};
+  if (frame.rgb.size() <
+      static_cast<std::size_t>(frame.intrinsics.width) * frame.intrinsics.height * 3)
+    return {};
   return Detect(frame.rgb.data(), frame.intrinsics.width, frame.intrinsics.height);
 }
 
@@ -105,7 +111,8 @@ std::vector<ImageDetection> YoloDetector::Detect(const std::uint8_t* rgb, int wi
   const DetectorConfig& c = impl_->config;
   if (rgb == nullptr || width <= 0 || height <= 0) return {};
   // Letterbox: scale to fit, centre, pad with grey.
-  const double scale = std::min(static_cast<double>(c.input_width) / width, static_cast<double>(c.input_height) / height);
+  const double scale = std::min(static_cast<double>(c.input_width) / width,
+                                static_cast<double>(c.input_height) / height);
   const int sw = std::max(1, static_cast<int>(std::lround(width * scale)));
   const int sh = std::max(1, static_cast<int>(std::lround(height * scale)));
   const int ox = (c.input_width - sw) / 2, oy = (c.input_height - sh) / 2;
@@ -122,8 +129,8 @@ std::vector<ImageDetection> YoloDetector::Detect(const std::uint8_t* rgb, int wi
   const int nc = static_cast<int>(impl_->names.size());
   const bool v8 = impl_->layout == DetectorConfig::Layout::kV8;
   const int n = v8 ? out.size[2] : out.size[1];
-  const int stride = v8 ? 1 : out.size[2];   // between fields of one box
-  const int step = v8 ? out.size[2] : 1;     // between consecutive fields
+  const int stride = v8 ? 1 : out.size[2];  // between fields of one box
+  const int step = v8 ? out.size[2] : 1;    // between consecutive fields
   const float* data = reinterpret_cast<const float*>(out.data);
   std::vector<cv::Rect2d> boxes;
   std::vector<float> scores;
@@ -168,7 +175,8 @@ std::vector<ImageDetection> YoloDetector::Detect(const std::uint8_t* rgb, int wi
     d.score = scores[static_cast<std::size_t>(i)];
     if (d.box.width() > 0 && d.box.height() > 0) result.push_back(d);
   }
-  std::sort(result.begin(), result.end(), [](const ImageDetection& a, const ImageDetection& b) { return a.score > b.score; });
+  std::sort(result.begin(), result.end(),
+            [](const ImageDetection& a, const ImageDetection& b) { return a.score > b.score; });
   return result;
 }
 

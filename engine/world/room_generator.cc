@@ -16,7 +16,8 @@ constexpr double kPi = 3.14159265358979323846;
 // splitmix64: the same numbers from the same seed on every platform.
 class Draw {
  public:
-  explicit Draw(std::uint64_t seed) : state_(seed * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull) {}
+  explicit Draw(std::uint64_t seed)
+      : state_(seed * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull) {}
   std::uint64_t Next() {
     std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -54,7 +55,8 @@ std::string Colour(Draw& d, int lo, int hi) {
 std::string Bright(Draw& d) {
   int c[3] = {d.Int(180, 255), d.Int(0, 80), d.Int(0, 255)};
   for (int i = 2; i > 0; --i) std::swap(c[i], c[d.Int(0, i)]);
-  return "[" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) + "]";
+  return "[" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) +
+         "]";
 }
 
 class Room {
@@ -67,10 +69,10 @@ class Room {
   std::string Yaml(std::uint64_t seed) {
     std::ostringstream y;
     y << "version: 1\nname: generated room " << seed << "\n";
-    y << "floor: [[0, 0], [" << Num(w_) << ", 0], [" << Num(w_) << ", " << Num(h_) << "], [0, " << Num(h_)
-      << "]]\n";
-    y << "lighting: {direction: [" << Num(d_.Uniform(-1, 1)) << ", " << Num(d_.Uniform(-1, 1)) << ", "
-      << Num(d_.Uniform(0.5, 1.5)) << "], ambient: " << Num(d_.Uniform(0.35, 0.75))
+    y << "floor: [[0, 0], [" << Num(w_) << ", 0], [" << Num(w_) << ", " << Num(h_) << "], [0, "
+      << Num(h_) << "]]\n";
+    y << "lighting: {direction: [" << Num(d_.Uniform(-1, 1)) << ", " << Num(d_.Uniform(-1, 1))
+      << ", " << Num(d_.Uniform(0.5, 1.5)) << "], ambient: " << Num(d_.Uniform(0.35, 0.75))
       << ", diffuse: " << Num(d_.Uniform(0.25, 0.7)) << "}\n";
     Walls(y);
     y << "objects:\n";
@@ -84,8 +86,8 @@ class Room {
     for (const double margin : {0.5, 0.3, 0.15, 0.05, 0.0}) {
       if ((start = FreeSpot(0.3, margin, /*take=*/false)).r > 0) break;
     }
-    y << "robot:\n  start: [" << Num(start.x) << ", " << Num(start.y) << ", " << Num(d_.Uniform(-180, 180))
-      << "]\n";
+    y << "robot:\n  start: [" << Num(start.x) << ", " << Num(start.y) << ", "
+      << Num(d_.Uniform(-180, 180)) << "]\n";
     return y.str();
   }
 
@@ -97,18 +99,23 @@ class Room {
     const int special = d_.Int(0, 5);  // 0..3: that wall, else none
     const double corners[5][2] = {{0, 0}, {w_, 0}, {w_, h_}, {0, h_}, {0, 0}};
     for (int i = 0; i < 4; ++i) {
-      const double ax = corners[i][0], ay = corners[i][1], bx = corners[i + 1][0], by = corners[i + 1][1];
+      const double ax = corners[i][0], ay = corners[i][1], bx = corners[i + 1][0],
+                   by = corners[i + 1][1];
       if (i != special) {
         y << "  - {points: [[" << Num(ax) << ", " << Num(ay) << "], [" << Num(bx) << ", " << Num(by)
           << "]], height: 2.6, color: " << colour << "}\n";
         continue;
       }
       const double s0 = d_.Uniform(0.2, 0.5), s1 = s0 + d_.Uniform(0.15, 0.4);
-      auto at = [&](double s) { return "[" + Num(ax + s * (bx - ax)) + ", " + Num(ay + s * (by - ay)) + "]"; };
+      auto at = [&](double s) {
+        return "[" + Num(ax + s * (bx - ax)) + ", " + Num(ay + s * (by - ay)) + "]";
+      };
       const char* material = d_.Chance(0.6) ? "glass" : "dark";
-      y << "  - {points: [" << at(0) << ", " << at(s0) << "], height: 2.6, color: " << colour << "}\n";
+      y << "  - {points: [" << at(0) << ", " << at(s0) << "], height: 2.6, color: " << colour
+        << "}\n";
       y << "  - {points: [" << at(s0) << ", " << at(s1) << "], material: " << material << "}\n";
-      y << "  - {points: [" << at(s1) << ", " << at(1) << "], height: 2.6, color: " << colour << "}\n";
+      y << "  - {points: [" << at(s1) << ", " << at(1) << "], height: 2.6, color: " << colour
+        << "}\n";
     }
   }
 
@@ -126,20 +133,33 @@ class Room {
         const double s = d_.Uniform(0.2 + 0.5 * length, side - 0.2 - 0.5 * length);
         const double off = 0.05 + 0.5 * depth + 0.01;
         double x = 0, yy = 0;
-        if (wall == 0) { x = s; yy = off; }
-        if (wall == 2) { x = s; yy = h_ - off; }
-        if (wall == 1) { x = w_ - off; yy = s; }
-        if (wall == 3) { x = off; yy = s; }
+        if (wall == 0) {
+          x = s;
+          yy = off;
+        }
+        if (wall == 2) {
+          x = s;
+          yy = h_ - off;
+        }
+        if (wall == 1) {
+          x = w_ - off;
+          yy = s;
+        }
+        if (wall == 3) {
+          x = off;
+          yy = s;
+        }
         const Disc disc{x, yy, 0.5 * length};
         bool clear = true;  // against the wall by design: only the others count
-        for (const Disc& o : taken_) clear = clear && std::hypot(o.x - x, o.y - yy) > o.r + disc.r + 0.05;
+        for (const Disc& o : taken_)
+          clear = clear && std::hypot(o.x - x, o.y - yy) > o.r + disc.r + 0.05;
         if (!clear) continue;
         taken_.push_back(disc);
         ++n_storage_;
         const double sx = along_x ? length : depth, sy = along_x ? depth : length;
-        y << "  - {type: box, class: " << (d_.Chance(0.5) ? "shelf" : "cubby") << ", pose: [" << Num(x) << ", "
-          << Num(yy) << ", 0], size: [" << Num(sx) << ", " << Num(sy) << ", " << Num(height)
-          << "], color: " << Colour(d_, 60, 240) << "}\n";
+        y << "  - {type: box, class: " << (d_.Chance(0.5) ? "shelf" : "cubby") << ", pose: ["
+          << Num(x) << ", " << Num(yy) << ", 0], size: [" << Num(sx) << ", " << Num(sy) << ", "
+          << Num(height) << "], color: " << Colour(d_, 60, 240) << "}\n";
         break;
       }
     }
@@ -153,8 +173,9 @@ class Room {
       if (disc.r <= 0) continue;
       const double yaw = d_.Chance(0.6) ? 90.0 * d_.Int(0, 1) : d_.Uniform(-90, 90);
       y << "  - {type: table, pose: [" << Num(disc.x) << ", " << Num(disc.y) << ", " << Num(yaw)
-        << "], size: [" << Num(length) << ", " << Num(width) << "], height: " << Num(d_.Uniform(0.45, 0.7))
-        << ", color: " << Colour(d_, 90, 240) << ", leg_color: " << Colour(d_, 60, 200) << "}\n";
+        << "], size: [" << Num(length) << ", " << Num(width)
+        << "], height: " << Num(d_.Uniform(0.45, 0.7)) << ", color: " << Colour(d_, 90, 240)
+        << ", leg_color: " << Colour(d_, 60, 200) << "}\n";
       tables_.push_back({disc.x, disc.y, yaw * kPi / 180.0, length, width});
     }
   }
@@ -167,7 +188,8 @@ class Room {
       Disc disc{0, 0, 0};
       double yaw = d_.Uniform(-180, 180);
       if (!tables_.empty() && d_.Chance(0.6)) {  // at a table's side, facing it
-        const TableAt& t = tables_[static_cast<std::size_t>(d_.Int(0, static_cast<int>(tables_.size()) - 1))];
+        const TableAt& t =
+            tables_[static_cast<std::size_t>(d_.Int(0, static_cast<int>(tables_.size()) - 1))];
         const double side = d_.Chance(0.5) ? 1.0 : -1.0;
         const double along = d_.Uniform(-0.35, 0.35) * t.length;
         const double out = 0.5 * t.width + 0.5 * size + d_.Uniform(0.0, 0.25);
@@ -182,7 +204,8 @@ class Room {
           const Disc& o = taken_[k];
           clear = clear && std::hypot(o.x - disc.x, o.y - disc.y) > o.r + disc.r;
         }
-        for (const Disc& o : chairs_) clear = clear && std::hypot(o.x - disc.x, o.y - disc.y) > o.r + disc.r;
+        for (const Disc& o : chairs_)
+          clear = clear && std::hypot(o.x - disc.x, o.y - disc.y) > o.r + disc.r;
         if (!clear) continue;
       } else {
         disc = FreeSpot(0.5 * size * std::sqrt(2.0), 0.3);
@@ -191,7 +214,8 @@ class Room {
       chairs_.push_back(disc);
       taken_.push_back(disc);
       y << "  - {type: chair, pose: [" << Num(disc.x) << ", " << Num(disc.y) << ", " << Num(yaw)
-        << "], size: [" << Num(size) << ", " << Num(size) << "], seat_height: " << Num(d_.Uniform(0.25, 0.38))
+        << "], size: [" << Num(size) << ", " << Num(size)
+        << "], seat_height: " << Num(d_.Uniform(0.25, 0.38))
         << ", back_height: " << Num(d_.Uniform(0.5, 0.75))
         << ", color: " << (colour.empty() ? Colour(d_, 40, 240) : colour) << "}\n";
     }
@@ -203,24 +227,27 @@ class Room {
     const int toys = d_.Int(o_.min_toys, o_.max_toys);
     for (int i = 0; i < toys; ++i) {
       const bool cylinder = d_.Chance(0.4);
-      const double a = d_.Uniform(0.06, 0.25), b = d_.Uniform(0.06, 0.25), h = d_.Uniform(0.05, 0.4);
+      const double a = d_.Uniform(0.06, 0.25), b = d_.Uniform(0.06, 0.25),
+                   h = d_.Uniform(0.05, 0.4);
       const Disc disc = FreeSpot(cylinder ? a : 0.5 * std::hypot(2 * a, 2 * b), 0.15);
       if (disc.r <= 0) continue;
       if (cylinder) {
         y << "  - {type: cylinder, class: toy, pose: [" << Num(disc.x) << ", " << Num(disc.y)
-          << "], radius: " << Num(a) << ", height: " << Num(h) << ", color: " << Bright(d_) << "}\n";
+          << "], radius: " << Num(a) << ", height: " << Num(h) << ", color: " << Bright(d_)
+          << "}\n";
       } else {
         y << "  - {type: box, class: toy, pose: [" << Num(disc.x) << ", " << Num(disc.y) << ", "
-          << Num(d_.Uniform(-90, 90)) << "], size: [" << Num(2 * a) << ", " << Num(2 * b) << ", " << Num(h)
-          << "], color: " << Bright(d_) << "}\n";
+          << Num(d_.Uniform(-90, 90)) << "], size: [" << Num(2 * a) << ", " << Num(2 * b) << ", "
+          << Num(h) << "], color: " << Bright(d_) << "}\n";
       }
     }
     for (int i = d_.Int(0, 2); i > 0; --i) {
       const double sx = d_.Uniform(0.8, 2.0), sy = d_.Uniform(0.6, 1.5);
       const Disc disc = FreeSpot(0.5 * std::hypot(sx, sy), 0.0, /*take=*/false);
       if (disc.r <= 0) continue;
-      y << "  - {type: box, class: mat, pose: [" << Num(disc.x) << ", " << Num(disc.y) << ", 0], size: ["
-        << Num(sx) << ", " << Num(sy) << ", 0.02], color: " << Colour(d_, 60, 230) << "}\n";
+      y << "  - {type: box, class: mat, pose: [" << Num(disc.x) << ", " << Num(disc.y)
+        << ", 0], size: [" << Num(sx) << ", " << Num(sy)
+        << ", 0.02], color: " << Colour(d_, 60, 230) << "}\n";
     }
     for (int i = d_.Int(0, 3); i > 0; --i) {
       const Disc disc = FreeSpot(0.2, 0.1, /*take=*/false);
@@ -234,7 +261,8 @@ class Room {
       if (disc.r <= 0) continue;
       y << "  - {type: cylinder, class: other, pose: [" << Num(disc.x) << ", " << Num(disc.y)
         << "], radius: " << Num(r) << ", height: " << Num(d_.Uniform(0.3, 1.0))
-        << (d_.Chance(0.3) ? ", material: dark" : "") << ", color: " << Colour(d_, 40, 200) << "}\n";
+        << (d_.Chance(0.3) ? ", material: dark" : "") << ", color: " << Colour(d_, 40, 200)
+        << "}\n";
     }
   }
 
@@ -246,11 +274,24 @@ class Room {
       const double s = d_.Uniform(0.8, side - 0.8);
       const double pw = d_.Uniform(0.5, 1.2), ph = d_.Uniform(0.4, 0.9);
       double x = s, yy = 0.05, yaw = 90;
-      if (wall == 1) { x = w_ - 0.05; yy = s; yaw = 180; }
-      if (wall == 2) { x = s; yy = h_ - 0.05; yaw = -90; }
-      if (wall == 3) { x = 0.05; yy = s; yaw = 0; }
-      y << "  - {pose: [" << Num(x) << ", " << Num(yy) << ", " << Num(yaw) << "], size: [" << Num(pw) << ", "
-        << Num(ph) << "], z: " << Num(d_.Uniform(0.7, 1.3)) << ", pattern: " << d_.Int(1, 1000000) << "}\n";
+      if (wall == 1) {
+        x = w_ - 0.05;
+        yy = s;
+        yaw = 180;
+      }
+      if (wall == 2) {
+        x = s;
+        yy = h_ - 0.05;
+        yaw = -90;
+      }
+      if (wall == 3) {
+        x = 0.05;
+        yy = s;
+        yaw = 0;
+      }
+      y << "  - {pose: [" << Num(x) << ", " << Num(yy) << ", " << Num(yaw) << "], size: ["
+        << Num(pw) << ", " << Num(ph) << "], z: " << Num(d_.Uniform(0.7, 1.3))
+        << ", pattern: " << d_.Int(1, 1000000) << "}\n";
     }
   }
 
@@ -261,14 +302,15 @@ class Room {
       const Disc disc = FreeSpot(r, 0.15);
       if (disc.r <= 0) continue;
       y << "  - {radius: " << Num(r) << ", height: " << Num(d_.Uniform(0.75, 1.3)) << ", speed: ["
-        << Num(d_.Uniform(0.2, 0.5)) << ", " << Num(d_.Uniform(0.6, 1.4)) << "], waypoints: [[" << Num(disc.x)
-        << ", " << Num(disc.y) << "]], color: " << (d_.Chance(0.5) ? Bright(d_) : Colour(d_, 20, 250)) << "}\n";
+        << Num(d_.Uniform(0.2, 0.5)) << ", " << Num(d_.Uniform(0.6, 1.4)) << "], waypoints: [["
+        << Num(disc.x) << ", " << Num(disc.y)
+        << "]], color: " << (d_.Chance(0.5) ? Bright(d_) : Colour(d_, 20, 250)) << "}\n";
     }
   }
 
   bool Inside(const Disc& d, double margin) const {
-    return d.x - d.r > 0.05 + margin && d.y - d.r > 0.05 + margin && d.x + d.r < w_ - 0.05 - margin &&
-           d.y + d.r < h_ - 0.05 - margin;
+    return d.x - d.r > 0.05 + margin && d.y - d.r > 0.05 + margin &&
+           d.x + d.r < w_ - 0.05 - margin && d.y + d.r < h_ - 0.05 - margin;
   }
   bool Fits(const Disc& d, double margin) const {
     if (!Inside(d, 0.0)) return false;

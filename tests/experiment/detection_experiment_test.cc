@@ -2,16 +2,18 @@
 // every modality is scored, the camera finds what the laser misses, and the
 // shipped detector recognises what it sees.
 
+#include "engine/experiment/detection_experiment.h"
+
 #include <gtest/gtest.h>
 
-#include "engine/experiment/detection_experiment.h"
 #include "engine/world/world_loader.h"
 
 namespace classmate::experiment {
 namespace {
 
 TEST(DetectionExperiment, ScoresEveryModalityOnAShortDrive) {
-  const world::World w = world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/playroom.yaml");
+  const world::World w =
+      world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/playroom.yaml");
   DetectionOptions o;
   o.runs = 1;
   o.duration = 20.0;
@@ -24,7 +26,8 @@ TEST(DetectionExperiment, ScoresEveryModalityOnAShortDrive) {
   const auto& rgbd = r.modalities.at("rgbd");
   const auto& fused = r.modalities.at("fused");
   const auto& full = r.modalities.at("fused_detector");
-  EXPECT_GE(fused.recall, std::max(lidar.recall, rgbd.recall) - 1e-9) << "fusion loses nothing either sensor saw";
+  EXPECT_GE(fused.recall, std::max(lidar.recall, rgbd.recall) - 1e-9)
+      << "fusion loses nothing either sensor saw";
   EXPECT_GE(full.recall, fused.recall - 1e-9);
   EXPECT_LT(lidar.recall, 1.0) << "the playroom's toys are below the laser";
   for (const auto& [name, m] : r.modalities) {
@@ -36,7 +39,8 @@ TEST(DetectionExperiment, ScoresEveryModalityOnAShortDrive) {
 }
 
 TEST(DetectionExperiment, RefusesBadOptionsAndBadModels) {
-  const world::World w = world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml");
+  const world::World w =
+      world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml");
   DetectionOptions o;
   o.runs = 0;
   EXPECT_THROW(RunDetectionExperiment(w, sim::SimConfig{}, o), std::invalid_argument);

@@ -1,11 +1,12 @@
 // Geometry alone: laser clusters without walls, depth clusters above a
 // fitted floor, and the two fused.
 
+#include "engine/perception/geometric_detector.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "engine/perception/geometric_detector.h"
 #include "engine/sim/random.h"
 #include "engine/sim/rgbd_camera.h"
 #include "engine/sim/simulator.h"
@@ -29,8 +30,8 @@ robot:
 )";
 
 // A scan of circles (obstacles) inside a square room, from `origin`.
-LaserScan Scan(const Eigen::Vector2d& origin, const std::vector<std::pair<Eigen::Vector2d, double>>& discs,
-               double room = 6.0) {
+LaserScan Scan(const Eigen::Vector2d& origin,
+               const std::vector<std::pair<Eigen::Vector2d, double>>& discs, double room = 6.0) {
   LaserScan s;
   s.angle_min = static_cast<float>(-M_PI);
   s.angle_increment = static_cast<float>(M_PI / 360.0);
@@ -60,7 +61,8 @@ LaserScan Scan(const Eigen::Vector2d& origin, const std::vector<std::pair<Eigen:
 
 TEST(GeometricDetector, LaserClustersLeaveTheWallsOut) {
   GeometricDetector g;
-  const std::vector<std::pair<Eigen::Vector2d, double>> discs = {{{2.0, 3.0}, 0.2}, {{4.5, 1.5}, 0.05}};
+  const std::vector<std::pair<Eigen::Vector2d, double>> discs = {{{2.0, 3.0}, 0.2},
+                                                                 {{4.5, 1.5}, 0.05}};
   const auto obstacles = g.FromScan(Rigid2(3.0, 3.0, 0.0), Scan({3.0, 3.0}, discs));
   ASSERT_EQ(obstacles.size(), 2u);
   for (const auto& [c, radius] : discs) {
@@ -81,7 +83,8 @@ class DepthRoom : public ::testing::Test {
     sim::RgbdCamera camera(world_, sim::CameraProfile::RealsenseD455(), sim::Random(3));
     Eigen::Isometry3d map_from_base = Eigen::Isometry3d::Identity();
     map_from_base.translation() << base.x, base.y, 0.0;
-    map_from_base.linear() = Eigen::AngleAxisd(base.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    map_from_base.linear() =
+        Eigen::AngleAxisd(base.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     *told = map_from_base * sim::BaseFromCamera(config);
     config.camera_mount.pitch_deg += pitch_error;
     RgbdFrame frame;
@@ -100,7 +103,8 @@ TEST_F(DepthRoom, FindsTheToyAndTheTableAboveTheFloor) {
   EXPECT_NEAR(g.floor_plane().w(), 0.0, 0.02);
   EXPECT_GT(g.floor_plane().z(), 0.99);
   const auto near = [&](const Eigen::Vector2d& c, double r) {
-    return std::count_if(obstacles.begin(), obstacles.end(), [&](const Obstacle& o) { return (o.centre2d() - c).norm() < r; });
+    return std::count_if(obstacles.begin(), obstacles.end(),
+                         [&](const Obstacle& o) { return (o.centre2d() - c).norm() < r; });
   };
   EXPECT_EQ(near({1.8, 2.0}, 0.2), 1) << "the toy, below the laser";
   EXPECT_GE(near({3.2, 1.2}, 0.5), 1) << "the table";
@@ -109,7 +113,8 @@ TEST_F(DepthRoom, FindsTheToyAndTheTableAboveTheFloor) {
     EXPECT_EQ(o.sources, kSourceDepth);
   }
   const bool toy_box = std::any_of(obstacles.begin(), obstacles.end(), [](const Obstacle& o) {
-    return (o.centre2d() - Eigen::Vector2d(1.8, 2.0)).norm() < 0.2 && o.max.z() > 0.08 && o.max.z() < 0.2;
+    return (o.centre2d() - Eigen::Vector2d(1.8, 2.0)).norm() < 0.2 && o.max.z() > 0.08 &&
+           o.max.z() < 0.2;
   });
   EXPECT_TRUE(toy_box) << "the toy's box reaches its 0.12 m top";
 }
@@ -117,8 +122,8 @@ TEST_F(DepthRoom, FindsTheToyAndTheTableAboveTheFloor) {
 // Obstacles farther than 0.3 m from every object's footprint and from the walls.
 long Phantoms(const std::vector<Obstacle>& obstacles) {
   const Eigen::AlignedBox2d objects[] = {
-      {Eigen::Vector2d(1.7, 1.9), Eigen::Vector2d(1.9, 2.1)},    // toy
-      {Eigen::Vector2d(2.7, 0.9), Eigen::Vector2d(3.7, 1.5)},    // table
+      {Eigen::Vector2d(1.7, 1.9), Eigen::Vector2d(1.9, 2.1)},      // toy
+      {Eigen::Vector2d(2.7, 0.9), Eigen::Vector2d(3.7, 1.5)},      // table
       {Eigen::Vector2d(2.44, 2.74), Eigen::Vector2d(2.76, 3.06)},  // chair
   };
   return std::count_if(obstacles.begin(), obstacles.end(), [&](const Obstacle& o) {
@@ -161,7 +166,8 @@ TEST_F(DepthRoom, FusionJoinsTheTableLegsIntoTheTable) {
   // Seen at a grazing angle the top comes in strips (rows of pixels 10-20 cm
   // apart on it): the legs join the strips and leg clusters they fall in.
   const long both = std::count_if(fused.begin(), fused.end(), [](const Obstacle& o) {
-    return (o.centre2d() - Eigen::Vector2d(3.2, 1.2)).norm() < 0.7 && o.sources == (kSourceLidar | kSourceDepth);
+    return (o.centre2d() - Eigen::Vector2d(3.2, 1.2)).norm() < 0.7 &&
+           o.sources == (kSourceLidar | kSourceDepth);
   });
   EXPECT_GE(both, 2);
   const long lidar_only = std::count_if(fused.begin(), fused.end(), [](const Obstacle& o) {

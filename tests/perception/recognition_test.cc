@@ -27,14 +27,15 @@ TEST(ImageTruth, BoxesAroundEachObjectsPixels) {
   paint(2, 3, 12, 20, 5, world::ObjectClass::kChild);
   paint(20, 10, 30, 18, 6, world::ObjectClass::kCubby);
   paint(0, 25, 40, 30, 1, world::ObjectClass::kFloor);  // background
-  paint(35, 0, 37, 2, 7, world::ObjectClass::kToy);      // 4 pixels: too few
+  paint(35, 0, 37, 2, 7, world::ObjectClass::kToy);     // 4 pixels: too few
   const auto boxes = VisibleBoxes(t, W, H);
   ASSERT_EQ(boxes.size(), 2u);
   EXPECT_EQ(boxes[0].cls, static_cast<int>(DetectedClass::kChild));
   EXPECT_FLOAT_EQ(boxes[0].box.x0, 2.0f);
   EXPECT_FLOAT_EQ(boxes[0].box.y1, 20.0f);
   EXPECT_EQ(boxes[0].pixels, 170);
-  EXPECT_EQ(boxes[1].cls, static_cast<int>(DetectedClass::kShelf)) << "cubbies are shelves to the detector";
+  EXPECT_EQ(boxes[1].cls, static_cast<int>(DetectedClass::kShelf))
+      << "cubbies are shelves to the detector";
 }
 
 TEST(ApAccumulator, PerfectHalfAndRankedDetections) {

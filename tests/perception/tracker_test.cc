@@ -1,9 +1,9 @@
 // The tracker: identities kept, velocities estimated, the class voted over
 // the track's life, tracks dropped when unseen.
 
-#include <gtest/gtest.h>
-
 #include "engine/perception/tracker.h"
+
+#include <gtest/gtest.h>
 
 namespace classmate::perception {
 namespace {
@@ -23,13 +23,15 @@ TEST(Tracker, KeepsIdentitiesOfTwoWalkersAndTheirVelocities) {
   std::vector<Obstacle> out;
   for (int k = 0; k <= 50; ++k) {  // 10 s at 5 Hz
     const double t = 0.2 * k;
-    out = tracker.Update(t, {At(Eigen::Vector2d(0, 0) + t * v1), At(Eigen::Vector2d(6, 0) + t * v2)});
+    out =
+        tracker.Update(t, {At(Eigen::Vector2d(0, 0) + t * v1), At(Eigen::Vector2d(6, 0) + t * v2)});
     if (k == 2) {
       ASSERT_EQ(out.size(), 2u) << "confirmed after two hits";
     }
   }
   ASSERT_EQ(out.size(), 2u);
-  std::sort(out.begin(), out.end(), [](const Obstacle& a, const Obstacle& b) { return a.track_id < b.track_id; });
+  std::sort(out.begin(), out.end(),
+            [](const Obstacle& a, const Obstacle& b) { return a.track_id < b.track_id; });
   EXPECT_EQ(out[0].track_id, 0);
   EXPECT_EQ(out[1].track_id, 1);
   EXPECT_LT((out[0].velocity - v1).norm(), 0.05);

@@ -2,6 +2,8 @@
 // errors for what it cannot use, and the shipped model on rooms it was not
 // trained on.
 
+#include "engine/perception/yolo_detector.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -9,7 +11,6 @@
 
 #include "engine/experiment/detection_dataset.h"
 #include "engine/perception/detection_classes.h"
-#include "engine/perception/yolo_detector.h"
 #include "engine/world/room_generator.h"
 
 namespace classmate::perception {
@@ -35,7 +36,8 @@ DetectorConfig TestConfig(const std::string& layout, int names = 3) {
 
 // The test models' boxes, letterboxed: a 320x240 frame sits 40 px down in the 320x320 input.
 void ExpectTestBoxes(const std::vector<ImageDetection>& d) {
-  ASSERT_EQ(d.size(), 2u) << "the 0.1 box is under the threshold, the shifted duplicate is suppressed";
+  ASSERT_EQ(d.size(), 2u)
+      << "the 0.1 box is under the threshold, the shifted duplicate is suppressed";
   EXPECT_EQ(d[0].cls, 1);
   EXPECT_NEAR(d[0].score, 0.9f, 1e-5);
   EXPECT_NEAR(d[0].box.x0, 80.0f, 1e-3);
@@ -121,26 +123,29 @@ TEST(YoloDetector, ShippedModelFindsChildrenInUnseenRooms) {
   int children = 0, found = 0, objects = 0, objects_found = 0;
   for (std::uint64_t room = 0; room < 4; ++room) {
     const world::World w = world::GenerateRoom(900000 + room);
-    experiment::RenderDatasetFrames(w, 77 + room, 10, {}, [&](const RgbdFrame& frame, const FrameTruth&,
-                                                               const std::vector<TruthBox>& truth) {
-      const auto boxes = detector.Detect(frame);
-      for (const TruthBox& t : truth) {
-        if (t.pixels < 600) continue;  // clearly visible
-        const bool hit = std::any_of(boxes.begin(), boxes.end(), [&](const ImageDetection& d) {
-          return d.cls == t.cls && IoU(d.box, t.box) >= 0.5f;
+    experiment::RenderDatasetFrames(
+        w, 77 + room, 10, {},
+        [&](const RgbdFrame& frame, const FrameTruth&, const std::vector<TruthBox>& truth) {
+          const auto boxes = detector.Detect(frame);
+          for (const TruthBox& t : truth) {
+            if (t.pixels < 600) continue;  // clearly visible
+            const bool hit = std::any_of(boxes.begin(), boxes.end(), [&](const ImageDetection& d) {
+              return d.cls == t.cls && IoU(d.box, t.box) >= 0.5f;
+            });
+            ++objects;
+            objects_found += hit ? 1 : 0;
+            if (t.cls == static_cast<int>(DetectedClass::kChild)) {
+              ++children;
+              found += hit ? 1 : 0;
+            }
+          }
         });
-        ++objects;
-        objects_found += hit ? 1 : 0;
-        if (t.cls == static_cast<int>(DetectedClass::kChild)) {
-          ++children;
-          found += hit ? 1 : 0;
-        }
-      }
-    });
   }
   ASSERT_GE(children, 10);
-  EXPECT_GE(static_cast<double>(found) / children, 0.9) << found << " of " << children << " children";
-  EXPECT_GE(static_cast<double>(objects_found) / objects, 0.8) << objects_found << " of " << objects;
+  EXPECT_GE(static_cast<double>(found) / children, 0.9)
+      << found << " of " << children << " children";
+  EXPECT_GE(static_cast<double>(objects_found) / objects, 0.8)
+      << objects_found << " of " << objects;
 }
 
 }  // namespace

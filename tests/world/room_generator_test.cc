@@ -1,11 +1,12 @@
 // Generated rooms: valid worlds, the same for the same seed, different
 // otherwise, and furnished with what the detector learns.
 
+#include "engine/world/room_generator.h"
+
 #include <gtest/gtest.h>
 
 #include <map>
 
-#include "engine/world/room_generator.h"
 #include "engine/world/world_loader.h"
 
 namespace classmate::world {
@@ -47,12 +48,17 @@ name: lit
 floor: [[0, 0], [4, 0], [4, 4], [0, 4]]
 lighting: {direction: [0, 0, 2], ambient: 0.4, diffuse: 0.6}
 robot: {start: [1, 1]}
-)", "lit");
+)",
+                             "lit");
   EXPECT_NEAR(w.lighting.direction.z(), 1.0, 1e-12) << "normalised";
   EXPECT_DOUBLE_EQ(w.lighting.ambient, 0.4);
-  EXPECT_THROW(ParseWorld("name: x\nfloor: [[0,0],[1,0],[1,1]]\nlighting: {ambient: 5}\nrobot: {start: [0.5, 0.2]}\n", "x"),
+  EXPECT_THROW(ParseWorld("name: x\nfloor: [[0,0],[1,0],[1,1]]\nlighting: {ambient: 5}\nrobot: "
+                          "{start: [0.5, 0.2]}\n",
+                          "x"),
                WorldFormatError);
-  EXPECT_THROW(ParseWorld("name: x\nfloor: [[0,0],[1,0],[1,1]]\nlighting: {direction: [0, 0, 0]}\nrobot: {start: [0.5, 0.2]}\n", "x"),
+  EXPECT_THROW(ParseWorld("name: x\nfloor: [[0,0],[1,0],[1,1]]\nlighting: {direction: [0, 0, "
+                          "0]}\nrobot: {start: [0.5, 0.2]}\n",
+                          "x"),
                WorldFormatError);
 }
 
