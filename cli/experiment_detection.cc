@@ -37,6 +37,9 @@ const char kUsage[] =
     "                 --names its class names (default M with .names); a YOLOv5/v8 export needs\n"
     "                 --input WxH (e.g. 640x640)\n"
     "  --no-detector  geometry only (fused_detector is then fused)\n"
+    "  --track-process-noise A, --track-measurement-noise M\n"
+    "                 the tracker's white acceleration (m/s^2, default 2) and box-centre error\n"
+    "                 (m, default 0.15)\n"
     "  --json OUT     {\"obstacles\", \"modalities\": "
     "{\"lidar\"|\"rgbd\"|\"fused\"|\"fused_detector\":\n"
     "                 {\"recall\", \"precision\"}}, \"map50\", \"child_recall_4m\", "
@@ -50,6 +53,7 @@ int RunDetectionExperiment(int argc, char** argv) {
       model = std::string(CLASSMATE_RESOURCES_DIR) + "/models/classmate_detector.onnx", names,
       input;
   double runs = 0, seed = -1, duration = 60, children = -1;
+  experiment::DetectionOptions options;
   bool no_detector = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -74,6 +78,13 @@ int RunDetectionExperiment(int argc, char** argv) {
       ok = ParseNumber(argv[++i], &seed) && seed >= 0 && seed < 9e15 && seed == std::floor(seed);
     else if (a == "--duration" && has_value)
       ok = ParseNumber(argv[++i], &duration) && duration >= 5 && duration <= 3600;
+    else if (a == "--track-process-noise" && has_value)
+      ok = ParseNumber(argv[++i], &options.pipeline.tracker.process_noise) &&
+           options.pipeline.tracker.process_noise > 0 && options.pipeline.tracker.process_noise <= 50;
+    else if (a == "--track-measurement-noise" && has_value)
+      ok = ParseNumber(argv[++i], &options.pipeline.tracker.measurement_noise) &&
+           options.pipeline.tracker.measurement_noise > 0 &&
+           options.pipeline.tracker.measurement_noise <= 5;
     else if (a == "--children" && has_value)
       ok = ParseNumber(argv[++i], &children) && children >= 0 && children <= 50 &&
            children == std::floor(children);
@@ -84,7 +95,6 @@ int RunDetectionExperiment(int argc, char** argv) {
   if (world_arg.empty() || json.empty() || runs < 1 || seed < 0) {
     return std::cerr << me << ": --world, --runs, --seed and --json are required\n" << kUsage, 2;
   }
-  experiment::DetectionOptions options;
   options.seed = static_cast<std::uint64_t>(seed);
   options.runs = static_cast<int>(runs);
   options.duration = duration;
