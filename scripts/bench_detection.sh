@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Seed 001's Table 1 our way (docs/perception.md, docs/benchmarks.md): the
-# detection experiment on every shipped world (none of them seen in
+# detection experiment on the shipped worlds with furniture (none seen in
 # training) and on generated rooms from seeds the detector never saw, then
 # the totals over all obstacles.
 #   scripts/bench_detection.sh [BUILD_DIR] [RUNS] [OUT_DIR]
