@@ -111,9 +111,8 @@ std::vector<Obstacle> FuseDetections(const std::vector<Obstacle>& geometric,
     Obstacle lifted;
     const bool placed = LiftDetection(d, map_from_camera, frame, config, &lifted);
     bool matched = false;
-    for (std::size_t i = 0; i < out.size(); ++i) {
+    for (std::size_t i = 0; i < geometric.size(); ++i) {  // not the unmatched boxes added below
       Obstacle& o = out[i];
-      if (i >= geometric.size()) break;  // not the detections added below
       bool hit = visible[i] && IoU(projected[i], d.box) >= config.min_iou;
       if (!hit && placed) {
         const Eigen::Vector2d c = lifted.centre2d();
