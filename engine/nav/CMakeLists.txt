@@ -22,6 +22,7 @@ classmate_library(classmate_nav
     genetic_planner.cc
     movingai_costmap.cc
     obstacle_tracker.cc
+    recognised_obstacles.cc
     dwa_controller.cc
     path_smoother.cc
     navigator.cc

@@ -38,7 +38,14 @@ double DistanceToPath(const std::vector<Eigen::Vector2d>& path, std::size_t from
 
 }  // namespace
 
-bool PersonLike(const TrackedObstacle& obstacle) { return obstacle.dynamic || obstacle.radius <= 0.4; }
+bool PersonLike(const TrackedObstacle& obstacle) {
+  switch (obstacle.recognition) {
+    case Recognition::kPerson: return true;
+    case Recognition::kObject: return obstacle.dynamic;  // a chair a child pushes
+    case Recognition::kUnknown: break;
+  }
+  return obstacle.dynamic || obstacle.radius <= 0.4;
+}
 
 DwaController::DwaController(ControllerConfig config, double control_period)
     : config_(config), control_period_(control_period) {}

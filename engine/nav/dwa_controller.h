@@ -46,7 +46,8 @@ struct ControlResult {
   int admissible = 0;        ///< rollouts that passed
 };
 
-/// Whether a tracked obstacle is treated as a person.
+/// Whether a tracked obstacle is treated as a person: recognised as one,
+/// seen moving, or (not recognised) small enough to be one.
 bool PersonLike(const TrackedObstacle& obstacle);
 
 class DwaController {

@@ -58,6 +58,11 @@ void NavRuntime::AddDepth(std::shared_ptr<const RgbdFrame> frame, const Eigen::I
   laser_from_camera_ = laser_from_camera;
 }
 
+void NavRuntime::SetRecognised(const std::vector<RecognisedObstacle>& recognised) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  navigator_.SetRecognised(recognised);
+}
+
 void NavRuntime::SetLinkUp(bool up) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (up == link_up_) return;

@@ -51,6 +51,8 @@ class NavRuntime {
   /// cycle places it with the pose then and the LiDAR's mounting (its height
   /// is the depth layer's laser_height: the protocol's mounting is planar).
   void AddDepth(std::shared_ptr<const RgbdFrame> frame, const Eigen::Isometry3d& laser_from_camera);
+  /// Perception's newest recognised obstacles (Navigator::SetRecognised).
+  void SetRecognised(const std::vector<RecognisedObstacle>& recognised);
   void SetLinkUp(bool up);
 
   /// Starts a mission on the control thread; the refusal of an unreachable

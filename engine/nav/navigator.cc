@@ -9,6 +9,7 @@
 #include "engine/nav/dwa_controller.h"
 #include "engine/nav/obstacle_tracker.h"
 #include "engine/nav/path_smoother.h"
+#include "engine/nav/recognised_obstacles.h"
 
 namespace classmate::nav {
 namespace {
@@ -100,7 +101,7 @@ struct Navigator::Impl {
   }
   // Whether a person the tracker follows is within kPeopleNear of the robot.
   bool PeopleNear(const Rigid2& pose) const {
-    return std::any_of(tracker.tracks().begin(), tracker.tracks().end(), [&](const TrackedObstacle& o) {
+    return std::any_of(obstacles.begin(), obstacles.end(), [&](const TrackedObstacle& o) {
       return PersonLike(o) && (o.position - pose.translation()).norm() - o.radius <= kPeopleNear;
     });
   }
@@ -108,6 +109,9 @@ struct Navigator::Impl {
   NavigatorConfig config;
   LayeredCostmap costmap;
   ObstacleTracker tracker;
+  std::vector<RecognisedObstacle> recognised;  // perception's newest (SetRecognised)
+  std::vector<TrackedObstacle> obstacles;      // the tracker's, labelled by recognition
+  double scan_stamp = 0.0;                     // the newest scan's
   std::unique_ptr<GlobalPlanner> planner;
   DwaController controller;
   bool have_map = false;
@@ -376,14 +380,21 @@ void Navigator::AddScan(double stamp, const Rigid2& map_from_laser, const LaserS
   if (!impl_->have_map) return;
   impl_->costmap.AddScan(map_from_laser, scan);
   impl_->tracker.Update(stamp, map_from_laser, scan);
+  impl_->scan_stamp = stamp;
+  impl_->obstacles = MergeRecognition(impl_->tracker.tracks(), impl_->recognised, stamp);
   impl_->costmap_dirty = true;
+}
+
+void Navigator::SetRecognised(const std::vector<RecognisedObstacle>& recognised) {
+  impl_->recognised = recognised;
+  impl_->obstacles = MergeRecognition(impl_->tracker.tracks(), impl_->recognised, impl_->scan_stamp);
 }
 
 void Navigator::AddDepth(double stamp, const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame) {
   (void)stamp;
   if (!impl_->have_map) return;
   std::vector<DepthExclusion> people;
-  for (const TrackedObstacle& o : impl_->tracker.tracks()) {
+  for (const TrackedObstacle& o : impl_->obstacles) {
     if (PersonLike(o)) people.push_back({o.position, o.radius + kPersonDepthMargin});
   }
   impl_->costmap.AddDepth(map_from_camera, frame, people);
@@ -481,7 +492,7 @@ Velocity2 Navigator::Step(double stamp, const Rigid2& pose, const Velocity2& mea
       }
       m.last_plan = std::max(m.last_plan, stamp);
       const ControlResult r = m.controller.Compute(
-          {pose, measured, &m.path, &m.costmap, &m.costmap.without_keepout(), &m.tracker.tracks()});
+          {pose, measured, &m.path, &m.costmap, &m.costmap.without_keepout(), &m.obstacles});
       m.status.path = m.path;
       m.status.speed_cap = r.speed_cap;
       if (r.blocked) return m.OnBlocked(stamp, pose, r.reason);
@@ -531,7 +542,7 @@ Velocity2 Navigator::Step(double stamp, const Rigid2& pose, const Velocity2& mea
   m.status.path = m.path;
   m.status.distance_remaining = m.RemainingLength(pose.translation());
   const ControlResult r =
-      m.controller.Compute({pose, measured, &m.path, &m.costmap, nullptr, &m.tracker.tracks()});
+      m.controller.Compute({pose, measured, &m.path, &m.costmap, nullptr, &m.obstacles});
   m.status.speed_cap = r.speed_cap;
 
   // No progress for a long time counts as blocked (a child standing in a doorway).
@@ -555,7 +566,7 @@ Velocity2 Navigator::Step(double stamp, const Rigid2& pose, const Velocity2& mea
 
 const MissionStatus& Navigator::status() const { return impl_->status; }
 const LayeredCostmap& Navigator::costmap() const { return impl_->costmap; }
-const std::vector<TrackedObstacle>& Navigator::obstacles() const { return impl_->tracker.tracks(); }
+const std::vector<TrackedObstacle>& Navigator::obstacles() const { return impl_->obstacles; }
 const NavigatorConfig& Navigator::config() const { return impl_->config; }
 
 }  // namespace classmate::nav

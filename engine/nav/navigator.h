@@ -126,6 +126,10 @@ class Navigator {
   /// passes over or under), taken at `map_from_camera` (optical frame in the
   /// map, z up from the floor). Points by the people the tracker follows are left out.
   void AddDepth(double stamp, const Eigen::Isometry3d& map_from_camera, const RgbdFrame& frame);
+  /// Perception's newest recognised obstacles: they label the laser's
+  /// tracks (person or not) and add the people the laser does not track
+  /// (MergeRecognition). Used until they are older than 0.5 s.
+  void SetRecognised(const std::vector<RecognisedObstacle>& recognised);
   /// What the camera saw before, in this map (the depth layer of the drive
   /// that mapped the room): low toys near the robot are below the camera's
   /// view, and a navigator that starts there knows them only so. After SetMap.
@@ -146,6 +150,8 @@ class Navigator {
 
   const MissionStatus& status() const;
   const LayeredCostmap& costmap() const;
+  /// The laser tracker's obstacles labelled by recognition, and the people
+  /// only recognition sees.
   const std::vector<TrackedObstacle>& obstacles() const;
   const NavigatorConfig& config() const;
 

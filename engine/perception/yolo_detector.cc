@@ -57,9 +57,9 @@ YoloDetector::YoloDetector(DetectorConfig config) : impl_(std::make_unique<Impl>
   if (c.input_width < 32 || c.input_height < 32 || c.input_width > 4096 || c.input_height > 4096) {
     throw DetectorError("the detector's input must be 32..4096 pixels a side");
   }
-  impl_->names = ReadClassNames(NamesPathFor(c));
   if (!std::ifstream(c.model_path))
     throw DetectorError("cannot read the model '" + c.model_path + "'");
+  impl_->names = ReadClassNames(NamesPathFor(c));
   try {
     impl_->net = cv::dnn::readNetFromONNX(c.model_path);
   } catch (const cv::Exception& e) {

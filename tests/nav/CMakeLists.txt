@@ -7,6 +7,7 @@ classmate_test(nav_test
     zones_test.cc
     navigator_test.cc
     obstacle_tracker_test.cc
+    recognised_obstacles_test.cc
     nav_runtime_test.cc
     segment_check_test.cc
     random_seeds_test.cc

@@ -20,6 +20,7 @@ classmate_test(perception_test
     geometric_detector_test.cc
     tracker_test.cc
     recognition_test.cc
+    live_perception_test.cc
   DEPS classmate_perception classmate_experiment classmate_sim classmate_world)
 add_dependencies(perception_test perception_test_models)
 target_compile_definitions(perception_test PRIVATE
