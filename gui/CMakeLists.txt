@@ -67,6 +67,8 @@ classmate_library(classmate_gui
     site_panel.cc
     site_tool.cc
     site_toolbar.cc
+    detection_markers.cc
+    detection_layer.cc
     # Headers with Q_OBJECT, for automoc:
     map_view_2d.h
     scene_view_3d.h
@@ -92,7 +94,7 @@ classmate_library(classmate_gui
     site_panel.h
     site_tool.h
     site_toolbar.h
-  PUBLIC_DEPS classmate_world classmate_slam classmate_localization classmate_nav classmate_cloud classmate_io classmate_net Qt5::Widgets ${VTK_LIBRARIES}
+  PUBLIC_DEPS classmate_world classmate_slam classmate_localization classmate_nav classmate_cloud classmate_perception classmate_io classmate_net Qt5::Widgets ${VTK_LIBRARIES}
   PRIVATE_DEPS classmate_net_sim)
 vtk_module_autoinit(TARGETS classmate_gui MODULES ${VTK_LIBRARIES})
 

@@ -10,6 +10,7 @@
 
 #include "engine/cloud/cloud_mapper.h"
 #include "engine/io/ply_file.h"
+#include "engine/perception/live_perception.h"
 #include "engine/world/world.h"
 #include "engine/world/world_loader.h"
 #include "gui/map_job.h"
@@ -147,12 +148,14 @@ void ConsoleController::Attach(std::unique_ptr<RobotLink> link, const Rigid2& ma
     nav->OnRobotStatus(st.estop_latched, st.estop_reason, st.mode == "protective stop");
   });
   UpdateTripPolicy();
+  StartPerception(session);
   anchor_ = map_from_base_at_start;
   latest_.reset();
   snapshots_arrived_ = 0;
   throttle_->Clear();
   if (!SwapRuntime(factory_, anchor_)) {
     cloud_.reset();
+    perception_.reset();
     navigation_.reset();
     link_.reset();
     builtin_.reset();
@@ -167,6 +170,45 @@ void ConsoleController::Attach(std::unique_ptr<RobotLink> link, const Rigid2& ma
   link_->Start();
 }
 
+void ConsoleController::StartPerception(std::uint64_t session) {
+  latest_perception_.reset();
+  nav::NavRuntime* nav = navigation_ ? &navigation_->runtime() : nullptr;
+  perception::LivePerceptionOptions options;
+  options.detector = detector_;
+  perception_ = std::make_unique<perception::LivePerception>(
+      [this, session, nav](std::shared_ptr<const perception::PerceptionSnapshot> p) {
+        // The perception thread: what it recognised goes to the navigator at
+        // once, then on to the GUI thread (dropped there if the session has ended).
+        if (nav != nullptr) {
+          std::vector<nav::RecognisedObstacle> recognised;
+          for (const perception::Obstacle& o : p->obstacles) {
+            if (o.cls < 0) continue;  // not recognised: the navigator judges it by its laser track
+            nav::RecognisedObstacle r;
+            r.position = o.centre2d();
+            r.velocity = o.velocity;
+            r.radius = 0.5 * o.size().head<2>().maxCoeff();
+            r.person = p->IsPerson(o);
+            r.stamp = p->stamp;
+            recognised.push_back(r);
+          }
+          nav->SetRecognised(recognised);
+        }
+        QMetaObject::invokeMethod(
+            this,
+            [this, session, p = std::move(p)] {
+              if (session != session_serial_ || !perception_) return;
+              latest_perception_ = p;
+              emit perceptionReady(p);
+            },
+            Qt::QueuedConnection);
+      },
+      options);
+  if (!perception_->detector_error().empty()) {
+    Fail(tr("The obstacle detector is off (%1); obstacles are still found with the laser and the depth camera.")
+             .arg(QString::fromStdString(perception_->detector_error())));
+  }
+}
+
 bool ConsoleController::SwapRuntime(const RuntimeFactory& factory, const Rigid2& anchor) {
   // The new runtime first: if it cannot start, the running one stays.
   auto bridge = std::make_unique<SnapshotBridge>();
@@ -177,10 +219,12 @@ bool ConsoleController::SwapRuntime(const RuntimeFactory& factory, const Rigid2&
     slam::SnapshotCallback to_gui = bridge->callback();
     NavigationSession* nav = navigation_.get();
     cloud::CloudMapper* cloud = cloud_.get();
+    perception::LivePerception* perceive = perception_.get();
     runtime = factory(
-        [to_gui, nav, cloud](const std::shared_ptr<const slam::SlamSnapshot>& snapshot) {
+        [to_gui, nav, cloud, perceive](const std::shared_ptr<const slam::SlamSnapshot>& snapshot) {
           if (nav != nullptr && snapshot) nav->OnSnapshot(*snapshot);
           if (cloud != nullptr && snapshot) cloud->OnSnapshot(snapshot);
+          if (perceive != nullptr && snapshot) perceive->OnSnapshot(snapshot);
           to_gui(snapshot);
         },
         anchor);
@@ -204,7 +248,7 @@ bool ConsoleController::SwapRuntime(const RuntimeFactory& factory, const Rigid2&
   latest_.reset();
   throttle_->Clear();
   feed_ = std::make_unique<RuntimeFeed>(runtime_.get(), navigation_ ? &navigation_->runtime() : nullptr,
-                                       cloud_.get());
+                                       cloud_.get(), perception_.get());
   link_->SetSensorSink(feed_.get());
   return true;
 }
@@ -276,6 +320,8 @@ void ConsoleController::Stop() {
   StopRuntime();
   cloud_.reset();       // after the feed and the runtime that fed it
   latest_cloud_.reset();
+  perception_.reset();  // after what fed it, before the navigator it feeds
+  latest_perception_.reset();
   navigation_.reset();  // after what fed it, before the client it drives through
   link_.reset();
   builtin_.reset();  // after the link that talked to it

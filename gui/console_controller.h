@@ -23,6 +23,7 @@
 
 #include "engine/common/rigid2.h"
 #include "engine/nav/map_sidecar.h"
+#include "engine/perception/yolo_detector.h"
 #include "engine/slam/slam_config.h"
 #include "engine/slam/slam_runtime.h"
 #include "gui/map_session.h"
@@ -40,6 +41,11 @@ class BuiltinRobot;
 namespace classmate::cloud {
 class CloudMapper;
 struct CloudSnapshot;
+}
+
+namespace classmate::perception {
+class LivePerception;
+struct PerceptionSnapshot;
 }
 
 namespace classmate::gui {
@@ -160,6 +166,15 @@ class ConsoleController : public QObject {
   std::shared_ptr<const cloud::CloudSnapshot> latestCloud() const { return latest_cloud_; }
   /// The session's cloud mapper (null without a session), for tests.
   cloud::CloudMapper* cloudMapper() const { return cloud_.get(); }
+  /// The detector perception runs in sessions started from now on (an empty
+  /// model path: none, obstacles from the laser and depth camera only). A
+  /// model that cannot be loaded is reported (errorOccurred) and the session
+  /// runs without it.
+  void SetDetector(const perception::DetectorConfig& detector) { detector_ = detector; }
+  /// Perception's newest result to reach the GUI thread (null before the first).
+  std::shared_ptr<const perception::PerceptionSnapshot> latestPerception() const { return latest_perception_; }
+  /// The session's perception (null without a session), for tests.
+  perception::LivePerception* perception() const { return perception_.get(); }
   /// Writes the live 3D map as a PLY file (atomically). False (and errorOccurred) when it cannot.
   bool ExportCloud(const QString& path);
   /// Writes Nav2's keepout and speed masks of the zones on the current map
@@ -185,6 +200,9 @@ class ConsoleController : public QObject {
   void snapshotReady(std::shared_ptr<const classmate::slam::SlamSnapshot> snapshot);
   /// The live 3D map, about once a second while it grows (and empty when a new map starts).
   void cloudReady(std::shared_ptr<const classmate::cloud::CloudSnapshot> cloud);
+  /// Perception's result for each frame it perceived (at most 5 a second):
+  /// the tracked obstacles, recognised, and the detector's boxes on the frame.
+  void perceptionReady(std::shared_ptr<const classmate::perception::PerceptionSnapshot> result);
   /// The newest camera frame, at most 15 times a second.
   void cameraFrameReady(std::shared_ptr<const classmate::RgbdFrame> frame);
   void linkStateChanged(QString state, QString reason);
@@ -194,6 +212,9 @@ class ConsoleController : public QObject {
 
  private:
   void Attach(std::unique_ptr<RobotLink> link, const Rigid2& map_from_base_at_start);
+  /// The session's perception: its results go to the navigator (on its
+  /// thread) and to the GUI thread.
+  void StartPerception(std::uint64_t session);
   /// Makes a runtime with `factory` and feeds it instead of the running one.
   bool SwapRuntime(const RuntimeFactory& factory, const Rigid2& anchor);
   void StopRuntime();
@@ -239,6 +260,11 @@ class ConsoleController : public QObject {
   // Fed by the feed (io thread) and the runtime's snapshots; drives through
   // link_'s client. Stop() destroys it after the runtime, before the link.
   std::unique_ptr<NavigationSession> navigation_;
+  // Fed by the feed and the runtime's snapshots; hands its results to
+  // navigation_'s runtime. Stop() destroys it after the runtime, before navigation_.
+  std::unique_ptr<perception::LivePerception> perception_;
+  perception::DetectorConfig detector_;
+  std::shared_ptr<const perception::PerceptionSnapshot> latest_perception_;
   RedrawThrottle* throttle_ = nullptr;
   SiteDocument* site_ = nullptr;
   SiteAutosave* autosave_ = nullptr;

@@ -1,6 +1,7 @@
 #include "gui/console_controller.h"
 
 #include "engine/cloud/cloud_mapper.h"
+#include "engine/perception/live_perception.h"
 #include "engine/io/map_reader.h"
 #include "engine/io/map_writer.h"
 #include "engine/slam/map_files.h"
@@ -37,6 +38,7 @@ bool ConsoleController::Apply(MapSession next, const std::vector<nav::MapEdit>* 
     // graph's nodes); another map's frame starts it afresh.
     if (cloud_ && next.frame() == maps_.frame()) cloud_->Detach();
     if (cloud_ && next.frame() != maps_.frame()) cloud_->Reset();
+    if (perception_ && next.frame() != maps_.frame()) perception_->Reset();
   }
   localization_edits_ = next.mode() == slam::SlamMode::kLocalization ? painted : std::vector<nav::MapEdit>();
   maps_ = std::move(next);

@@ -122,6 +122,15 @@ int main(int argc, char** argv) try {
                                   "Language of the console: en or zh_CN (default: the one last chosen in "
                                   "View > Language; at first, the system's).",
                                   "CODE");
+  QCommandLineOption detector_opt("detector",
+                                  "The obstacle detector: a YOLO ONNX model (YOLOv5 or v8 output; class names "
+                                  "one per line in FILE.names beside it), or none (the laser and the depth "
+                                  "camera only). Default: the shipped classroom model.",
+                                  "FILE.onnx");
+  QCommandLineOption detector_input_opt("detector-input",
+                                        "The detector's input size (a YOLO export is often 640x640).", "WxH",
+                                        "320x240");
+  parser.addOptions({detector_opt, detector_input_opt});
   parser.addOptions({world_opt, shot_opt, after_opt, size_opt, robot_opt, key_opt, no_robot_opt, truth_opt,
                      seed_opt, bench_opt, bench_json_opt, bench_cloud_opt, cloud_opt, orbit_opt, map_opt, mode_opt,
                      language_opt, layout_opt, localizer_opt});
@@ -165,8 +174,23 @@ int main(int argc, char** argv) try {
   const QString localizer = parser.value(localizer_opt);
   if (localizer != "matcher" && localizer != "particles") return Usage("--localizer expects matcher or particles");
 
+  classmate::perception::DetectorConfig detector;
+  if (parser.value(detector_opt) != "none") {
+    detector.model_path = (parser.isSet(detector_opt) ? parser.value(detector_opt)
+                                                      : ResourcesDir() + "/models/classmate_detector.onnx")
+                              .toStdString();
+    const QStringList input = parser.value(detector_input_opt).split('x');
+    bool w_ok = false, h_ok = false;
+    detector.input_width = input.size() == 2 ? input[0].toInt(&w_ok) : 0;
+    detector.input_height = input.size() == 2 ? input[1].toInt(&h_ok) : 0;
+    if (!w_ok || !h_ok || detector.input_width < 32 || detector.input_height < 32) {
+      return Usage("--detector-input expects WxH, e.g. 640x640");
+    }
+  }
+
   ConsoleController controller;  // outlives the window
   controller.SetParticleLocalizer(localizer == "particles");
+  controller.SetDetector(detector);
   MainWindow window(&controller, worlds_dir);
   app.on_error = [&window](const QString& message) { window.ShowError(message); };
   window.resize(size[0].toInt(), size[1].toInt());

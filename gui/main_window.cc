@@ -25,9 +25,11 @@
 #include <memory>
 
 #include "engine/cloud/cloud_mapper.h"
+#include "engine/perception/live_perception.h"
 #include "engine/slam/slam_snapshot.h"
 #include "engine/world/world.h"
 #include "gui/camera_view.h"
+#include "gui/detection_markers.h"
 #include "gui/connect_dialog.h"
 #include "gui/console_controller.h"
 #include "gui/language.h"
@@ -197,6 +199,7 @@ void MainWindow::Rebuild() {
     slam_label_->setText(DescribeSlam(*latest, controller_->maps().name()));
   }
   if (const auto cloud = controller_->latestCloud()) scene_view_->ShowCloud(cloud->points);
+  if (const auto seen = controller_->latestPerception()) ShowPerception(*seen);
   map_label_->setText(DescribeMapFile(controller_->maps(), controller_->mapActivity()));
   restoreState(state);
   if (!banner.isEmpty()) ShowError(banner);
@@ -243,11 +246,19 @@ void MainWindow::ConnectController() {
     std::vector<Eigen::Vector2d> cells;
     for (const nav::DepthMark& m : nav->cameraObstacles()) cells.push_back(m.at);
     map_view_->ShowCameraObstacles(cells);
+    // Perception has gone quiet (the camera stopped, the link is down): its markers are not news.
+    if (perception_shown_.isValid() && perception_shown_.elapsed() > kStaleDetectionsMs) {
+      perception_shown_.invalidate();
+      map_view_->ShowDetections({});
+      scene_view_->ShowDetections({});
+    }
   });
   camera_obstacles->start(500);
   connect(c, &ConsoleController::cloudReady, this,
           [this](std::shared_ptr<const cloud::CloudSnapshot> cloud) { scene_view_->ShowCloud(cloud->points); });
   connect(c, &ConsoleController::sessionStopped, this, [this] { scene_view_->ShowCloud(nullptr); });
+  connect(c, &ConsoleController::perceptionReady, this,
+          [this](std::shared_ptr<const perception::PerceptionSnapshot> p) { ShowPerception(*p); });
   connect(c, &ConsoleController::cameraFrameReady, this, [this](std::shared_ptr<const RgbdFrame> f) {
     if (camera_view_) camera_view_->SetFrame(*f);
   });
@@ -372,6 +383,15 @@ void MainWindow::BuildMenus() {
   cloud->setCheckable(true);
   cloud->setChecked(true);
   connect(cloud, &QAction::toggled, this, [this](bool on) { scene_view_->SetCloudVisible(on); });
+  QAction* detections = view->addAction(tr("&Detections in 3D and on the camera"));
+  detections->setToolTip(tr("Perception's obstacles as labelled boxes in the 3D view, and the detector's boxes "
+                            "on the camera image"));
+  detections->setCheckable(true);
+  detections->setChecked(true);
+  connect(detections, &QAction::toggled, this, [this](bool on) {
+    scene_view_->SetDetectionsVisible(on);
+    if (camera_view_) camera_view_->SetBoxesVisible(on);
+  });
   QMenu* layouts = view->addMenu(tr("Lay&out"));
   auto* layout_group = new QActionGroup(layouts);
   teacher_action_ = layouts->addAction(tr("&Teacher"), this, [this] { SetLayout(ConsoleLayout::kTeacher); });
@@ -404,13 +424,24 @@ void MainWindow::BuildMenus() {
                                                   {MapLayer::kTrajectory, tr("Trajectory")},
                                                   {MapLayer::kScan, tr("Laser scan")},
                                                   {MapLayer::kRobot, tr("Robot")},
-                                                  {MapLayer::kCamera, tr("Camera obstacles")}};
+                                                  {MapLayer::kCamera, tr("Camera obstacles")},
+                                                  {MapLayer::kDetections, tr("Detected obstacles and children")}};
   for (const auto& [layer, name] : kLayers) {
     QAction* a = layers->addAction(name);
     a->setCheckable(true);
     a->setChecked(true);
     connect(a, &QAction::toggled, this, [this, l = layer](bool on) { map_view_->SetLayerVisible(l, on); });
   }
+}
+
+// Perception's result: markers on the map and boxes in the 3D view (drawn
+// with the next snapshot), the detector's boxes on the frame they were found in.
+void MainWindow::ShowPerception(const perception::PerceptionSnapshot& p) {
+  perception_shown_.start();
+  const std::vector<DetectionMarker> markers = MarkersOf(p);
+  map_view_->ShowDetections(markers);
+  scene_view_->ShowDetections(markers);
+  if (camera_view_ && p.frame) camera_view_->ShowDetections(*p.frame, CameraBoxesOf(p));
 }
 
 void MainWindow::BuildWorldToolbar() {

@@ -4,6 +4,7 @@
 // wrong instead of crashing. It draws what the controller hands it; the
 // session itself (world, robot, link, SLAM engine) is the controller's.
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QString>
 #include <memory>
@@ -12,6 +13,10 @@ class QAction;
 class QComboBox;
 class QLabel;
 class QPushButton;
+
+namespace classmate::perception {
+struct PerceptionSnapshot;
+}
 
 namespace classmate::gui {
 
@@ -102,6 +107,7 @@ class MainWindow : public QMainWindow {
   void OnWorldChanged();
   void OnSessionStarted(const QString& endpoint);
   void OnRuntimeStarted();
+  void ShowPerception(const perception::PerceptionSnapshot& perception);
   /// Opens a world; the built-in robot restarts in it, so unsaved changes may be lost: asks.
   void OpenWorldAsking(const QString& path);
   void SelectWorldInPicker();
@@ -114,6 +120,8 @@ class MainWindow : public QMainWindow {
   MapView2D* map_view_ = nullptr;
   SceneView3D* scene_view_ = nullptr;
   CameraView* camera_view_ = nullptr;
+  QElapsedTimer perception_shown_;  // since the last perception result was drawn
+  static constexpr qint64 kStaleDetectionsMs = 1500;
   RobotToolbar* robot_toolbar_ = nullptr;
   MapMenu* map_menu_ = nullptr;
   ModeToolbar* mode_toolbar_ = nullptr;

@@ -23,6 +23,7 @@
 #include "engine/slam/slam_snapshot.h"
 #include "engine/world/world.h"
 #include "gui/edited_map.h"
+#include "gui/detection_layer.h"
 #include "gui/ground_truth_layer.h"
 #include "gui/map_interactor_style.h"
 #include "gui/occupancy_layer.h"
@@ -38,7 +39,7 @@ namespace {
 
 // Heights of the layers (the camera looks down the z axis).
 constexpr double kMapZ = 0.0, kOverlayZ = 0.01, kSiteZ = 0.02, kTrajectoryZ = 0.03, kPathZ = 0.035, kCameraZ = 0.038,
-                 kScanZ = 0.04, kRobotZ = 0.05;
+                 kScanZ = 0.04, kDetectionZ = 0.045, kRobotZ = 0.05;
 
 // A triangle marking the robot in base_link, 0.37 m long; the actor places it.
 vtkSmartPointer<vtkPolyData> RobotMarker() {
@@ -74,6 +75,7 @@ struct MapView2D::Impl {
   std::unique_ptr<GroundTruthLayer> overlay;
   std::unique_ptr<ScaleBar> scale;
   std::unique_ptr<SiteLayer> site;
+  std::unique_ptr<DetectionLayer> detections;
   EditedMap edited;                               // the SLAM map with the teacher's edits
   std::shared_ptr<const OccupancyGrid> last_map;  // the snapshot's, before the edits
   std::uint64_t last_map_version = 0;
@@ -85,7 +87,7 @@ struct MapView2D::Impl {
   Eigen::Vector2d goal_press = Eigen::Vector2d::Zero();  // where the goal tool went down
   double goal_heading = 0.0;
   std::vector<Eigen::Vector2d> camera_cells;  // the camera obstacles drawn
-  bool layer_visible[5] = {true, true, true, true, true};  // by MapLayer
+  bool layer_visible[6] = {true, true, true, true, true, true};  // by MapLayer
   Eigen::AlignedBox2d world_bounds;                  // empty without a world
   bool has_robot = false;
   Eigen::Vector2d robot = Eigen::Vector2d::Zero();
@@ -112,6 +114,7 @@ MapView2D::MapView2D(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   d.map = std::make_unique<OccupancyLayer>(d.renderer, kMapZ);
   d.overlay = std::make_unique<GroundTruthLayer>(d.renderer, kOverlayZ);
   d.site = std::make_unique<SiteLayer>(d.renderer, kSiteZ);
+  d.detections = std::make_unique<DetectionLayer>(d.renderer, DetectionLayer::Style::kTopDown, kDetectionZ);
 
   d.trajectory_actor = PolyActor(d.trajectory, palette::kTrajectory);
   d.trajectory_actor->GetProperty()->SetLineWidth(2.0);
@@ -198,6 +201,7 @@ void MapView2D::ClearSnapshot() {
   SetPolyline(d.path, {}, 0.0);
   d.camera_cells.clear();
   SetVertices(d.camera, {}, kCameraZ);
+  d.detections->Clear();
   d.goal_actor->VisibilityOff();
   SetVertices(d.scan, {}, kScanZ);
   d.trajectory_of = nullptr;
@@ -324,6 +328,11 @@ void MapView2D::ShowCameraObstacles(const std::vector<Eigen::Vector2d>& cells) {
   SetVertices(impl_->camera, cells, kCameraZ);
 }
 
+// Drawn with the next snapshot's render, as the camera obstacles.
+void MapView2D::ShowDetections(const std::vector<DetectionMarker>& markers) { impl_->detections->Show(markers); }
+
+std::size_t MapView2D::detectionsShown() const { return impl_->detections->size(); }
+
 void MapView2D::SetLayerVisible(MapLayer layer, bool visible) {
   Impl& d = *impl_;
   d.layer_visible[static_cast<int>(layer)] = visible;
@@ -332,6 +341,7 @@ void MapView2D::SetLayerVisible(MapLayer layer, bool visible) {
     case MapLayer::kTrajectory: d.trajectory_actor->SetVisibility(visible); break;
     case MapLayer::kScan: d.scan_actor->SetVisibility(visible); break;
     case MapLayer::kCamera: d.camera_actor->SetVisibility(visible); break;
+    case MapLayer::kDetections: d.detections->SetVisible(visible); break;
     case MapLayer::kRobot: d.robot_actor->SetVisibility(visible && d.has_robot); break;
   }
   Render();

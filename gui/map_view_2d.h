@@ -10,6 +10,7 @@
 #include <QWidget>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -29,9 +30,10 @@ class QVTKOpenGLNativeWidget;
 namespace classmate::gui {
 
 class SiteTool;
+struct DetectionMarker;
 
 /// What the map view draws from a snapshot; each can be hidden.
-enum class MapLayer { kMap, kTrajectory, kScan, kRobot, kCamera };
+enum class MapLayer { kMap, kTrajectory, kScan, kRobot, kCamera, kDetections };
 
 class MapView2D : public QWidget {
   Q_OBJECT
@@ -49,6 +51,10 @@ class MapView2D : public QWidget {
   void ShowMission(const nav::MissionStatus& status, const Eigen::Vector3d& goal);
   /// The obstacles only the camera sees (cell centres, map frame), in their own colour.
   void ShowCameraObstacles(const std::vector<Eigen::Vector2d>& cells);
+  /// Perception's obstacles: outlines by class, children as filled discs
+  /// with their heading, labels (drawn with the next snapshot).
+  void ShowDetections(const std::vector<DetectionMarker>& markers);
+  std::size_t detectionsShown() const;
   /// The goal tool: while on, a left click places a goal and a drag from
   /// there sets its heading (goalPicked on release); panning is then the
   /// middle button.

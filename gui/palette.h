@@ -34,6 +34,8 @@ constexpr Colour kPlace{89, 64, 166};
 constexpr Colour kNoGo{205, 35, 35};        ///< no-go zones and virtual walls
 constexpr Colour kSlowZone{230, 150, 20};   ///< speed-limit zones
 constexpr Colour kDraft{20, 20, 20};        ///< a zone or wall being drawn
+constexpr Colour kDetectedPerson{255, 40, 190};    ///< a child perception recognised (magenta: not the scan's red)
+constexpr Colour kDetectedUnknown{170, 170, 180};  ///< an obstacle perception tracks but did not recognise
 /// Opacity of the ground-truth overlay's objects over a SLAM map (0..255).
 constexpr std::uint8_t kOverlayAlpha = 150;
 }  // namespace palette

@@ -4,13 +4,14 @@
 // never block. It keeps the newest odometry, so that a mode switch anchors
 // the next runtime where the robot is now (the newest snapshot's
 // map_from_odom times it), not where the last snapshot had it. The session's
-// navigator and the live 3D map, when there are, get the same readings.
+// navigator, the live 3D map and perception, when there are, get the same readings.
 
 #include <mutex>
 #include <optional>
 
 #include "engine/cloud/cloud_mapper.h"
 #include "engine/nav/nav_runtime.h"
+#include "engine/perception/live_perception.h"
 #include "engine/slam/slam_runtime.h"
 #include "gui/sensor_sink.h"
 
@@ -18,8 +19,9 @@ namespace classmate::gui {
 
 class RuntimeFeed final : public SensorSink {
  public:
-  RuntimeFeed(slam::SlamRuntime* runtime, nav::NavRuntime* navigation, cloud::CloudMapper* cloud)
-      : runtime_(runtime), navigation_(navigation), cloud_(cloud) {}
+  RuntimeFeed(slam::SlamRuntime* runtime, nav::NavRuntime* navigation, cloud::CloudMapper* cloud,
+              perception::LivePerception* perception)
+      : runtime_(runtime), navigation_(navigation), cloud_(cloud), perception_(perception) {}
 
   void AddOdometry(const OdometryReading& reading) override {
     {
@@ -29,15 +31,18 @@ class RuntimeFeed final : public SensorSink {
     runtime_->AddOdometry(reading);
     if (navigation_ != nullptr) navigation_->AddOdometry(reading);
     if (cloud_ != nullptr) cloud_->AddOdometry(reading);
+    if (perception_ != nullptr) perception_->AddOdometry(reading);
   }
   void AddScan(const LaserScan& scan, const Rigid2& base_from_laser) override {
     runtime_->AddScan(scan, base_from_laser);
     if (navigation_ != nullptr) navigation_->AddScan(scan, base_from_laser);
     if (cloud_ != nullptr) cloud_->AddScan(scan, base_from_laser);
+    if (perception_ != nullptr) perception_->AddScan(scan, base_from_laser);
   }
   void AddDepth(const std::shared_ptr<const RgbdFrame>& frame, const Eigen::Isometry3d& laser_from_camera) override {
     if (navigation_ != nullptr) navigation_->AddDepth(frame, laser_from_camera);
     if (cloud_ != nullptr) cloud_->AddFrame(frame, laser_from_camera);
+    if (perception_ != nullptr) perception_->AddFrame(frame, laser_from_camera);
   }
 
   /// The newest odometry pose (none before the first reading). Thread-safe.
@@ -50,6 +55,7 @@ class RuntimeFeed final : public SensorSink {
   slam::SlamRuntime* runtime_;
   nav::NavRuntime* navigation_;
   cloud::CloudMapper* cloud_;
+  perception::LivePerception* perception_;
   mutable std::mutex mutex_;
   std::optional<Rigid2> odom_from_base_;  // guarded by mutex_
 };

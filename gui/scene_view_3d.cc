@@ -21,6 +21,7 @@
 #include "engine/slam/slam_snapshot.h"
 #include "engine/world/world.h"
 #include "gui/cloud_layer.h"
+#include "gui/detection_layer.h"
 #include "gui/occupancy_layer.h"
 #include "gui/palette.h"
 #include "gui/vtk_view_util.h"
@@ -47,6 +48,7 @@ struct SceneView3D::Impl {
   vtkNew<vtkPolyData> trajectory;
   vtkNew<vtkActor> trajectory_actor;
   std::unique_ptr<CloudLayer> cloud;
+  std::unique_ptr<DetectionLayer> detections;
   Eigen::AlignedBox2d cloud_bounds;  // the cloud's footprint (empty: none)
   QTimer* pending_timer = nullptr;   // draws `pending` when its turn comes
   std::shared_ptr<const slam::SlamSnapshot> pending;
@@ -88,6 +90,7 @@ SceneView3D::SceneView3D(QWidget* parent) : QWidget(parent), impl_(std::make_uni
   d.trajectory_actor->GetProperty()->SetLineWidth(2.0);
   d.renderer->AddActor(d.trajectory_actor);
   d.cloud = std::make_unique<CloudLayer>(d.renderer);
+  d.detections = std::make_unique<DetectionLayer>(d.renderer, DetectionLayer::Style::kBoxes);
   d.pending_timer = new QTimer(this);
   d.pending_timer->setSingleShot(true);
   connect(d.pending_timer, &QTimer::timeout, this, [this] {
@@ -151,6 +154,7 @@ void SceneView3D::ClearSnapshot() {
   d.has_robot = false;
   SetVertices(d.scan, {}, kScanZ);
   SetPolyline(d.trajectory, {}, kScanZ);
+  d.detections->Clear();
   if (!d.user_navigated) Fit();
   Render();
 }
@@ -186,6 +190,16 @@ void SceneView3D::SetCloudVisible(bool visible) {
   impl_->cloud->SetVisible(visible);
   Render();
 }
+
+// Drawn with the next snapshot's render (the view's rate).
+void SceneView3D::ShowDetections(const std::vector<DetectionMarker>& markers) { impl_->detections->Show(markers); }
+
+void SceneView3D::SetDetectionsVisible(bool visible) {
+  impl_->detections->SetVisible(visible);
+  Render();
+}
+
+std::size_t SceneView3D::detectionsShown() const { return impl_->detections->size(); }
 
 std::size_t SceneView3D::cloudPoints() const { return impl_->cloud->size(); }
 

@@ -1,7 +1,8 @@
 #pragma once
 // The 3D view: the SLAM map on the floor, the robot at its estimated pose,
 // its trajectory (the graph's nodes) and the latest scan, and the live 3D
-// map (the RGB-D cloud, in its own colours); the world's geometry (walls, furniture, posters, children
+// map (the RGB-D cloud, in its own colours) and perception's obstacles as
+// labelled boxes; the world's geometry (walls, furniture, posters, children
 // where they start) only as the ground-truth overlay, when it is on. It
 // follows the map as it grows until the user moves the camera. Mouse as in
 // ParaView: left drag rotates, middle (or shift+left) pans, right drag and
@@ -25,6 +26,8 @@ class QVTKOpenGLNativeWidget;
 
 namespace classmate::gui {
 
+struct DetectionMarker;
+
 class SceneView3D : public QWidget {
   Q_OBJECT
  public:
@@ -44,6 +47,10 @@ class SceneView3D : public QWidget {
   void ShowCloud(std::shared_ptr<const std::vector<ColouredPoint>> points);
   void SetCloudVisible(bool visible);
   std::size_t cloudPoints() const;
+  /// Perception's obstacles as labelled boxes (drawn with the next snapshot).
+  void ShowDetections(const std::vector<DetectionMarker>& markers);
+  void SetDetectionsVisible(bool visible);
+  std::size_t detectionsShown() const;
   /// The world the ground-truth overlay shows (null: none).
   void SetGroundTruth(const world::World* world);
   /// Shows or hides the world's geometry (hidden at first).

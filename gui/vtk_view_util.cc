@@ -1,5 +1,7 @@
 #include "gui/vtk_view_util.h"
 
+#include <algorithm>
+
 #include <vtkCellArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -7,6 +9,10 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkTextProperty.h>
+
+#include <QFileInfo>
+#include <QString>
 
 namespace classmate::gui {
 
@@ -50,6 +56,18 @@ void SetPolyline(vtkPolyData* poly, const std::vector<Eigen::Vector2d>& points, 
   poly->SetPoints(xyz);
   poly->SetLines(lines);
   poly->Modified();
+}
+
+void UseFontFor(vtkTextProperty* property, const QString& text) {
+  static const QString kCjkFont = QStringLiteral("/usr/share/fonts/truetype/wqy/wqy-microhei.ttc");
+  static const bool have_cjk = QFileInfo::exists(kCjkFont);
+  const bool latin = std::all_of(text.begin(), text.end(), [](QChar c) { return c.unicode() < 0x0250; });
+  if (!latin && have_cjk) {
+    property->SetFontFamily(VTK_FONT_FILE);
+    property->SetFontFile(kCjkFont.toUtf8().constData());
+  } else {
+    property->SetFontFamilyToArial();
+  }
 }
 
 void SetColour(vtkProperty* property, Colour c) {

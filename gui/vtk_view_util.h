@@ -10,6 +10,8 @@
 class vtkRenderer;
 class vtkPolyData;
 class vtkProperty;
+class vtkTextProperty;
+class QString;
 
 namespace classmate::gui {
 
@@ -22,6 +24,11 @@ void SetVertices(vtkPolyData* poly, const std::vector<Eigen::Vector2d>& points, 
 
 /// Replaces `poly`'s contents with one polyline through the points, at height z.
 void SetPolyline(vtkPolyData* poly, const std::vector<Eigen::Vector2d>& points, double z);
+
+/// VTK's built-in fonts have Latin glyphs only: for a text with others (a
+/// label in Chinese), the property uses the system's CJK font file
+/// (fonts-wqy-microhei) when it is there.
+void UseFontFor(vtkTextProperty* property, const QString& text);
 
 /// Sets a property's colour from the palette.
 void SetColour(vtkProperty* property, Colour colour);

@@ -4,12 +4,12 @@
 <context>
     <name>CameraView</name>
     <message>
-        <location filename="../gui/camera_view.cc" line="+28"/>
+        <location filename="../gui/camera_view.cc" line="+53"/>
         <source>no camera image</source>
         <translation>无摄像头画面</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+29"/>
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
@@ -70,7 +70,7 @@
 <context>
     <name>ConsoleController</name>
     <message>
-        <location filename="../gui/console_controller.cc" line="+71"/>
+        <location filename="../gui/console_controller.cc" line="+72"/>
         <source>Could not open the world: %1</source>
         <translation>无法打开世界：%1</translation>
     </message>
@@ -95,12 +95,17 @@
         <translation>内置机器人未能启动：%1</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+100"/>
+        <source>The obstacle detector is off (%1); obstacles are still found with the laser and the depth camera.</source>
+        <translation>障碍物检测器已关闭（%1）；仍通过激光雷达和深度相机发现障碍物。</translation>
+    </message>
+    <message>
+        <location line="+25"/>
         <source>The SLAM engine did not start: %1</source>
         <translation>SLAM 引擎未能启动：%1</translation>
     </message>
     <message>
-        <location filename="../gui/console_controller_maps.cc" line="+24"/>
+        <location filename="../gui/console_controller_maps.cc" line="+25"/>
         <source>A map is being opened; try again when it is done.</source>
         <translation>正在打开地图，请等它完成后再试。</translation>
     </message>
@@ -110,7 +115,7 @@
         <translation>正在保存地图，请等它完成后再试。</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+78"/>
         <source>Open %1 to localize on it or to continue mapping it.</source>
         <translation>打开 %1 只能用来在上面定位或继续建图。</translation>
     </message>
@@ -201,9 +206,42 @@
     </message>
 </context>
 <context>
+    <name>Detections</name>
+    <message>
+        <location filename="../gui/detection_markers.cc" line="+14"/>
+        <source>child</source>
+        <translation>儿童</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>person</source>
+        <translation>人</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>chair</source>
+        <translation>椅子</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>table</source>
+        <translation>桌子</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>toy</source>
+        <translation>玩具</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>shelf</source>
+        <translation>架子</translation>
+    </message>
+</context>
+<context>
     <name>MainWindow</name>
     <message>
-        <location filename="../gui/main_window.cc" line="+64"/>
+        <location filename="../gui/main_window.cc" line="+66"/>
         <source>Classmate console</source>
         <translation>Classmate 控制台</translation>
     </message>
@@ -218,12 +256,12 @@
         <translation>立即让机器人停下 (Space)。在你解除急停之前，它会一直停着。</translation>
     </message>
     <message>
-        <location line="+142"/>
+        <location line="+143"/>
         <source>Map saved to %1 (and for ROS map_server %2)</source>
         <translation>地图已保存到 %1（ROS map_server 版本：%2）</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+44"/>
         <source>Robot %1 (%2): %3</source>
         <translation>机器人 %1（%2）：%3</translation>
     </message>
@@ -324,6 +362,16 @@
     </message>
     <message>
         <location line="+10"/>
+        <source>&amp;Detections in 3D and on the camera</source>
+        <translation>三维视图和相机中的检测结果(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Perception&apos;s obstacles as labelled boxes in the 3D view, and the detector&apos;s boxes on the camera image</source>
+        <translation>感知到的障碍物在三维视图中显示为带标签的方框，检测器的方框显示在相机图像上</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Lay&amp;out</source>
         <translation>布局(&amp;O)</translation>
     </message>
@@ -383,7 +431,12 @@
         <translation>摄像头看到的障碍物</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+1"/>
+        <source>Detected obstacles and children</source>
+        <translation>检测到的障碍物和儿童</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>World</source>
         <translation>世界</translation>
     </message>
@@ -453,7 +506,7 @@
         <translation>无法保存截图：%1</translation>
     </message>
     <message>
-        <location line="-183"/>
+        <location line="-203"/>
         <source>3D &amp;map from the camera</source>
         <translation>摄像头三维地图(&amp;M)</translation>
     </message>

@@ -115,6 +115,11 @@ std::vector<DepthMark> NavRuntime::CameraObstacles() const {
   return navigator_.costmap().depth().Marks();
 }
 
+std::vector<TrackedObstacle> NavRuntime::Obstacles() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return navigator_.obstacles();
+}
+
 void NavRuntime::PublishLocked() {
   if (publish_) publish_(navigator_.status());
 }

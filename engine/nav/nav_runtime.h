@@ -64,6 +64,9 @@ class NavRuntime {
   /// The cells the camera marks as obstacles now (the depth layer: what the
   /// laser does not see — low toys, table tops, overhangs), for the views.
   std::vector<DepthMark> CameraObstacles() const;
+  /// The navigator's moving-obstacle list now: the laser's tracks labelled
+  /// by recognition, and the people only recognition sees.
+  std::vector<TrackedObstacle> Obstacles() const;
 
   /// One control cycle at `now` (s on a monotonic clock); the thread calls it.
   void StepOnce(double now);

@@ -13,10 +13,34 @@ namespace classmate::perception {
 
 namespace {
 
+constexpr std::int8_t kMappedOccupied = 65;  // map_server's occupied threshold (percent)
+constexpr double kMappedFraction = 0.6;
+
 std::string Lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
+}
+
+// Whether most of an obstacle's footprint lies on what the SLAM map already
+// holds as occupied (within a cell): a piece of wall the clustering cut
+// off, not news. Chairs and tables stand on a few mapped legs and stay.
+bool OnMappedStructure(const Obstacle& o, const OccupancyGrid& map) {
+  const double step = map.limits.resolution;
+  if (step <= 0.0) return false;
+  int samples = 0, occupied = 0;
+  for (double x = o.min.x(); x <= o.max.x() + 1e-9; x += step) {
+    for (double y = o.min.y(); y <= o.max.y() + 1e-9; y += step) {
+      const Eigen::Array2i c = map.limits.CellOf({x, y});
+      bool hit = false;
+      for (int dy = -1; dy <= 1 && !hit; ++dy)
+        for (int dx = -1; dx <= 1 && !hit; ++dx)
+          hit = map.at({c.x() + dx, c.y() + dy}) >= kMappedOccupied;
+      ++samples;
+      occupied += hit;
+    }
+  }
+  return samples > 0 && occupied >= kMappedFraction * samples;
 }
 
 }  // namespace
@@ -42,7 +66,7 @@ struct LivePerception::State {
   slam::OdometryBuffer odometry;  // guarded by the owner's mutex_
   Rigid2 base_from_laser;         // the newest scan's mount
   double last_perceived = -1e9;
-  std::uint64_t frames_perceived = 0, frames_unplaced = 0, frames_too_soon = 0;
+  std::uint64_t frames_perceived = 0, frames_unplaced = 0, frames_too_soon = 0, mapped_dropped = 0;
 };
 
 LivePerception::LivePerception(PerceptionCallback on_result, LivePerceptionOptions options)
@@ -102,6 +126,7 @@ void LivePerception::AddFrame(std::shared_ptr<const RgbdFrame> frame,
 
 void LivePerception::OnSnapshot(std::shared_ptr<const slam::SlamSnapshot> snapshot) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (snapshot && snapshot->map) map_ = snapshot->map;  // most snapshots carry none
   snapshot_ = std::move(snapshot);
 }
 
@@ -109,6 +134,7 @@ void LivePerception::Reset() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     snapshot_.reset();  // the old map frame's
+    map_.reset();
   }
   Item item;
   item.kind = Item::kReset;
@@ -179,12 +205,14 @@ void LivePerception::Process(const Item& item) {
   State& st = *state_;
   std::shared_ptr<const slam::SlamSnapshot> snap;
   std::optional<Rigid2> odom_from_base;
+  std::shared_ptr<const OccupancyGrid> map;
   const double stamp = item.kind == Item::kScan ? item.scan.stamp
                        : item.frame             ? item.frame->stamp
                                                 : 0.0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     snap = snapshot_;
+    map = map_;
     if (item.kind == Item::kScan || item.kind == Item::kFrame)
       odom_from_base = st.odometry.PoseAt(stamp);
   }
@@ -226,7 +254,14 @@ void LivePerception::Process(const Item& item) {
   out->stamp = frame.stamp;
   out->frame = item.frame;
   out->boxes = std::move(step.boxes);
-  out->obstacles = std::move(step.tracks);
+  for (Obstacle& o : step.tracks) {
+    if (o.cls < 0 && map && OnMappedStructure(o, *map)) {
+      ++st.mapped_dropped;
+      continue;
+    }
+    out->obstacles.push_back(std::move(o));
+  }
+  out->mapped_dropped = st.mapped_dropped;
   out->class_names = class_names_;
   out->person_class = person_class_;
   out->detector_ms = step.detector_ms;

@@ -46,6 +46,7 @@ struct PerceptionSnapshot {
   std::uint64_t frames_perceived = 0;
   std::uint64_t frames_skipped = 0;   ///< dropped waiting, or within min_period of the last
   std::uint64_t frames_unplaced = 0;  ///< before SLAM's first snapshot or odometry
+  std::uint64_t mapped_dropped = 0;   ///< tracks left out as mapped structure, so far
   std::string detector_error;  ///< why there is no detector (empty: none asked for, or it runs)
 
   /// The obstacle's class name ("" when not recognised).
@@ -58,7 +59,7 @@ struct LivePerceptionOptions {
   PipelineConfig pipeline;
   /// The detector; an empty model_path runs the geometry alone.
   DetectorConfig detector;
-  double min_period = 0.1;  ///< s between frames perceived (at most 10 Hz)
+  double min_period = 0.2;  ///< s between frames perceived: 5 Hz, as the detection experiment scores it
   /// m: the LiDAR's height above the floor (the protocol's mounting is
   /// planar; nav::DepthConfig::laser_height's value).
   double laser_height = 0.2;
@@ -115,6 +116,7 @@ class LivePerception {
   std::uint64_t flush_requested_ = 0, flush_done_ = 0;
   std::uint64_t frames_skipped_ = 0;
   std::shared_ptr<const slam::SlamSnapshot> snapshot_;
+  std::shared_ptr<const OccupancyGrid> map_;  // the newest snapshot's that had one
   std::shared_ptr<const PerceptionSnapshot> latest_;
 
   // The thread's own (no lock), but the odometry buffer, guarded by mutex_.

@@ -92,10 +92,12 @@ class SlamConsole : public ::testing::Test {
     MapView2D* view = window_->mapView();
     view->SetLayerVisible(MapLayer::kScan, false);
     view->SetLayerVisible(MapLayer::kCamera, false);
+    view->SetLayerVisible(MapLayer::kDetections, false);
     if (hide_map) view->SetLayerVisible(MapLayer::kMap, false);
     const QImage shot = testing::Shoot(window_, name);  // no event is processed since drawn_ was drawn
     view->SetLayerVisible(MapLayer::kScan, true);
     view->SetLayerVisible(MapLayer::kCamera, true);
+    view->SetLayerVisible(MapLayer::kDetections, true);
     view->SetLayerVisible(MapLayer::kMap, true);
     std::vector<QPoint> all, structure;
     for (const Eigen::Vector2d& p : drawn_->scan_in_map) {

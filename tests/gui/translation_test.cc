@@ -16,6 +16,7 @@
 #include <map>
 #include <set>
 
+#include "gui/detection_markers.h"
 #include "gui/language.h"
 
 namespace classmate::gui {
@@ -114,6 +115,9 @@ TEST(Translations, TheConsolesTranslatorFindsStringsUnderNamespacedClassNames) {
   // As tr() in classmate::gui::MainWindow asks for it.
   const QString title = QCoreApplication::translate("classmate::gui::MainWindow", "Classmate console");
   EXPECT_NE(title, "Classmate console");
+  // The detector's class names, translated where they are ours.
+  EXPECT_EQ(TranslatedClass("child"), QString::fromUtf8("儿童"));
+  EXPECT_EQ(TranslatedClass("bicycle"), "bicycle") << "a user's model's own names show as they are";
   EXPECT_FALSE(InstallLanguage("xx_XX"));  // not ours: nothing changes
   EXPECT_EQ(CurrentLanguage(), "zh_CN");
   ASSERT_TRUE(InstallLanguage("en"));

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 
 #include "engine/sim/simulator.h"
@@ -97,7 +98,7 @@ TEST(LivePerception, RecognisesAWalkingChildAndAChairWhereTheyAre) {
     }
   }
   EXPECT_GT(feed.frames, 60);
-  EXPECT_GT(results.load(), 20) << "at most 10 Hz of 15 Hz frames, the rest skipped";
+  EXPECT_GT(results.load(), 20) << "5 Hz of the 15 Hz frames, the rest skipped";
   const auto last = perception.Latest();
   ASSERT_TRUE(last);
   EXPECT_GT(last->frames_skipped, 0u);
@@ -127,10 +128,35 @@ TEST(LivePerception, AModelItCannotUseLeavesTheGeometryRunningAndSaysWhy) {
   EXPECT_TRUE(snap->boxes.empty());
   EXPECT_FALSE(snap->obstacles.empty()) << "the laser and depth still find the child and the chair";
   EXPECT_EQ(snap->detector_error, perception.detector_error());
-  // A new map frame forgets the tracks.
-  perception.Reset();
+  auto near = [](const PerceptionSnapshot& p, const Eigen::Vector2d& at) {
+    return std::any_of(p.obstacles.begin(), p.obstacles.end(),
+                       [&](const Obstacle& o) { return (o.centre2d() - at).norm() < 0.4; });
+  };
+  const Eigen::Vector2d chair(3.6, 3.3);
+  EXPECT_TRUE(near(*snap, chair));
+  // Once the SLAM map holds the chair's footprint as occupied (as it holds
+  // a piece of wall), the unrecognised cluster there is not news; the child is.
+  auto mapped = std::make_shared<slam::SlamSnapshot>(*SnapshotAt(room.robot_start));
+  auto grid = std::make_shared<OccupancyGrid>();
+  grid->limits = MapLimits(0.05, Eigen::Vector2d(0, 0), 120, 100);
+  grid->cells.assign(grid->limits.num_cells(), 0);
+  for (double x = chair.x() - 0.4; x <= chair.x() + 0.4; x += 0.05)
+    for (double y = chair.y() - 0.4; y <= chair.y() + 0.4; y += 0.05)
+      grid->cells[grid->limits.Index(grid->limits.CellOf({x, y}))] = 100;
+  mapped->map = grid;
+  perception.OnSnapshot(mapped);
+  while (simulator.now() < 5.0) simulator.AdvanceTo(simulator.now() + 0.2, &feed);
   perception.Flush();
-  EXPECT_EQ(perception.Latest()->stamp, snap->stamp) << "nothing new until the next snapshot";
+  const auto later = perception.Latest();
+  EXPECT_FALSE(near(*later, chair));
+  EXPECT_GT(later->mapped_dropped, 0u);
+  EXPECT_TRUE(near(*later, feed.state.agents.at(0).map_from_agent.translation())) << "the child is news";
+  // A new map frame: nothing is placed until its first snapshot comes.
+  perception.Reset();
+  while (simulator.now() < 6.0) simulator.AdvanceTo(simulator.now() + 0.2, &feed);
+  perception.Flush();
+  EXPECT_EQ(perception.Latest()->stamp, later->stamp);
+  EXPECT_GT(perception.Latest()->frames_perceived, 0u);
 }
 
 TEST(PersonClassIndex, FindsChildOrPersonInAnyCase) {
