@@ -1,13 +1,14 @@
 #pragma once
 // Perception's obstacles in a VTK view: in the 2D map, footprints outlined in
 // their class's colour and children as filled discs with where they are
-// heading; in the 3D view, boxes. Each carries its label (class and
-// confidence). All of it is two poly-data actors and a few text actors, set
+// heading; in the 3D view, boxes. Each carries its label (its class). All
+// of it is two poly-data actors and a few text actors, set
 // at once; nothing renders here (the view renders with its next snapshot).
 // Internal to gui/ (VTK).
 
 #include <vtkSmartPointer.h>
 
+#include <map>
 #include <vector>
 
 #include "gui/detection_markers.h"
@@ -42,7 +43,12 @@ class DetectionLayer {
   double z_;
   vtkSmartPointer<vtkPolyData> lines_, discs_;
   vtkSmartPointer<vtkActor> lines_actor_, discs_actor_;
-  std::vector<vtkSmartPointer<vtkTextActor>> labels_;  // a pool: the first size() are in use
+  struct LabelPool {
+    std::vector<vtkSmartPointer<vtkTextActor>> actors;
+    std::size_t used = 0;  // the first `used` are shown
+  };
+  void ApplyLabelVisibility();
+  std::map<QString, LabelPool> labels_;  // by text (the text actors never change theirs)
   std::size_t shown_ = 0;
   bool visible_ = true;
 };

@@ -53,8 +53,9 @@ std::vector<DetectionMarker> MarkersOf(const perception::PerceptionSnapshot& s) 
     m.person = s.IsPerson(o);
     const QString name = QString::fromStdString(s.ClassName(o));
     m.colour = DetectionColour(name, m.person);
-    m.label =
-        Label(name, o.confidence);  // none for what was not recognised: the map stays readable
+    // The class alone (none for what was not recognised: the map stays
+    // readable); the detector's confidence is on the camera's boxes.
+    m.label = name.isEmpty() ? QString() : TranslatedClass(name);
     out.push_back(std::move(m));
   }
   return out;

@@ -1,8 +1,8 @@
 #pragma once
 // What the views draw of perception's result (engine/perception): one marker
 // per tracked obstacle — its box in the map, colour by class, children
-// distinct, and a label with the class and the detector's confidence — and
-// the detector's boxes on the camera image. Plain data; the VTK layer, the
+// distinct, and its class as a label — and the detector's boxes on the
+// camera image, with class and confidence. Plain data; the VTK layer, the
 // camera view and the tests use it.
 
 #include <Eigen/Core>
@@ -24,14 +24,14 @@ struct DetectionMarker {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();                            ///< m/s
   Colour colour{};
   bool person = false;
-  QString label;  ///< "child 87 %", "chair 64 %"; empty when not recognised
+  QString label;  ///< "child", "chair"; empty when not recognised
 };
 
 struct CameraBox {
   QRectF box;  ///< the frame's pixels
   Colour colour{};
   bool person = false;
-  QString label;
+  QString label;  ///< "child 87 %"
 };
 
 /// The colour of a class name (the detector's), children and people distinct.

@@ -188,6 +188,10 @@ int main(int argc, char** argv) try {
     }
   }
 
+  // Two cores: the detector's layers on both would delay the GUI thread's
+  // frames; on one they cost next to nothing more (perception::SetDetectorThreads).
+  classmate::perception::SetDetectorThreads(1);
+
   ConsoleController controller;  // outlives the window
   controller.SetParticleLocalizer(localizer == "particles");
   controller.SetDetector(detector);

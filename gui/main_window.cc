@@ -1,5 +1,8 @@
 #include "gui/main_window.h"
 
+#include <algorithm>
+#include <iterator>
+
 #include <QAction>
 #include <QActionGroup>
 #include <QCloseEvent>
@@ -440,7 +443,12 @@ void MainWindow::ShowPerception(const perception::PerceptionSnapshot& p) {
   perception_shown_.start();
   const std::vector<DetectionMarker> markers = MarkersOf(p);
   map_view_->ShowDetections(markers);
-  scene_view_->ShowDetections(markers);
+  // The 3D view shows what was recognised: its cloud shows the rest, and
+  // every box costs its frames (Mesa's software renderer).
+  std::vector<DetectionMarker> recognised;
+  std::copy_if(markers.begin(), markers.end(), std::back_inserter(recognised),
+               [](const DetectionMarker& m) { return !m.label.isEmpty(); });
+  scene_view_->ShowDetections(recognised);
   if (camera_view_ && p.frame) camera_view_->ShowDetections(*p.frame, CameraBoxesOf(p));
 }
 

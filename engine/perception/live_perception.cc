@@ -84,7 +84,7 @@ LivePerception::LivePerception(PerceptionCallback on_result, LivePerceptionOptio
   state_ = std::make_unique<State>(options_.pipeline, std::move(detector));
   thread_ = std::thread([this] {
     NameCurrentThread("perception");
-    LowerCurrentThreadPriority(2);  // the sensor path and SLAM's local thread come first
+    LowerCurrentThreadPriority(5);  // the sensor path, SLAM's local thread and the GUI come first
     Run();
   });
 }

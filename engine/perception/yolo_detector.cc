@@ -10,6 +10,8 @@
 
 namespace classmate::perception {
 
+void SetDetectorThreads(int n) { cv::setNumThreads(n <= 0 ? -1 : n); }
+
 std::vector<std::string> ReadClassNames(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw DetectorError("cannot read the class names file '" + path + "'");

@@ -64,6 +64,13 @@ class YoloDetector {
   std::unique_ptr<Impl> impl_;
 };
 
+/// How many threads OpenCV's parallel loops (the detector's layers among
+/// them) may use, process-wide: cv::setNumThreads. On the console's two
+/// cores a detector that spreads over both delays the GUI thread's frames;
+/// one thread costs it next to nothing (15.1 ms against 15.7 ms median,
+/// docs/benchmarks.md). n <= 0: OpenCV's default.
+void SetDetectorThreads(int n);
+
 /// Class names, one per line (blank lines and trailing spaces ignored).
 /// Throws DetectorError when the file cannot be read or names nothing.
 std::vector<std::string> ReadClassNames(const std::string& path);
