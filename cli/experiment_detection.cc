@@ -40,6 +40,7 @@ const char kUsage[] =
     "  --track-process-noise A, --track-measurement-noise M\n"
     "                 the tracker's white acceleration (m/s^2, default 2) and box-centre error\n"
     "                 (m, default 0.15)\n"
+    "  --track-max-unseen S  seconds a track is kept without a detection (default 1)\n"
     "  --json OUT     {\"obstacles\", \"modalities\": "
     "{\"lidar\"|\"rgbd\"|\"fused\"|\"fused_detector\":\n"
     "                 {\"recall\", \"precision\"}}, \"map50\", \"child_recall_4m\", "
@@ -85,6 +86,9 @@ int RunDetectionExperiment(int argc, char** argv) {
       ok = ParseNumber(argv[++i], &options.pipeline.tracker.measurement_noise) &&
            options.pipeline.tracker.measurement_noise > 0 &&
            options.pipeline.tracker.measurement_noise <= 5;
+    else if (a == "--track-max-unseen" && has_value)
+      ok = ParseNumber(argv[++i], &options.pipeline.tracker.max_unseen) &&
+           options.pipeline.tracker.max_unseen > 0 && options.pipeline.tracker.max_unseen <= 30;
     else if (a == "--children" && has_value)
       ok = ParseNumber(argv[++i], &children) && children >= 0 && children <= 50 &&
            children == std::floor(children);
