@@ -65,6 +65,7 @@ struct LivePerception::State {
   PerceptionPipeline pipeline;
   slam::OdometryBuffer odometry;  // guarded by the owner's mutex_
   Rigid2 base_from_laser;         // the newest scan's mount
+  bool have_mount = false;        // a scan came: the camera's place on the base is known
   double last_perceived = -1e9;
   std::uint64_t frames_perceived = 0, frames_unplaced = 0, frames_too_soon = 0, mapped_dropped = 0;
 };
@@ -225,6 +226,7 @@ void LivePerception::Process(const Item& item) {
       return;
     case Item::kScan:
       st.base_from_laser = item.base_from_laser;
+      st.have_mount = true;
       if (snap && odom_from_base)
         st.pipeline.AddScan(snap->map_from_odom * *odom_from_base * item.base_from_laser,
                             item.scan);
@@ -233,7 +235,7 @@ void LivePerception::Process(const Item& item) {
       break;
   }
   const RgbdFrame& frame = *item.frame;
-  if (!snap || !odom_from_base) {
+  if (!snap || !odom_from_base || !st.have_mount) {
     ++st.frames_unplaced;
     return;
   }

@@ -45,7 +45,7 @@ struct PerceptionSnapshot {
   double detector_ms = 0.0, step_ms = 0.0;
   std::uint64_t frames_perceived = 0;
   std::uint64_t frames_skipped = 0;   ///< dropped waiting, or within min_period of the last
-  std::uint64_t frames_unplaced = 0;  ///< before SLAM's first snapshot or odometry
+  std::uint64_t frames_unplaced = 0;  ///< before SLAM's first snapshot, odometry or scan (the mount)
   std::uint64_t mapped_dropped = 0;   ///< tracks left out as mapped structure, so far
   std::string detector_error;  ///< why there is no detector (empty: none asked for, or it runs)
 
