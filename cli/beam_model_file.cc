@@ -47,6 +47,8 @@ localization::SeedBeamParams ReadBeamModelFile(const std::string& path,
     throw std::runtime_error(path + ": q1..q4 sum to " + std::to_string(sum) + ", not 1");
   base.delta = field("delta", 1e-4, 10.0);
   base.lambda = field("lambda", 1e-4, 1000.0);
+  // Optional: how far from z* U1 still counts (SeedBeamParams::u1_cutoff; 0: every ray in full).
+  if (j.contains("u1_cutoff")) base.u1_cutoff = field("u1_cutoff", 0.0, 100.0);
   return base;
 }
 

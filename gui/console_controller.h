@@ -55,6 +55,7 @@ class NavigationSession;
 class SiteAutosave;
 class SiteDocument;
 struct MapJobResult;
+struct MapJobRequest;
 class RedrawThrottle;
 class RuntimeFeed;
 
@@ -227,6 +228,9 @@ class ConsoleController : public QObject {
   bool RefuseWhileBusy();
   void OnMapJobFinished(const MapJobResult& result);
   void OnMapRead(const MapJobResult& result);
+  /// The camera's keyframes of this map frame and the landmarks the map was
+  /// opened with: what the job builds the map's visual landmarks from.
+  void AddLandmarks(MapJobRequest* request) const;
   /// The navigator's trips as the mode allows them (NavigationSession::SetTripsAllowed).
   void UpdateTripPolicy();
   /// Where the robot is in the running runtime's map frame, as well as known.

@@ -138,12 +138,19 @@ void ConsoleController::OnMapRead(const MapJobResult& result) {
   loaded.archive = result.archive;
   loaded.grid = result.grid;
   MapSession next = maps_;
-  next.Open(loaded, job_path_, job_mode_);
+  next.Open(loaded, job_path_, job_mode_, result.landmarks);
   next.SetNavigation(job_navigation_);
   if (!Apply(std::move(next), &site.edits)) return;
+  // The file's landmarks stand for what the camera saw of this map: the
+  // keyframes gathered before (the same map, opened again) would count twice.
+  if (cloud_) cloud_->ClearLandmarkKeyframes();
   site_->Adopt(site);
   last_error_.clear();
   emit mapOpened(maps_.file());
+  if (!result.landmarks_error.isEmpty())
+    Fail(tr("The map was opened, but its camera landmarks are unusable (%1): the robot is localized by "
+            "the laser alone.")
+             .arg(result.landmarks_error));
 }
 
 void ConsoleController::ApplyEditsToLocalization() {
@@ -155,6 +162,11 @@ void ConsoleController::ApplyEditsToLocalization() {
   localization_edits_ = site_->site().edits;
   factory_ = maps_.Factory(config_, localization_edits_);
   ReplaceRuntime();  // from where the robot is, on the edited map
+}
+
+void ConsoleController::AddLandmarks(MapJobRequest* request) const {
+  if (cloud_) request->landmark_keyframes = cloud_->LandmarkKeyframes();
+  request->base_landmarks = maps_.openedLandmarks();
 }
 
 bool ConsoleController::CanSave() const {
@@ -172,6 +184,7 @@ bool ConsoleController::SaveMap(const QString& path) {
   }
   MapJobRequest request;
   request.save_to = target;
+  AddLandmarks(&request);
   if (maps_.mode() != slam::SlamMode::kLocalization) {
     request.source = dynamic_cast<slam::OnlineSlam*>(runtime_.get());
     if (!request.source) {
@@ -229,6 +242,7 @@ bool ConsoleController::SwitchMode(slam::SlamMode mode) {
     MapJobRequest request;
     request.source = slam;
     request.compose = true;
+    AddLandmarks(&request);
     request.resolution = config_.map_resolution;
     job_purpose_ = MapActivity::kExporting;
     job_navigation_ = false;  // SwitchToNavigation sets it after this
@@ -238,7 +252,7 @@ bool ConsoleController::SwitchMode(slam::SlamMode mode) {
     emit mapStateChanged();
     return true;
   }
-  next.LocalizeOnExported(maps_.archive(), maps_.grid());
+  next.LocalizeOnExported(maps_.archive(), maps_.grid(), maps_.landmarks());
   return Apply(std::move(next));
 }
 
@@ -280,7 +294,7 @@ void ConsoleController::OnMapJobFinished(const MapJobResult& result) {
         Fail(tr("Could not localize on the current map: %1").arg(result.error));
       } else if (same_runtime) {
         MapSession next = maps_;
-        next.LocalizeOnExported(result.archive, result.grid);
+        next.LocalizeOnExported(result.archive, result.grid, result.landmarks);
         next.SetNavigation(job_navigation_);
         Apply(std::move(next));
       }

@@ -1,6 +1,8 @@
 #include "gui/map_job.h"
 
 #include <exception>
+#include <filesystem>
+#include <unordered_map>
 #include <new>
 #include <stdexcept>
 
@@ -13,6 +15,22 @@ namespace classmate::gui {
 
 namespace {
 
+// The visual landmarks of the exported or given map; null when it has none.
+std::shared_ptr<const localization::LandmarkMap> Landmarks(const MapJobRequest& request,
+                                                           const MapArchive& archive) {
+  if (request.landmark_keyframes.empty()) return request.base_landmarks;
+  std::unordered_map<int, Rigid2> nodes;
+  for (const ArchivedNode& n : archive.nodes) nodes.emplace(n.id, n.map_from_base);
+  auto lookup = [&nodes](int id) -> std::optional<Rigid2> {
+    const auto it = nodes.find(id);
+    return it == nodes.end() ? std::nullopt : std::optional<Rigid2>(it->second);
+  };
+  auto map = std::make_shared<localization::LandmarkMap>(
+      localization::BuildLandmarkMap(request.landmark_keyframes, lookup, request.base_landmarks.get()));
+  if (map->size() == 0) return request.base_landmarks;
+  return map;
+}
+
 MapJobResult Run(const MapJobRequest& request) {
   MapJobResult result;
   try {
@@ -20,6 +38,13 @@ MapJobResult Run(const MapJobRequest& request) {
       const slam::LoadedMap loaded = slam::LoadMapFile(request.load_from.toStdString());
       result.archive = loaded.archive;
       result.grid = loaded.grid;
+      const std::string landmarks = localization::LandmarkFileFor(request.load_from.toStdString());
+      try {
+        result.landmarks = localization::LoadLandmarkFile(landmarks);
+        if (result.landmarks) result.landmarks_file = QString::fromStdString(landmarks);
+      } catch (const std::exception& e) {  // the map stands without them
+        result.landmarks_error = QString::fromStdString(e.what());
+      }
       return result;
     }
     result.archive = request.source ? std::make_shared<const MapArchive>(request.source->ExportMap())
@@ -29,10 +54,19 @@ MapJobResult Run(const MapJobRequest& request) {
       result.grid = std::make_shared<const OccupancyGrid>(slam::ComposeArchive(*result.archive, request.resolution));
       if (result.grid->empty()) throw std::runtime_error("the map is empty");
     }
+    result.landmarks = Landmarks(request, *result.archive);
     if (!request.save_to.isEmpty()) {
       const slam::SavedMapFiles files = slam::SaveMapFiles(*result.archive, request.save_to.toStdString());
       result.native = QString::fromStdString(files.native);
       result.ros_yaml = QString::fromStdString(files.ros_yaml);
+      const std::string landmarks = localization::LandmarkFileFor(files.native);
+      if (result.landmarks) {
+        localization::SaveLandmarkFile(*result.landmarks, landmarks);
+        result.landmarks_file = QString::fromStdString(landmarks);
+      } else {
+        std::error_code ec;  // an earlier map's landmarks do not belong to this one
+        std::filesystem::remove(landmarks, ec);
+      }
     }
   } catch (const std::bad_alloc&) {
     const QString file = request.load_from.isEmpty() ? request.save_to : request.load_from;

@@ -3,7 +3,9 @@
 // so that the GUI thread never waits for it: reading a map file
 // (slam::LoadMapFile, which composes a .cmap's grid), exporting the SLAM map
 // (OnlineSlam::ExportMap blocks for the final optimisation), composing its
-// grid, and writing the files (slam::SaveMapFiles). One job at a time; the
+// grid, building the visual landmarks from the camera's keyframes at the
+// exported nodes' poses, and writing the files (slam::SaveMapFiles, with
+// STEM.landmarks beside them). One job at a time; the
 // result comes back as finished() on the GUI thread. Whoever owns the
 // runtime a job exports waits for the job (Wait) before destroying it.
 
@@ -14,6 +16,7 @@
 
 #include "engine/common/grid.h"
 #include "engine/common/map_archive.h"
+#include "engine/localization/landmark_keyframes.h"
 
 namespace classmate::slam {
 class OnlineSlam;
@@ -33,6 +36,12 @@ struct MapJobRequest {
   /// Compose its occupancy grid (at `resolution`), e.g. to localize on it.
   bool compose = false;
   double resolution = 0.05;
+  /// The visual landmarks: the camera's keyframes of this map frame, placed
+  /// at the exported or given archive's nodes, added to `base_landmarks`
+  /// (those the map was opened with). Neither: the map has no landmarks,
+  /// and saving removes a STEM.landmarks left from an earlier map.
+  localization::FeatureKeyframes landmark_keyframes;
+  std::shared_ptr<const localization::LandmarkMap> base_landmarks;
 };
 
 struct MapJobResult {
@@ -40,6 +49,12 @@ struct MapJobResult {
   std::shared_ptr<const OccupancyGrid> grid;  ///< when composing was asked for, or a map read
   QString native, ros_yaml;                    ///< the files written, when saving
   QString error;                               ///< empty on success; names the file
+  /// The map's visual landmarks (built, or read beside a map file); null: none.
+  std::shared_ptr<const localization::LandmarkMap> landmarks;
+  QString landmarks_file;   ///< written or read
+  /// The landmark file beside a map read could not be used (the map is
+  /// still read, and localized on without the camera); names the file.
+  QString landmarks_error;
 };
 
 class MapJob : public QObject {

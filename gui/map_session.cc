@@ -5,6 +5,7 @@
 #include <atomic>
 
 #include "engine/localization/particle_localizer.h"
+#include "engine/localization/visual_landmarks.h"
 #include "engine/slam/map_localizer.h"
 #include "engine/slam/online_slam.h"
 
@@ -30,7 +31,8 @@ QString MapSession::name() const {
 
 void MapSession::StartMapping() { *this = MapSession(); }
 
-void MapSession::Open(const slam::LoadedMap& map, const QString& path, slam::SlamMode mode) {
+void MapSession::Open(const slam::LoadedMap& map, const QString& path, slam::SlamMode mode,
+                      std::shared_ptr<const localization::LandmarkMap> landmarks) {
   const QString file = QFileInfo(path).absoluteFilePath();
   // The map in use, from its file again: it has the same frame, so the robot
   // is where it is now. Another map's archive knows where the robot was when
@@ -49,17 +51,20 @@ void MapSession::Open(const slam::LoadedMap& map, const QString& path, slam::Sla
   navigation_ = false;
   grid_ = map.grid;
   archive_ = map.archive;
+  landmarks_ = opened_landmarks_ = std::move(landmarks);
   file_ = file;
   unsaved_ = false;
   saved_here_ = false;
 }
 
 void MapSession::LocalizeOnExported(std::shared_ptr<const MapArchive> archive,
-                                    std::shared_ptr<const OccupancyGrid> grid) {
+                                    std::shared_ptr<const OccupancyGrid> grid,
+                                    std::shared_ptr<const localization::LandmarkMap> landmarks) {
   mode_ = slam::SlamMode::kLocalization;
   navigation_ = false;
   archive_ = std::move(archive);
   grid_ = std::move(grid);
+  landmarks_ = std::move(landmarks);
   start_ = Start::kAtAnchor;  // the map is the one the robot was just mapping: its pose holds
 }
 
@@ -112,11 +117,18 @@ RuntimeFactory MapSession::Factory(const slam::SlamConfig& config, const std::ve
         nav::ApplyEdits(edits, edited.get());
         grid = std::move(edited);
       }
-      return [config, grid, start, start_pose](slam::SnapshotCallback on_snapshot, const Rigid2& anchor) {
+      return [config, grid, start, start_pose, landmarks = landmarks_](slam::SnapshotCallback on_snapshot,
+                                                                      const Rigid2& anchor) {
         if (config.localization_particle_filter) {
           localization::ParticleLocalizerOptions particles;
           if (start != Start::kUnknown) particles.initial_map_from_base = start_pose(anchor);
           particles.collator_window = config.collator_window;
+          // Seed 000's fused model U·V where the map has visual landmarks;
+          // the camera's mounting comes with its frames.
+          if (landmarks && landmarks->size() > 0) {
+            particles.mcl.model = localization::ObservationModel::kFused;
+            particles.landmarks = landmarks;
+          }
           return std::unique_ptr<slam::SlamRuntime>(
               std::make_unique<localization::ParticleLocalizer>(grid, std::move(on_snapshot), particles));
         }

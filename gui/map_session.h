@@ -23,6 +23,10 @@
 #include "engine/slam/slam_config.h"
 #include "engine/slam/slam_runtime.h"
 
+namespace classmate::localization {
+class LandmarkMap;
+}
+
 namespace classmate::gui {
 
 /// Makes a runtime that calls `on_snapshot` (on its own thread). `anchor`
@@ -60,6 +64,14 @@ class MapSession {
   bool savedHere() const { return saved_here_; }
   /// The running runtime has mapped at least one node (there is a map to export).
   bool hasNodes() const { return has_nodes_; }
+  /// The map's visual landmarks, which the particle filter's fused model
+  /// matches the camera against (null: none; it localizes by the laser).
+  const std::shared_ptr<const localization::LandmarkMap>& landmarks() const { return landmarks_; }
+  /// Those the map was opened with (its file's): what this frame's camera
+  /// keyframes are added to when the map is exported or saved.
+  const std::shared_ptr<const localization::LandmarkMap>& openedLandmarks() const {
+    return opened_landmarks_;
+  }
 
   /// Mapping afresh: the map and its file are forgotten.
   void StartMapping();
@@ -67,9 +79,13 @@ class MapSession {
   /// for a map with an archive). The robot starts where it is if `path` is
   /// the file of the map in use (same frame), else at the archive's last
   /// pose; on a map_server map its pose is unknown (the localizer searches).
-  void Open(const slam::LoadedMap& map, const QString& path, slam::SlamMode mode);
-  /// Localization on the SLAM map just exported, from where the robot is now.
-  void LocalizeOnExported(std::shared_ptr<const MapArchive> archive, std::shared_ptr<const OccupancyGrid> grid);
+  /// `landmarks`: those read beside it (may be null).
+  void Open(const slam::LoadedMap& map, const QString& path, slam::SlamMode mode,
+            std::shared_ptr<const localization::LandmarkMap> landmarks = nullptr);
+  /// Localization on the SLAM map just exported (with the landmarks built
+  /// from it, may be null), from where the robot is now.
+  void LocalizeOnExported(std::shared_ptr<const MapArchive> archive, std::shared_ptr<const OccupancyGrid> grid,
+                          std::shared_ptr<const localization::LandmarkMap> landmarks = nullptr);
   /// Continue mapping on the map localized on (needs an archive), from where the robot is now.
   void ContinueOnMap();
 
@@ -100,6 +116,7 @@ class MapSession {
   bool navigation_ = false;
   std::shared_ptr<const OccupancyGrid> grid_;
   std::shared_ptr<const MapArchive> archive_;
+  std::shared_ptr<const localization::LandmarkMap> landmarks_, opened_landmarks_;
   QString file_;
   bool unsaved_ = false;
   bool saved_here_ = false;

@@ -34,12 +34,24 @@ class RuntimeFeed final : public SensorSink {
     if (perception_ != nullptr) perception_->AddOdometry(reading);
   }
   void AddScan(const LaserScan& scan, const Rigid2& base_from_laser) override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      base_from_laser_ = base_from_laser;
+    }
     runtime_->AddScan(scan, base_from_laser);
     if (navigation_ != nullptr) navigation_->AddScan(scan, base_from_laser);
     if (cloud_ != nullptr) cloud_->AddScan(scan, base_from_laser);
     if (perception_ != nullptr) perception_->AddScan(scan, base_from_laser);
   }
   void AddDepth(const std::shared_ptr<const RgbdFrame>& frame, const Eigen::Isometry3d& laser_from_camera) override {
+    // The localizer's camera on the base: the LiDAR's mount (the newest
+    // scan's) times the camera's on it, at the LiDAR's height.
+    std::optional<Rigid2> base_from_laser;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      base_from_laser = base_from_laser_;
+    }
+    if (base_from_laser) runtime_->AddRgbd(frame, Lift(*base_from_laser, laser_height_) * laser_from_camera);
     if (navigation_ != nullptr) navigation_->AddDepth(frame, laser_from_camera);
     if (cloud_ != nullptr) cloud_->AddFrame(frame, laser_from_camera);
     if (perception_ != nullptr) perception_->AddFrame(frame, laser_from_camera);
@@ -58,6 +70,8 @@ class RuntimeFeed final : public SensorSink {
   perception::LivePerception* perception_;
   mutable std::mutex mutex_;
   std::optional<Rigid2> odom_from_base_;  // guarded by mutex_
+  std::optional<Rigid2> base_from_laser_;  // guarded by mutex_
+  double laser_height_ = cloud::CloudMapperOptions().laser_height;
 };
 
 }  // namespace classmate::gui

@@ -49,6 +49,11 @@ QString DescribeSlam(const slam::SlamSnapshot& s, const QString& map_name) {
     if (st.relocalizations > 0)
       text += Count(st.relocalizations, QT_TRANSLATE_NOOP("SlamStatus", " · 1 relocalization"),
                     QT_TRANSLATE_NOOP("SlamStatus", " · %1 relocalizations"));
+    // Seed 000's fused model: the laser and the camera's landmarks.
+    if (st.landmarks >= 0)
+      text += SlamStatus::tr(" · laser + camera: %1 of %2 landmarks matched")
+                  .arg(st.visual_matches)
+                  .arg(st.landmarks);
   } else {
     text = s.mode == slam::SlamMode::kMapping ? SlamStatus::tr("Mapping — ")
                                               : SlamStatus::tr("Continuing %1 — ").arg(map_name);

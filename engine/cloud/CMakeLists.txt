@@ -7,5 +7,5 @@ classmate_library(classmate_cloud
   SOURCES
     live_cloud.cc
     cloud_mapper.cc
-  PUBLIC_DEPS classmate_common classmate_rgbd classmate_slam Eigen3::Eigen Threads::Threads
+  PUBLIC_DEPS classmate_common classmate_localization classmate_rgbd classmate_slam Eigen3::Eigen Threads::Threads
   PRIVATE_DEPS classmate_nav)

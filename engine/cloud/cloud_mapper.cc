@@ -49,8 +49,10 @@ std::optional<Rigid2> NodeAt(const slam::SlamSnapshot& s, int id) {
 }  // namespace
 
 struct CloudMapper::State {
-  explicit State(const LiveCloudConfig& config) : cloud(config) {}
+  State(const LiveCloudConfig& config, const localization::LandmarkKeyframesOptions& landmark)
+      : cloud(config), landmarks(landmark) {}
   LiveCloud cloud;
+  localization::LandmarkKeyframes landmarks;
   slam::OdometryBuffer odometry;  // guarded by the mapper's mutex_
   nav::ObstacleTracker tracker;
   std::uint64_t tracker_map_version = 0;
@@ -64,7 +66,7 @@ struct CloudMapper::State {
 CloudMapper::CloudMapper(CloudCallback on_cloud, CloudMapperOptions options)
     : on_cloud_(std::move(on_cloud)),
       options_(options),
-      state_(std::make_unique<State>(options.cloud)) {
+      state_(std::make_unique<State>(options.cloud, options.landmark_keyframes)) {
   thread_ = std::thread([this] {
     NameCurrentThread("cloud-map");
     Run();
@@ -144,6 +146,21 @@ std::shared_ptr<const CloudSnapshot> CloudMapper::Latest() const {
   return latest_;
 }
 
+localization::FeatureKeyframes CloudMapper::LandmarkKeyframes() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return landmark_keyframes_;
+}
+
+void CloudMapper::ClearLandmarkKeyframes() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    landmark_keyframes_.clear();
+  }
+  Item item;
+  item.kind = Item::kClearLandmarks;
+  Push(std::move(item));
+}
+
 void CloudMapper::Push(Item item) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -197,16 +214,30 @@ void CloudMapper::Process(const Item& item) {
     std::lock_guard<std::mutex> lock(mutex_);
     return state_->odometry.PoseAt(stamp);
   };
+  auto share_landmarks = [this] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    landmark_keyframes_ = state_->landmarks.keyframes();
+  };
   switch (item.kind) {
     case Item::kReset:
       st.cloud.Clear();
+      st.landmarks.Clear();
+      share_landmarks();
       st.tracker = nav::ObstacleTracker();
       st.tracker_map_version = 0;
       st.placed_with.reset();
       break;
     case Item::kDetach:
       st.cloud.Detach();
+      if (snap) {
+        st.landmarks.Detach([&snap](int id) { return NodeAt(*snap, id); });
+        share_landmarks();
+      }
       st.placed_with.reset();
+      break;
+    case Item::kClearLandmarks:
+      st.landmarks.Clear();
+      share_landmarks();
       break;
     case Item::kScan: {
       const std::optional<Rigid2> odom_from_base = odom_at(item.scan.stamp);
@@ -239,6 +270,15 @@ void CloudMapper::Process(const Item& item) {
         if (nav::PersonLike(o)) people.push_back({o.position, o.radius + nav::kPersonDepthMargin});
       st.cloud.Offer(frame, base_from_camera, map_from_base, node ? node->id : -1,
                      node ? node->map_from_base : Rigid2(), people);
+      if (options_.landmarks && snap->mode != slam::SlamMode::kLocalization &&
+          st.landmarks.Wants(map_from_base)) {
+        std::vector<localization::ExcludedArea> areas;
+        for (const rgbd::ExcludedDisc& d : people) areas.push_back({d.center, d.radius});
+        if (st.landmarks.Offer(frame, base_from_camera, map_from_base, node ? node->id : -1,
+                               node ? node->map_from_base : Rigid2(), areas)) {
+          share_landmarks();
+        }
+      }
       break;
     }
     case Item::kIdle:
@@ -269,6 +309,7 @@ void CloudMapper::Publish() {
   s->version = st.cloud.version();
   s->stats = st.cloud.stats();
   s->frames_unplaced = st.frames_unplaced;
+  s->landmarks = st.landmarks.stats();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     s->frames_dropped = frames_dropped_;

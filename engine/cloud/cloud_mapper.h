@@ -1,8 +1,11 @@
 #pragma once
-// The live 3D map on its own thread ("cloud-map"), beside the SLAM runtime:
-// it is fed the robot's odometry, scans and RGB-D frames (from the link's
-// threads: every call returns at once) and the SLAM runtime's snapshots,
-// and publishes the room's cloud (LiveCloud) at a bounded rate.
+// The maps the camera makes, on their own thread ("cloud-map") beside the
+// SLAM runtime: it is fed the robot's odometry, scans and RGB-D frames (from
+// the link's threads: every call returns at once) and the SLAM runtime's
+// snapshots, and publishes the room's cloud (LiveCloud) at a bounded rate.
+// While mapping it also keeps the keyframes of the visual landmarks
+// (localization::LandmarkKeyframes) that a saved map carries for seed 000's
+// fused localizer.
 //
 // A frame is placed where SLAM has the robot at the frame's stamp (the
 // newest snapshot's map_from_odom times the odometry interpolated there)
@@ -23,6 +26,7 @@
 
 #include "engine/cloud/live_cloud.h"
 #include "engine/common/sensor_data.h"
+#include "engine/localization/landmark_keyframes.h"
 #include "engine/slam/slam_snapshot.h"
 
 namespace classmate::cloud {
@@ -33,6 +37,7 @@ struct CloudSnapshot {
   LiveCloudStats stats;
   std::uint64_t frames_dropped = 0;   ///< came while others waited
   std::uint64_t frames_unplaced = 0;  ///< before SLAM's first snapshot or odometry
+  localization::LandmarkKeyframesStats landmarks;
 };
 using CloudCallback = std::function<void(std::shared_ptr<const CloudSnapshot>)>;
 
@@ -44,6 +49,10 @@ struct CloudMapperOptions {
   /// m: the LiDAR's height above the floor. The protocol's mounting is
   /// planar, so the height comes from here (nav::DepthConfig::laser_height's value).
   double laser_height = 0.2;
+  /// Keep the visual landmarks' keyframes while mapping (not while localizing:
+  /// that map is frozen).
+  bool landmarks = true;
+  localization::LandmarkKeyframesOptions landmark_keyframes;
 };
 
 class CloudMapper {
@@ -68,10 +77,15 @@ class CloudMapper {
   void Flush();
 
   std::shared_ptr<const CloudSnapshot> Latest() const;
+  /// The landmarks' keyframes kept in this map frame so far (thread-safe;
+  /// the keyframes are shared, so this is cheap).
+  localization::FeatureKeyframes LandmarkKeyframes() const;
+  /// Forgets the landmarks' keyframes (the map's own come from its file).
+  void ClearLandmarkKeyframes();
 
  private:
   struct Item {
-    enum Kind { kIdle, kScan, kFrame, kReset, kDetach, kFlush } kind = kIdle;
+    enum Kind { kIdle, kScan, kFrame, kReset, kDetach, kFlush, kClearLandmarks } kind = kIdle;
     LaserScan scan;
     Rigid2 base_from_laser;
     std::shared_ptr<const RgbdFrame> frame;
@@ -95,6 +109,7 @@ class CloudMapper {
   std::uint64_t frames_dropped_ = 0;
   std::shared_ptr<const slam::SlamSnapshot> snapshot_;
   std::shared_ptr<const CloudSnapshot> latest_;
+  localization::FeatureKeyframes landmark_keyframes_;
 
   // The thread's own (no lock).
   struct State;

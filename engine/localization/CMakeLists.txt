@@ -12,10 +12,11 @@ classmate_library(classmate_localization
     beam_em.cc
     mcl.cc
     visual_landmarks.cc
+    landmark_keyframes.cc
     visual_model.cc
     particle_filter.cc
     global_seed.cc
     particle_localizer.cc
   PUBLIC_DEPS classmate_common classmate_slam Eigen3::Eigen Threads::Threads
-  PRIVATE_DEPS opencv_core opencv_features2d)
+  PRIVATE_DEPS classmate_io opencv_core opencv_features2d)
 target_include_directories(classmate_localization SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -57,15 +57,28 @@ double SeedBeamModel::LogLikelihood(const RangeField& field, const Rigid2& map_f
                                     const std::vector<double>& prepared) const {
   const Eigen::Vector2d origin(map_from_laser.x, map_from_laser.y);
   const double c = std::cos(map_from_laser.theta), s = std::sin(map_from_laser.theta);
+  const bool cut = p_.u1_cutoff > 0.0;
+  const double reach = p_.u1_cutoff * p_.delta;
+  // The reading's end point lies in a cell whose centre is within 0.71 cells
+  // of it, and the beam first meets a wall on the edge of an occupied cell,
+  // within 0.71 cells of that cell's centre: a wall hit within `reach` of
+  // the end point leaves the end point's cell nearer than this to a wall.
+  const auto clear = static_cast<float>(reach + 1.5 * field.limits().resolution);
   double sum = 0.0;
   for (std::size_t i = 0; i < beams.ranges.size(); ++i) {
     const Eigen::Vector2d& d = beams.directions[i];
     const Eigen::Vector2d dir(c * d.x() - s * d.y(), s * d.x() + c * d.y());
     const double z = beams.ranges[i];
-    // U1 is zero for a no-return: no ray to cast.
-    const double u1 = z < beams.z_max - p_.max_band
-                          ? U1(z, field.ExpectedRange(origin, dir, beams.z_max), beams.z_max)
-                          : 0.0;
+    double u1 = 0.0;  // zero for a no-return: no ray to cast
+    if (z < beams.z_max - p_.max_band) {
+      if (!cut) {
+        u1 = U1(z, field.ExpectedRange(origin, dir, beams.z_max), beams.z_max);
+      } else if (field.Distance(origin + z * dir, 0.0f) <= clear) {
+        // Cast no further than U1 can tell: beyond z + reach, z* makes U1 zero.
+        const double limit = std::min(beams.z_max, z + reach);
+        u1 = U1(z, field.ExpectedRange(origin, dir, limit), beams.z_max);
+      }
+    }
     sum += std::log(std::max(p_.q1 * u1 + prepared[i], 1e-300));
   }
   return p_.exponent * sum;

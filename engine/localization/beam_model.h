@@ -49,6 +49,12 @@ struct SeedBeamParams {
   double exponent = 0.5;                          ///< tempering of the beams' independence
   /// A reading within this of z_max counts as "no return" for U3 (m).
   double max_band = 0.01;
+  /// U1 is taken as zero where the reading is more than this many delta
+  /// from the expected range (at 6 delta it is below 1e-7, against the at
+  /// least q4 / z_max that U4 adds): a beam whose reading cannot be that
+  /// near any wall, or that would meet no wall that soon, casts no ray that
+  /// far. 0 turns the shortcut off (every beam cast in full).
+  double u1_cutoff = 6.0;
 };
 
 class SeedBeamModel {

@@ -105,6 +105,16 @@ class MonteCarloLocalizer {
   bool uses_camera() const {
     return config_.model == ObservationModel::kFused || config_.model == ObservationModel::kVisual;
   }
+  /// The landmarks the visual model matches against (0 without the camera).
+  std::size_t landmarks() const { return visual_ ? visual_->map().size() : 0; }
+  /// Where the camera sits on the base (identity without the camera).
+  Eigen::Isometry3d base_from_camera() const {
+    return visual_ ? visual_->base_from_camera() : Eigen::Isometry3d::Identity();
+  }
+  /// The camera has another mounting (the robot said so with a frame).
+  void SetCameraMount(const Eigen::Isometry3d& base_from_camera) {
+    if (visual_) visual_->SetBaseFromCamera(base_from_camera);
+  }
 
  private:
   void PredictTo(double stamp);

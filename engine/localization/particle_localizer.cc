@@ -26,7 +26,11 @@ using slam::TimedScan;
 struct SetPoseItem {
   std::optional<Rigid2> map_from_base;  ///< nullopt: global
 };
-using Item = std::variant<OdometryReading, TimedScan, RgbdFrame, FlushItem, SetPoseItem>;
+struct CameraFrame {
+  std::shared_ptr<const RgbdFrame> frame;
+  Eigen::Isometry3d base_from_camera;
+};
+using Item = std::variant<OdometryReading, TimedScan, CameraFrame, FlushItem, SetPoseItem>;
 
 }  // namespace
 
@@ -63,10 +67,12 @@ struct ParticleLocalizer::Impl {
       } else if (auto* s = std::get_if<TimedScan>(&item)) {
         arrivals.Add(s->scan.stamp, s->arrival);
         pipeline.AddScan(s->scan, s->base_from_laser);
-      } else if (auto* f = std::get_if<RgbdFrame>(&item)) {
+      } else if (auto* f = std::get_if<CameraFrame>(&item)) {
         // Frames are not collated: a frame is weighed when it comes, the
         // odometry then known carrying the particles to its stamp.
-        mcl.AddFrame(*f);
+        if (!f->base_from_camera.isApprox(mcl.base_from_camera(), 1e-9))
+          mcl.SetCameraMount(f->base_from_camera);
+        mcl.AddFrame(*f->frame);
       } else if (auto* flush = std::get_if<FlushItem>(&item)) {
         pipeline.Flush();
         flush->done->set_value();
@@ -114,6 +120,11 @@ struct ParticleLocalizer::Impl {
     st.scans = mcl.stats().scans;
     st.relocalizations = mcl.filter().global_restarts();
     st.dropped_readings = pipeline.dropped();
+    if (mcl.uses_camera()) {
+      st.landmarks = static_cast<int>(mcl.landmarks());
+      st.camera_frames = mcl.stats().frames;
+      st.visual_matches = mcl.stats().last_matches;
+    }
     const Clock::time_point now = Clock::now();
     if (const std::optional<double> ms = arrivals.Take(scan.stamp, now)) {
       st.latency_ms = *ms;
@@ -175,8 +186,9 @@ void ParticleLocalizer::AddScan(const LaserScan& scan, const Rigid2& base_from_l
   impl_->queue.Push(TimedScan{scan, base_from_laser, Clock::now()});
 }
 
-void ParticleLocalizer::AddRgbd(const RgbdFrame& frame) {
-  if (impl_->mcl.uses_camera()) impl_->queue.Push(frame);
+void ParticleLocalizer::AddRgbd(const std::shared_ptr<const RgbdFrame>& frame,
+                                const Eigen::Isometry3d& base_from_camera) {
+  if (frame && impl_->mcl.uses_camera()) impl_->queue.Push(CameraFrame{frame, base_from_camera});
 }
 
 void ParticleLocalizer::Flush() {

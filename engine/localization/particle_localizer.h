@@ -56,8 +56,10 @@ class ParticleLocalizer : public slam::SlamRuntime {
 
   void AddOdometry(const OdometryReading& reading) override;
   void AddScan(const LaserScan& scan, const Rigid2& base_from_laser) override;
-  /// Thread-safe; returns at once. Used by the fused and visual models.
-  void AddRgbd(const RgbdFrame& frame) override;
+  /// Thread-safe; returns at once. Used by the fused and visual models; a
+  /// mounting other than the one the localizer has moves its camera.
+  void AddRgbd(const std::shared_ptr<const RgbdFrame>& frame,
+               const Eigen::Isometry3d& base_from_camera) override;
   void Flush() override;
   std::shared_ptr<const slam::SlamSnapshot> LatestSnapshot() const override;
   slam::SlamMode mode() const override { return slam::SlamMode::kLocalization; }

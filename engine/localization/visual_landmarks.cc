@@ -1,5 +1,6 @@
 #include "engine/localization/visual_landmarks.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <opencv2/features2d.hpp>
@@ -130,6 +131,18 @@ void LandmarkMap::AddFrame(const FrameFeatures& features,
     landmarks_.push_back(lm);
     sums_.push_back(p);
     fine_[Key3(i, j, l)].push_back(static_cast<int>(landmarks_.size()) - 1);
+  }
+}
+
+void LandmarkMap::AddLandmarks(const std::vector<Landmark>& landmarks) {
+  const double r = options_.merge_radius;
+  for (const Landmark& lm : landmarks) {
+    const Eigen::Vector3d p = lm.position.cast<double>();
+    landmarks_.push_back(lm);
+    landmarks_.back().observations = std::max(1, lm.observations);
+    sums_.push_back(p * landmarks_.back().observations);
+    fine_[Key3(Floor(p.x(), r), Floor(p.y(), r), Floor(p.z(), r))].push_back(
+        static_cast<int>(landmarks_.size()) - 1);
   }
 }
 

@@ -69,6 +69,9 @@ class LandmarkMap {
 
   /// A frame's features with depth, placed by `map_from_camera`.
   void AddFrame(const FrameFeatures& features, const Eigen::Isometry3d& map_from_camera);
+  /// Landmarks of a finished map (a saved map being continued): features
+  /// added afterwards that match one strengthen it, as if it were built here.
+  void AddLandmarks(const std::vector<Landmark>& landmarks);
   /// Drops landmarks seen fewer than min_observations times.
   void Finish();
   const std::vector<Landmark>& landmarks() const { return landmarks_; }

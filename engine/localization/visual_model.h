@@ -70,6 +70,10 @@ class VisualModel {
                        const CameraIntrinsics& intrinsics, bool guided = true) const;
   const VisualModelParams& params() const { return p_; }
   const LandmarkMap& map() const { return *map_; }
+  const Eigen::Isometry3d& base_from_camera() const { return base_from_camera_; }
+  void SetBaseFromCamera(const Eigen::Isometry3d& base_from_camera) {
+    base_from_camera_ = base_from_camera;
+  }
 
  private:
   std::shared_ptr<const LandmarkMap> map_;

@@ -6,6 +6,7 @@
 // from any thread and never block on processing; snapshots come out through
 // the callback given at construction, on the runtime's own thread.
 
+#include <Eigen/Geometry>
 #include <functional>
 #include <memory>
 
@@ -25,9 +26,14 @@ class SlamRuntime {
   virtual void AddOdometry(const OdometryReading& reading) = 0;
   /// Thread-safe; returns at once. `base_from_laser`: the LiDAR's mounting.
   virtual void AddScan(const LaserScan& scan, const Rigid2& base_from_laser) = 0;
-  /// Thread-safe; returns at once. Runtimes that use the camera override
-  /// this (seed 000's fused localizer); the others ignore frames.
-  virtual void AddRgbd(const RgbdFrame& frame) { (void)frame; }
+  /// Thread-safe; returns at once. `base_from_camera`: the camera's mounting.
+  /// Runtimes that use the camera override this (seed 000's fused
+  /// localizer); the others ignore frames.
+  virtual void AddRgbd(const std::shared_ptr<const RgbdFrame>& frame,
+                       const Eigen::Isometry3d& base_from_camera) {
+    (void)frame;
+    (void)base_from_camera;
+  }
   /// Blocks until everything added before the call is processed (global
   /// work included) and a snapshot of it was published.
   virtual void Flush() = 0;

@@ -61,6 +61,12 @@ struct SnapshotStats {
   int global_queue = 0;            ///< nodes waiting for global SLAM
   std::uint64_t dropped_readings = 0;  ///< too late for the collator
   double last_optimization_seconds = 0.0;
+  /// Localization with the camera (seed 000's fused model): the visual
+  /// landmarks matched against (-1: the camera is not used), the frames
+  /// weighed and the last frame's matches.
+  int landmarks = -1;
+  int camera_frames = 0;
+  int visual_matches = 0;
 };
 
 struct SlamSnapshot {

@@ -1,13 +1,15 @@
 // The console's map modes and map files, on the built-in robot's classroom
 // (the fixture maps the room once: map_console_fixture.h). In order: saves
-// the map off the GUI thread and reads the three files back; fails to save
+// the map off the GUI thread and reads its files back; fails to save
 // into a directory it may not write and half-way through a file (nothing
 // partial is left, the old files stay, mapping goes on); localizes on the
-// saved .cmap while the robot turns, against the simulator's ground truth;
-// continues mapping it (the saved map shows at once and stays in the map);
-// opens bad files (the banner names them, nothing changes); switches modes
-// on the toolbar; localizes globally on the map_server map; and starts
-// console processes on the map from the command line.
+// saved .cmap while the robot turns, against the simulator's ground truth,
+// by scan matching and by seed 000's fused particle filter on the landmarks
+// saved beside it; continues mapping it (the saved map shows at once and
+// stays in the map); opens bad files (the banner names them, nothing
+// changes); switches modes on the toolbar; localizes globally on the
+// map_server map; opens a map whose landmark file is cut (the laser alone);
+// and starts console processes on the map from the command line.
 
 #include <sys/resource.h>
 
@@ -22,6 +24,7 @@
 #include <cstdio>
 #include <set>
 
+#include "engine/localization/landmark_keyframes.h"
 #include "engine/slam/map_files.h"
 #include "engine/slam/slam_runtime.h"
 #include "gui/console_controller.h"
@@ -66,7 +69,8 @@ QByteArray ReadAll(const QString& path) {
   return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
-const QStringList kSavedFiles = {"classroom.cmap", "classroom.pgm", "classroom.yaml"};
+// The map, its map_server copy, and the camera's landmarks for seed 000's fused localizer.
+const QStringList kSavedFiles = {"classroom.cmap", "classroom.landmarks", "classroom.pgm", "classroom.yaml"};
 
 TEST_F(MapConsole, SavesTheMapOffTheGuiThreadAsCmapYamlAndPgm) {
   ASSERT_EQ(controller_->mode(), SlamMode::kMapping);
@@ -101,6 +105,11 @@ TEST_F(MapConsole, SavesTheMapOffTheGuiThreadAsCmapYamlAndPgm) {
     std::printf("%.1f %% of the occupied cells shown are in the saved map\n", 100.0 * kept);
     EXPECT_GE(kept, 0.9);
   }
+  // The landmarks the camera saw while mapping, beside the map.
+  const auto landmarks = localization::LoadLandmarkFile((kMaps + "/classroom.landmarks").toStdString());
+  ASSERT_NE(landmarks, nullptr);
+  std::printf("%zu visual landmarks saved beside the map\n", landmarks->size());
+  EXPECT_GE(landmarks->size(), 200u);
   testing::Shoot(window_, "map_saved");
 }
 
@@ -171,7 +180,8 @@ TEST_F(MapConsole, SaveIntoAnUnwritableDirectoryLeavesNoFileAndMappingGoesOn) {
 // A write that fails part-way (a file size limit, as a full disk would): the
 // files saved before are as they were, and nothing partial is beside them.
 TEST_F(MapConsole, SaveThatFailsHalfWayKeepsTheSavedFiles) {
-  const QByteArray cmap = ReadAll(kSaved), pgm = ReadAll(kMaps + "/classroom.pgm");
+  const QByteArray cmap = ReadAll(kSaved), pgm = ReadAll(kMaps + "/classroom.pgm"),
+                   landmarks = ReadAll(kMaps + "/classroom.landmarks");
   ASSERT_GT(cmap.size(), 8192);
   rlimit old_limit{};
   ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old_limit), 0);
@@ -187,6 +197,7 @@ TEST_F(MapConsole, SaveThatFailsHalfWayKeepsTheSavedFiles) {
       << window_->bannerText().toStdString();
   EXPECT_EQ(ReadAll(kSaved), cmap) << "the saved map was damaged";
   EXPECT_EQ(ReadAll(kMaps + "/classroom.pgm"), pgm);
+  EXPECT_EQ(ReadAll(kMaps + "/classroom.landmarks"), landmarks);
   EXPECT_EQ(FilesIn(kMaps), kSavedFiles) << "a partial file was left";
   EXPECT_EQ(controller_->mode(), SlamMode::kMapping);
   EXPECT_TRUE(EngineGoesOn());
@@ -231,6 +242,43 @@ TEST_F(MapConsole, LocalizesOnTheSavedMapAndTracksTheTruePose) {
   EXPECT_TRUE(status.startsWith("Localizing on classroom.cmap — tracking")) << status.toStdString();
   EXPECT_GE(ScanOnWalls("localization_no_scan"), 0.6);
   testing::Shoot(window_, "localization_tracking");
+}
+
+// Seed 000's fused model in the console: the particle filter weighs each
+// particle by the laser (U) and by the camera's matches with the landmarks
+// saved beside the map (V), and tracks the true pose.
+TEST_F(MapConsole, ParticleFilterLocalizesWithTheLaserAndTheSavedLandmarks) {
+  controller_->SetParticleLocalizer(true);
+  const Opened opened = Open(kSaved, SlamMode::kLocalization);
+  ASSERT_TRUE(opened.ok) << window_->bannerText().toStdString();
+  EXPECT_EQ(window_->bannerText(), QString());
+  ASSERT_NE(controller_->maps().landmarks(), nullptr);
+  PoseErrors errors;
+  QObject scope;
+  WatchTruth(&scope, SlamMode::kLocalization, &errors);
+  int most_matches = 0;
+  QObject::connect(controller_, &ConsoleController::snapshotReady, &scope, [&](const Snapshot& s) {
+    if (EngineSnapshot(s)) most_matches = std::max(most_matches, s->stats.visual_matches);
+  });
+  ScriptedDrive turn(controller_, {{0.0, 0.6, 30.0, {}}}, /*repeat=*/false);
+  turn.Start();
+  ASSERT_TRUE(RunUntil([&] { return errors.n >= 30 && EngineSnapshot(drawn_) && drawn_->stats.camera_frames >= 20; },
+                       60000))
+      << "tracking: " << (drawn_ ? slam::TrackingName(drawn_->tracking) : "no snapshot");
+  turn.Stop();
+  const slam::SnapshotStats& st = drawn_->stats;
+  std::printf("fused: %d landmarks, %d frames weighed, up to %d matches a frame\n", st.landmarks, st.camera_frames,
+              most_matches);
+  EXPECT_EQ(st.landmarks, static_cast<int>(controller_->maps().landmarks()->size()));
+  EXPECT_GE(most_matches, 20) << "the camera matched too little of what it saw while mapping";
+  ExpectOnTheTruth(errors, 30);
+  const QString status = window_->slamStatusText();
+  std::printf("status line: %s\n", qPrintable(status));
+  EXPECT_TRUE(status.startsWith("Localizing on classroom.cmap — tracking")) << status.toStdString();
+  EXPECT_TRUE(status.contains("laser + camera:")) << status.toStdString();
+  testing::Shoot(window_, "localization_fused");
+
+  controller_->SetParticleLocalizer(false);
 }
 
 TEST_F(MapConsole, ContinuesMappingTheSavedMapWhichShowsAtOnceAndStays) {
@@ -519,6 +567,33 @@ std::unique_ptr<QProcess> RunConsole(const QStringList& args) {
   return console;
 }
 
+// A landmark file cut short: the map still opens, the banner says so, and
+// the particle filter goes on with the laser alone.
+TEST_F(MapConsole, ACutLandmarkFileLeavesTheMapToTheLaserAlone) {
+  controller_->SetParticleLocalizer(true);
+  const QString copy = kMaps + "/cutlandmarks.cmap";
+  QFile::remove(copy);
+  ASSERT_TRUE(QFile::copy(kSaved, copy));
+  {
+    const QByteArray text = ReadAll(kMaps + "/classroom.landmarks");
+    QFile cut(kMaps + "/cutlandmarks.landmarks");
+    ASSERT_TRUE(cut.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    cut.write(text.left(text.size() / 2));
+  }
+  ASSERT_TRUE(Open(copy, SlamMode::kLocalization).ok) << window_->bannerText().toStdString();
+  const QString banner = window_->bannerText();
+  std::printf("banner: %s\n", qPrintable(banner));
+  EXPECT_TRUE(banner.contains("cutlandmarks.landmarks")) << banner.toStdString();
+  EXPECT_TRUE(banner.contains("laser alone")) << banner.toStdString();
+  EXPECT_EQ(controller_->maps().landmarks(), nullptr);
+  EXPECT_EQ(controller_->mode(), SlamMode::kLocalization);
+  ASSERT_TRUE(EngineGoesOn());
+  EXPECT_EQ(drawn_->stats.landmarks, -1) << "the laser alone";
+  EXPECT_FALSE(window_->slamStatusText().contains("camera")) << window_->slamStatusText().toStdString();
+  controller_->SetParticleLocalizer(false);
+  for (const char* f : {"/cutlandmarks.cmap", "/cutlandmarks.landmarks"}) QFile::remove(kMaps + f);
+}
+
 TEST_F(MapConsole, CommandLineStartsLocalizedOnTheMap) {
   controller_->Stop();
   const QString out = kShots + "/cli_localization.png";
@@ -547,8 +622,10 @@ TEST_F(MapConsole, CommandLineLocalizesWithTheParticleFilter) {
   const QString stdout_text = QString::fromLocal8Bit(console->readAllStandardOutput());
   EXPECT_EQ(console->exitCode(), 0) << console->readAllStandardError().toStdString();
   std::printf("%s", qPrintable(stdout_text));
-  // Seed 000's filter started at the map's last pose: converged, so tracking.
+  // Seed 000's filter started at the map's last pose: converged, so tracking,
+  // with the laser and the landmarks saved beside the map.
   EXPECT_TRUE(stdout_text.contains("status: Localizing on classroom.cmap — tracking")) << stdout_text.toStdString();
+  EXPECT_TRUE(stdout_text.contains("laser + camera:")) << stdout_text.toStdString();
   const QImage shot(out);
   ASSERT_FALSE(shot.isNull());
   const QRect map_view(0, 0, shot.width() / 2, shot.height() - 100);

@@ -3,6 +3,7 @@ classmate_test(localization_test
     models_test.cc
     particle_filter_test.cc
     landmarks_test.cc
+    landmark_keyframes_test.cc
     localization_cli_test.cc
     particle_localizer_test.cc
   DEPS classmate_localization classmate_sim classmate_world)

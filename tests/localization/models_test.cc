@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "engine/localization/beam_em.h"
@@ -66,6 +67,35 @@ TEST(SeedBeamModel, PrefersTheTruePoseAndToleratesAChildInTheWay) {
   const LikelihoodFieldModel amcl;
   EXPECT_GT(amcl.LogLikelihood(field, truth, beams),
             amcl.LogLikelihood(field, Rigid2(4.1, 3.0, 0.3), beams));
+}
+
+// The shortcut that casts no ray where U1 cannot count changes a scan's
+// likelihood by no more than the bound it is built on, at good poses and
+// bad, with a child in the way.
+TEST(SeedBeamModel, SkippingRaysWhereU1IsZeroKeepsTheLikelihood) {
+  const RangeField field(testing::SyntheticRoom());
+  std::mt19937_64 rng(5);
+  const Rigid2 truth(4.0, 3.0, 0.3);
+  LaserScan scan = testing::CastScan(field, truth, 0.01, &rng);
+  for (std::size_t i = 0; i < scan.ranges.size() / 6; ++i) scan.ranges[i] = 0.6f;
+  const BeamSet beams = SelectBeams(scan, 60);
+  SeedBeamParams full_params;
+  full_params.u1_cutoff = 0.0;
+  const SeedBeamModel shortcut, full(full_params);
+  std::uniform_real_distribution<double> x(0.5, 7.5), y(0.5, 5.5), a(-M_PI, M_PI);
+  std::normal_distribution<double> near(0.0, 0.1);
+  double worst = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    const Rigid2 pose = k % 2 == 0 ? Rigid2(x(rng), y(rng), a(rng))
+                                   : Rigid2(truth.x + near(rng), truth.y + near(rng),
+                                            truth.theta + near(rng));
+    const double cut = shortcut.LogLikelihood(field, pose, beams);
+    const double exact = full.LogLikelihood(field, pose, beams);
+    worst = std::max(worst, std::abs(cut - exact));
+  }
+  // Per beam, at most log(1 + q1 U1(6 delta) / (q4 / z_max)), tempered.
+  EXPECT_LT(worst, 1e-3);
+  std::printf("largest change of a scan's log likelihood: %.2e\n", worst);
 }
 
 TEST(SelectBeams, DropsTooNearAndReadsNoReturnAsMaxRange) {

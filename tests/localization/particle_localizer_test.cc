@@ -48,7 +48,8 @@ TEST(ParticleLocalizer, LocalizesGloballyAndPublishesSnapshots) {
   EXPECT_EQ(runtime.mode(), slam::SlamMode::kLocalization);
   EXPECT_EQ(runtime.LatestSnapshot(), nullptr);
   std::mt19937_64 rng(9);
-  runtime.AddRgbd(RgbdFrame{});  // the laser model ignores the camera
+  runtime.AddRgbd(std::make_shared<const RgbdFrame>(),
+                  Eigen::Isometry3d::Identity());  // the laser model ignores the camera
   Feed(&runtime, field, 0.0, 0.5, &rng);
   auto s = runtime.LatestSnapshot();
   ASSERT_NE(s, nullptr);
@@ -58,6 +59,7 @@ TEST(ParticleLocalizer, LocalizesGloballyAndPublishesSnapshots) {
   const Rigid2 truth = Loop(s->stamp);
   EXPECT_LT(std::hypot(s->map_from_base.x - truth.x, s->map_from_base.y - truth.y), 0.08);
   EXPECT_FALSE(s->scan_in_map.empty());
+  EXPECT_EQ(s->stats.landmarks, -1);  // laser only: no camera in use
   EXPECT_EQ(s->map, map);
   EXPECT_GT(snapshots.load(), 50);
   EXPECT_EQ(runtime.LatestParticleStats().particles, MclConfig{}.filter.min_particles);
