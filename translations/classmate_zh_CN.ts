@@ -9,7 +9,7 @@
         <translation>无摄像头画面</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+32"/>
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
@@ -135,12 +135,17 @@
         <translation>无法打开地图：无法读取它的地点和区域：%1</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+17"/>
+        <source>The map was opened, but its camera landmarks are unusable (%1): the robot is localized by the laser alone.</source>
+        <translation>地图已打开，但其相机地标无法使用（%1）：机器人仅靠激光定位。</translation>
+    </message>
+    <message>
+        <location line="+31"/>
         <source>The map has no file yet: choose where to save it (Map ▸ Save map as…).</source>
         <translation>这张地图还没有文件：请选择保存位置（地图 ▸ 地图另存为…）。</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>There is no map to save: no robot is being mapped.</source>
         <translation>没有可保存的地图：当前没有机器人在建图。</translation>
     </message>
@@ -155,7 +160,7 @@
         <translation>现在无法切换到 %1：没有可用的地图。</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+36"/>
         <source>Could not save the map: %1</source>
         <translation>无法保存地图：%1</translation>
     </message>
@@ -195,7 +200,7 @@
         <translation>无法导出三维地图：%1</translation>
     </message>
     <message>
-        <location filename="../gui/console_controller_maps.cc" line="-214"/>
+        <location filename="../gui/console_controller_maps.cc" line="-228"/>
         <source>the console is in Localization mode, which only finds the robot&apos;s place: switch to Navigation to send it</source>
         <translation>控制台处于定位模式，只确定机器人的位置：请切换到导航模式再派它出发</translation>
     </message>
@@ -213,7 +218,7 @@
         <translation>儿童</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>person</source>
         <translation>人</translation>
     </message>
@@ -223,7 +228,7 @@
         <translation>椅子</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>table</source>
         <translation>桌子</translation>
     </message>
@@ -233,7 +238,7 @@
         <translation>玩具</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>shelf</source>
         <translation>架子</translation>
     </message>
@@ -241,7 +246,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../gui/main_window.cc" line="+66"/>
+        <location filename="../gui/main_window.cc" line="+69"/>
         <source>Classmate console</source>
         <translation>Classmate 控制台</translation>
     </message>
@@ -436,7 +441,7 @@
         <translation>检测到的障碍物和儿童</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+25"/>
         <source>World</source>
         <translation>世界</translation>
     </message>
@@ -506,7 +511,7 @@
         <translation>无法保存截图：%1</translation>
     </message>
     <message>
-        <location line="-203"/>
+        <location line="-208"/>
         <source>3D &amp;map from the camera</source>
         <translation>摄像头三维地图(&amp;M)</translation>
     </message>
@@ -658,7 +663,7 @@
 <context>
     <name>MapSession</name>
     <message>
-        <location filename="../gui/map_session.cc" line="+28"/>
+        <location filename="../gui/map_session.cc" line="+29"/>
         <source>the current map</source>
         <translation>当前地图</translation>
     </message>
@@ -1375,7 +1380,12 @@
         <translation> · %1 次重定位</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
+        <source> · laser + camera: %1 of %2 landmarks matched</source>
+        <translation> · 激光 + 相机：%2 个地标中匹配了 %1 个</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Mapping — </source>
         <translation>建图中 — </translation>
     </message>
