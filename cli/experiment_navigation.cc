@@ -28,6 +28,7 @@ namespace {
 const char kUsage[] =
     "usage: classmate experiment navigation --world W.yaml --trials N --seed S --json OUT\n"
     "                [--children K | --static] [--zones RANDOM|FILE] [--cache DIR] [--safety on|off] [--timing]\n"
+    "                [--inflation window|whole]\n"
     "                [--only I,J,...] [--trace]\n"
     "  --world W      the room (docs/worlds.md); the navigator's map comes from SLAM (a mapping\n"
     "                 drive first), never from the file\n"
@@ -41,6 +42,8 @@ const char kUsage[] =
     "  --safety on|off  the robot's safety layer between the navigator and the wheels (default on)\n"
     "  --timing       also write the navigator's time per control cycle and its replanning rate\n"
     "                 into OUT (\"navigator_timing\"; it differs from run to run; always printed)\n"
+    "  --inflation    window (default): the costmap inflated again only around what changed;\n"
+    "                 whole: the whole map every update (the same costmap, for comparing the cost)\n"
     "  --only I,J     run only these trials (1-based, as printed): each is the same trial as in the full run\n"
     "  --trace        print the robot's state every simulated second and when a recovery or stop begins\n"
     "  --json OUT     {\"trials\": [{outcome, child_collisions, furniture_collisions, zone_entries,\n"
@@ -53,6 +56,7 @@ struct Options {
   bool timing = false;
   bool trace = false;
   std::vector<int> only;  ///< 0-based
+  std::string inflation = "window";
 };
 
 bool ParseList(const std::string& text, std::vector<int>* out) {
@@ -82,6 +86,7 @@ int Parse(int argc, char** argv, Options* o) {
     else if (a == "--children" && has_value) ok = ParseNumber(argv[++i], &o->children) && o->children >= 0 && o->children <= 50 && o->children == static_cast<int>(o->children);
     else if (a == "--static") o->static_world = true;
     else if (a == "--timing") o->timing = true;
+    else if (a == "--inflation" && has_value) ok = (o->inflation = argv[++i]) == "window" || o->inflation == "whole";
     else if (a == "--trace") o->trace = true;
     else if (a == "--only" && has_value) ok = ParseList(argv[++i], &o->only);
     else ok = false;
@@ -127,6 +132,7 @@ int RunNavigationExperiment(int argc, char** argv, const experiment::NavigatorFa
     const auto seed = static_cast<std::uint64_t>(o.seed);
     experiment::NavigationExperiment e = experiment::DefaultNavigationExperiment(w, static_cast<int>(o.trials), seed);
     if (o.static_world) e.world.children.clear();
+    e.navigator.costmap.incremental_inflation = o.inflation == "window";
     if (o.children >= 0) {
       const sim::ClearanceMap clearance(e.world, 0.05, 0.04, e.sim.base.body_height);
       sim::SetChildCount(&e.world, clearance, static_cast<int>(o.children), seed);

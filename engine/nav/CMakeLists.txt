@@ -10,6 +10,7 @@ classmate_library(classmate_nav
     zones.cc
     map_sidecar.cc
     depth_obstacle_layer.cc
+    inflation.cc
     layered_costmap.cc
     filter_masks.cc
     global_planner.cc

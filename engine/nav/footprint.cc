@@ -67,9 +67,7 @@ bool FootprintCollides(const Costmap& costmap, const Rigid2& map_from_base, cons
     TraverseRay(limits, polygon[j], polygon[i], [&](const Eigen::Array2i& cell) { hit = hit || hits(cell); });
     if (hit) return true;
   }
-  bool inside_hit = false;
-  ForEachCellInside(limits, polygon, [&](const Eigen::Array2i& cell) { inside_hit = inside_hit || hits(cell); });
-  return inside_hit;
+  return AnyCellInside(limits, polygon, hits);
 }
 
 bool FootprintCoversCentres(const Costmap& costmap, const Rigid2& map_from_base, const Footprint& footprint,
@@ -79,9 +77,8 @@ bool FootprintCoversCentres(const Costmap& costmap, const Rigid2& map_from_base,
   for (const Eigen::Vector2d& v : polygon) {
     if (!limits.Contains(limits.CellOf(v))) return true;
   }
-  bool hit = false;
-  ForEachCellInside(limits, polygon, [&](const Eigen::Array2i& cell) { hit = hit || costmap.at(cell) >= threshold; });
-  return hit;
+  // The cost first (cheap, and rarely high), the containment only then.
+  return AnyCellInside(limits, polygon, [&](const Eigen::Array2i& cell) { return costmap.at(cell) >= threshold; });
 }
 
 }  // namespace classmate::nav

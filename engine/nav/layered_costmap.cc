@@ -1,7 +1,5 @@
 #include "engine/nav/layered_costmap.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,7 +17,9 @@ LayeredCostmap::LayeredCostmap(CostmapConfig config)
       footprint_(config_.footprint.Padded(config_.footprint_padding)),
       inscribed_(footprint_.InscribedRadius()),
       circumscribed_(footprint_.CircumscribedRadius()),
-      depth_(config_.depth) {}
+      depth_(config_.depth),
+      inflate_master_({inscribed_, config_.inflation_radius, config_.cost_scaling_factor}),
+      inflate_escape_({inscribed_, config_.inflation_radius, config_.cost_scaling_factor}) {}
 
 void LayeredCostmap::SetStaticMap(const OccupancyGrid& map) {
   const MapLimits old = static_map_.limits;
@@ -243,40 +243,21 @@ void LayeredCostmap::Compose(bool with_keepout, Costmap* out) const {
     if (with_keepout && keepout_[i] != 0) c = kLethalObstacle;
     base[i] = c;
   }
-  // Distance (cells) of every cell to the nearest lethal (or unknown) one (OpenCV's exact
-  // Euclidean transform; zero pixels are the sources).
-  // Unknown space is a source too (Nav2's inflate_unknown): what SLAM never
-  // saw — a glass pane, which returns nothing — is kept off like a wall. A
-  // cell SLAM saw but is unsure of (between the free and the occupied
-  // threshold) is not passable, and not inflated either: live SLAM's young
-  // map holds such cells in the open.
-  cv::Mat sources(limits.height, limits.width, CV_8UC1);
+  // The sources the distances are measured to: lethal cells, and unknown
+  // space (Nav2's inflate_unknown): what SLAM never saw — a glass pane,
+  // which returns nothing — is kept off like a wall. A cell SLAM saw but is
+  // unsure of (between the free and the occupied threshold) is not
+  // passable, and not inflated either: live SLAM's young map holds such
+  // cells in the open.
+  std::vector<std::uint8_t> source(n);
   for (std::size_t i = 0; i < n; ++i) {
     const bool never_seen = base[i] == kNoInformation && static_map_.cells[i] < 0;
-    const bool source = base[i] == kLethalObstacle || (never_seen && config_.inflate_unknown);
-    sources.data[i] = source ? 0 : 255;
+    source[i] = base[i] == kLethalObstacle || (never_seen && config_.inflate_unknown) ? 1 : 0;
   }
-  cv::Mat distance;
-  cv::distanceTransform(sources, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  const double inscribed = inscribed_;
-  *out = Costmap(limits, kNoInformation);
-  const auto* d = reinterpret_cast<const float*>(distance.data);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (base[i] == kLethalObstacle) {
-      out->cost[i] = kLethalObstacle;
-      continue;
-    }
-    const double metres = static_cast<double>(d[i]) * limits.resolution;
-    std::uint8_t c = kFreeSpace;
-    if (metres <= inscribed) {
-      c = kInscribedObstacle;
-    } else if (metres <= config_.inflation_radius) {
-      c = static_cast<std::uint8_t>(std::lround(
-          (kInscribedObstacle - 1) * std::exp(-config_.cost_scaling_factor * (metres - inscribed))));
-    }
-    // Unknown stays unknown: not passable, and "unmapped" in what the navigator says.
-    out->cost[i] = base[i] == kNoInformation ? kNoInformation : c;
-  }
+  // Inflated again only around what changed since the last update (inflation.h).
+  Inflation& inflation = with_keepout ? inflate_master_ : inflate_escape_;
+  if (!config_.incremental_inflation) inflation.Invalidate();
+  *out = inflation.Inflate(limits, base, source);
 }
 
 double LayeredCostmap::SpeedLimitAt(const Eigen::Vector2d& p) const {

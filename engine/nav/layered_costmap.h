@@ -28,6 +28,7 @@
 #include "engine/nav/costmap.h"
 #include "engine/nav/depth_obstacle_layer.h"
 #include "engine/nav/footprint.h"
+#include "engine/nav/inflation.h"
 #include "engine/nav/zones.h"
 
 namespace classmate::nav {
@@ -63,6 +64,10 @@ struct CostmapConfig {
   /// marks where no beam reaches again (behind a leg, another child, the
   /// robot's own mast) that would otherwise close a way, or a goal, for good.
   double obstacle_persistence = 5.0;
+  /// Inflate again only around what changed since the last update
+  /// (inflation.h; the same costmap, cell for cell). False: the whole map
+  /// every update (for comparing the cost).
+  bool incremental_inflation = true;
 };
 
 class LayeredCostmap {
@@ -133,6 +138,7 @@ class LayeredCostmap {
   std::vector<float> speed_;
   Costmap master_;
   Costmap escape_;
+  mutable Inflation inflate_master_, inflate_escape_;  ///< Compose's, with and without keepout
 };
 
 }  // namespace classmate::nav

@@ -31,10 +31,10 @@ bool Overlaps(const Polygon2& polygon, const std::vector<Eigen::Vector2d>& polyl
 /// whose non-adjacent edges intersect.
 bool SelfIntersects(const Polygon2& polygon);
 
-/// Calls visit(cell) for every cell of `limits` whose centre lies inside.
+/// The cells of the polygon's bounding box on the grid, until `visit` returns true (then true).
 template <typename Visit>
-void ForEachCellInside(const MapLimits& limits, const Polygon2& polygon, Visit&& visit) {
-  if (polygon.size() < 3) return;
+bool ForCellsInBox(const MapLimits& limits, const Polygon2& polygon, Visit&& visit) {
+  if (polygon.size() < 3) return false;
   Eigen::Vector2d lo = polygon.front(), hi = polygon.front();
   for (const Eigen::Vector2d& v : polygon) {
     lo = lo.cwiseMin(v);
@@ -44,9 +44,29 @@ void ForEachCellInside(const MapLimits& limits, const Polygon2& polygon, Visit&&
   const Eigen::Array2i b = limits.CellOf(hi).min(Eigen::Array2i(limits.width - 1, limits.height - 1));
   for (int y = a.y(); y <= b.y(); ++y) {
     for (int x = a.x(); x <= b.x(); ++x) {
-      if (Contains(polygon, limits.CenterOf({x, y}))) visit(Eigen::Array2i(x, y));
+      if (visit(Eigen::Array2i(x, y))) return true;
     }
   }
+  return false;
+}
+
+/// Calls visit(cell) for every cell of `limits` whose centre lies inside.
+template <typename Visit>
+void ForEachCellInside(const MapLimits& limits, const Polygon2& polygon, Visit&& visit) {
+  ForCellsInBox(limits, polygon, [&](const Eigen::Array2i& cell) {
+    if (Contains(polygon, limits.CenterOf(cell))) visit(cell);
+    return false;
+  });
+}
+
+/// Whether a cell whose centre is inside the polygon satisfies `test`: the
+/// cheap test first, the containment only where it holds, and no cell
+/// looked at after the first that does.
+template <typename Test>
+bool AnyCellInside(const MapLimits& limits, const Polygon2& polygon, Test&& test) {
+  return ForCellsInBox(limits, polygon, [&](const Eigen::Array2i& cell) {
+    return test(cell) && Contains(polygon, limits.CenterOf(cell));
+  });
 }
 
 }  // namespace classmate::nav

@@ -3,6 +3,7 @@ classmate_test(nav_test
     astar_planner_test.cc
     movingai_benchmark_test.cc
     layered_costmap_test.cc
+    inflation_test.cc
     depth_obstacle_layer_test.cc
     zones_test.cc
     navigator_test.cc

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "engine/nav/astar_planner.h"
+#include "engine/nav/polygon.h"
 
 namespace classmate::nav {
 namespace {
@@ -319,6 +321,32 @@ TEST(Footprint, RadiiAndCollisions) {
   EXPECT_TRUE(FootprintCollides(c, Rigid2(5.8, 2.0, 0.0), f));       // the nose is in the wall
   EXPECT_FALSE(FootprintCollides(c, Rigid2(5.8, 2.0, M_PI), f));     // turned round, the short back fits
   EXPECT_TRUE(FootprintCollides(c, Rigid2(-1.0, 2.0, 0.0), f));      // off the map
+}
+
+// The footprint tests look at a cell's cost before its containment and stop
+// at the first hit: the same answer as visiting every cell inside.
+TEST(Footprint, CollisionTestsAnswerAsAVisitOfEveryCellInside) {
+  LayeredCostmap layers;
+  layers.SetStaticMap(Room());
+  const Costmap& c = layers.Update();
+  const Footprint f = Footprint::Rectangle(0.3, 0.1, 0.2);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> x(-0.5, 6.5), y(-0.5, 4.5), a(-M_PI, M_PI);
+  int hits = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Rigid2 pose(x(rng), y(rng), a(rng));
+    const Polygon2 polygon = Transformed(pose, f.polygon);
+    bool off_map = false;
+    for (const Eigen::Vector2d& v : polygon) off_map |= !c.limits.Contains(c.limits.CellOf(v));
+    bool covered = false;
+    ForEachCellInside(c.limits, polygon, [&](const Eigen::Array2i& cell) {
+      covered = covered || c.at(cell) >= kLethalObstacle;
+    });
+    ASSERT_EQ(FootprintCoversCentres(c, pose, f), off_map || covered) << k;
+    hits += off_map || covered;
+  }
+  EXPECT_GT(hits, 300);
+  EXPECT_LT(hits, 2700);
 }
 
 TEST(Footprint, PaddingGrowsEveryEdgeOutwardsWhicheverTheWinding) {
