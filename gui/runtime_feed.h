@@ -44,14 +44,13 @@ class RuntimeFeed final : public SensorSink {
     if (perception_ != nullptr) perception_->AddScan(scan, base_from_laser);
   }
   void AddDepth(const std::shared_ptr<const RgbdFrame>& frame, const Eigen::Isometry3d& laser_from_camera) override {
-    // The localizer's camera on the base: the LiDAR's mount (the newest
-    // scan's) times the camera's on it, at the LiDAR's height.
+    // The localizer's camera on the base, on the LiDAR's mount of the newest scan.
     std::optional<Rigid2> base_from_laser;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       base_from_laser = base_from_laser_;
     }
-    if (base_from_laser) runtime_->AddRgbd(frame, Lift(*base_from_laser, laser_height_) * laser_from_camera);
+    if (base_from_laser) runtime_->AddRgbd(frame, CameraOnBase(*base_from_laser, laser_from_camera));
     if (navigation_ != nullptr) navigation_->AddDepth(frame, laser_from_camera);
     if (cloud_ != nullptr) cloud_->AddFrame(frame, laser_from_camera);
     if (perception_ != nullptr) perception_->AddFrame(frame, laser_from_camera);
@@ -71,7 +70,6 @@ class RuntimeFeed final : public SensorSink {
   mutable std::mutex mutex_;
   std::optional<Rigid2> odom_from_base_;  // guarded by mutex_
   std::optional<Rigid2> base_from_laser_;  // guarded by mutex_
-  double laser_height_ = cloud::CloudMapperOptions().laser_height;
 };
 
 }  // namespace classmate::gui

@@ -258,11 +258,10 @@ void CloudMapper::Process(const Item& item) {
         break;
       }
       const Rigid2 map_from_base = snap->map_from_odom * *odom_from_base;
-      // The camera on the base: the laser's mount (the newest scan's) times the camera's on the
-      // laser.
+      // The camera on the base, on the laser's mount of the newest scan.
       const Rigid2 base_from_laser = snap->map_from_base.inverse() * snap->map_from_laser;
       const Eigen::Isometry3d base_from_camera =
-          Lift(base_from_laser, options_.laser_height) * item.laser_from_camera;
+          CameraOnBase(base_from_laser, item.laser_from_camera, options_.laser_height);
       const slam::NodePose* node =
           snap->mode == slam::SlamMode::kLocalization ? nullptr : NearestNode(*snap, frame.stamp);
       std::vector<rgbd::ExcludedDisc> people;

@@ -47,8 +47,8 @@ struct CloudMapperOptions {
   int max_pending_frames = 2;
   bool exclude_people = true;
   /// m: the LiDAR's height above the floor. The protocol's mounting is
-  /// planar, so the height comes from here (nav::DepthConfig::laser_height's value).
-  double laser_height = 0.2;
+  /// planar, so the height comes from here (kLaserHeight by default).
+  double laser_height = kLaserHeight;
   /// Keep the visual landmarks' keyframes while mapping (not while localizing:
   /// that map is frozen).
   bool landmarks = true;

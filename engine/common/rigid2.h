@@ -59,4 +59,17 @@ inline Eigen::Isometry3d Lift(const Rigid2& p, double z = 0.0) {
   return t;
 }
 
+/// m: the LiDAR's height above the floor. The protocol's LiDAR mount is
+/// planar (base_from_laser is a Rigid2), so its height is this: the
+/// simulator's and the robots' 0.2 m.
+constexpr double kLaserHeight = 0.2;
+
+/// Where the camera sits on the base: the LiDAR's planar mount, `laser_height`
+/// up, times the camera's mount on the LiDAR (as the robot sends both).
+inline Eigen::Isometry3d CameraOnBase(const Rigid2& base_from_laser,
+                                      const Eigen::Isometry3d& laser_from_camera,
+                                      double laser_height = kLaserHeight) {
+  return Lift(base_from_laser, laser_height) * laser_from_camera;
+}
+
 }  // namespace classmate

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "engine/common/grid.h"
+#include "engine/common/rigid2.h"
 #include "engine/common/sensor_data.h"
 
 namespace classmate::nav {
@@ -38,7 +39,7 @@ struct DepthConfig {
   int stride = 4;            ///< every stride-th pixel in each direction
   double see_through_margin = 0.15;  ///< m beyond a marked point that the camera must see
   int clear_after = 2;       ///< frames running that see through a mark before it goes
-  double laser_height = 0.2; ///< m: the LiDAR's plane (the simulator's and the robots' 0.2 m)
+  double laser_height = kLaserHeight;  ///< m: the LiDAR's plane (engine/common/rigid2.h)
   double laser_band = 0.05;  ///< m either side of it: a cell whose points span the band is the laser's
   /// The camera's depth noise, sigma = coefficient x z^2 (the D455's 2 % at
   /// 4 m); a point marks only if its height is beyond min_height (or below

@@ -246,9 +246,9 @@ void LivePerception::Process(const Item& item) {
   }
   st.last_perceived = frame.stamp;
   const Rigid2 map_from_base = snap->map_from_odom * *odom_from_base;
-  const Eigen::Isometry3d map_from_camera = Lift(map_from_base) *
-                                            Lift(st.base_from_laser, options_.laser_height) *
-                                            item.laser_from_camera;
+  const Eigen::Isometry3d map_from_camera =
+      Lift(map_from_base) *
+      CameraOnBase(st.base_from_laser, item.laser_from_camera, options_.laser_height);
   PerceptionStep step = st.pipeline.AddFrame(map_from_camera, frame);
   ++st.frames_perceived;
 

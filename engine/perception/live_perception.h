@@ -61,8 +61,8 @@ struct LivePerceptionOptions {
   DetectorConfig detector;
   double min_period = 0.2;  ///< s between frames perceived: 5 Hz, as the detection experiment scores it
   /// m: the LiDAR's height above the floor (the protocol's mounting is
-  /// planar; nav::DepthConfig::laser_height's value).
-  double laser_height = 0.2;
+  /// planar; kLaserHeight by default).
+  double laser_height = kLaserHeight;
 };
 
 class LivePerception {
