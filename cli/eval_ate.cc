@@ -18,14 +18,16 @@ namespace {
 
 const char kUsage[] =
     "usage: classmate eval ate --trajectory T.txt (--session S.cms | --reference R.txt) [--frame start|world]\n"
-    "                          [--max-gap S]\n"
+    "                          [--max-gap S] [--truth-out G.txt]\n"
     "  --trajectory  poses 'stamp x y theta' (classmate slam --trajectory)\n"
     "  --session     a simulated session: its STAT chunks are the ground truth\n"
     "  --reference   a trajectory file in the same map frame as the reference (e.g. the SLAM\n"
     "                trajectory a localizer's map was built with); compared as is, no --frame\n"
     "  --frame       start (default): the trajectory's map frame is the robot's true start pose,\n"
     "                as a SLAM that starts at the identity has it; world: the world file's frame\n"
-    "  --max-gap     longest ground-truth gap to interpolate across, s (default 0.5)\n";
+    "  --max-gap     longest ground-truth gap to interpolate across, s (default 0.5)\n"
+    "  --truth-out   also write the session's ground truth as a trajectory file, in the frame\n"
+    "                compared in (the true start pose at the origin for --frame start)\n";
 
 nlohmann::ordered_json Stats(const eval::ErrorStats& s) {
   return {{"rmse", Rounded(s.rmse, 1e6)}, {"mean", Rounded(s.mean, 1e6)}, {"median", Rounded(s.median, 1e6)},
@@ -35,7 +37,7 @@ nlohmann::ordered_json Stats(const eval::ErrorStats& s) {
 }  // namespace
 
 int RunEvalAte(int argc, char** argv) {
-  std::string trajectory_path, session_path, reference_path;
+  std::string trajectory_path, session_path, reference_path, truth_out;
   eval::AteOptions options;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -45,6 +47,7 @@ int RunEvalAte(int argc, char** argv) {
     if (a == "--trajectory" && has_value) trajectory_path = argv[++i];
     else if (a == "--session" && has_value) session_path = argv[++i];
     else if (a == "--reference" && has_value) reference_path = argv[++i];
+    else if (a == "--truth-out" && has_value) truth_out = argv[++i];
     else if (a == "--frame" && has_value) ok = ParseFrame(argv[++i], &options.anchor_at_start);
     else if (a == "--max-gap" && has_value) ok = ParseNumber(argv[++i], &options.max_gap) && options.max_gap > 0.0;
     else ok = false;
@@ -66,6 +69,12 @@ int RunEvalAte(int argc, char** argv) {
         return 1;
       }
       truth = session.ground_truth;
+      if (!truth_out.empty()) {
+        std::vector<io::StampedPose> out = truth;
+        const Rigid2 start_inverse = options.anchor_at_start ? truth.front().pose.inverse() : Rigid2();
+        for (io::StampedPose& p : out) p.pose = start_inverse * p.pose;
+        io::WriteTrajectory(truth_out, out);
+      }
     }
     const eval::TrajectoryError e = eval::EvaluateTrajectory(trajectory, truth, options);
     std::printf("%s against %s: %d poses matched, %d without ground truth\n", trajectory_path.c_str(),

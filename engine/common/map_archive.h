@@ -46,6 +46,10 @@ struct ArchivedConstraint {
   double rotation_sigma = 0.0;
   double huber_scale = 0.0;
   std::string kind;
+  /// Unit vector in `from`'s frame along which the translation is known
+  /// only to weak_sigma (PoseConstraint::weak_axis); zero: none.
+  Eigen::Vector2d weak_axis = Eigen::Vector2d::Zero();
+  double weak_sigma = 0.0;
 };
 
 struct MapArchive {

@@ -17,6 +17,9 @@ constexpr std::uint32_t kMeta = FourCc('M', 'E', 'T', 'A');
 constexpr std::uint32_t kSubmap = FourCc('S', 'U', 'B', 'M');
 constexpr std::uint32_t kNodes = FourCc('N', 'O', 'D', 'E');
 constexpr std::uint32_t kConstraints = FourCc('C', 'O', 'N', 'S');
+// Optional (older files have none): the weak axes of the constraints that
+// have one, by their index in CONS.
+constexpr std::uint32_t kWeakAxes = FourCc('C', 'W', 'A', 'X');
 constexpr std::uint32_t kEnd = FourCc('E', 'N', 'D', ' ');
 constexpr int kCompression = 6;
 // Bounds a hostile or corrupt file cannot exceed (a 1 km square at 1 cm).
@@ -150,6 +153,39 @@ bool DecodeConstraints(const std::vector<std::uint8_t>& payload, std::vector<Arc
   return r.done();
 }
 
+std::vector<std::uint8_t> EncodeWeakAxes(const std::vector<ArchivedConstraint>& constraints) {
+  ByteWriter w;
+  std::uint32_t count = 0;
+  for (const ArchivedConstraint& c : constraints) count += c.weak_axis.squaredNorm() > 0.0 ? 1 : 0;
+  w.Put(count);
+  for (std::size_t k = 0; k < constraints.size(); ++k) {
+    const ArchivedConstraint& c = constraints[k];
+    if (!(c.weak_axis.squaredNorm() > 0.0)) continue;
+    w.Put(static_cast<std::uint32_t>(k));
+    w.Put(c.weak_axis.x());
+    w.Put(c.weak_axis.y());
+    w.Put(c.weak_sigma);
+  }
+  return std::move(w.bytes());
+}
+
+bool DecodeWeakAxes(const std::vector<std::uint8_t>& payload, std::vector<ArchivedConstraint>* constraints) {
+  ByteReader r(payload.data(), payload.size());
+  std::uint32_t count = 0;
+  if (!r.Get(&count) || count > constraints->size()) return false;
+  for (std::uint32_t k = 0; k < count; ++k) {
+    std::uint32_t index = 0;
+    double x = 0.0, y = 0.0, sigma = 0.0;
+    if (!r.Get(&index) || !r.Get(&x) || !r.Get(&y) || !r.Get(&sigma) || index >= constraints->size() ||
+        !(std::abs(std::hypot(x, y) - 1.0) < 1e-6) || !(sigma > 0.0)) {
+      return false;
+    }
+    (*constraints)[index].weak_axis = Eigen::Vector2d(x, y);
+    (*constraints)[index].weak_sigma = sigma;
+  }
+  return r.done();
+}
+
 }  // namespace
 
 void WriteSlamMap(const std::string& path, const MapArchive& map) {
@@ -168,6 +204,7 @@ void WriteSlamMap(const std::string& path, const MapArchive& map) {
     for (const ArchivedSubmap& s : map.submaps) file.Write(kSubmap, EncodeSubmap(s), kCompression);
     file.Write(kNodes, EncodeNodes(map.nodes), kCompression);
     file.Write(kConstraints, EncodeConstraints(map.constraints), kCompression);
+    file.Write(kWeakAxes, EncodeWeakAxes(map.constraints));
     ByteWriter end;
     end.Put(static_cast<std::uint64_t>(file.chunks_written()));
     file.Write(kEnd, end.bytes());
@@ -218,6 +255,12 @@ MapArchive ReadSlamMap(const std::string& path) {
             file.Fail(chunk.offset, "malformed constraint chunk");
           }
           constraints = true;
+          break;
+        case kWeakAxes:
+          // Written after CONS, which it refers to.
+          if (!constraints || !DecodeWeakAxes(chunk.payload, &map.constraints)) {
+            file.Fail(chunk.offset, "malformed weak-axis chunk");
+          }
           break;
         case kEnd: {
           ByteReader r(chunk.payload.data(), chunk.payload.size());

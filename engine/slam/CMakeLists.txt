@@ -6,6 +6,7 @@ classmate_library(classmate_slam
     probability_grid.cc
     submap.cc
     scan_matcher.cc
+    localizability.cc
     fast_correlative_matcher.cc
     odometry_model.cc
     pose_graph.cc

@@ -1,5 +1,6 @@
 #include "engine/slam/global_slam.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,6 +21,7 @@ struct GlobalSlam::Impl {
     bool has_odometry = false;
     bool after_break = false;  // only odometry links it to the node before
     double odom_path = 0.0;    // metres odometry drove from the node before
+    Eigen::Vector2d weak_axis = Eigen::Vector2d::Zero();  // base frame (NodeData::weak_axis)
     int vertex = -1;
     std::vector<int> submaps;
     bool present = false;
@@ -88,6 +90,7 @@ struct GlobalSlam::Impl {
       c.from_from_to = Between(e.local_from_submap, n.local_from_base);
       c.translation_sigma = config.local_translation_sigma;
       c.rotation_sigma = config.local_rotation_sigma;
+      WeakenAlongScanAxis(n, &c);
       c.kind = "local";
       graph.AddConstraint(c);
     }
@@ -145,6 +148,15 @@ struct GlobalSlam::Impl {
     }
   }
 
+  // A scan that could not place its node along an axis (a bare corridor)
+  // says nothing there, whatever it was matched against: its local and loop
+  // constraints are weak along it, and odometry and the camera decide.
+  void WeakenAlongScanAxis(const Node& n, PoseConstraint* c) const {
+    if (!(n.weak_axis.squaredNorm() > 0.0)) return;
+    c->weak_axis = Eigen::Rotation2Dd(c->from_from_to.theta) * n.weak_axis;
+    c->weak_sigma = config.degenerate_translation_sigma;
+  }
+
   PoseConstraint LoopPoseConstraint(const LoopConstraint& found) {
     PoseConstraint c;
     c.from = submaps[static_cast<std::size_t>(found.submap)].vertex;
@@ -153,6 +165,7 @@ struct GlobalSlam::Impl {
     c.translation_sigma = config.loop_translation_sigma;
     c.rotation_sigma = config.loop_rotation_sigma;
     c.huber_scale = config.loop_huber_scale;
+    WeakenAlongScanAxis(node(found.node), &c);
     c.kind = found.global ? "global" : "loop";
     return c;
   }
@@ -309,6 +322,7 @@ void GlobalSlam::AddInsertion(const InsertionResult& insertion) {
   n.has_odometry = data.has_odometry;
   n.after_break = data.after_break;
   n.odom_path = data.odom_path;
+  n.weak_axis = data.weak_axis;
   n.vertex = m.graph.AddVertex(m.MapFromLocal() * data.local_from_base);
   n.present = true;
   ++m.stats.nodes;
@@ -429,6 +443,8 @@ void GlobalSlam::Restore(const MapArchive& archive) {
     c.translation_sigma = a.translation_sigma;
     c.rotation_sigma = a.rotation_sigma;
     c.huber_scale = a.huber_scale;
+    c.weak_axis = a.weak_axis;
+    c.weak_sigma = a.weak_sigma;
     c.kind = a.kind;
     m.graph.AddConstraint(c);
   }
@@ -479,7 +495,8 @@ MapArchive GlobalSlam::Export() const {
   }
   for (const PoseConstraint& c : m.graph.constraints()) {
     a.constraints.push_back({owner[static_cast<std::size_t>(c.from)], owner[static_cast<std::size_t>(c.to)],
-                             c.from_from_to, c.translation_sigma, c.rotation_sigma, c.huber_scale, c.kind});
+                             c.from_from_to, c.translation_sigma, c.rotation_sigma, c.huber_scale, c.kind,
+                             c.weak_axis, c.weak_sigma});
   }
   return a;
 }

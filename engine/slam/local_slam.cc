@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "engine/common/scan_points.h"
+#include "engine/slam/localizability.h"
 #include "engine/slam/scan_matcher.h"
 
 namespace classmate::slam {
@@ -76,6 +77,7 @@ LocalResult LocalSlam::AddScan(const LaserScan& scan, const Rigid2& base_from_la
   // last matched scan and since the last node.
   const double path = PathAt(scan.stamp);
   Rigid2 local;
+  Eigen::Vector2d weak_axis = Eigen::Vector2d::Zero();
   if (!first_scan_) {
     const Rigid2 predicted = last_local_ * Between(last_odom_, odom);
     local = predicted;
@@ -91,7 +93,7 @@ LocalResult LocalSlam::AddScan(const LaserScan& scan, const Rigid2& base_from_la
       tracking_jump_ = std::numeric_limits<double>::infinity();
     } else if (!active_.empty() && filtered.size() >= 5) {
       local = MatchLocal(filtered, VoxelFilter(filtered, config_.loop_voxel_size), predicted, &result.score,
-                         &result.used_odometry);
+                         &result.used_odometry, &weak_axis);
     } else {
       result.used_odometry = true;
     }
@@ -114,6 +116,7 @@ LocalResult LocalSlam::AddScan(const LaserScan& scan, const Rigid2& base_from_la
     node->tracking_jump = tracking_jump_;
     node->after_break = pending_break_;
     node->odom_path = path - path_at_node_;
+    node->weak_axis = weak_axis;
     path_at_node_ = path;
     tracking_jump_ = 0.0;
     InsertionResult insertion;
@@ -137,7 +140,7 @@ LocalResult LocalSlam::AddScan(const LaserScan& scan, const Rigid2& base_from_la
 // Scan-to-submap matching, seeded by the odometry prediction (seed 001,
 // Algorithm 1 steps 3-7 and 14-20).
 Rigid2 LocalSlam::MatchLocal(const PointCloud& filtered, const PointCloud& sparse, const Rigid2& predicted,
-                             double* score, bool* used_odometry) {
+                             double* score, bool* used_odometry, Eigen::Vector2d* weak_axis) {
   const Submap& submap = *active_.front().submap;
   const Rigid2 motion = Between(last_local_, predicted);
   const bool large_motion = IsLargeMotion(config_, motion);
@@ -159,8 +162,14 @@ Rigid2 LocalSlam::MatchLocal(const PointCloud& filtered, const PointCloud& spars
     tracking_jump_ = std::numeric_limits<double>::infinity();
     return predicted;
   }
-  tracking_jump_ = std::max(tracking_jump_, (result.pose.translation() - predicted.translation()).norm());
-  return result.pose;
+  // A bare corridor: the walls say where the robot is across it and how it
+  // is turned, not how far along it; the grid's cell texture gives the
+  // matcher false minima along it. Take that component from the prediction.
+  *weak_axis = DegenerateAxis(filtered, config_.degenerate_weak_share, config_.localizability_radius);
+  const Rigid2 pose = KeepPriorAlong(result.pose, predicted, *weak_axis);
+  if (weak_axis->squaredNorm() > 0.0) ++stats_.degenerate_matches;
+  tracking_jump_ = std::max(tracking_jump_, (pose.translation() - predicted.translation()).norm());
+  return pose;
 }
 
 MatchOptions ScanMatchOptions(const SlamConfig& config, const Rigid2& prior) {

@@ -52,6 +52,10 @@ struct NodeData {
   /// path (the sum of its readings' steps: across a dark stretch the whole
   /// drive, not the chord between its ends).
   double odom_path = 0.0;
+  /// Unit vector in the base frame along which this node's scan could not
+  /// place it (localizability.h): its position along it came from the
+  /// prediction. Zero: the scan placed it in every direction.
+  Eigen::Vector2d weak_axis = Eigen::Vector2d::Zero();
 };
 
 /// A submap as global SLAM needs to know it.
@@ -94,6 +98,7 @@ struct LocalStats {
   int correlative_searches = 0;  ///< matches that fell back to the correlative search
   int rejected_matches = 0;      ///< scans placed by odometry because no match was good enough
   int tracking_breaks = 0;       ///< fresh submaps started after a long unmatched stretch
+  int degenerate_matches = 0;    ///< matches whose translation along a degenerate axis came from the prediction
 };
 
 class LocalSlam {
@@ -116,8 +121,10 @@ class LocalSlam {
   const Rigid2& last_local_from_base() const { return last_local_; }
 
  private:
+  /// `weak_axis` (base frame) is set when the scan could not place the
+  /// robot along some direction, zero otherwise.
   Rigid2 MatchLocal(const PointCloud& filtered, const PointCloud& sparse, const Rigid2& predicted, double* score,
-                    bool* used_odometry);
+                    bool* used_odometry, Eigen::Vector2d* weak_axis);
   bool MotionFilterPasses(double stamp, const Rigid2& local) const;
   /// Inserts the node into the active submaps (starting and finishing
   /// submaps as they fill) and says so in `result`.

@@ -18,28 +18,42 @@ T NormalizeAngleT(const T& a) {
 }
 
 // Residual of a relative-pose constraint (as in SPA, Konolige et al. 2010):
-// e = [R_i^T (t_j - t_i) - t_ij ; theta_j - theta_i - theta_ij], scaled by 1/sigma.
+// e = [R_i^T (t_j - t_i) - t_ij ; theta_j - theta_i - theta_ij], scaled by
+// 1/sigma; with a weak axis a, the translation as (a . e_t / sigma_weak,
+// a_perp . e_t / sigma_t), the square root of an information matrix that is
+// weak along a only.
 struct RelativePoseError {
-  RelativePoseError(const Rigid2& z, double translation_sigma, double rotation_sigma)
-      : z_(z), wt_(1.0 / translation_sigma), wr_(1.0 / rotation_sigma) {}
+  explicit RelativePoseError(const PoseConstraint& c)
+      : z_(c.from_from_to), wt_(1.0 / c.translation_sigma), wr_(1.0 / c.rotation_sigma) {
+    if (c.weak_axis.squaredNorm() > 0.0 && c.weak_sigma > 0.0) {
+      const Eigen::Vector2d a = c.weak_axis.normalized();
+      // Rows: along a (weak), across it (as sure as translation_sigma says).
+      sqrt_info_ << a.x() / c.weak_sigma, a.y() / c.weak_sigma, -a.y() * wt_, a.x() * wt_;
+    } else {
+      sqrt_info_ << wt_, 0.0, 0.0, wt_;
+    }
+  }
 
   template <typename T>
   bool operator()(const T* const a, const T* const b, T* residual) const {
     const T c = ceres::cos(a[2]), s = ceres::sin(a[2]);
     const T dx = b[0] - a[0], dy = b[1] - a[1];
-    residual[0] = T(wt_) * (c * dx + s * dy - T(z_.x));
-    residual[1] = T(wt_) * (-s * dx + c * dy - T(z_.y));
+    const T ex = c * dx + s * dy - T(z_.x);
+    const T ey = -s * dx + c * dy - T(z_.y);
+    residual[0] = T(sqrt_info_(0, 0)) * ex + T(sqrt_info_(0, 1)) * ey;
+    residual[1] = T(sqrt_info_(1, 0)) * ex + T(sqrt_info_(1, 1)) * ey;
     residual[2] = T(wr_) * NormalizeAngleT(b[2] - a[2] - T(z_.theta));
     return true;
   }
 
   Rigid2 z_;
   double wt_, wr_;
+  Eigen::Matrix2d sqrt_info_;
 };
 
 // The same residual in plain doubles (RelativePoseError's, without autodiff).
 double Normalized(const PoseConstraint& c, const double* a, const double* b) {
-  const RelativePoseError e(c.from_from_to, c.translation_sigma, c.rotation_sigma);
+  const RelativePoseError e(c);
   double r[3];
   e(a, b, r);
   return std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
@@ -171,7 +185,7 @@ int PoseGraph::AddConstraint(const PoseConstraint& c) {
     throw std::invalid_argument("PoseGraph::AddConstraint: bad vertex id");
   }
   auto* cost = new ceres::AutoDiffCostFunction<RelativePoseError, 3, 3, 3>(
-      new RelativePoseError(c.from_from_to, c.translation_sigma, c.rotation_sigma));
+      new RelativePoseError(c));
   ceres::LossFunction* loss = c.huber_scale > 0.0 ? new ceres::HuberLoss(c.huber_scale) : nullptr;
   const ceres::ResidualBlockId block =
       impl_->problem.AddResidualBlock(cost, loss, impl_->at(c.from).pose.data(), impl_->at(c.to).pose.data());

@@ -7,6 +7,7 @@
 // removed (a trimmed submap and its nodes) and held fixed (the gauge, or a
 // frozen map). Ceres stays out of this header. Not thread-safe.
 
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <utility>
@@ -24,6 +25,11 @@ struct PoseConstraint {
   double rotation_sigma = 0.01;     ///< radians
   double huber_scale = 0.0;         ///< > 0: Huber loss, in standard deviations
   std::string kind;                 ///< "local", "odometry", "loop", "visual", ...
+  /// Unit vector in `from`'s frame along which the translation is known only
+  /// to `weak_sigma` (a scan match in a bare corridor knows nothing along
+  /// it); zero: translation_sigma in every direction.
+  Eigen::Vector2d weak_axis = Eigen::Vector2d::Zero();
+  double weak_sigma = 0.0;  ///< metres, along weak_axis when it is set
 };
 
 class PoseGraph {
@@ -57,7 +63,8 @@ class PoseGraph {
   /// Ids of the constraints present, in order of addition.
   std::vector<int> constraint_ids() const;
   /// The residual of a constraint at the current poses in standard
-  /// deviations: |(e_x / sigma_t, e_y / sigma_t, e_theta / sigma_r)|.
+  /// deviations: |(e_x / sigma_t, e_y / sigma_t, e_theta / sigma_r)|, the
+  /// translation split along and across weak_axis when it is set.
   /// @throws std::out_of_range for a constraint not present.
   double NormalizedResidual(int id) const;
 

@@ -6,6 +6,7 @@
 #include "engine/slam/global_slam.h"
 #include "engine/slam/hit_density_grid.h"
 #include "engine/slam/local_slam.h"
+#include "engine/slam/localizability.h"
 #include "engine/slam/sensor_pipeline.h"
 #include "engine/slam/occupancy_map.h"
 #include "engine/slam/scan_matcher.h"
@@ -108,7 +109,10 @@ struct Slam2D::Impl {
       if (scan_points[k].size() < 5) continue;
       options.prior = current[k].map_from_base;
       const MatchResult r = MatchMultiResolution(levels, scan_points[k], current[k].map_from_base, options);
-      if (r.score >= config.match_min_accept_score) refined[k] = r.pose;
+      // Along a corridor the map cannot place the scan either: keep the graph's answer there.
+      const Eigen::Vector2d weak =
+          DegenerateAxis(scan_points[k], config.degenerate_weak_share, config.localizability_radius);
+      if (r.score >= config.match_min_accept_score) refined[k] = KeepPriorAlong(r.pose, current[k].map_from_base, weak);
     }
   }
 
@@ -146,6 +150,8 @@ bool Slam2D::AddRelativeConstraint(double stamp_from, double stamp_to, const Rig
   const Rigid2 between = m.trajectory.node_from_scan(a) * relative * m.trajectory.node_from_scan(b).inverse();
   return m.global.AddRelativeConstraint(na, nb, between, translation_sigma, rotation_sigma, huber_scale);
 }
+
+void Slam2D::Flush() { impl_->pipeline.Flush(); }
 
 void Slam2D::Finish() {
   Impl& m = *impl_;
@@ -187,6 +193,7 @@ SlamStats Slam2D::stats() const {
   s.submaps = l.submaps;
   s.correlative_searches = l.correlative_searches;
   s.rejected_matches = l.rejected_matches;
+  s.degenerate_matches = l.degenerate_matches;
   s.loop_searches = g.loop_searches;
   s.loop_closures = g.loop_closures;
   s.global_searches = g.global_searches;

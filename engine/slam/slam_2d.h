@@ -30,6 +30,7 @@ struct SlamStats {
   int submaps = 0;
   int correlative_searches = 0;   ///< local matches that fell back to the correlative search
   int rejected_matches = 0;       ///< scans placed by odometry because no match was good enough
+  int degenerate_matches = 0;     ///< matches whose translation along a degenerate axis came from odometry
   int loop_searches = 0;          ///< windowed branch-and-bound searches run
   int loop_closures = 0;          ///< accepted loop-closure constraints
   int global_searches = 0;        ///< whole-submap searches run
@@ -58,6 +59,10 @@ class Slam2D {
   /// if a stamp is not within 0.5 s of a processed scan.
   bool AddRelativeConstraint(double stamp_from, double stamp_to, const Rigid2& relative,
                              double translation_sigma, double rotation_sigma, double huber_scale);
+
+  /// Processes every reading still queued (the end of data; Finish does it
+  /// too), so that relative constraints can reach the last scans.
+  void Flush();
 
   /// Processes what is queued, optimises and refines. Call once after the
   /// last reading.

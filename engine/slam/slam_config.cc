@@ -40,6 +40,9 @@ const ConfigField kFields[] = {
     {"matcher_iterations", &C::matcher_iterations, 1, 1000, "Gauss-Newton iterations per grid level"},
     {"matcher_translation_weight", &C::matcher_translation_weight, 0.0, 1e4, "prior pulling towards the odometry prediction"},
     {"matcher_rotation_weight", &C::matcher_rotation_weight, 0.0, 1e4, "prior pulling towards the predicted heading"},
+    {"degenerate_weak_share", &C::degenerate_weak_share, 0.0, 0.5, "normals' scatter share below which an axis is degenerate (0: off)"},
+    {"localizability_radius", &C::localizability_radius, 0.01, 5.0, "metres, neighbourhood of a scan point's normal"},
+    {"degenerate_translation_sigma", &C::degenerate_translation_sigma, 1e-6, 1e4, "metres, node in submap along a degenerate axis"},
     // Real-time correlative search; scores are mean hit probabilities in [0, 1].
     {"correlative_min_score", &C::correlative_min_score, 0.0, 1.0, "below this match score the correlative search runs"},
     {"match_min_accept_score", &C::match_min_accept_score, 0.0, 1.0, "below this after the search, odometry is used"},

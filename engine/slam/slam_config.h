@@ -38,6 +38,17 @@ struct SlamConfig {
   int matcher_iterations = 20;
   double matcher_translation_weight = 0.5;  ///< prior pulling towards the odometry prediction
   double matcher_rotation_weight = 0.3;
+  /// Degeneracy (localizability.h): when the scan's surface normals put less
+  /// than this share of their scatter along some direction (two parallel
+  /// walls and nothing across them), the match's translation along it is
+  /// replaced by the prediction's, and its local constraint is weak along it
+  /// (degenerate_translation_sigma). 0: off.
+  double degenerate_weak_share = 0.005;
+  double localizability_radius = 0.25;  ///< metres: neighbourhood of a point's normal
+  /// metres, node in submap along the weak axis: "nothing known", far looser
+  /// than the odometry chain across any corridor (the loop matcher snaps
+  /// consistently to the grid along a corridor, so a few metres is not loose enough).
+  double degenerate_translation_sigma = 100.0;
 
   // Real-time correlative search, run when the match is poor or the motion large.
   // Scores are mean interpolated hit probabilities in [0, 1].

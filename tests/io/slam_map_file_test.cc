@@ -40,6 +40,10 @@ MapArchive SmallMap() {
   }
   m.constraints.push_back({{true, 0}, {false, 3}, Rigid2(0.6, 0.0, 0.03), 0.02, 0.005, 0.0, "local"});
   m.constraints.push_back({{false, 3}, {false, 4}, Rigid2(0.2, 0.0, 0.01), 0.1, 0.05, 3.0, "odometry"});
+  // A node matched in a bare corridor: weak along (0.6, 0.8).
+  m.constraints.push_back({{true, 1}, {false, 4}, Rigid2(0.3, 0.1, 0.0), 0.02, 0.005, 0.0, "local"});
+  m.constraints.back().weak_axis = Eigen::Vector2d(0.6, 0.8);
+  m.constraints.back().weak_sigma = 2.0;
   return m;
 }
 
@@ -64,7 +68,10 @@ TEST(SlamMapFile, RoundTripKeepsTheGraphAndTheGrids) {
   EXPECT_EQ(back.nodes[4].submaps, (std::vector<int>{0, 1}));
   EXPECT_EQ(back.nodes[4].stamp, 104.0);
   EXPECT_EQ(back.nodes[2].signature.size(), 48u);
-  ASSERT_EQ(back.constraints.size(), 2u);
+  ASSERT_EQ(back.constraints.size(), 3u);
+  EXPECT_EQ(back.constraints[0].weak_axis.squaredNorm(), 0.0);
+  EXPECT_EQ(back.constraints[2].weak_axis, Eigen::Vector2d(0.6, 0.8));
+  EXPECT_EQ(back.constraints[2].weak_sigma, 2.0);
   EXPECT_TRUE(back.constraints[0].from.submap);
   EXPECT_EQ(back.constraints[0].to.id, 3);
   EXPECT_EQ(back.constraints[1].kind, "odometry");

@@ -4,6 +4,7 @@ classmate_test(slam_test
     hit_density_grid_test.cc
     scan_matcher_test.cc
     pose_graph_test.cc
+    localizability_test.cc
     consistency_check_test.cc
     loop_drift_test.cc
     slam_integration_test.cc
