@@ -12,6 +12,7 @@ add_executable(classmate
   sim_command.cc
   slam_command.cc
   slam_online.cc
+  slam_visual.cc
   slam_config_command.cc
   eval_command.cc
   eval_relations.cc

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -16,6 +17,7 @@
 #include "cli/commands.h"
 #include "cli/config_file.h"
 #include "cli/slam_online.h"
+#include "cli/slam_visual.h"
 #include "engine/io/log_data.h"
 #include "engine/io/log_replay.h"
 #include "engine/io/map_writer.h"
@@ -29,6 +31,7 @@ void Usage() {
   std::cerr << "usage: classmate slam --input LOG --trajectory OUT.txt [--map OUT.yaml] [--config FILE.yaml]\n"
                "                      [--strict] [--online [--realtime F]] [--initial-pose X,Y,YAW_DEG]\n"
                "                      [--resume MAP.cmap | --localize MAP [--localizer L]] [--memory-log FILE]\n"
+               "                      [--camera on|off]\n"
                "  LOG: CARMEN log (.clf/.log, optionally .gz), ROS1 bag (.bag) or session (.cms)\n"
                "  --strict: stop at the first malformed record (exit 1) instead of skipping it\n"
                "  --online: exactly the console's engine (threads, collator, snapshots, no batch\n"
@@ -43,7 +46,10 @@ void Usage() {
                "  --beam-model F.json: (mcl) the beam model's q, delta, lambda from learn-beam-model\n"
                "  --localize MAP: localize on a saved map (.cmap or map_server .yaml; online; global\n"
                "            localization unless --initial-pose); the trajectory is the pose at each scan\n"
-               "  --map OUT.yaml: the final map (map_server YAML + PGM; online mapping also OUT.cmap)\n";
+               "  --map OUT.yaml: the final map (map_server YAML + PGM; online mapping also OUT.cmap)\n"
+               "  --camera on|off: (batch, sessions with the camera) RGB-D odometry between keyframes\n"
+               "            joins the pose graph; off (default): laser and wheel odometry alone\n"
+               "            (docs/benchmarks.md: on the corridor the links' scale bias costs more than they give)\n";
 }
 
 class ProgressBar {
@@ -91,6 +97,7 @@ struct Summary {
   std::size_t skipped = 0;
   double data = 0.0, wall = 0.0;
   const OnlineRunResult* online = nullptr;
+  const VisualLinkRun* visual = nullptr;
 };
 
 void PrintSummary(const Summary& s) {
@@ -99,12 +106,13 @@ void PrintSummary(const Summary& s) {
       "{\"input\": \"%s\", \"mode\": \"%s\", \"scans\": %d, \"nodes\": %d, \"submaps\": %d, "
       "\"loop_searches\": %d, \"loop_closures\": %d, \"global_searches\": %d, \"global_closures\": %d, "
       "\"rejected_closures\": %d, \"tracking_breaks\": %d, "
-      "\"correlative_searches\": %d, \"rejected_matches\": %d, \"optimizations\": %d, \"trimmed_submaps\": %d, "
+      "\"correlative_searches\": %d, \"rejected_matches\": %d, \"degenerate_matches\": %d, "
+      "\"optimizations\": %d, \"trimmed_submaps\": %d, "
       "\"dropped_readings\": %llu, \"skipped_records\": %zu, \"data_seconds\": %.3f, \"wall_seconds\": %.3f, "
       "\"realtime_factor\": %.2f",
       s.input.c_str(), s.mode.c_str(), t.scans, t.nodes, t.submaps, t.loop_searches, t.loop_closures,
       t.global_searches, t.global_closures, t.rejected_closures, t.tracking_breaks, t.correlative_searches,
-      t.rejected_matches, t.optimizations, t.trimmed_submaps,
+      t.rejected_matches, t.degenerate_matches, t.optimizations, t.trimmed_submaps,
       static_cast<unsigned long long>(t.dropped_readings), s.skipped, s.data, s.wall,
       s.wall > 0 ? s.data / s.wall : 0.0);
   if (s.online != nullptr) {
@@ -112,6 +120,10 @@ void PrintSummary(const Summary& s) {
                 "\"latency_p99_ms\": %.2f, \"latency_max_ms\": %.2f",
                 s.online->snapshots, s.online->tracked_scans, s.online->stats.relocalizations, s.online->latency_p50_ms,
                 s.online->latency_p99_ms, s.online->latency_max_ms);
+  }
+  if (s.visual != nullptr) {
+    std::printf(", \"camera_keyframes\": %d, \"camera_links\": %d, \"camera_failures\": %d, \"camera_seconds\": %.3f",
+                s.visual->stats.keyframes, s.visual->stats.links, s.visual->stats.failures, s.visual->seconds);
   }
   std::printf("}\n");
 }
@@ -143,6 +155,7 @@ int RunSlam(int argc, char** argv) {
   bool online = false;
   OnlineRunOptions online_options;
   std::optional<Rigid2> initial_pose;
+  bool use_camera = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](std::string* out) {
@@ -168,6 +181,7 @@ int RunSlam(int argc, char** argv) {
     else if (a == "--localizer") ok = value(&text) && ParseLocalizer(text, &online_options);
     else if (a == "--beam-model") ok = value(&online_options.beam_model);
     else if (a == "--memory-log") ok = value(&online_options.memory_log);
+    else if (a == "--camera") ok = value(&text) && (text == "on" || text == "off") && ((use_camera = text == "on"), true);
     else if (a == "--help" || a == "-h") return Usage(), 0;
     else ok = false;
     if (!ok) {
@@ -211,6 +225,7 @@ int RunSlam(int argc, char** argv) {
     std::vector<io::StampedPose> poses;
     OccupancyGrid map;
     OnlineRunResult online_result;
+    VisualLinkRun visual;
     if (online) {
       // The map (online mapping): the native file beside the map_server one.
       if (!map_path.empty() && online_options.localize.empty()) online_options.save_map = map_path;
@@ -222,16 +237,31 @@ int RunSlam(int argc, char** argv) {
     } else {
       summary.mode = "batch";
       slam::Slam2D slam(config, initial_pose.value_or(Rigid2()));
+      // The camera's links join the graph once the scans at both their ends
+      // are in it (the batch collator holds a scan until odometry passes it).
+      if (use_camera) visual = LinkSessionFrames(input, log);
+      std::size_t next_link = 0;
+      auto add_links = [&](double up_to) {
+        for (; next_link < visual.links.size() && visual.links[next_link].stamp_to <= up_to; ++next_link) {
+          const rgbd::VisualLink& l = visual.links[next_link];
+          slam.AddRelativeConstraint(l.stamp_from, l.stamp_to, l.from_from_to, l.translation_sigma,
+                                     l.rotation_sigma, l.huber_scale);
+        }
+      };
       ProgressBar progress(log.scans.size());
       std::size_t k = 0;
       io::ReplayInStampOrder(
           log, [&](const OdometryReading& o) { return slam.AddOdometry(o), true; },
           [&](const LaserScan& scan) {
             slam.AddScan(scan, base_from_laser);
+            add_links(scan.stamp - 1.0);
             progress.Update(++k);
             return true;
           });
+      slam.Flush();
+      add_links(std::numeric_limits<double>::infinity());
       slam.Finish();
+      if (!visual.links.empty() || visual.stats.keyframes > 0) summary.visual = &visual;
       for (const slam::TrajectoryPose& p : slam.Trajectory()) poses.push_back({p.stamp, p.map_from_base});
       if (!map_path.empty()) map = slam.BuildMap();
       summary.stats = slam.stats();

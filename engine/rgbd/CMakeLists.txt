@@ -11,6 +11,7 @@ classmate_library(classmate_rgbd
     rgbd_odometry.cc
     mount_calibration.cc
     voxel_cloud.cc
+    visual_links.cc
   PUBLIC_DEPS classmate_common Eigen3::Eigen
   PRIVATE_DEPS opencv_core opencv_imgproc opencv_features2d Ceres::ceres)
 target_include_directories(classmate_rgbd SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "tests/run_classmate.h"
@@ -79,3 +80,42 @@ TEST(SlamConfigCommand, BadFileExitsOne) {
 }
 
 }  // namespace
+
+namespace {
+
+double AteRmse(const std::string& trajectory, const std::string& session) {
+  const auto r = RunClassmate("eval ate --trajectory " + trajectory + " --session " + session);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return nlohmann::json::parse(r.LastLine()).at("trans_m").at("rmse").get<double>();
+}
+
+}  // namespace
+
+// Issue 13's laser-degenerate corridor (resources/worlds/corridor.yaml): both
+// end walls beyond the laser's 12 m. Before the degeneracy check the
+// matcher held the robot near where it entered (ATE 8.7 m over 120 s).
+TEST(SlamCommand, TheBareCorridorIsMeasuredAlongItByOdometryAndTheCamerasLinksJoinTheGraph) {
+  const std::string session = Temp("corridor.cms"), trajectory = Temp("corridor.txt");
+  const std::string world = std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/corridor.yaml";
+  const auto sim = RunClassmate("sim --world " + world + " --duration 45 --seed 3 --route west,east" +
+                                " --wheel-errors 0.01,-0.01,0.02 --out " + session);
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+
+  const auto laser = RunClassmate("slam --input " + session + " --trajectory " + trajectory);
+  ASSERT_EQ(laser.exit_code, 0) << laser.err;
+  const nlohmann::json l = nlohmann::json::parse(laser.LastLine());
+  EXPECT_GT(l.at("degenerate_matches").get<int>(), l.at("scans").get<int>() / 2);
+  EXPECT_FALSE(l.contains("camera_links")) << "the camera is off by default";
+  EXPECT_LT(AteRmse(trajectory, session), 0.25);
+
+  const auto camera = RunClassmate("slam --input " + session + " --camera on --trajectory " + trajectory);
+  ASSERT_EQ(camera.exit_code, 0) << camera.err;
+  const nlohmann::json c = nlohmann::json::parse(camera.LastLine());
+  EXPECT_GT(c.at("camera_links").get<int>(), 10);
+  EXPECT_LE(c.at("camera_links").get<int>() + c.at("camera_failures").get<int>(), c.at("camera_keyframes").get<int>());
+  EXPECT_LT(AteRmse(trajectory, session), 0.35) << "the links may not wreck the graph";
+
+  EXPECT_EQ(RunClassmate("slam --input " + session + " --camera maybe --trajectory " + trajectory).exit_code, 2);
+  std::remove(session.c_str());
+  std::remove(trajectory.c_str());
+}

@@ -1,0 +1,27 @@
+#pragma once
+// `classmate slam` on a session with the camera: the RGB-D links of
+// engine/rgbd/visual_links.h, placed between the scans nearest their frames.
+
+#include <string>
+#include <vector>
+
+#include "engine/io/log_data.h"
+#include "engine/rgbd/visual_links.h"
+
+namespace classmate::cli {
+
+struct VisualLinkRun {
+  std::vector<rgbd::VisualLink> links;  ///< between scan stamps of `log`, in order of stamp_to
+  rgbd::VisualLinkStats stats;
+  double seconds = 0.0;  ///< wall time spent registering
+};
+
+/// Reads the session's RGB-D frames and links its keyframes. Each link is
+/// moved from its frames' stamps to the scans nearest them by wheel
+/// odometry (frames and scans are not taken together). A file that is not a
+/// session, or a session without frames or without the camera's mount, gives
+/// no links.
+/// @throws io::SessionError for a corrupt session.
+VisualLinkRun LinkSessionFrames(const std::string& path, const io::LogData& log);
+
+}  // namespace classmate::cli
