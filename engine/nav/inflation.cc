@@ -6,50 +6,32 @@
 #include <stdexcept>
 
 namespace classmate::nav {
-namespace {
-
-bool SameLimits(const MapLimits& a, const MapLimits& b) {
-  return a.resolution == b.resolution && a.origin == b.origin && a.width == b.width &&
-         a.height == b.height;
-}
-
-}  // namespace
-
 const Costmap& Inflation::Inflate(const MapLimits& limits, const std::vector<std::uint8_t>& base,
                                   const std::vector<std::uint8_t>& source) {
   const std::size_t n = limits.num_cells();
   if (base.size() != n || source.size() != n)
     throw std::invalid_argument("Inflation: a layer does not match the map");
-  const int w = limits.width, h = limits.height;
-  // Beyond this many cells from a source a cell is free: the window's margin.
-  const int margin = static_cast<int>(std::ceil(p_.inflation_radius / limits.resolution)) + 1;
-  if (!valid_ || !SameLimits(limits, limits_)) {
-    limits_ = limits;
-    base_ = base;
-    source_ = source;
-    out_ = Costmap(limits, kNoInformation);
-    valid_ = true;
-    Recompute(0, 0, w - 1, h - 1, 0);
-    return out_;
-  }
-  int x0 = w, y0 = h, x1 = -1, y1 = -1;
-  for (int y = 0; y < h; ++y) {
-    const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
-    for (int x = 0; x < w; ++x) {
-      const std::size_t i = row + static_cast<std::size_t>(x);
-      if (base[i] == base_[i] && source[i] == source_[i]) continue;
-      x0 = std::min(x0, x);
-      x1 = std::max(x1, x);
-      y0 = std::min(y0, y);
-      y1 = std::max(y1, y);
-    }
-  }
+  return InflateCells(limits, [&](std::size_t i, std::uint8_t* b, std::uint8_t* s) {
+    *b = base[i];
+    *s = source[i];
+  });
+}
+
+const Costmap& Inflation::Restart(const MapLimits& limits) {
+  limits_ = limits;
+  out_ = Costmap(limits, kNoInformation);
+  valid_ = true;
+  Recompute(0, 0, limits.width - 1, limits.height - 1, 0);
+  return out_;
+}
+
+const Costmap& Inflation::Refresh(int x0, int y0, int x1, int y1) {
   if (x1 < 0) {
     last_recomputed_ = 0;
     return out_;
   }
-  base_ = base;
-  source_ = source;
+  // Beyond this many cells from a source a cell is free: the window's margin.
+  const int margin = static_cast<int>(std::ceil(p_.inflation_radius / limits_.resolution)) + 1;
   Recompute(x0, y0, x1, y1, margin);
   return out_;
 }

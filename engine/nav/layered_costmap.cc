@@ -230,10 +230,14 @@ void LayeredCostmap::Compose(bool with_keepout, Costmap* out) const {
   const MapLimits& limits = static_map_.limits;
   const std::size_t n = limits.num_cells();
   if (n == 0) return;
-  // Lethal cells of all layers; unknown where neither the map nor a beam knows.
-  std::vector<std::uint8_t> base(n, kNoInformation);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int occ = static_map_.cells[i];
+  // Inflated again only around what changed since the last update
+  // (inflation.h); the layers are composed cell by cell as it compares.
+  Inflation& inflation = with_keepout ? inflate_master_ : inflate_escape_;
+  if (!config_.incremental_inflation) inflation.Invalidate();
+  const std::vector<std::int8_t>& map = static_map_.cells;
+  *out = inflation.InflateCells(limits, [&](std::size_t i, std::uint8_t* base, std::uint8_t* source) {
+    // Lethal cells of all layers; unknown where neither the map nor a beam knows.
+    const int occ = map[i];
     std::uint8_t c = kNoInformation;
     if (occ >= config_.occupied_threshold) c = kLethalObstacle;
     else if (occ >= 0 && occ <= config_.free_threshold) c = kFreeSpace;
@@ -241,23 +245,16 @@ void LayeredCostmap::Compose(bool with_keepout, Costmap* out) const {
     if (obstacles_[i] == kLethalObstacle || depth_.Marked(i)) c = kLethalObstacle;
     else if (obstacles_[i] == kFreeSpace && c == kNoInformation) c = kFreeSpace;  // seen free, unknown in the map
     if (with_keepout && keepout_[i] != 0) c = kLethalObstacle;
-    base[i] = c;
-  }
-  // The sources the distances are measured to: lethal cells, and unknown
-  // space (Nav2's inflate_unknown): what SLAM never saw — a glass pane,
-  // which returns nothing — is kept off like a wall. A cell SLAM saw but is
-  // unsure of (between the free and the occupied threshold) is not
-  // passable, and not inflated either: live SLAM's young map holds such
-  // cells in the open.
-  std::vector<std::uint8_t> source(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool never_seen = base[i] == kNoInformation && static_map_.cells[i] < 0;
-    source[i] = base[i] == kLethalObstacle || (never_seen && config_.inflate_unknown) ? 1 : 0;
-  }
-  // Inflated again only around what changed since the last update (inflation.h).
-  Inflation& inflation = with_keepout ? inflate_master_ : inflate_escape_;
-  if (!config_.incremental_inflation) inflation.Invalidate();
-  *out = inflation.Inflate(limits, base, source);
+    *base = c;
+    // The sources the distances are measured to: lethal cells, and unknown
+    // space (Nav2's inflate_unknown): what SLAM never saw — a glass pane,
+    // which returns nothing — is kept off like a wall. A cell SLAM saw but
+    // is unsure of (between the free and the occupied threshold) is not
+    // passable, and not inflated either: live SLAM's young map holds such
+    // cells in the open.
+    const bool never_seen = c == kNoInformation && occ < 0;
+    *source = c == kLethalObstacle || (never_seen && config_.inflate_unknown) ? 1 : 0;
+  });
 }
 
 double LayeredCostmap::SpeedLimitAt(const Eigen::Vector2d& p) const {
