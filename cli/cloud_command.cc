@@ -37,19 +37,6 @@ const char kUsage[] =
     "           odometry; truth: the simulator's ground truth (a simulated session)\n"
     "  --voxel  voxel edge, m (default 0.02; 0.005..0.5)\n";
 
-// The trajectory's pose at `stamp`, interpolated between the scans around it
-// (none across a gap over 0.5 s, nor outside the trajectory).
-std::optional<Rigid2> PoseAt(const std::vector<slam::TrajectoryPose>& t, double stamp) {
-  auto hi = std::lower_bound(t.begin(), t.end(), stamp,
-                             [](const slam::TrajectoryPose& p, double s) { return p.stamp < s; });
-  if (hi == t.end() || hi == t.begin()) return std::nullopt;
-  const auto lo = hi - 1;
-  if (hi->stamp - lo->stamp > 0.5) return std::nullopt;
-  const double a = (stamp - lo->stamp) / (hi->stamp - lo->stamp);
-  const Rigid2 d = lo->map_from_base.inverse() * hi->map_from_base;
-  return lo->map_from_base * Rigid2(a * d.x, a * d.y, a * d.theta);
-}
-
 }  // namespace
 
 int RunCloud(int argc, char** argv) {
@@ -109,7 +96,7 @@ int RunCloud(int argc, char** argv) {
       if (record.type == io::SessionChunk::kScan) {
         std::optional<Rigid2> map_from_base;
         if (poses == "truth" && record.has_truth) map_from_base = record.scan_truth.map_from_base;
-        if (poses == "slam") map_from_base = PoseAt(trajectory, record.scan.stamp);
+        if (poses == "slam") map_from_base = slam::InterpolatePose(trajectory, record.scan.stamp);
         if (map_from_base)
           tracker.Update(record.scan.stamp, *map_from_base * base_from_laser, record.scan);
       }
@@ -117,7 +104,7 @@ int RunCloud(int argc, char** argv) {
       std::optional<Eigen::Isometry3d> map_from_camera;
       if (poses == "truth") {
         if (record.has_truth) map_from_camera = record.frame_truth.map_from_camera;
-      } else if (const std::optional<Rigid2> p = PoseAt(trajectory, record.frame.stamp)) {
+      } else if (const std::optional<Rigid2> p = slam::InterpolatePose(trajectory, record.frame.stamp)) {
         map_from_camera = Lift(*p) * *base_from_camera;
       }
       if (!map_from_camera) {

@@ -48,8 +48,8 @@ void Usage() {
                "            localization unless --initial-pose); the trajectory is the pose at each scan\n"
                "  --map OUT.yaml: the final map (map_server YAML + PGM; online mapping also OUT.cmap)\n"
                "  --camera on|off: (batch, sessions with the camera) RGB-D odometry between keyframes\n"
-               "            joins the pose graph; off (default): laser and wheel odometry alone\n"
-               "            (docs/benchmarks.md: on the corridor the links' scale bias costs more than they give)\n";
+               "            joins the pose graph (default on; it maps the laser alone first, for the\n"
+               "            registrations' prior); off: laser and wheel odometry alone\n";
 }
 
 class ProgressBar {
@@ -147,6 +147,17 @@ slam::SlamStats FromSnapshot(const slam::SnapshotStats& s) {
   return t;
 }
 
+std::vector<slam::TrajectoryPose> LaserOnlyTrajectory(const io::LogData& log, const slam::SlamConfig& config,
+                                                      const Rigid2& base_from_laser,
+                                                      const std::optional<Rigid2>& initial_pose) {
+  slam::Slam2D slam(config, initial_pose.value_or(Rigid2()));
+  io::ReplayInStampOrder(
+      log, [&](const OdometryReading& o) { return slam.AddOdometry(o), true; },
+      [&](const LaserScan& scan) { return slam.AddScan(scan, base_from_laser), true; });
+  slam.Finish();
+  return slam.Trajectory();
+}
+
 }  // namespace
 
 int RunSlam(int argc, char** argv) {
@@ -155,7 +166,7 @@ int RunSlam(int argc, char** argv) {
   bool online = false;
   OnlineRunOptions online_options;
   std::optional<Rigid2> initial_pose;
-  bool use_camera = false;
+  bool use_camera = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](std::string* out) {
@@ -237,9 +248,14 @@ int RunSlam(int argc, char** argv) {
     } else {
       summary.mode = "batch";
       slam::Slam2D slam(config, initial_pose.value_or(Rigid2()));
-      // The camera's links join the graph once the scans at both their ends
-      // are in it (the batch collator holds a scan until odometry passes it).
-      if (use_camera) visual = LinkSessionFrames(input, log);
+      // The camera's links: registered with the laser-only trajectory's
+      // motion as the prior (a first pass; wheel odometry's heading drifts
+      // out of the registration's gate), then joined to the graph once the
+      // scans at both their ends are in it (the batch collator holds a scan
+      // until odometry passes it).
+      if (use_camera && SessionHasCamera(input)) {
+        visual = LinkSessionFrames(input, log, LaserOnlyTrajectory(log, config, base_from_laser, initial_pose));
+      }
       std::size_t next_link = 0;
       auto add_links = [&](double up_to) {
         for (; next_link < visual.links.size() && visual.links[next_link].stamp_to <= up_to; ++next_link) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "engine/io/session_reader.h"
@@ -29,7 +30,21 @@ double NearestScan(const std::vector<LaserScan>& scans, double stamp) {
 
 }  // namespace
 
-VisualLinkRun LinkSessionFrames(const std::string& path, const io::LogData& log) {
+bool SessionHasCamera(const std::string& path) {
+  if (!LooksLikeSession(path)) return false;
+  io::SessionReader reader(path);
+  if (!io::BaseFromCamera(reader.meta())) return false;
+  const nlohmann::json meta = nlohmann::json::parse(reader.meta_json(), nullptr, false);
+  // A live recording may not say; the simulator says "enabled" false for --no-camera.
+  if (meta.is_discarded() || !meta.is_object() || !meta.contains("camera")) return true;
+  const nlohmann::json& camera = meta.at("camera");
+  if (!camera.is_object() || !camera.contains("enabled") || !camera.at("enabled").is_boolean())
+    return true;
+  return camera.at("enabled").get<bool>();
+}
+
+VisualLinkRun LinkSessionFrames(const std::string& path, const io::LogData& log,
+                                const std::vector<slam::TrajectoryPose>& laser) {
   VisualLinkRun run;
   if (log.scans.empty() || log.odometry.empty() || !LooksLikeSession(path)) return run;
   io::SessionReader reader(path);
@@ -48,9 +63,9 @@ VisualLinkRun LinkSessionFrames(const std::string& path, const io::LogData& log)
            log.odometry[next_reading].stamp <= record.frame.stamp + 0.2) {
       odometry.Add(log.odometry[next_reading++]);
     }
-    const std::optional<Rigid2> odom = odometry.PoseAt(record.frame.stamp);
-    if (!odom) continue;
-    std::optional<rgbd::VisualLink> link = linker.Add(record.frame, *base_from_camera, *odom);
+    const std::optional<Rigid2> estimate = slam::InterpolatePose(laser, record.frame.stamp);
+    if (!estimate) continue;
+    std::optional<rgbd::VisualLink> link = linker.Add(record.frame, *base_from_camera, *estimate);
     if (!link) continue;
     // From the frames' stamps to the nearest scans' (a few tens of
     // milliseconds apart), by wheel odometry over that short while.

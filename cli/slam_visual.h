@@ -7,6 +7,7 @@
 
 #include "engine/io/log_data.h"
 #include "engine/rgbd/visual_links.h"
+#include "engine/slam/scan_trajectory.h"
 
 namespace classmate::cli {
 
@@ -16,12 +17,18 @@ struct VisualLinkRun {
   double seconds = 0.0;  ///< wall time spent registering
 };
 
-/// Reads the session's RGB-D frames and links its keyframes. Each link is
-/// moved from its frames' stamps to the scans nearest them by wheel
-/// odometry (frames and scans are not taken together). A file that is not a
-/// session, or a session without frames or without the camera's mount, gives
-/// no links.
+/// Whether `path` is a session recorded with the camera on and its mount
+/// known (what LinkSessionFrames needs). @throws io::SessionError
+bool SessionHasCamera(const std::string& path);
+
+/// Reads the session's RGB-D frames and links its keyframes, with the
+/// laser-only trajectory `laser` (slam::Slam2D's, same log) as the motion
+/// estimate; frames it does not cover are skipped. Each link is moved from
+/// its frames' stamps to the scans nearest them by wheel odometry (frames
+/// and scans are not taken together). A file that is not a session, or a
+/// session without frames or without the camera's mount, gives no links.
 /// @throws io::SessionError for a corrupt session.
-VisualLinkRun LinkSessionFrames(const std::string& path, const io::LogData& log);
+VisualLinkRun LinkSessionFrames(const std::string& path, const io::LogData& log,
+                                const std::vector<slam::TrajectoryPose>& laser);
 
 }  // namespace classmate::cli

@@ -19,10 +19,10 @@ Rigid2 PlanarPart(const Eigen::Isometry3d& motion) {
 
 std::optional<VisualLink> VisualLinker::Add(const RgbdFrame& frame,
                                             const Eigen::Isometry3d& base_from_camera,
-                                            const Rigid2& odom_from_base) {
+                                            const Rigid2& estimate) {
   ++stats_.frames;
   if (keyframe_) {
-    const Rigid2 moved = Between(keyframe_odom_, odom_from_base);
+    const Rigid2 moved = Between(keyframe_estimate_, estimate);
     const bool far = moved.translation().norm() >= config_.keyframe_distance ||
                      std::abs(moved.theta) >= config_.keyframe_angle_deg * M_PI / 180.0;
     const bool stale = frame.stamp - keyframe_stamp_ > config_.max_gap_seconds;
@@ -34,7 +34,7 @@ std::optional<VisualLink> VisualLinker::Add(const RgbdFrame& frame,
     ++stats_.keyframes;
     const Eigen::Isometry3d camera_from_base = base_from_camera.inverse();
     const Eigen::Isometry3d prior =
-        camera_from_base * Lift(Between(keyframe_odom_, odom_from_base)) * base_from_camera;
+        camera_from_base * Lift(Between(keyframe_estimate_, estimate)) * base_from_camera;
     const OdometryResult r = EstimateOdometry(*keyframe_, *prepared, config_.odometry, &prior);
     if (r.ok) {
       VisualLink l;
@@ -53,7 +53,7 @@ std::optional<VisualLink> VisualLinker::Add(const RgbdFrame& frame,
   }
   keyframe_ = std::move(prepared);
   keyframe_stamp_ = frame.stamp;
-  keyframe_odom_ = odom_from_base;
+  keyframe_estimate_ = estimate;
   return link;
 }
 

@@ -5,11 +5,16 @@
 // (a bare corridor: localizability.h) these and wheel odometry are what the
 // graph knows along the corridor.
 //
-// A frame becomes a keyframe once wheel odometry says the robot moved
+// A frame becomes a keyframe once the motion estimate says the robot moved
 // keyframe_distance or turned keyframe_angle_deg since the last one; it is
-// then registered against that keyframe (rgbd_odometry.h, wheel odometry as
-// the prior that gates hypotheses). A failed registration is no link, and
-// the new frame starts the next pair.
+// then registered against that keyframe (rgbd_odometry.h, the estimate's
+// motion as the prior that gates hypotheses). A failed registration is no
+// link, and the new frame starts the next pair.
+//
+// The estimate should be the laser's (local SLAM's pose, or the laser-only
+// trajectory), not wheel odometry's: the gate allows 2 degrees, and the
+// corridor's simulated wheels (radii 1 % off either way) drift 3 degrees in
+// 0.3 m, which failed 72 of 186 registrations.
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -65,12 +70,13 @@ class VisualLinker {
   VisualLinker(const VisualLinker&) = delete;
   VisualLinker& operator=(const VisualLinker&) = delete;
 
-  /// A frame, its camera's mount on the base, and wheel odometry's pose of
-  /// the base at the frame's stamp. Returns the link to the previous
-  /// keyframe when this frame became one and registered.
+  /// A frame, its camera's mount on the base, and the base's pose at the
+  /// frame's stamp by the best motion estimate at hand, in any frame that
+  /// does not jump (the laser's; wheel odometry's at worst). Returns the link
+  /// to the previous keyframe when this frame became one and registered.
   /// @throws std::invalid_argument for a frame whose buffers do not match its intrinsics.
   std::optional<VisualLink> Add(const RgbdFrame& frame, const Eigen::Isometry3d& base_from_camera,
-                                const Rigid2& odom_from_base);
+                                const Rigid2& estimate);
 
   const VisualLinkStats& stats() const { return stats_; }
 
@@ -78,7 +84,7 @@ class VisualLinker {
   VisualLinkConfig config_;
   std::shared_ptr<const PreparedFrame> keyframe_;
   double keyframe_stamp_ = 0.0;
-  Rigid2 keyframe_odom_;
+  Rigid2 keyframe_estimate_;
   VisualLinkStats stats_;
 };
 

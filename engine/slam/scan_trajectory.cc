@@ -5,6 +5,17 @@
 
 namespace classmate::slam {
 
+std::optional<Rigid2> InterpolatePose(const std::vector<TrajectoryPose>& poses, double stamp, double max_gap) {
+  auto hi = std::lower_bound(poses.begin(), poses.end(), stamp,
+                             [](const TrajectoryPose& p, double s) { return p.stamp < s; });
+  if (hi == poses.end() || hi == poses.begin()) return std::nullopt;
+  const auto lo = hi - 1;
+  if (hi->stamp - lo->stamp > max_gap) return std::nullopt;
+  const double a = (stamp - lo->stamp) / (hi->stamp - lo->stamp);
+  const Rigid2 d = lo->map_from_base.inverse() * hi->map_from_base;
+  return lo->map_from_base * Rigid2(a * d.x, a * d.y, a * d.theta);
+}
+
 void ScanTrajectory::Add(double stamp, const Rigid2& local_from_base, int node, const Rigid2& node_local_from_base) {
   records_.push_back({stamp, local_from_base, node, Between(node_local_from_base, local_from_base)});
 }

@@ -17,6 +17,12 @@ struct TrajectoryPose {
   Rigid2 map_from_base;
 };
 
+/// The trajectory's pose at `stamp` (poses sorted by stamp), interpolated
+/// between the two around it; none across a gap over `max_gap` seconds, nor
+/// outside the trajectory.
+std::optional<Rigid2> InterpolatePose(const std::vector<TrajectoryPose>& poses, double stamp,
+                                      double max_gap = 0.5);
+
 class ScanTrajectory {
  public:
   /// A scan processed by local SLAM; `node` is the latest node at or before

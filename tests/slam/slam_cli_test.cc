@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "tests/run_classmate.h"
 
@@ -83,37 +84,45 @@ TEST(SlamConfigCommand, BadFileExitsOne) {
 
 namespace {
 
-double AteRmse(const std::string& trajectory, const std::string& session) {
+// eval ate's RMSE, as is and after alignment.
+std::pair<double, double> Ate(const std::string& trajectory, const std::string& session) {
   const auto r = RunClassmate("eval ate --trajectory " + trajectory + " --session " + session);
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  return nlohmann::json::parse(r.LastLine()).at("trans_m").at("rmse").get<double>();
+  const nlohmann::json j = nlohmann::json::parse(r.LastLine());
+  return {j.at("trans_m").at("rmse").get<double>(), j.at("aligned_trans_m").at("rmse").get<double>()};
 }
 
 }  // namespace
 
-// Issue 13's laser-degenerate corridor (resources/worlds/corridor.yaml): both
-// end walls beyond the laser's 12 m. Before the degeneracy check the
-// matcher held the robot near where it entered (ATE 8.7 m over 120 s).
-TEST(SlamCommand, TheBareCorridorIsMeasuredAlongItByOdometryAndTheCamerasLinksJoinTheGraph) {
+// Issue 13's laser-degenerate corridor (resources/worlds/corridor.yaml), as
+// docs/benchmarks.md measures it: both end walls beyond the laser's 12 m.
+// Before the degeneracy check the matcher held the robot near where it
+// entered (ATE 8.7 m); the camera's links then hold the corridor's length
+// better than the wheels alone over the four legs.
+TEST(SlamCommand, TheBareCorridorIsMeasuredAlongItByOdometryAndTheCamerasLinks) {
   const std::string session = Temp("corridor.cms"), trajectory = Temp("corridor.txt");
   const std::string world = std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/corridor.yaml";
-  const auto sim = RunClassmate("sim --world " + world + " --duration 45 --seed 3 --route west,east" +
+  const auto sim = RunClassmate("sim --world " + world + " --duration 120 --seed 2 --route west,east" +
                                 " --wheel-errors 0.01,-0.01,0.02 --out " + session);
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
 
-  const auto laser = RunClassmate("slam --input " + session + " --trajectory " + trajectory);
+  const auto laser = RunClassmate("slam --input " + session + " --camera off --trajectory " + trajectory);
   ASSERT_EQ(laser.exit_code, 0) << laser.err;
   const nlohmann::json l = nlohmann::json::parse(laser.LastLine());
   EXPECT_GT(l.at("degenerate_matches").get<int>(), l.at("scans").get<int>() / 2);
-  EXPECT_FALSE(l.contains("camera_links")) << "the camera is off by default";
-  EXPECT_LT(AteRmse(trajectory, session), 0.25);
+  EXPECT_FALSE(l.contains("camera_links"));
+  const auto [laser_ate, laser_aligned] = Ate(trajectory, session);
+  EXPECT_LT(laser_ate, 0.15);
 
-  const auto camera = RunClassmate("slam --input " + session + " --camera on --trajectory " + trajectory);
+  const auto camera = RunClassmate("slam --input " + session + " --trajectory " + trajectory);
   ASSERT_EQ(camera.exit_code, 0) << camera.err;
   const nlohmann::json c = nlohmann::json::parse(camera.LastLine());
-  EXPECT_GT(c.at("camera_links").get<int>(), 10);
-  EXPECT_LE(c.at("camera_links").get<int>() + c.at("camera_failures").get<int>(), c.at("camera_keyframes").get<int>());
-  EXPECT_LT(AteRmse(trajectory, session), 0.35) << "the links may not wreck the graph";
+  EXPECT_GT(c.at("camera_links").get<int>(), 100) << "on by default for a session with the camera";
+  EXPECT_LE(c.at("camera_links").get<int>() + c.at("camera_failures").get<int>(),
+            c.at("camera_keyframes").get<int>());
+  const auto [camera_ate, camera_aligned] = Ate(trajectory, session);
+  EXPECT_LT(camera_ate, laser_ate);
+  EXPECT_LT(camera_aligned, 0.8 * laser_aligned);
 
   EXPECT_EQ(RunClassmate("slam --input " + session + " --camera maybe --trajectory " + trajectory).exit_code, 2);
   std::remove(session.c_str());
