@@ -1,0 +1,84 @@
+// The camera's links for the pose graph (engine/rgbd/visual_links.h), on
+// frames the simulator renders along a short drive.
+
+#include "engine/rgbd/visual_links.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "engine/sim/rgbd_camera.h"
+#include "engine/sim/simulator.h"
+#include "engine/world/world_loader.h"
+
+namespace classmate::rgbd {
+namespace {
+
+TEST(VisualLinker, LinksKeyframesWithTheirPlanarMotion) {
+  const world::World world =
+      world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml");
+  sim::RgbdCamera camera(world, sim::CameraProfile::RealsenseD455(320, 240, 15), sim::Random(3));
+  const Eigen::Isometry3d base_from_camera = sim::BaseFromCamera(sim::SimConfig{});
+  VisualLinker linker;
+  // 1.3 m towards the craft table from the room's middle, turning 6 degrees,
+  // a frame every 6.5 cm and 1/15 s.
+  std::vector<Rigid2> truth;
+  std::vector<VisualLink> links;
+  for (int k = 0; k <= 20; ++k) {
+    const double s = 0.065 * k;
+    const double heading = (-120.0 + 0.3 * k) * M_PI / 180.0;
+    const Rigid2 map_from_base(4.5 + s * std::cos(-120.0 * M_PI / 180.0),
+                               4.5 + s * std::sin(-120.0 * M_PI / 180.0), heading);
+    truth.push_back(map_from_base);
+    RgbdFrame frame;
+    FrameTruth frame_truth;
+    camera.Render(k / 15.0, Lift(map_from_base) * base_from_camera, {}, &frame, &frame_truth);
+    frame.stamp = k / 15.0;
+    if (const auto link = linker.Add(frame, base_from_camera, map_from_base))
+      links.push_back(*link);
+  }
+  // A keyframe every 0.3 m: frames 0, 5, 10, 15, 20.
+  EXPECT_EQ(linker.stats().frames, 21);
+  EXPECT_EQ(linker.stats().keyframes, 4);
+  ASSERT_EQ(links.size(), 4u) << linker.stats().failures << " failures";
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const VisualLink& l = links[i];
+    const int from = static_cast<int>(std::lround(l.stamp_from * 15.0));
+    const int to = static_cast<int>(std::lround(l.stamp_to * 15.0));
+    EXPECT_EQ(to - from, 5);
+    const Rigid2 expected =
+        Between(truth[static_cast<std::size_t>(from)], truth[static_cast<std::size_t>(to)]);
+    EXPECT_NEAR(l.from_from_to.x, expected.x, 0.01) << i;
+    EXPECT_NEAR(l.from_from_to.y, expected.y, 0.01) << i;
+    EXPECT_NEAR(l.from_from_to.theta, expected.theta, 0.5 * M_PI / 180.0) << i;
+    EXPECT_NEAR(l.translation_sigma, 0.005 + 0.02 * l.from_from_to.translation().norm(), 1e-9);
+    EXPECT_GT(l.huber_scale, 0.0);
+  }
+}
+
+TEST(VisualLinker, AGapInTheFramesStartsAfresh) {
+  const world::World world =
+      world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml");
+  sim::RgbdCamera camera(world, sim::CameraProfile::RealsenseD455(320, 240, 15), sim::Random(3));
+  const Eigen::Isometry3d base_from_camera = sim::BaseFromCamera(sim::SimConfig{});
+  VisualLinker linker;
+  const auto add = [&](double stamp, const Rigid2& pose) {
+    RgbdFrame frame;
+    FrameTruth truth;
+    camera.Render(stamp, Lift(pose) * base_from_camera, {}, &frame, &truth);
+    frame.stamp = stamp;
+    return linker.Add(frame, base_from_camera, pose);
+  };
+  EXPECT_FALSE(add(0.0, Rigid2(4.5, 4.5, -2.0)));
+  // Ten seconds later (frames lost) and 0.4 m on: no registration across it.
+  EXPECT_FALSE(add(10.0, Rigid2(4.3, 4.15, -2.0)));
+  EXPECT_EQ(linker.stats().keyframes, 0);
+  // The next one links to the frame after the gap.
+  const auto link = add(10.5, Rigid2(4.1, 3.85, -2.0));
+  ASSERT_TRUE(link) << linker.stats().failures << " failures";
+  EXPECT_EQ(link->stamp_from, 10.0);
+}
+
+}  // namespace
+}  // namespace classmate::rgbd
