@@ -122,8 +122,10 @@ void PrintSummary(const Summary& s) {
                 s.online->latency_p99_ms, s.online->latency_max_ms);
   }
   if (s.visual != nullptr) {
-    std::printf(", \"camera_keyframes\": %d, \"camera_links\": %d, \"camera_failures\": %d, \"camera_seconds\": %.3f",
-                s.visual->stats.keyframes, s.visual->stats.links, s.visual->stats.failures, s.visual->seconds);
+    std::printf(", \"camera_keyframes\": %d, \"camera_links\": %d, \"camera_failures\": %d, \"camera_links_in_graph\": %d, "
+                "\"camera_seconds\": %.3f",
+                s.visual->stats.keyframes, s.visual->stats.links, s.visual->stats.failures, s.visual->in_graph,
+                s.visual->seconds);
   }
   std::printf("}\n");
 }
@@ -260,8 +262,10 @@ int RunSlam(int argc, char** argv) {
       auto add_links = [&](double up_to) {
         for (; next_link < visual.links.size() && visual.links[next_link].stamp_to <= up_to; ++next_link) {
           const rgbd::VisualLink& l = visual.links[next_link];
-          slam.AddRelativeConstraint(l.stamp_from, l.stamp_to, l.from_from_to, l.translation_sigma,
-                                     l.rotation_sigma, l.huber_scale);
+          // False when both ends fall on one graph node (or on none).
+          if (slam.AddRelativeConstraint(l.stamp_from, l.stamp_to, l.from_from_to, l.translation_sigma,
+                                         l.rotation_sigma, l.huber_scale))
+            ++visual.in_graph;
         }
       };
       ProgressBar progress(log.scans.size());

@@ -15,6 +15,7 @@ struct VisualLinkRun {
   std::vector<rgbd::VisualLink> links;  ///< between scan stamps of `log`, in order of stamp_to
   rgbd::VisualLinkStats stats;
   double seconds = 0.0;  ///< wall time spent registering
+  int in_graph = 0;      ///< links the caller added to the graph (set by the caller)
 };
 
 /// Whether `path` is a session recorded with the camera on and its mount

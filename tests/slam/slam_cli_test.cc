@@ -120,6 +120,7 @@ TEST(SlamCommand, TheBareCorridorIsMeasuredAlongItByOdometryAndTheCamerasLinks) 
   EXPECT_GT(c.at("camera_links").get<int>(), 100) << "on by default for a session with the camera";
   EXPECT_LE(c.at("camera_links").get<int>() + c.at("camera_failures").get<int>(),
             c.at("camera_keyframes").get<int>());
+  EXPECT_GT(c.at("camera_links_in_graph").get<int>(), c.at("camera_links").get<int>() * 9 / 10);
   const auto [camera_ate, camera_aligned] = Ate(trajectory, session);
   EXPECT_LT(camera_ate, laser_ate);
   EXPECT_LT(camera_aligned, 0.8 * laser_aligned);
