@@ -153,7 +153,14 @@ bool DecodeConstraints(const std::vector<std::uint8_t>& payload, std::vector<Arc
   return r.done();
 }
 
-std::vector<std::uint8_t> EncodeWeakAxes(const std::vector<ArchivedConstraint>& constraints) {
+bool ValidWeakAxis(double x, double y, double sigma) {
+  return std::abs(std::hypot(x, y) - 1.0) < 1e-6 && sigma > 0.0;
+}
+
+// Throws MapFileError for an axis the reader would refuse: nothing written
+// is unreadable.
+std::vector<std::uint8_t> EncodeWeakAxes(const std::string& path,
+                                         const std::vector<ArchivedConstraint>& constraints) {
   ByteWriter w;
   std::uint32_t count = 0;
   for (const ArchivedConstraint& c : constraints) count += c.weak_axis.squaredNorm() > 0.0 ? 1 : 0;
@@ -161,6 +168,10 @@ std::vector<std::uint8_t> EncodeWeakAxes(const std::vector<ArchivedConstraint>& 
   for (std::size_t k = 0; k < constraints.size(); ++k) {
     const ArchivedConstraint& c = constraints[k];
     if (!(c.weak_axis.squaredNorm() > 0.0)) continue;
+    if (!ValidWeakAxis(c.weak_axis.x(), c.weak_axis.y(), c.weak_sigma)) {
+      throw MapFileError(path + ": constraint " + std::to_string(k) +
+                         " has a weak axis that is not a unit vector with a positive sigma");
+    }
     w.Put(static_cast<std::uint32_t>(k));
     w.Put(c.weak_axis.x());
     w.Put(c.weak_axis.y());
@@ -177,7 +188,7 @@ bool DecodeWeakAxes(const std::vector<std::uint8_t>& payload, std::vector<Archiv
     std::uint32_t index = 0;
     double x = 0.0, y = 0.0, sigma = 0.0;
     if (!r.Get(&index) || !r.Get(&x) || !r.Get(&y) || !r.Get(&sigma) || index >= constraints->size() ||
-        !(std::abs(std::hypot(x, y) - 1.0) < 1e-6) || !(sigma > 0.0)) {
+        !ValidWeakAxis(x, y, sigma)) {
       return false;
     }
     (*constraints)[index].weak_axis = Eigen::Vector2d(x, y);
@@ -204,7 +215,7 @@ void WriteSlamMap(const std::string& path, const MapArchive& map) {
     for (const ArchivedSubmap& s : map.submaps) file.Write(kSubmap, EncodeSubmap(s), kCompression);
     file.Write(kNodes, EncodeNodes(map.nodes), kCompression);
     file.Write(kConstraints, EncodeConstraints(map.constraints), kCompression);
-    file.Write(kWeakAxes, EncodeWeakAxes(map.constraints));
+    file.Write(kWeakAxes, EncodeWeakAxes(path, map.constraints));
     ByteWriter end;
     end.Put(static_cast<std::uint64_t>(file.chunks_written()));
     file.Write(kEnd, end.bytes());

@@ -78,6 +78,20 @@ TEST(SlamMapFile, RoundTripKeepsTheGraphAndTheGrids) {
   EXPECT_EQ(back.constraints[1].huber_scale, 3.0);
 }
 
+TEST(SlamMapFile, AWeakAxisThatCouldNotBeReadBackIsNotWritten) {
+  const std::string path = TempPath("bad_axis.cmap");
+  std::filesystem::remove(path);
+  MapArchive m = SmallMap();
+  m.constraints.back().weak_axis = Eigen::Vector2d(3.0, 4.0);  // not a unit vector
+  try {
+    WriteSlamMap(path, m);
+    FAIL() << "a map the reader would refuse was written";
+  } catch (const MapFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("weak axis"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
 TEST(SlamMapFile, AFileCutAnywhereIsAClearErrorNotACrash) {
   const std::string path = TempPath("whole.cmap");
   WriteSlamMap(path, SmallMap());
