@@ -27,7 +27,7 @@
 namespace classmate::rgbd {
 
 struct VisualLinkConfig {
-  double keyframe_distance = 0.3;  ///< metres driven (wheel odometry) between keyframes
+  double keyframe_distance = 0.3;  ///< metres moved (by the motion estimate) between keyframes
   double keyframe_angle_deg = 15.0;
   /// Keyframes further apart in time are not registered (the view changed
   /// while the robot was carried, or frames were lost).
@@ -39,8 +39,8 @@ struct VisualLinkConfig {
   double translation_sigma = 0.005;       ///< metres
   double translation_sigma_per_m = 0.02;  ///< metres per metre between the keyframes
   double rotation_sigma_deg = 1.0;
-  double huber_scale =
-      3.0;  ///< in standard deviations: a wrong registration cannot wreck the graph
+  /// In standard deviations: a wrong registration cannot wreck the graph.
+  double huber_scale = 3.0;
   OdometryConfig odometry;
 };
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "engine/sim/rgbd_camera.h"
@@ -15,12 +16,32 @@
 namespace classmate::rgbd {
 namespace {
 
-TEST(VisualLinker, LinksKeyframesWithTheirPlanarMotion) {
-  const world::World world =
-      world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml");
-  sim::RgbdCamera camera(world, sim::CameraProfile::RealsenseD455(320, 240, 15), sim::Random(3));
-  const Eigen::Isometry3d base_from_camera = sim::BaseFromCamera(sim::SimConfig{});
-  VisualLinker linker;
+// The simulator's camera in the classroom, on a robot at a given pose.
+class VisualLinker320 : public ::testing::Test {
+ protected:
+  VisualLinker320()
+      : world_(
+            world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml")),
+        camera_(world_, sim::CameraProfile::RealsenseD455(320, 240, 15), sim::Random(3)),
+        base_from_camera_(sim::BaseFromCamera(sim::SimConfig{})) {}
+
+  // Renders the camera on a robot at `map_from_base` and offers the frame,
+  // with that pose as the motion estimate.
+  std::optional<VisualLink> Add(double stamp, const Rigid2& map_from_base) {
+    RgbdFrame frame;
+    FrameTruth truth;
+    camera_.Render(stamp, Lift(map_from_base) * base_from_camera_, {}, &frame, &truth);
+    frame.stamp = stamp;
+    return linker_.Add(frame, base_from_camera_, map_from_base);
+  }
+
+  world::World world_;
+  sim::RgbdCamera camera_;
+  Eigen::Isometry3d base_from_camera_;
+  VisualLinker linker_;
+};
+
+TEST_F(VisualLinker320, LinksKeyframesWithTheirPlanarMotion) {
   // 1.3 m towards the craft table from the room's middle, turning 6 degrees,
   // a frame every 6.5 cm and 1/15 s.
   std::vector<Rigid2> truth;
@@ -31,17 +52,12 @@ TEST(VisualLinker, LinksKeyframesWithTheirPlanarMotion) {
     const Rigid2 map_from_base(4.5 + s * std::cos(-120.0 * M_PI / 180.0),
                                4.5 + s * std::sin(-120.0 * M_PI / 180.0), heading);
     truth.push_back(map_from_base);
-    RgbdFrame frame;
-    FrameTruth frame_truth;
-    camera.Render(k / 15.0, Lift(map_from_base) * base_from_camera, {}, &frame, &frame_truth);
-    frame.stamp = k / 15.0;
-    if (const auto link = linker.Add(frame, base_from_camera, map_from_base))
-      links.push_back(*link);
+    if (const auto link = Add(k / 15.0, map_from_base)) links.push_back(*link);
   }
   // A keyframe every 0.3 m: frames 0, 5, 10, 15, 20.
-  EXPECT_EQ(linker.stats().frames, 21);
-  EXPECT_EQ(linker.stats().keyframes, 4);
-  ASSERT_EQ(links.size(), 4u) << linker.stats().failures << " failures";
+  EXPECT_EQ(linker_.stats().frames, 21);
+  EXPECT_EQ(linker_.stats().keyframes, 4);
+  ASSERT_EQ(links.size(), 4u) << linker_.stats().failures << " failures";
   for (std::size_t i = 0; i < links.size(); ++i) {
     const VisualLink& l = links[i];
     const int from = static_cast<int>(std::lround(l.stamp_from * 15.0));
@@ -57,26 +73,14 @@ TEST(VisualLinker, LinksKeyframesWithTheirPlanarMotion) {
   }
 }
 
-TEST(VisualLinker, AGapInTheFramesStartsAfresh) {
-  const world::World world =
-      world::LoadWorldFile(std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml");
-  sim::RgbdCamera camera(world, sim::CameraProfile::RealsenseD455(320, 240, 15), sim::Random(3));
-  const Eigen::Isometry3d base_from_camera = sim::BaseFromCamera(sim::SimConfig{});
-  VisualLinker linker;
-  const auto add = [&](double stamp, const Rigid2& pose) {
-    RgbdFrame frame;
-    FrameTruth truth;
-    camera.Render(stamp, Lift(pose) * base_from_camera, {}, &frame, &truth);
-    frame.stamp = stamp;
-    return linker.Add(frame, base_from_camera, pose);
-  };
-  EXPECT_FALSE(add(0.0, Rigid2(4.5, 4.5, -2.0)));
+TEST_F(VisualLinker320, AGapInTheFramesStartsAfresh) {
+  EXPECT_FALSE(Add(0.0, Rigid2(4.5, 4.5, -2.0)));
   // Ten seconds later (frames lost) and 0.4 m on: no registration across it.
-  EXPECT_FALSE(add(10.0, Rigid2(4.3, 4.15, -2.0)));
-  EXPECT_EQ(linker.stats().keyframes, 0);
+  EXPECT_FALSE(Add(10.0, Rigid2(4.3, 4.15, -2.0)));
+  EXPECT_EQ(linker_.stats().keyframes, 0);
   // The next one links to the frame after the gap.
-  const auto link = add(10.5, Rigid2(4.1, 3.85, -2.0));
-  ASSERT_TRUE(link) << linker.stats().failures << " failures";
+  const auto link = Add(10.5, Rigid2(4.1, 3.85, -2.0));
+  ASSERT_TRUE(link) << linker_.stats().failures << " failures";
   EXPECT_EQ(link->stamp_from, 10.0);
 }
 
