@@ -32,7 +32,7 @@ target_link_libraries(classmate PRIVATE opencv_core opencv_imgproc opencv_imgcod
 target_include_directories(classmate SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(classmate PRIVATE classmate_world)
 target_link_libraries(classmate PRIVATE classmate_sim classmate_experiment classmate_perception)
-target_link_libraries(classmate PRIVATE classmate_slam classmate_localization classmate_rgbd classmate_io classmate_eval classmate_nav classmate_cli_config yaml-cpp)
+target_link_libraries(classmate PRIVATE classmate_slam classmate_localization classmate_cloud classmate_rgbd classmate_io classmate_eval classmate_nav classmate_cli_config yaml-cpp)
 
 # `classmate experiment`: its arguments and output, with any navigator
 # (tests give one of their own), and the robot's safety layer as the guard

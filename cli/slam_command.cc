@@ -21,6 +21,7 @@
 #include "engine/io/log_data.h"
 #include "engine/io/log_replay.h"
 #include "engine/io/map_writer.h"
+#include "engine/io/ply_file.h"
 #include "engine/io/trajectory_io.h"
 #include "engine/slam/slam_2d.h"
 
@@ -31,13 +32,15 @@ void Usage() {
   std::cerr << "usage: classmate slam --input LOG --trajectory OUT.txt [--map OUT.yaml] [--config FILE.yaml]\n"
                "                      [--strict] [--online [--realtime F]] [--initial-pose X,Y,YAW_DEG]\n"
                "                      [--resume MAP.cmap | --localize MAP [--localizer L]] [--memory-log FILE]\n"
-               "                      [--camera on|off]\n"
+               "                      [--camera on|off] [--cloud OUT.ply]\n"
                "  LOG: CARMEN log (.clf/.log, optionally .gz), ROS1 bag (.bag) or session (.cms)\n"
                "  --strict: stop at the first malformed record (exit 1) instead of skipping it\n"
                "  --online: exactly the console's engine (threads, collator, snapshots, no batch\n"
                "            refinement), as fast as it can; --realtime F streams the log at F x real time\n"
                "  --initial-pose: the robot's pose in the map frame at the first scan\n"
                "  --memory-log FILE: (--online) resident memory, nodes and submaps every 60 s of data\n"
+               "  --cloud OUT.ply: (--online, a session with a camera) the console's live 3D map built\n"
+               "            beside, written at the end; the memory log gains its columns\n"
                "  --resume MAP.cmap: continue mapping on a saved map (online; starts at its last pose\n"
                "            unless --initial-pose)\n"
                "  --localizer matcher|mcl[:laser|:amcl]: with --localize, scan matching (default) or seed\n"
@@ -120,6 +123,13 @@ void PrintSummary(const Summary& s) {
                 "\"latency_p99_ms\": %.2f, \"latency_max_ms\": %.2f",
                 s.online->snapshots, s.online->tracked_scans, s.online->stats.relocalizations, s.online->latency_p50_ms,
                 s.online->latency_p99_ms, s.online->latency_max_ms);
+    if (const auto& c = s.online->cloud) {
+      std::printf(", \"cloud_frames\": %llu, \"cloud_points\": %zu, \"cloud_keyframes\": %d, "
+                  "\"cloud_frames_dropped\": %llu, \"cloud_frames_unplaced\": %llu, \"landmark_keyframes\": %d",
+                  static_cast<unsigned long long>(s.online->cloud_frames), c->stats.points, c->stats.keyframes,
+                  static_cast<unsigned long long>(c->frames_dropped),
+                  static_cast<unsigned long long>(c->frames_unplaced), c->landmarks.keyframes);
+    }
   }
   if (s.visual != nullptr) {
     std::printf(", \"camera_keyframes\": %d, \"camera_links\": %d, \"camera_failures\": %d, \"camera_links_in_graph\": %d, "
@@ -169,6 +179,7 @@ int RunSlam(int argc, char** argv) {
   OnlineRunOptions online_options;
   std::optional<Rigid2> initial_pose;
   bool use_camera = true;
+  std::string cloud_path;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](std::string* out) {
@@ -194,6 +205,7 @@ int RunSlam(int argc, char** argv) {
     else if (a == "--localizer") ok = value(&text) && ParseLocalizer(text, &online_options);
     else if (a == "--beam-model") ok = value(&online_options.beam_model);
     else if (a == "--memory-log") ok = value(&online_options.memory_log);
+    else if (a == "--cloud") ok = value(&cloud_path);
     else if (a == "--camera") ok = value(&text) && (text == "on" || text == "off") && ((use_camera = text == "on"), true);
     else if (a == "--help" || a == "-h") return Usage(), 0;
     else ok = false;
@@ -207,10 +219,20 @@ int RunSlam(int argc, char** argv) {
     Usage();
     return 2;
   }
-  if ((online_options.realtime_factor > 0.0 || !online_options.memory_log.empty()) && !online) {
-    std::cerr << "classmate slam: --realtime and --memory-log need --online\n";
+  if ((online_options.realtime_factor > 0.0 || !online_options.memory_log.empty() || !cloud_path.empty()) &&
+      !online) {
+    std::cerr << "classmate slam: --realtime, --memory-log and --cloud need --online\n";
     return 2;
   }
+  if (!cloud_path.empty() && !online_options.localize.empty()) {
+    std::cerr << "classmate slam: --cloud builds the 3D map while mapping, not with --localize\n";
+    return 2;
+  }
+  if (!cloud_path.empty() && !SessionHasCamera(input)) {
+    std::cerr << "classmate slam: --cloud: " << input << " has no camera frames to build a 3D map from\n";
+    return 1;
+  }
+  if (!cloud_path.empty()) online_options.cloud_session = input;
   if (online_options.localize.empty() && (online_options.localizer != "matcher")) {
     std::cerr << "classmate slam: --localizer needs --localize MAP\n";
     return 2;
@@ -243,6 +265,11 @@ int RunSlam(int argc, char** argv) {
       // The map (online mapping): the native file beside the map_server one.
       if (!map_path.empty() && online_options.localize.empty()) online_options.save_map = map_path;
       online_result = RunOnline(log, config, base_from_laser, online_options);
+      if (!cloud_path.empty()) {
+        if (!online_result.cloud || !online_result.cloud->points)
+          throw std::runtime_error("the 3D map holds nothing: no frame could be placed");
+        io::WritePly(cloud_path, *online_result.cloud->points);
+      }
       summary.mode = std::string("online ") + slam::ModeName(online_result.mode);
       for (const slam::TrajectoryPose& p : online_result.trajectory) poses.push_back({p.stamp, p.map_from_base});
       summary.stats = FromSnapshot(online_result.stats);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -13,6 +14,7 @@
 
 #include "cli/beam_model_file.h"
 #include "engine/io/log_replay.h"
+#include "engine/io/session_reader.h"
 #include "engine/localization/particle_localizer.h"
 #include "engine/slam/map_files.h"
 #include "engine/slam/map_localizer.h"
@@ -43,12 +45,17 @@ struct Recorder {
   std::map<double, Rigid2> poses;  // map_from_base as estimated at each scan
   std::size_t snapshots = 0, tracked = 0;
 
+  std::function<void(const std::shared_ptr<const slam::SlamSnapshot>&)> forward;  // set before the engine starts
+
   void operator()(const std::shared_ptr<const slam::SlamSnapshot>& s) {
-    std::lock_guard<std::mutex> lock(mutex);
-    ++snapshots;
-    if (s->stats.latency_ms > 0.0) latencies.push_back(s->stats.latency_ms);
-    if (s->tracking == slam::TrackingState::kTracking) ++tracked;
-    poses[s->stamp] = s->map_from_base;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      ++snapshots;
+      if (s->stats.latency_ms > 0.0) latencies.push_back(s->stats.latency_ms);
+      if (s->tracking == slam::TrackingState::kTracking) ++tracked;
+      poses[s->stamp] = s->map_from_base;
+    }
+    if (forward) forward(s);
   }
 };
 
@@ -81,12 +88,67 @@ std::unique_ptr<slam::SlamRuntime> MakeEngine(const slam::SlamConfig& config, co
   return std::make_unique<slam::OnlineSlam>(config, callback, online);
 }
 
+// The session's RGB-D frames, read as the scans' replay reaches their stamps
+// (a 2-hour session's frames do not fit in memory).
+class FrameFeed {
+ public:
+  explicit FrameFeed(const std::string& path) : reader_(path) {
+    if (!reader_.meta().laser_from_camera)
+      throw std::runtime_error(path + ": the session does not give the camera's mount: no 3D map");
+    laser_from_camera_ = *reader_.meta().laser_from_camera;
+    Read();
+  }
+  const io::SessionMeta& meta() const { return reader_.meta(); }
+  void SetMapper(cloud::CloudMapper* mapper) { mapper_ = mapper; }
+  /// Hands the mapper every frame stamped up to `stamp`; `lossless`: waits
+  /// for the mapper to take each (a replay as fast as it can), else the
+  /// mapper drops what it cannot keep up with, as live.
+  void Until(double stamp, bool lossless) {
+    while (pending_ && pending_->stamp <= stamp) {
+      if (lossless) mapper_->WaitForRoom();
+      mapper_->AddFrame(std::move(pending_), laser_from_camera_);
+      ++frames_;
+      Read();
+    }
+  }
+  std::uint64_t frames() const { return frames_; }
+
+ private:
+  void Read() {
+    pending_.reset();
+    io::SessionRecord record;
+    while (reader_.Next(&record)) {
+      if (record.type != io::SessionChunk::kRgbd) continue;
+      pending_ = std::make_shared<RgbdFrame>(std::move(record.frame));
+      return;
+    }
+  }
+  io::SessionReader reader_;
+  cloud::CloudMapper* mapper_ = nullptr;
+  Eigen::Isometry3d laser_from_camera_;
+  std::shared_ptr<RgbdFrame> pending_;
+  std::uint64_t frames_ = 0;
+};
+
 }  // namespace
 
 OnlineRunResult RunOnline(const io::LogData& log, const slam::SlamConfig& config, const Rigid2& base_from_laser,
                           const OnlineRunOptions& options) {
   OnlineRunResult result;
   Recorder recorder;
+  // The console's composition: the 3D map sees every snapshot after the
+  // recorder (gui/console_controller.cc).
+  std::unique_ptr<cloud::CloudMapper> mapper;
+  std::unique_ptr<FrameFeed> frames;
+  if (!options.cloud_session.empty()) {
+    if (!options.localize.empty()) throw std::runtime_error("the 3D map is built while mapping, not localizing");
+    frames = std::make_unique<FrameFeed>(options.cloud_session);
+    cloud::CloudMapperOptions cloud_options;
+    if (frames->meta().lidar_height) cloud_options.laser_height = *frames->meta().lidar_height;
+    mapper = std::make_unique<cloud::CloudMapper>([](std::shared_ptr<const cloud::CloudSnapshot>) {}, cloud_options);
+    frames->SetMapper(mapper.get());
+    recorder.forward = [m = mapper.get()](const std::shared_ptr<const slam::SlamSnapshot>& s) { m->OnSnapshot(s); };
+  }
   std::unique_ptr<slam::SlamRuntime> engine = MakeEngine(config, options, &recorder);
   result.mode = engine->mode();
 
@@ -104,7 +166,8 @@ OnlineRunResult RunOnline(const io::LogData& log, const slam::SlamConfig& config
   if (!options.memory_log.empty()) {
     memory_log.open(options.memory_log, std::ios::trunc);
     if (!memory_log) throw std::runtime_error(options.memory_log + ": cannot write the memory log");
-    memory_log << "# data_s rss_mib nodes submaps trimmed_submaps global_queue graph_nodes constraints global_busy_s heap_mib\n";
+    memory_log << "# data_s rss_mib nodes submaps trimmed_submaps global_queue graph_nodes constraints global_busy_s heap_mib"
+               << (mapper ? " cloud_points keyframe_points cloud_keyframes landmark_keyframes frames_dropped" : "") << "\n";
   }
   double next_sample = first;
   auto sample = [&](double stamp) {
@@ -116,18 +179,30 @@ OnlineRunResult RunOnline(const io::LogData& log, const slam::SlamConfig& config
                << " " << (s ? s->stats.global_queue : 0);
     const slam::GlobalStats* g = s && s->global ? &s->global->stats : nullptr;
     memory_log << " " << (g ? g->nodes : 0) << " " << (g ? g->constraints : 0) << " " << (g ? g->busy_seconds : 0.0)
-               << " " << HeapInUseMib() << std::endl;
+               << " " << HeapInUseMib();
+    if (mapper) {
+      const auto c = mapper->Latest();
+      memory_log << " " << (c ? c->stats.points : 0) << " " << (c ? c->stats.keyframe_points : 0) << " "
+                 << (c ? c->stats.keyframes : 0) << " " << (c ? c->landmarks.keyframes : 0) << " "
+                 << (c ? c->frames_dropped : 0);
+    }
+    memory_log << std::endl;
   };
   io::ReplayInStampOrder(
       log,
       [&](const OdometryReading& o) {
         wait_for(o.stamp);
         engine->AddOdometry(o);
+        if (mapper) mapper->AddOdometry(o);
+        // After the odometry that brackets them: the mapper places a frame
+        // by the odometry at its stamp.
+        if (frames) frames->Until(o.stamp, options.realtime_factor <= 0.0);
         return true;
       },
       [&](const LaserScan& scan) {
         wait_for(scan.stamp);
         engine->AddScan(scan, base_from_laser);
+        if (mapper) mapper->AddScan(scan, base_from_laser);
         sample(scan.stamp);
         return true;
       });
@@ -147,6 +222,11 @@ OnlineRunResult RunOnline(const io::LogData& log, const slam::SlamConfig& config
   }
   if (const auto last = engine->LatestSnapshot()) result.stats = last->stats;
   engine.reset();  // joins its threads: the recorder is not called any more
+  if (mapper) {
+    mapper->Flush();  // places what is queued at the final snapshot's poses
+    result.cloud = mapper->Latest();
+    result.cloud_frames = frames->frames();
+  }
   result.snapshots = recorder.snapshots;
   result.tracked_scans = recorder.tracked;
   std::vector<double>& latencies = recorder.latencies;

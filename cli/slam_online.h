@@ -3,12 +3,16 @@
 // (collator, engine threads, snapshots; no batch refinement), as fast as it
 // can or paced at a multiple of real time, in any of the console's modes:
 // mapping, continue mapping on a saved map (--resume), localization on a
-// saved map (--localize).
+// saved map (--localize); with the session's camera, the live 3D map beside
+// (--cloud).
 
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/cloud/cloud_mapper.h"
 #include "engine/common/grid.h"
 #include "engine/io/log_data.h"
 #include "engine/slam/scan_trajectory.h"
@@ -33,6 +37,11 @@ struct OnlineRunOptions {
   /// "data_s rss_mib nodes submaps trimmed_submaps" is appended here.
   std::string memory_log;
   double memory_log_period = 60.0;
+  /// Mapping, non-empty: the RGB-D frames of this session stream beside the
+  /// scans, in stamp order, into the console's live 3D map
+  /// (cloud::CloudMapper, fed every snapshot as the console feeds it); the
+  /// memory log then also has its columns.
+  std::string cloud_session;
 };
 
 struct OnlineRunResult {
@@ -45,6 +54,9 @@ struct OnlineRunResult {
   std::size_t snapshots = 0;
   std::size_t tracked_scans = 0;  ///< snapshots reporting `tracking`
   double latency_p50_ms = 0.0, latency_p99_ms = 0.0, latency_max_ms = 0.0;  ///< scan -> snapshot, every scan
+  /// With `cloud_session`: the live 3D map at the end (after a flush).
+  std::shared_ptr<const cloud::CloudSnapshot> cloud;
+  std::uint64_t cloud_frames = 0;  ///< frames handed to it
 };
 
 /// @throws std::exception (bad map file, bad configuration) with a message.

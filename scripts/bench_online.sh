@@ -2,7 +2,7 @@
 # Reproduces the "2D SLAM online" tables of docs/benchmarks.md: the engine the
 # console runs (`classmate slam --online`), default configuration. Usage:
 #   scripts/bench_online.sh [BUILD_DIR] [OUT_DIR] [PARTS...]
-# PARTS (default all): freiburg worlds latency memory
+# PARTS (default all but cloud): freiburg worlds latency memory cloud
 #   freiburg  the three Freiburg logs online on ONE core (taskset -c ${CORE:-0}): relation
 #             error and speed
 #   worlds    every shipped world, 600 s with its children (seed 3): ATE, map F1
@@ -10,6 +10,9 @@
 #             600 s, 10 Hz scans; the global optimisation runs as it does live)
 #   memory    2 simulated hours in the classroom (seed 5) streamed at 12x on both
 #             cores, resident memory every 60 s of data (--memory-log)
+#   cloud     the same 2 hours recorded with the camera (a 13 GB session, written to OUT_DIR),
+#             the console's live 3D map built beside (--cloud), not paced so that no frame is
+#             dropped: resident memory and the 3D map's size every 60 s of data
 set -euo pipefail
 BUILD=${1:-build}
 OUT=${2:-/tmp/classmate_bench_online}
@@ -86,6 +89,31 @@ r = [x for x in rows if x[0] >= 600]
 print("after 600 s: RSS %.0f -> %.0f MiB (max %.0f), least-squares slope %.1f MiB/h; heap in use slope %.1f MiB/h;"
       " kept submaps %d..%d; global queue max %d" % (r[0][1], r[-1][1], max(x[1] for x in r), slope(r, 1),
       slope(r, 9), min(x[3] for x in r), max(x[3] for x in r), max(x[5] for x in r)))
+PY
+    ;;
+  cloud)
+    echo "## Memory with the live 3D map, 2 h classroom with the camera, not paced"
+    session=$OUT/classroom2h_camera.cms
+    [ -f "$session" ] || "$CLASSMATE" sim --world "$ROOT/resources/worlds/classroom.yaml" --duration 7200 \
+                             --seed 5 --out "$session" > /dev/null
+    out=$("$CLASSMATE" slam --online --input "$session" --trajectory "$OUT/cloud.txt" --cloud "$OUT/cloud.ply" \
+          --memory-log "$OUT/cloud.log" 2> "$OUT/cloud.err" | tail -1)
+    summary "$out" scans submaps trimmed_submaps cloud_frames cloud_frames_dropped cloud_points cloud_keyframes \
+      landmark_keyframes wall_seconds realtime_factor
+    python3 - "$OUT/cloud.log" <<'PY'
+import sys
+rows = [list(map(float, l.split())) for l in open(sys.argv[1]) if not l.startswith("#")]
+def slope(r, col):
+    t = [x[0] / 3600 for x in r]; y = [x[col] for x in r]
+    mt, my = sum(t) / len(t), sum(y) / len(y)
+    return sum((a - mt) * (b - my) for a, b in zip(t, y)) / sum((a - mt) ** 2 for a in t)
+for x in rows[::10] + [rows[-1]]:
+    print("%5.0f s: RSS %.0f MiB, heap %.0f MiB, cloud %d points (keyframes' %d, %d keyframes), landmark keyframes %d"
+          % (x[0], x[1], x[9], x[10], x[11], x[12], x[13]))
+r = [x for x in rows if x[0] >= 600]
+print("after 600 s: RSS %.0f -> %.0f MiB (max %.0f), least-squares slope %.1f MiB/h; heap in use slope %.1f MiB/h;"
+      " cloud points %d -> %d (max %d), slope %.0f points/h" % (r[0][1], r[-1][1], max(x[1] for x in r), slope(r, 1),
+      slope(r, 9), r[0][10], r[-1][10], max(x[10] for x in r), slope(r, 10)))
 PY
     ;;
   *) echo "unknown part $part" >&2; exit 2 ;;

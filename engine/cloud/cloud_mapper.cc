@@ -141,6 +141,11 @@ void CloudMapper::Flush() {
   flushed_.wait(lock, [&] { return flush_done_ >= id || stop_; });
 }
 
+void CloudMapper::WaitForRoom() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  flushed_.wait(lock, [&] { return pending_frames_ == 0 || stop_; });
+}
+
 std::shared_ptr<const CloudSnapshot> CloudMapper::Latest() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return latest_;
@@ -199,6 +204,7 @@ void CloudMapper::Run() {
       queue_.pop_front();
       if (item.kind == Item::kFrame) --pending_frames_;
     }
+    if (item.kind == Item::kFrame) flushed_.notify_all();  // WaitForRoom()
     Process(item);
   }
 }

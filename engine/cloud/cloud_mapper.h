@@ -75,6 +75,10 @@ class CloudMapper {
   void Detach();
   /// Blocks until what was added before is placed, and publishes the cloud.
   void Flush();
+  /// Blocks while a frame waits to be placed: a replay that may not lose a
+  /// frame calls it before AddFrame (live, the newest wait and the older are
+  /// dropped instead).
+  void WaitForRoom();
 
   std::shared_ptr<const CloudSnapshot> Latest() const;
   /// The landmarks' keyframes kept in this map frame so far (thread-safe;

@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "engine/io/ply_file.h"
 #include "tests/run_classmate.h"
 
 namespace {
@@ -128,4 +129,50 @@ TEST(SlamCommand, TheBareCorridorIsMeasuredAlongItByOdometryAndTheCamerasLinks) 
   EXPECT_EQ(RunClassmate("slam --input " + session + " --camera maybe --trajectory " + trajectory).exit_code, 2);
   std::remove(session.c_str());
   std::remove(trajectory.c_str());
+}
+
+// The console's live 3D map, built headless beside the online engine from a
+// session's frames: every frame taken when the replay runs as fast as it
+// can, the cloud where the room is, the memory log with its columns.
+TEST(SlamCommand, OnlineBuildsTheConsoles3DMapFromTheSessionsFrames) {
+  const std::string session = Temp("cloud.cms"), trajectory = Temp("cloud.txt");
+  const std::string ply = Temp("room.ply"), memory = Temp("memory.txt");
+  const std::string world = std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/classroom.yaml";
+  const auto sim = RunClassmate("sim --world " + world + " --duration 20 --seed 4 --out " + session);
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  // The world's start pose: the map frame is the world's.
+  const std::string online = "slam --online --initial-pose 1,1,0 --input " + session + " --trajectory " + trajectory;
+  const auto r = RunClassmate(online + " --cloud " + ply + " --memory-log " + memory);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.LastLine());
+  EXPECT_EQ(j.at("cloud_frames").get<int>(), 301) << "20 s at 15 Hz";
+  EXPECT_EQ(j.at("cloud_frames_dropped").get<int>(), 0) << "nothing is lost when not paced";
+  EXPECT_LE(j.at("cloud_frames_unplaced").get<int>(), 2) << "only before the first snapshot";
+  EXPECT_GT(j.at("cloud_keyframes").get<int>(), 10);
+  const std::vector<classmate::ColouredPoint> points = classmate::io::ReadPly(ply);
+  EXPECT_EQ(points.size(), j.at("cloud_points").get<std::size_t>());
+  ASSERT_GT(points.size(), 50000u);
+  std::size_t inside = 0;  // the 9 m x 7 m room, walls 2.6 m high, give or take the depth noise
+  for (const auto& p : points) {
+    inside += p.xyz.x() > -0.3f && p.xyz.x() < 9.3f && p.xyz.y() > -0.3f && p.xyz.y() < 7.3f &&
+              p.xyz.z() > -0.3f && p.xyz.z() < 3.0f;
+  }
+  EXPECT_GT(inside, points.size() * 99 / 100);
+  std::ifstream log(memory);
+  std::string header;
+  std::getline(log, header);
+  EXPECT_NE(header.find("cloud_points keyframe_points cloud_keyframes landmark_keyframes frames_dropped"),
+            std::string::npos)
+      << header;
+
+  // Without the camera there is nothing to build it from: a clear error, no file.
+  std::remove(ply.c_str());
+  ASSERT_EQ(RunClassmate("sim --world " + world + " --duration 5 --no-camera --out " + session).exit_code, 0);
+  const auto blind = RunClassmate(online + " --cloud " + ply);
+  EXPECT_EQ(blind.exit_code, 1);
+  EXPECT_NE(blind.err.find("no camera"), std::string::npos) << blind.err;
+  EXPECT_FALSE(fs::exists(ply));
+  EXPECT_EQ(RunClassmate("slam --input " + session + " --trajectory " + trajectory + " --cloud " + ply).exit_code, 2)
+      << "--cloud needs --online";
+  for (const std::string& f : {session, trajectory, ply, memory}) std::remove(f.c_str());
 }
