@@ -50,9 +50,10 @@ void Usage() {
                "  --localize MAP: localize on a saved map (.cmap or map_server .yaml; online; global\n"
                "            localization unless --initial-pose); the trajectory is the pose at each scan\n"
                "  --map OUT.yaml: the final map (map_server YAML + PGM; online mapping also OUT.cmap)\n"
-               "  --camera on|off: (batch, sessions with the camera) RGB-D odometry between keyframes\n"
-               "            joins the pose graph (default on; it maps the laser alone first, for the\n"
-               "            registrations' prior); off: laser and wheel odometry alone\n";
+               "  --camera on|off: (sessions with the camera) RGB-D odometry between keyframes joins\n"
+               "            the pose graph (default on; batch: it maps the laser alone first, for the\n"
+               "            registrations' prior; online: local SLAM's motion is the prior, as in the\n"
+               "            console); off: laser and wheel odometry alone\n";
 }
 
 class ProgressBar {
@@ -123,10 +124,17 @@ void PrintSummary(const Summary& s) {
                 "\"latency_p99_ms\": %.2f, \"latency_max_ms\": %.2f",
                 s.online->snapshots, s.online->tracked_scans, s.online->stats.relocalizations, s.online->latency_p50_ms,
                 s.online->latency_p99_ms, s.online->latency_max_ms);
+    const slam::SnapshotStats& st = s.online->stats;
+    if (s.online->mode != slam::SlamMode::kLocalization && st.camera_frames > 0) {
+      std::printf(", \"camera_frames\": %d, \"camera_keyframes\": %d, \"camera_links\": %d, \"camera_failures\": %d, "
+                  "\"camera_links_in_graph\": %d, \"camera_frames_dropped\": %llu",
+                  st.camera_frames, st.camera_keyframes, st.camera_links, st.camera_failures, st.visual_constraints,
+                  static_cast<unsigned long long>(st.camera_frames_dropped));
+    }
     if (const auto& c = s.online->cloud) {
       std::printf(", \"cloud_frames\": %llu, \"cloud_points\": %zu, \"cloud_keyframes\": %d, "
                   "\"cloud_frames_dropped\": %llu, \"cloud_frames_unplaced\": %llu, \"landmark_keyframes\": %d",
-                  static_cast<unsigned long long>(s.online->cloud_frames), c->stats.points, c->stats.keyframes,
+                  static_cast<unsigned long long>(s.online->frames), c->stats.points, c->stats.keyframes,
                   static_cast<unsigned long long>(c->frames_dropped),
                   static_cast<unsigned long long>(c->frames_unplaced), c->landmarks.keyframes);
     }
@@ -232,7 +240,11 @@ int RunSlam(int argc, char** argv) {
     std::cerr << "classmate slam: --cloud: " << input << " has no camera frames to build a 3D map from\n";
     return 1;
   }
-  if (!cloud_path.empty()) online_options.cloud_session = input;
+  online_options.cloud = !cloud_path.empty();
+  online_options.camera_links = use_camera;
+  // The camera's links (on by default) and the 3D map read the session's frames.
+  if (online && (online_options.cloud || use_camera) && online_options.localize.empty() && SessionHasCamera(input))
+    online_options.frames_session = input;
   if (online_options.localize.empty() && (online_options.localizer != "matcher")) {
     std::cerr << "classmate slam: --localizer needs --localize MAP\n";
     return 2;

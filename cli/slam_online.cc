@@ -85,28 +85,41 @@ std::unique_ptr<slam::SlamRuntime> MakeEngine(const slam::SlamConfig& config, co
     online.map_from_base_at_start = map.archive->last_map_from_base;
   }
   if (options.map_from_base_at_start) online.map_from_base_at_start = *options.map_from_base_at_start;
+  online.camera = options.camera_links && !options.frames_session.empty();
   return std::make_unique<slam::OnlineSlam>(config, callback, online);
 }
 
-// The session's RGB-D frames, read as the scans' replay reaches their stamps
-// (a 2-hour session's frames do not fit in memory).
+// The session's RGB-D frames, read as the replay reaches their stamps (a
+// 2-hour session's frames do not fit in memory), for the engine and the 3D map.
 class FrameFeed {
  public:
   explicit FrameFeed(const std::string& path) : reader_(path) {
-    if (!reader_.meta().laser_from_camera)
-      throw std::runtime_error(path + ": the session does not give the camera's mount: no 3D map");
+    const std::optional<Eigen::Isometry3d> base_from_camera = io::BaseFromCamera(reader_.meta());
+    if (!reader_.meta().laser_from_camera || !base_from_camera)
+      throw std::runtime_error(path + ": the session does not give the camera's mount");
     laser_from_camera_ = *reader_.meta().laser_from_camera;
+    base_from_camera_ = *base_from_camera;
     Read();
   }
   const io::SessionMeta& meta() const { return reader_.meta(); }
-  void SetMapper(cloud::CloudMapper* mapper) { mapper_ = mapper; }
-  /// Hands the mapper every frame stamped up to `stamp`; `lossless`: waits
-  /// for the mapper to take each (a replay as fast as it can), else the
-  /// mapper drops what it cannot keep up with, as live.
+  void SetSinks(slam::OnlineSlam* engine, cloud::CloudMapper* mapper) {
+    engine_ = engine;
+    mapper_ = mapper;
+  }
+  /// Hands every frame stamped up to `stamp` on; `lossless`: waits for the
+  /// engine and the mapper to take each (a replay as fast as it can), else
+  /// they drop what they cannot keep up with, as live.
   void Until(double stamp, bool lossless) {
     while (pending_ && pending_->stamp <= stamp) {
-      if (lossless) mapper_->WaitForRoom();
-      mapper_->AddFrame(std::move(pending_), laser_from_camera_);
+      std::shared_ptr<const RgbdFrame> frame = std::move(pending_);
+      if (engine_ != nullptr) {
+        if (lossless) engine_->WaitForCamera();
+        engine_->AddRgbd(frame, base_from_camera_);
+      }
+      if (mapper_ != nullptr) {
+        if (lossless) mapper_->WaitForRoom();
+        mapper_->AddFrame(frame, laser_from_camera_);
+      }
       ++frames_;
       Read();
     }
@@ -124,8 +137,9 @@ class FrameFeed {
     }
   }
   io::SessionReader reader_;
+  slam::OnlineSlam* engine_ = nullptr;
   cloud::CloudMapper* mapper_ = nullptr;
-  Eigen::Isometry3d laser_from_camera_;
+  Eigen::Isometry3d laser_from_camera_, base_from_camera_;
   std::shared_ptr<RgbdFrame> pending_;
   std::uint64_t frames_ = 0;
 };
@@ -140,17 +154,23 @@ OnlineRunResult RunOnline(const io::LogData& log, const slam::SlamConfig& config
   // recorder (gui/console_controller.cc).
   std::unique_ptr<cloud::CloudMapper> mapper;
   std::unique_ptr<FrameFeed> frames;
-  if (!options.cloud_session.empty()) {
-    if (!options.localize.empty()) throw std::runtime_error("the 3D map is built while mapping, not localizing");
-    frames = std::make_unique<FrameFeed>(options.cloud_session);
-    cloud::CloudMapperOptions cloud_options;
-    if (frames->meta().lidar_height) cloud_options.laser_height = *frames->meta().lidar_height;
-    mapper = std::make_unique<cloud::CloudMapper>([](std::shared_ptr<const cloud::CloudSnapshot>) {}, cloud_options);
-    frames->SetMapper(mapper.get());
-    recorder.forward = [m = mapper.get()](const std::shared_ptr<const slam::SlamSnapshot>& s) { m->OnSnapshot(s); };
+  if (!options.frames_session.empty() && options.localize.empty()) {
+    frames = std::make_unique<FrameFeed>(options.frames_session);
+    if (options.cloud) {
+      cloud::CloudMapperOptions cloud_options;
+      if (frames->meta().lidar_height) cloud_options.laser_height = *frames->meta().lidar_height;
+      mapper = std::make_unique<cloud::CloudMapper>([](std::shared_ptr<const cloud::CloudSnapshot>) {}, cloud_options);
+      recorder.forward = [m = mapper.get()](const std::shared_ptr<const slam::SlamSnapshot>& s) { m->OnSnapshot(s); };
+    }
+  } else if (options.cloud) {
+    throw std::runtime_error("the 3D map is built while mapping, from a session's frames");
   }
   std::unique_ptr<slam::SlamRuntime> engine = MakeEngine(config, options, &recorder);
   result.mode = engine->mode();
+  if (frames) {
+    auto* mapping = dynamic_cast<slam::OnlineSlam*>(engine.get());
+    frames->SetSinks(options.camera_links ? mapping : nullptr, mapper.get());
+  }
 
   const auto start = std::chrono::steady_clock::now();
   const double first = std::min(log.scans.empty() ? 0.0 : log.scans.front().stamp,
@@ -225,8 +245,8 @@ OnlineRunResult RunOnline(const io::LogData& log, const slam::SlamConfig& config
   if (mapper) {
     mapper->Flush();  // places what is queued at the final snapshot's poses
     result.cloud = mapper->Latest();
-    result.cloud_frames = frames->frames();
   }
+  if (frames) result.frames = frames->frames();
   result.snapshots = recorder.snapshots;
   result.tracked_scans = recorder.tracked;
   std::vector<double>& latencies = recorder.latencies;

@@ -38,10 +38,15 @@ struct OnlineRunOptions {
   std::string memory_log;
   double memory_log_period = 60.0;
   /// Mapping, non-empty: the RGB-D frames of this session stream beside the
-  /// scans, in stamp order, into the console's live 3D map
-  /// (cloud::CloudMapper, fed every snapshot as the console feeds it); the
-  /// memory log then also has its columns.
-  std::string cloud_session;
+  /// scans, in stamp order (each after the odometry that brackets it), to
+  /// the engine (OnlineSlamOptions::camera: its keyframes' links join the
+  /// pose graph) and, with `cloud`, into the console's live 3D map
+  /// (cloud::CloudMapper, fed every snapshot as the console feeds it; the
+  /// memory log then also has its columns). Not paced, the replay waits for
+  /// both to take each frame, so none is dropped.
+  std::string frames_session;
+  bool camera_links = true;
+  bool cloud = false;
 };
 
 struct OnlineRunResult {
@@ -54,9 +59,9 @@ struct OnlineRunResult {
   std::size_t snapshots = 0;
   std::size_t tracked_scans = 0;  ///< snapshots reporting `tracking`
   double latency_p50_ms = 0.0, latency_p99_ms = 0.0, latency_max_ms = 0.0;  ///< scan -> snapshot, every scan
-  /// With `cloud_session`: the live 3D map at the end (after a flush).
+  /// With `cloud`: the live 3D map at the end (after a flush).
   std::shared_ptr<const cloud::CloudSnapshot> cloud;
-  std::uint64_t cloud_frames = 0;  ///< frames handed to it
+  std::uint64_t frames = 0;  ///< of `frames_session`, handed on
 };
 
 /// @throws std::exception (bad map file, bad configuration) with a message.

@@ -19,6 +19,7 @@ classmate_library(classmate_slam
     loop_closure.cc
     global_slam.cc
     scan_trajectory.cc
+    visual_worker.cc
     slam_2d.cc
     map_compositor.cc
     slam_snapshot.cc
@@ -29,6 +30,7 @@ classmate_library(classmate_slam
     submap_trimmer.cc
     slam_config.cc
   PUBLIC_DEPS classmate_common Eigen3::Eigen Threads::Threads
-  # classmate_io: map files (native and map_server), plain formats with no SLAM knowledge
-  PRIVATE_DEPS classmate_io Ceres::ceres opencv_core opencv_imgproc)
+  # classmate_io: map files (native and map_server), plain formats with no SLAM knowledge;
+  # classmate_rgbd: the camera keyframes OnlineSlam registers (visual_worker.cc)
+  PRIVATE_DEPS classmate_io classmate_rgbd Ceres::ceres opencv_core opencv_imgproc)
 target_include_directories(classmate_slam SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -357,6 +357,7 @@ bool GlobalSlam::AddRelativeConstraint(int node_from, int node_to, const Rigid2&
   c.huber_scale = huber_scale;
   c.kind = "visual";
   m.graph.AddConstraint(c);
+  ++m.stats.visual_constraints;
   return true;
 }
 

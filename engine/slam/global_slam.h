@@ -54,6 +54,7 @@ struct GlobalStats {
   int trimmed_submaps = 0;       ///< removed by the trimmer (bounded memory)
   int trimmed_nodes = 0;
   int constraints = 0;           ///< in the graph
+  int visual_constraints = 0;    ///< relative constraints added (the camera's links)
   double busy_seconds = 0.0;     ///< wall time spent adding nodes and optimising
 };
 

@@ -16,6 +16,7 @@
 #include "engine/slam/local_slam.h"
 #include "engine/slam/runtime_items.h"
 #include "engine/slam/sensor_pipeline.h"
+#include "engine/slam/visual_worker.h"
 #include "engine/slam/work_queue.h"
 #include "engine/slam/map_compositor.h"
 
@@ -44,7 +45,12 @@ struct OptimizeItem {
 struct ExportItem {
   std::shared_ptr<std::promise<MapArchive>> done;
 };
-using GlobalItem = std::variant<InsertionResult, OptimizeItem, ExportItem, Barrier>;
+/// Global worker: one of the camera's links, between two graph nodes.
+struct RelativeItem {
+  ScanTrajectory::NodeLink link;
+  double translation_sigma, rotation_sigma, huber_scale;
+};
+using GlobalItem = std::variant<InsertionResult, OptimizeItem, ExportItem, RelativeItem, Barrier>;
 
 // Ids a resumed map's new nodes and submaps start from.
 int NextId(const MapArchive* archive, bool submaps) {
@@ -77,6 +83,15 @@ struct OnlineSlam::Impl {
       odom_from_base = Rigid2();
     }
     global_state = std::make_shared<const GlobalState>(global.State());
+    if (options.camera) {
+      visual = std::make_unique<VisualWorker>(
+          rgbd::VisualLinkConfig{},
+          [this](double at) {
+            std::lock_guard<std::mutex> lock(trajectory_mutex);
+            return trajectory.LocalPoseAt(at);
+          },
+          [this](const rgbd::VisualLink& l) { OnVisualLink(l); }, options.lower_worker_priority);
+    }
     local_thread = std::thread([this] { LocalLoop(); });
     global_thread = std::thread([this] { GlobalLoop(); });
     map_thread = std::thread([this] { MapLoop(); });
@@ -84,13 +99,14 @@ struct OnlineSlam::Impl {
 
   ~Impl() {
     local_queue.Close();
+    local_thread.join();
+    visual.reset();  // its last links go to the global queue, closed next
     global_queue.Close();
     {
       std::lock_guard<std::mutex> lock(map_mutex);
       stopping = true;
     }
     map_wake.notify_all();
-    local_thread.join();
     global_thread.join();
     map_thread.join();
   }
@@ -107,6 +123,7 @@ struct OnlineSlam::Impl {
         pipeline.AddScan(scan->scan, scan->base_from_laser);
       } else if (auto* flush = std::get_if<FlushItem>(&item)) {
         pipeline.Flush();
+        if (visual) visual->Drain();  // the links of frames up to the last scan, before the barrier
         // Forward the barrier: it completes once global SLAM has caught up.
         global_queue.Push(flush->done);
       } else if (auto* refresh = std::get_if<RefreshItem>(&item)) {
@@ -144,7 +161,19 @@ struct OnlineSlam::Impl {
       std::lock_guard<std::mutex> lock(trajectory_mutex);
       trajectory.Add(r.stamp, r.local_from_base, last_node, last_node_local);
     }
+    if (visual) visual->ScanProcessed(r.stamp);
     Publish(&r);
+  }
+
+  // The visual worker's thread: a link between frame stamps, onto the graph
+  // nodes of the scans nearest them (their insertions are queued already).
+  void OnVisualLink(const rgbd::VisualLink& l) {
+    std::optional<ScanTrajectory::NodeLink> link;
+    {
+      std::lock_guard<std::mutex> lock(trajectory_mutex);
+      link = trajectory.BetweenNodes(l.stamp_from, l.stamp_to, l.from_from_to);
+    }
+    if (link) global_queue.Push(RelativeItem{*link, l.translation_sigma, l.rotation_sigma, l.huber_scale});
   }
 
   // Builds and publishes the snapshot that follows a scan (or, with null,
@@ -246,6 +275,15 @@ struct OnlineSlam::Impl {
     st.last_optimization_seconds = g.stats.last_optimization_seconds;
     st.global_queue = static_cast<int>(global_queue.size());
     st.dropped_readings = pipeline.dropped();
+    st.visual_constraints = g.stats.visual_constraints;
+    if (visual) {
+      const VisualWorkerStats v = visual->stats();
+      st.camera_frames = static_cast<int>(v.frames);
+      st.camera_keyframes = v.linker.keyframes;
+      st.camera_links = v.linker.links;
+      st.camera_failures = v.linker.failures;
+      st.camera_frames_dropped = v.dropped;
+    }
     if (r == nullptr) return;
     const Clock::time_point now = Clock::now();
     if (const std::optional<double> ms = arrivals.Take(r->stamp, now)) {
@@ -277,6 +315,9 @@ struct OnlineSlam::Impl {
         PublishGlobalState();
       } else if (auto* request = std::get_if<ExportItem>(&item)) {
         request->done->set_value(global.Export());
+      } else if (auto* relative = std::get_if<RelativeItem>(&item)) {
+        global.AddRelativeConstraint(relative->link.from, relative->link.to, relative->link.from_from_to,
+                                     relative->translation_sigma, relative->rotation_sigma, relative->huber_scale);
       } else {
         PublishGlobalState();
         std::get<Barrier>(item)->set_value();
@@ -401,6 +442,7 @@ struct OnlineSlam::Impl {
   std::vector<std::tuple<int, int, double, double, double>> composed_key;  // map thread only
 
   std::thread local_thread, global_thread, map_thread;
+  std::unique_ptr<VisualWorker> visual;  // last: stopped before what its callbacks use
 };
 
 OnlineSlam::OnlineSlam(const SlamConfig& config, SnapshotCallback on_snapshot, const OnlineSlamOptions& options) {
@@ -415,6 +457,14 @@ void OnlineSlam::AddOdometry(const OdometryReading& reading) { impl_->RunOnLocal
 
 void OnlineSlam::AddScan(const LaserScan& scan, const Rigid2& base_from_laser) {
   impl_->RunOnLocalThread(TimedScan{scan, base_from_laser, Clock::now()});
+}
+
+void OnlineSlam::AddRgbd(const std::shared_ptr<const RgbdFrame>& frame, const Eigen::Isometry3d& base_from_camera) {
+  if (impl_->visual) impl_->visual->AddFrame(frame, base_from_camera);
+}
+
+void OnlineSlam::WaitForCamera() {
+  if (impl_->visual) impl_->visual->Drain();
 }
 
 void OnlineSlam::Flush() {

@@ -8,12 +8,15 @@
 //                  node and submap poses (never blocks the local thread)
 //   map worker     composes the submaps into one occupancy grid, at most
 //                  every `map_period_seconds`
+//   visual worker  registers the camera's keyframes; their links join the
+//                  pose graph (with a camera, OnlineSlamOptions::camera)
 //
 // The workers run at a lower priority, so on one core the sensor path keeps
 // its latency while an optimisation runs. Global SLAM consumes local SLAM's
 // results strictly in order and depends on nothing timed, so a log replayed
 // as fast as possible ends in the same state as when it is streamed live
-// (`classmate slam --online`).
+// (`classmate slam --online`) — without the camera: the camera's links join
+// the graph when their registration finishes.
 
 #include <memory>
 #include <vector>
@@ -39,6 +42,10 @@ struct OnlineSlamOptions {
   /// teacher says it is); loop closure ties the new scans to the map, by the
   /// global search if that pose is wrong.
   std::shared_ptr<const MapArchive> resume;
+  /// Register the camera's keyframes (AddRgbd) and join their relative
+  /// poses to the pose graph (thread "slam-visual", visual_worker.h): the
+  /// map then holds where the laser alone degenerates.
+  bool camera = true;
 };
 
 class OnlineSlam : public SlamRuntime {
@@ -50,6 +57,11 @@ class OnlineSlam : public SlamRuntime {
 
   void AddOdometry(const OdometryReading& reading) override;
   void AddScan(const LaserScan& scan, const Rigid2& base_from_laser) override;
+  void AddRgbd(const std::shared_ptr<const RgbdFrame>& frame, const Eigen::Isometry3d& base_from_camera) override;
+  /// Blocks until the frames local SLAM can already place are registered: a
+  /// replay as fast as it can calls it before AddRgbd, so that none is
+  /// dropped (live, the oldest waiting frame makes room for the newest).
+  void WaitForCamera();
   void Flush() override;
   std::shared_ptr<const SlamSnapshot> LatestSnapshot() const override;
   SlamMode mode() const override;

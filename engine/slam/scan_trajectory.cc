@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace classmate::slam {
 
@@ -47,5 +48,36 @@ int ScanTrajectory::Nearest(double stamp, double max_gap) const {
 }
 
 Rigid2 ScanTrajectory::node_from_scan(int scan) const { return records_[static_cast<std::size_t>(scan)].node_from_scan; }
+
+double ScanTrajectory::last_stamp() const {
+  return records_.empty() ? -std::numeric_limits<double>::infinity() : records_.back().stamp;
+}
+
+std::optional<Rigid2> ScanTrajectory::LocalPoseAt(double stamp, double max_gap) const {
+  auto hi = std::lower_bound(records_.begin(), records_.end(), stamp,
+                             [](const Record& r, double s) { return r.stamp < s; });
+  if (hi != records_.end() && hi->stamp == stamp) return hi->local_from_base;
+  if (hi == records_.end() || hi == records_.begin()) return std::nullopt;
+  const auto lo = hi - 1;
+  if (hi->stamp - lo->stamp > max_gap) return std::nullopt;
+  const double a = (stamp - lo->stamp) / (hi->stamp - lo->stamp);
+  const Rigid2 d = Between(lo->local_from_base, hi->local_from_base);
+  return lo->local_from_base * Rigid2(a * d.x, a * d.y, a * d.theta);
+}
+
+std::optional<ScanTrajectory::NodeLink> ScanTrajectory::BetweenNodes(double stamp_from, double stamp_to,
+                                                                     const Rigid2& relative, double max_gap) const {
+  const int a = Nearest(stamp_from, max_gap), b = Nearest(stamp_to, max_gap);
+  if (a < 0 || b < 0) return std::nullopt;
+  const Record& ra = records_[static_cast<std::size_t>(a)];
+  const Record& rb = records_[static_cast<std::size_t>(b)];
+  if (ra.node < 0 || rb.node < 0 || ra.node == rb.node) return std::nullopt;
+  const std::optional<Rigid2> at_from = LocalPoseAt(stamp_from, max_gap), at_to = LocalPoseAt(stamp_to, max_gap);
+  if (!at_from || !at_to) return std::nullopt;
+  // scan_a_from_scan_b = (scan_a_from_stamp_from) * relative * (stamp_to_from_scan_b), then
+  // node_a_from_node_b = (node_a_from_scan_a) * that * (scan_b_from_node_b).
+  const Rigid2 scans = Between(ra.local_from_base, *at_from) * relative * Between(*at_to, rb.local_from_base);
+  return NodeLink{ra.node, rb.node, ra.node_from_scan * scans * rb.node_from_scan.inverse()};
+}
 
 }  // namespace classmate::slam

@@ -40,6 +40,23 @@ class ScanTrajectory {
   int node_of(int scan) const { return records_[static_cast<std::size_t>(scan)].node; }
   /// The scan's pose in its node's base frame.
   Rigid2 node_from_scan(int scan) const;
+  /// Stamp of the newest scan (-inf while there is none).
+  double last_stamp() const;
+  /// Local SLAM's pose at `stamp`, interpolated between the scans around it;
+  /// none across a gap over `max_gap` seconds, nor outside the trajectory.
+  std::optional<Rigid2> LocalPoseAt(double stamp, double max_gap = 0.5) const;
+
+  /// A relative pose between the robot at two stamps (`relative`: its base
+  /// at `stamp_to` in its base at `stamp_from`) as one between the graph
+  /// nodes of the scans nearest them, moved from the stamps onto those scans
+  /// by local SLAM's motion. None when a stamp has no scan within `max_gap`,
+  /// a scan has no node yet, or both fall on one node.
+  struct NodeLink {
+    int from = -1, to = -1;
+    Rigid2 from_from_to;  ///< node `to`'s base in node `from`'s
+  };
+  std::optional<NodeLink> BetweenNodes(double stamp_from, double stamp_to, const Rigid2& relative,
+                                       double max_gap = 0.5) const;
 
  private:
   struct Record {

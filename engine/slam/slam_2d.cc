@@ -142,13 +142,10 @@ void Slam2D::AddScan(const LaserScan& scan, const Rigid2& base_from_laser) {
 bool Slam2D::AddRelativeConstraint(double stamp_from, double stamp_to, const Rigid2& relative,
                                    double translation_sigma, double rotation_sigma, double huber_scale) {
   Impl& m = *impl_;
-  const int a = m.trajectory.Nearest(stamp_from, 0.5), b = m.trajectory.Nearest(stamp_to, 0.5);
-  if (a < 0 || b < 0) return false;
-  const int na = m.trajectory.node_of(a), nb = m.trajectory.node_of(b);
-  if (na < 0 || nb < 0 || na == nb) return false;
-  // node_a_from_node_b = (node_a_from_scan_a) * relative * (scan_b_from_node_b).
-  const Rigid2 between = m.trajectory.node_from_scan(a) * relative * m.trajectory.node_from_scan(b).inverse();
-  return m.global.AddRelativeConstraint(na, nb, between, translation_sigma, rotation_sigma, huber_scale);
+  const std::optional<ScanTrajectory::NodeLink> link = m.trajectory.BetweenNodes(stamp_from, stamp_to, relative);
+  if (!link) return false;
+  return m.global.AddRelativeConstraint(link->from, link->to, link->from_from_to, translation_sigma, rotation_sigma,
+                                        huber_scale);
 }
 
 void Slam2D::Flush() { impl_->pipeline.Flush(); }

@@ -53,10 +53,12 @@ class Slam2D {
   void AddOdometry(const OdometryReading& reading);
   void AddScan(const LaserScan& scan, const Rigid2& base_from_laser = Rigid2());
 
-  /// Adds a relative-pose constraint between the poses at two processed scan
+  /// Adds a relative-pose constraint between the poses at two processed
   /// stamps (e.g. from RGB-D registration): `relative` is the base pose at
-  /// `stamp_to` in the frame of the base pose at `stamp_from`. Returns false
-  /// if a stamp is not within 0.5 s of a processed scan.
+  /// `stamp_to` in the frame of the base pose at `stamp_from`; it joins the
+  /// graph between the nodes of the nearest scans
+  /// (ScanTrajectory::BetweenNodes). Returns false if a stamp is not within
+  /// 0.5 s of a processed scan or both fall on one node.
   bool AddRelativeConstraint(double stamp_from, double stamp_to, const Rigid2& relative,
                              double translation_sigma, double rotation_sigma, double huber_scale);
 

@@ -67,6 +67,15 @@ struct SnapshotStats {
   int landmarks = -1;
   int camera_frames = 0;
   int visual_matches = 0;
+  /// Mapping with the camera (OnlineSlamOptions::camera): its keyframes
+  /// registered, the links found and the registrations that found none,
+  /// frames dropped while the registration was behind, and the links in
+  /// the pose graph (camera_frames: the frames offered).
+  int camera_keyframes = 0;
+  int camera_links = 0;
+  int camera_failures = 0;
+  std::uint64_t camera_frames_dropped = 0;
+  int visual_constraints = 0;
 };
 
 struct SlamSnapshot {

@@ -7,7 +7,7 @@ classmate_test(rgbd_test
     mount_calibration_test.cc
     voxel_cloud_test.cc
     visual_links_test.cc
-  DEPS classmate_rgbd classmate_io classmate_sim classmate_world opencv_core opencv_imgcodecs)
+  DEPS classmate_rgbd classmate_slam classmate_io classmate_sim classmate_world opencv_core opencv_imgcodecs)
 target_include_directories(rgbd_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # eval_rgbd_cli_test runs the classmate executable.
 add_dependencies(rgbd_test classmate)

@@ -18,6 +18,7 @@ classmate_test(slam_test
     slam_config_test.cc
     config_file_test.cc
     slam_cli_test.cc
+    scan_trajectory_test.cc
   DEPS classmate_slam classmate_io classmate_cli_config)
 # slam_cli_test runs the classmate executable.
 add_dependencies(slam_test classmate)

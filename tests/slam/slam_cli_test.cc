@@ -127,6 +127,23 @@ TEST(SlamCommand, TheBareCorridorIsMeasuredAlongItByOdometryAndTheCamerasLinks) 
   EXPECT_LT(camera_aligned, 0.8 * laser_aligned);
 
   EXPECT_EQ(RunClassmate("slam --input " + session + " --camera maybe --trajectory " + trajectory).exit_code, 2);
+
+  // The console's engine: the links registered on local SLAM's motion as the
+  // frames come, joined to its pose graph (every frame: not paced).
+  const auto online_laser = RunClassmate("slam --online --camera off --input " + session + " --trajectory " + trajectory);
+  ASSERT_EQ(online_laser.exit_code, 0) << online_laser.err;
+  EXPECT_FALSE(nlohmann::json::parse(online_laser.LastLine()).contains("camera_links"));
+  const auto [online_laser_ate, online_laser_aligned] = Ate(trajectory, session);
+  const auto online = RunClassmate("slam --online --input " + session + " --trajectory " + trajectory);
+  ASSERT_EQ(online.exit_code, 0) << online.err;
+  const nlohmann::json o = nlohmann::json::parse(online.LastLine());
+  EXPECT_EQ(o.at("camera_frames").get<int>(), 1801);
+  EXPECT_EQ(o.at("camera_frames_dropped").get<int>(), 0);
+  EXPECT_GT(o.at("camera_links_in_graph").get<int>(), 100);
+  EXPECT_LE(o.at("camera_links_in_graph").get<int>(), o.at("camera_links").get<int>());
+  const auto [online_ate, online_aligned] = Ate(trajectory, session);
+  EXPECT_LT(online_ate, 0.8 * online_laser_ate);
+  EXPECT_LT(online_aligned, online_laser_aligned);
   std::remove(session.c_str());
   std::remove(trajectory.c_str());
 }
