@@ -201,9 +201,11 @@ OnlineRunResult RunOnline(const io::LogData& log, const slam::SlamConfig& config
     memory_log << " " << (g ? g->nodes : 0) << " " << (g ? g->constraints : 0) << " " << (g ? g->busy_seconds : 0.0)
                << " " << HeapInUseMib();
     if (mapper) {
+      // The cloud as last published (it is published when it changes); the
+      // landmarks' keyframes as kept now (they grow while the cloud is full).
       const auto c = mapper->Latest();
       memory_log << " " << (c ? c->stats.points : 0) << " " << (c ? c->stats.keyframe_points : 0) << " "
-                 << (c ? c->stats.keyframes : 0) << " " << (c ? c->landmarks.keyframes : 0) << " "
+                 << (c ? c->stats.keyframes : 0) << " " << mapper->LandmarkKeyframes().size() << " "
                  << (c ? c->frames_dropped : 0);
     }
     memory_log << std::endl;

@@ -69,6 +69,10 @@ QString DescribeSlam(const slam::SlamSnapshot& s, const QString& map_name) {
                         QT_TRANSLATE_NOOP("SlamStatus", " · %1 nodes"))
                 : Count(st.nodes, QT_TRANSLATE_NOOP("SlamStatus", " · 1 new node"),
                         QT_TRANSLATE_NOOP("SlamStatus", " · %1 new nodes"));
+    // The camera's keyframe links in the pose graph (none without a camera).
+    if (st.visual_constraints > 0)
+      text += Count(st.visual_constraints, QT_TRANSLATE_NOOP("SlamStatus", " · 1 camera link"),
+                    QT_TRANSLATE_NOOP("SlamStatus", " · %1 camera links"));
   }
   text += SlamStatus::tr(" · %1 scans/s").arg(st.scans_per_second, 0, 'f', 1);
   auto ms = [](double v) { return QString::number(v, 'f', v < 10.0 ? 1 : 0); };

@@ -10,9 +10,10 @@
 #             600 s, 10 Hz scans; the global optimisation runs as it does live)
 #   memory    2 simulated hours in the classroom (seed 5) streamed at 12x on both
 #             cores, resident memory every 60 s of data (--memory-log)
-#   cloud     the same 2 hours recorded with the camera (a 13 GB session, written to OUT_DIR),
-#             the console's live 3D map built beside (--cloud), not paced so that no frame is
-#             dropped: resident memory and the 3D map's size every 60 s of data
+#   cloud     the same 2 hours recorded with the camera (an 11.5 GB session, written to OUT_DIR),
+#             the console's composition: the camera's links in the engine and its live 3D map
+#             beside (--cloud), streamed at 12x: resident memory and the 3D map's size every
+#             60 s of data
 set -euo pipefail
 BUILD=${1:-build}
 OUT=${2:-/tmp/classmate_bench_online}
@@ -92,14 +93,14 @@ print("after 600 s: RSS %.0f -> %.0f MiB (max %.0f), least-squares slope %.1f Mi
 PY
     ;;
   cloud)
-    echo "## Memory with the live 3D map, 2 h classroom with the camera, not paced"
+    echo "## Memory with the live 3D map, 2 h classroom with the camera, 12x"
     session=$OUT/classroom2h_camera.cms
     [ -f "$session" ] || "$CLASSMATE" sim --world "$ROOT/resources/worlds/classroom.yaml" --duration 7200 \
                              --seed 5 --out "$session" > /dev/null
-    out=$("$CLASSMATE" slam --online --input "$session" --trajectory "$OUT/cloud.txt" --cloud "$OUT/cloud.ply" \
+    out=$("$CLASSMATE" slam --online --realtime 12 --input "$session" --trajectory "$OUT/cloud.txt" --cloud "$OUT/cloud.ply" \
           --memory-log "$OUT/cloud.log" 2> "$OUT/cloud.err" | tail -1)
-    summary "$out" scans submaps trimmed_submaps cloud_frames cloud_frames_dropped cloud_points cloud_keyframes \
-      landmark_keyframes wall_seconds realtime_factor
+    summary "$out" scans submaps trimmed_submaps camera_links_in_graph camera_frames_dropped cloud_frames \
+      cloud_frames_dropped cloud_points cloud_keyframes landmark_keyframes wall_seconds realtime_factor
     python3 - "$OUT/cloud.log" <<'PY'
 import sys
 rows = [list(map(float, l.split())) for l in open(sys.argv[1]) if not l.startswith("#")]

@@ -1430,6 +1430,16 @@
         <translation> · %1 个新节点</translation>
     </message>
     <message>
+        <location line="+3"/>
+        <source> · 1 camera link</source>
+        <translation> · 1 条相机约束</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> · %1 camera links</source>
+        <translation> · %1 条相机约束</translation>
+    </message>
+    <message>
         <location line="+2"/>
         <source> · %1 scans/s</source>
         <translation> · %1 帧扫描/s</translation>

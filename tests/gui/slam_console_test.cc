@@ -197,6 +197,13 @@ TEST_F(SlamConsole, StatusLineShowsModeTrackingAndLoopClosures) {
   // Mapping says so only when it is lost (the scans match nothing).
   EXPECT_EQ(text.contains("lost"), drawn_->tracking == slam::TrackingState::kLost) << text.toStdString();
   EXPECT_TRUE(text.contains(QRegularExpression("\\d+ nodes?"))) << text.toStdString();
+  // The camera's keyframes, registered while the set-up drive turned and drove, are in the
+  // console's pose graph (OnlineSlam's slam-visual thread).
+  const auto links = QRegularExpression("(\\d+) camera links?").match(text);
+  ASSERT_TRUE(links.hasMatch()) << text.toStdString();
+  EXPECT_EQ(links.captured(1).toInt(), drawn_->stats.visual_constraints);
+  EXPECT_GT(drawn_->stats.visual_constraints, 5) << drawn_->stats.camera_keyframes << " keyframes, "
+                                                 << drawn_->stats.camera_failures << " failed";
   EXPECT_TRUE(text.contains(QRegularExpression("[0-9.]+ scans/s"))) << text.toStdString();
   EXPECT_TRUE(text.contains(QRegularExpression("latency [0-9.]+ ms \\(p99 [0-9.]+ ms\\)"))) << text.toStdString();
 }
