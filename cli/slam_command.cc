@@ -236,15 +236,8 @@ int RunSlam(int argc, char** argv) {
     std::cerr << "classmate slam: --cloud builds the 3D map while mapping, not with --localize\n";
     return 2;
   }
-  if (!cloud_path.empty() && !SessionHasCamera(input)) {
-    std::cerr << "classmate slam: --cloud: " << input << " has no camera frames to build a 3D map from\n";
-    return 1;
-  }
   online_options.cloud = !cloud_path.empty();
   online_options.camera_links = use_camera;
-  // The camera's links (on by default) and the 3D map read the session's frames.
-  if (online && (online_options.cloud || use_camera) && online_options.localize.empty() && SessionHasCamera(input))
-    online_options.frames_session = input;
   if (online_options.localize.empty() && (online_options.localizer != "matcher")) {
     std::cerr << "classmate slam: --localizer needs --localize MAP\n";
     return 2;
@@ -266,6 +259,12 @@ int RunSlam(int argc, char** argv) {
     for (std::size_t k = 0; k < log.warnings.size() && k < 20; ++k) std::cerr << "warning: " << log.warnings[k] << "\n";
     if (log.warnings.size() > 20) std::cerr << "warning: ... " << log.warnings.size() - 20 << " more skipped records\n";
     const Rigid2 base_from_laser = log.base_from_laser;
+    // The camera's links (on by default) and the 3D map read the session's frames.
+    const bool camera = (online_options.cloud || use_camera) && online_options.localize.empty() &&
+                        SessionHasCamera(input);
+    if (online_options.cloud && !camera)
+      throw std::runtime_error("--cloud: " + input + " has no camera frames to build a 3D map from");
+    if (online && camera) online_options.frames_session = input;
 
     Summary summary;
     summary.input = input;
@@ -277,6 +276,8 @@ int RunSlam(int argc, char** argv) {
       // The map (online mapping): the native file beside the map_server one.
       if (!map_path.empty() && online_options.localize.empty()) online_options.save_map = map_path;
       online_result = RunOnline(log, config, base_from_laser, online_options);
+      if (!online_result.frames_warning.empty())
+        std::cerr << "warning: the camera's frames end early: " << online_result.frames_warning << "\n";
       if (!cloud_path.empty()) {
         if (!online_result.cloud || !online_result.cloud->points)
           throw std::runtime_error("the 3D map holds nothing: no frame could be placed");
@@ -294,7 +295,7 @@ int RunSlam(int argc, char** argv) {
       // out of the registration's gate), then joined to the graph once the
       // scans at both their ends are in it (the batch collator holds a scan
       // until odometry passes it).
-      if (use_camera && SessionHasCamera(input)) {
+      if (camera) {
         visual = LinkSessionFrames(input, log, LaserOnlyTrajectory(log, config, base_from_laser, initial_pose));
       }
       std::size_t next_link = 0;

@@ -125,15 +125,23 @@ class FrameFeed {
     }
   }
   std::uint64_t frames() const { return frames_; }
+  const std::string& warning() const { return warning_; }
 
  private:
+  // A corrupt or truncated chunk ends the frames there (with a warning), as
+  // the log's reader keeps the scans before it: what was read still counts.
   void Read() {
     pending_.reset();
+    if (!warning_.empty()) return;
     io::SessionRecord record;
-    while (reader_.Next(&record)) {
-      if (record.type != io::SessionChunk::kRgbd) continue;
-      pending_ = std::make_shared<RgbdFrame>(std::move(record.frame));
-      return;
+    try {
+      while (reader_.Next(&record)) {
+        if (record.type != io::SessionChunk::kRgbd) continue;
+        pending_ = std::make_shared<RgbdFrame>(std::move(record.frame));
+        return;
+      }
+    } catch (const io::SessionError& e) {
+      warning_ = e.what();
     }
   }
   io::SessionReader reader_;
@@ -142,6 +150,7 @@ class FrameFeed {
   Eigen::Isometry3d laser_from_camera_, base_from_camera_;
   std::shared_ptr<RgbdFrame> pending_;
   std::uint64_t frames_ = 0;
+  std::string warning_;
 };
 
 }  // namespace
@@ -248,7 +257,10 @@ OnlineRunResult RunOnline(const io::LogData& log, const slam::SlamConfig& config
     mapper->Flush();  // places what is queued at the final snapshot's poses
     result.cloud = mapper->Latest();
   }
-  if (frames) result.frames = frames->frames();
+  if (frames) {
+    result.frames = frames->frames();
+    result.frames_warning = frames->warning();
+  }
   result.snapshots = recorder.snapshots;
   result.tracked_scans = recorder.tracked;
   std::vector<double>& latencies = recorder.latencies;

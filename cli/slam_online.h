@@ -62,6 +62,7 @@ struct OnlineRunResult {
   /// With `cloud`: the live 3D map at the end (after a flush).
   std::shared_ptr<const cloud::CloudSnapshot> cloud;
   std::uint64_t frames = 0;  ///< of `frames_session`, handed on
+  std::string frames_warning;  ///< why the frames ended early (a corrupt chunk), if they did
 };
 
 /// @throws std::exception (bad map file, bad configuration) with a message.

@@ -182,6 +182,20 @@ TEST(SlamCommand, OnlineBuildsTheConsoles3DMapFromTheSessionsFrames) {
             std::string::npos)
       << header;
 
+  // A session cut in half: the frames before the cut still build the map, with a warning.
+  const std::string cut = Temp("cut.cms");
+  fs::copy_file(session, cut, fs::copy_options::overwrite_existing);
+  fs::resize_file(cut, fs::file_size(cut) / 2);
+  const auto half = RunClassmate("slam --online --initial-pose 1,1,0 --input " + cut + " --trajectory " + trajectory +
+                                 " --cloud " + ply);
+  ASSERT_EQ(half.exit_code, 0) << half.err;
+  EXPECT_NE(half.err.find("the camera's frames end early"), std::string::npos) << half.err;
+  const nlohmann::json h = nlohmann::json::parse(half.LastLine());
+  EXPECT_GT(h.at("cloud_frames").get<int>(), 100);
+  EXPECT_LT(h.at("cloud_frames").get<int>(), 301);
+  EXPECT_GT(classmate::io::ReadPly(ply).size(), 10000u);
+  std::remove(cut.c_str());
+
   // Without the camera there is nothing to build it from: a clear error, no file.
   std::remove(ply.c_str());
   ASSERT_EQ(RunClassmate("sim --world " + world + " --duration 5 --no-camera --out " + session).exit_code, 0);
