@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace classmate::slam {
 
@@ -48,10 +47,6 @@ int ScanTrajectory::Nearest(double stamp, double max_gap) const {
 }
 
 Rigid2 ScanTrajectory::node_from_scan(int scan) const { return records_[static_cast<std::size_t>(scan)].node_from_scan; }
-
-double ScanTrajectory::last_stamp() const {
-  return records_.empty() ? -std::numeric_limits<double>::infinity() : records_.back().stamp;
-}
 
 std::optional<Rigid2> ScanTrajectory::LocalPoseAt(double stamp, double max_gap) const {
   auto hi = std::lower_bound(records_.begin(), records_.end(), stamp,

@@ -40,8 +40,6 @@ class ScanTrajectory {
   int node_of(int scan) const { return records_[static_cast<std::size_t>(scan)].node; }
   /// The scan's pose in its node's base frame.
   Rigid2 node_from_scan(int scan) const;
-  /// Stamp of the newest scan (-inf while there is none).
-  double last_stamp() const;
   /// Local SLAM's pose at `stamp`, interpolated between the scans around it;
   /// none across a gap over `max_gap` seconds, nor outside the trajectory.
   std::optional<Rigid2> LocalPoseAt(double stamp, double max_gap = 0.5) const;

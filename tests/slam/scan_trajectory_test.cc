@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 
 namespace classmate::slam {
 namespace {
@@ -42,7 +41,6 @@ ScanTrajectory Drive() {
 
 TEST(ScanTrajectory, LocalPosesAreInterpolatedBetweenScansOnly) {
   const ScanTrajectory trajectory = Drive();
-  EXPECT_DOUBLE_EQ(trajectory.last_stamp(), 4.0);
   ExpectNear(*trajectory.LocalPoseAt(0.0), TruePose(0.0), 1e-12);  // the first scan itself
   ExpectNear(*trajectory.LocalPoseAt(2.0), TruePose(2.0), 1e-12);
   // Halfway between two scans: the chord of a 0.1 m arc of 10 m radius lies
@@ -51,7 +49,6 @@ TEST(ScanTrajectory, LocalPosesAreInterpolatedBetweenScansOnly) {
   EXPECT_FALSE(trajectory.LocalPoseAt(-0.01)) << "before the first scan";
   EXPECT_FALSE(trajectory.LocalPoseAt(4.01)) << "after the last: never extrapolated";
   EXPECT_FALSE(ScanTrajectory().LocalPoseAt(0.0));
-  EXPECT_EQ(ScanTrajectory().last_stamp(), -std::numeric_limits<double>::infinity());
 }
 
 TEST(ScanTrajectory, ALinkBetweenStampsJoinsTheNodesOfTheNearestScans) {
