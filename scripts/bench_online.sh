@@ -29,6 +29,29 @@ summary() {  # JSON line of `classmate slam` -> selected fields
   python3 -c 'import json,sys; s=json.loads(sys.argv[1]); print(" ".join("%s=%s" % (k, s[k]) for k in sys.argv[2:]))' "$@"
 }
 
+memory_summary() {  # a --memory-log file -> growth after the first 600 s (and the 3D map's, if logged)
+  python3 - "$1" <<'PY'
+import sys
+rows = [list(map(float, l.split())) for l in open(sys.argv[1]) if not l.startswith("#")]
+def slope(r, col):
+    t = [x[0] / 3600 for x in r]; y = [x[col] for x in r]
+    mt, my = sum(t) / len(t), sum(y) / len(y)
+    return sum((a - mt) * (b - my) for a, b in zip(t, y)) / sum((a - mt) ** 2 for a in t)
+cloud = len(rows[0]) > 10  # --cloud: the 3D map's columns follow
+if cloud:
+    for x in rows[::10] + [rows[-1]]:
+        print("%5.0f s: RSS %.0f MiB, heap %.0f MiB, cloud %d points (keyframes' %d, %d keyframes), landmark keyframes %d"
+              % (x[0], x[1], x[9], x[10], x[11], x[12], x[13]))
+r = [x for x in rows if x[0] >= 600]
+line = ("after 600 s: RSS %.0f -> %.0f MiB (max %.0f), least-squares slope %.1f MiB/h; heap in use slope %.1f MiB/h;"
+        " kept submaps %d..%d; global queue max %d" % (r[0][1], r[-1][1], max(x[1] for x in r), slope(r, 1),
+        slope(r, 9), min(x[3] for x in r), max(x[3] for x in r), max(x[5] for x in r)))
+if cloud:
+    line += "; cloud points %d -> %d (max %d)" % (r[0][10], r[-1][10], max(x[10] for x in r))
+print(line)
+PY
+}
+
 for part in $PARTS; do
   case $part in
   freiburg)
@@ -79,18 +102,7 @@ PY
     out=$("$CLASSMATE" slam --online --realtime 12 --input "$session" --trajectory "$OUT/memory.txt" \
           --memory-log "$OUT/memory.log" 2> "$OUT/memory.err" | tail -1)
     summary "$out" scans submaps trimmed_submaps loop_closures realtime_factor latency_p99_ms
-    python3 - "$OUT/memory.log" <<'PY'
-import sys
-rows = [list(map(float, l.split())) for l in open(sys.argv[1]) if not l.startswith("#")]
-def slope(r, col):
-    t = [x[0] / 3600 for x in r]; y = [x[col] for x in r]
-    mt, my = sum(t) / len(t), sum(y) / len(y)
-    return sum((a - mt) * (b - my) for a, b in zip(t, y)) / sum((a - mt) ** 2 for a in t)
-r = [x for x in rows if x[0] >= 600]
-print("after 600 s: RSS %.0f -> %.0f MiB (max %.0f), least-squares slope %.1f MiB/h; heap in use slope %.1f MiB/h;"
-      " kept submaps %d..%d; global queue max %d" % (r[0][1], r[-1][1], max(x[1] for x in r), slope(r, 1),
-      slope(r, 9), min(x[3] for x in r), max(x[3] for x in r), max(x[5] for x in r)))
-PY
+    memory_summary "$OUT/memory.log"
     ;;
   cloud)
     echo "## Memory with the live 3D map, 2 h classroom with the camera, 12x"
@@ -101,21 +113,7 @@ PY
           --memory-log "$OUT/cloud.log" 2> "$OUT/cloud.err" | tail -1)
     summary "$out" scans submaps trimmed_submaps camera_links_in_graph camera_frames_dropped cloud_frames \
       cloud_frames_dropped cloud_points cloud_keyframes landmark_keyframes wall_seconds realtime_factor
-    python3 - "$OUT/cloud.log" <<'PY'
-import sys
-rows = [list(map(float, l.split())) for l in open(sys.argv[1]) if not l.startswith("#")]
-def slope(r, col):
-    t = [x[0] / 3600 for x in r]; y = [x[col] for x in r]
-    mt, my = sum(t) / len(t), sum(y) / len(y)
-    return sum((a - mt) * (b - my) for a, b in zip(t, y)) / sum((a - mt) ** 2 for a in t)
-for x in rows[::10] + [rows[-1]]:
-    print("%5.0f s: RSS %.0f MiB, heap %.0f MiB, cloud %d points (keyframes' %d, %d keyframes), landmark keyframes %d"
-          % (x[0], x[1], x[9], x[10], x[11], x[12], x[13]))
-r = [x for x in rows if x[0] >= 600]
-print("after 600 s: RSS %.0f -> %.0f MiB (max %.0f), least-squares slope %.1f MiB/h; heap in use slope %.1f MiB/h;"
-      " cloud points %d -> %d (max %d), slope %.0f points/h" % (r[0][1], r[-1][1], max(x[1] for x in r), slope(r, 1),
-      slope(r, 9), r[0][10], r[-1][10], max(x[10] for x in r), slope(r, 10)))
-PY
+    memory_summary "$OUT/cloud.log"
     ;;
   *) echo "unknown part $part" >&2; exit 2 ;;
   esac

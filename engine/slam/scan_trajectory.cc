@@ -5,15 +5,26 @@
 
 namespace classmate::slam {
 
-std::optional<Rigid2> InterpolatePose(const std::vector<TrajectoryPose>& poses, double stamp, double max_gap) {
-  auto hi = std::lower_bound(poses.begin(), poses.end(), stamp,
-                             [](const TrajectoryPose& p, double s) { return p.stamp < s; });
-  if (hi == poses.end() || hi == poses.begin()) return std::nullopt;
-  const auto lo = hi - 1;
+namespace {
+
+// The pose at `stamp` between the two entries of [begin, end) (sorted by
+// stamp) around it; none across a gap over `max_gap`, nor outside.
+template <class It, class PoseOf>
+std::optional<Rigid2> Interpolate(It begin, It end, double stamp, double max_gap, PoseOf pose_of) {
+  const It hi = std::lower_bound(begin, end, stamp, [](const auto& e, double s) { return e.stamp < s; });
+  if (hi == end || hi == begin) return std::nullopt;
+  const It lo = hi - 1;
   if (hi->stamp - lo->stamp > max_gap) return std::nullopt;
   const double a = (stamp - lo->stamp) / (hi->stamp - lo->stamp);
-  const Rigid2 d = lo->map_from_base.inverse() * hi->map_from_base;
-  return lo->map_from_base * Rigid2(a * d.x, a * d.y, a * d.theta);
+  const Rigid2 d = Between(pose_of(*lo), pose_of(*hi));
+  return pose_of(*lo) * Rigid2(a * d.x, a * d.y, a * d.theta);
+}
+
+}  // namespace
+
+std::optional<Rigid2> InterpolatePose(const std::vector<TrajectoryPose>& poses, double stamp, double max_gap) {
+  return Interpolate(poses.begin(), poses.end(), stamp, max_gap,
+                     [](const TrajectoryPose& p) { return p.map_from_base; });
 }
 
 void ScanTrajectory::Add(double stamp, const Rigid2& local_from_base, int node, const Rigid2& node_local_from_base) {
@@ -49,15 +60,11 @@ int ScanTrajectory::Nearest(double stamp, double max_gap) const {
 Rigid2 ScanTrajectory::node_from_scan(int scan) const { return records_[static_cast<std::size_t>(scan)].node_from_scan; }
 
 std::optional<Rigid2> ScanTrajectory::LocalPoseAt(double stamp, double max_gap) const {
-  auto hi = std::lower_bound(records_.begin(), records_.end(), stamp,
+  auto at = std::lower_bound(records_.begin(), records_.end(), stamp,
                              [](const Record& r, double s) { return r.stamp < s; });
-  if (hi != records_.end() && hi->stamp == stamp) return hi->local_from_base;
-  if (hi == records_.end() || hi == records_.begin()) return std::nullopt;
-  const auto lo = hi - 1;
-  if (hi->stamp - lo->stamp > max_gap) return std::nullopt;
-  const double a = (stamp - lo->stamp) / (hi->stamp - lo->stamp);
-  const Rigid2 d = Between(lo->local_from_base, hi->local_from_base);
-  return lo->local_from_base * Rigid2(a * d.x, a * d.y, a * d.theta);
+  if (at != records_.end() && at->stamp == stamp) return at->local_from_base;  // a scan's own stamp
+  return Interpolate(records_.begin(), records_.end(), stamp, max_gap,
+                     [](const Record& r) { return r.local_from_base; });
 }
 
 std::optional<ScanTrajectory::NodeLink> ScanTrajectory::BetweenNodes(double stamp_from, double stamp_to,
