@@ -117,6 +117,10 @@ struct GlobalSlam::Impl {
   // node in the graph, searched and verified by LoopClosureSearch.
   void SearchLoopClosures(int id) {
     Node& n = node(id);
+    if (!config.loop_from_degenerate_scans && n.weak_axis.squaredNorm() > 0.0) {
+      ++stats.degenerate_nodes_unsearched;
+      return;
+    }
     const Rigid2 map_from_node = graph.pose(n.vertex);
     std::vector<LoopCandidate> candidates;
     for (std::size_t s = 0; s < submaps.size(); ++s) {

@@ -44,6 +44,7 @@ struct GlobalStats {
   int submaps = 0;               ///< submaps in the graph
   int loop_searches = 0;         ///< windowed branch-and-bound searches run
   int loop_closures = 0;         ///< accepted loop-closure constraints
+  int degenerate_nodes_unsearched = 0;  ///< nodes whose degenerate scan searched for none (loop_from_degenerate_scans)
   int global_searches = 0;       ///< whole-submap, full-rotation searches run
   int global_closures = 0;       ///< of which accepted (confirmed and verified)
   /// Confirmed pairs of global or across-break matches the graph did not

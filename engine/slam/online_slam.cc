@@ -264,6 +264,8 @@ struct OnlineSlam::Impl {
     st.submaps = l.submaps;
     st.correlative_searches = l.correlative_searches;
     st.rejected_matches = l.rejected_matches;
+    st.degenerate_matches = l.degenerate_matches;
+    st.degenerate_nodes_unsearched = g.stats.degenerate_nodes_unsearched;
     st.loop_searches = g.stats.loop_searches;
     st.loop_closures = g.stats.loop_closures;
     st.global_searches = g.stats.global_searches;

@@ -193,6 +193,7 @@ SlamStats Slam2D::stats() const {
   s.degenerate_matches = l.degenerate_matches;
   s.loop_searches = g.loop_searches;
   s.loop_closures = g.loop_closures;
+  s.degenerate_nodes_unsearched = g.degenerate_nodes_unsearched;
   s.global_searches = g.global_searches;
   s.global_closures = g.global_closures;
   s.rejected_closures = g.rejected_closures;

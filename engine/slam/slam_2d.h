@@ -33,6 +33,7 @@ struct SlamStats {
   int degenerate_matches = 0;     ///< matches whose translation along a degenerate axis came from odometry
   int loop_searches = 0;          ///< windowed branch-and-bound searches run
   int loop_closures = 0;          ///< accepted loop-closure constraints
+  int degenerate_nodes_unsearched = 0;  ///< degenerate scans' nodes that searched for no loop closure
   int global_searches = 0;        ///< whole-submap searches run
   int global_closures = 0;        ///< of which accepted
   int rejected_closures = 0;      ///< confirmed pairs of matches the graph did not agree with

@@ -72,6 +72,7 @@ const ConfigField kFields[] = {
     {"loop_max_candidates", &C::loop_max_candidates, 0, 1000, "nearest finished submaps tried per node (0: no loop closure)"},
     {"loop_retry_after_failure", &C::loop_retry_after_failure, 0, 1000000, "nodes to wait before retrying a submap that failed"},
     {"loop_retry_after_success", &C::loop_retry_after_success, 0, 1000000, "nodes to wait before searching a submap that just closed again"},
+    {"loop_from_degenerate_scans", &C::loop_from_degenerate_scans, 0, 1, "a node whose scan is degenerate searches for loop closures (true) or not (false)"},
     // Global loop closure by place signature.
     {"global_search_after_seconds", &C::global_search_after_seconds, 0.0, 1e9, "seconds without a closure before the global search runs"},
     {"global_search_every_n_nodes", &C::global_search_every_n_nodes, 1, 1000000, "at most one global verification per this many nodes"},

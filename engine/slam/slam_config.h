@@ -92,6 +92,15 @@ struct SlamConfig {
   int loop_max_candidates = 5;              ///< nearest finished submaps tried per node
   int loop_retry_after_failure = 8;         ///< nodes to wait before retrying a submap that failed
   int loop_retry_after_success = 0;         ///< nodes to wait before searching a submap that just closed again
+  /// A node whose scan is degenerate (localizability.h: a bare corridor)
+  /// searches for loop closures too (true) or not (false). Its match against an old
+  /// submap holds it only across the corridor and in heading, which local
+  /// SLAM's own walls already do, and in the laser-degenerate corridor world
+  /// such closures moved the trajectory along it: 6.0 cm ATE with them,
+  /// 2.9 cm without; with the corridor at 7 degrees to the grid 22.9 against
+  /// 1.5 cm (docs/benchmarks.md). Nodes that see the corridor's end, or
+  /// anything across it, close its loops.
+  bool loop_from_degenerate_scans = false;
 
   // Global loop closure: when no loop has closed for a while, the node's
   // place signature (ScanDescriptor) is compared with every older node's and

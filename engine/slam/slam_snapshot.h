@@ -46,6 +46,8 @@ struct SnapshotStats {
   int submaps = 0;
   int correlative_searches = 0;
   int rejected_matches = 0;        ///< scans placed by odometry
+  int degenerate_matches = 0;      ///< matches that took odometry's motion along a degenerate axis
+  int degenerate_nodes_unsearched = 0;  ///< their nodes that searched for no loop closure
   int loop_searches = 0;
   int loop_closures = 0;
   int global_searches = 0;

@@ -98,8 +98,9 @@ std::pair<double, double> Ate(const std::string& trajectory, const std::string& 
 // Issue 13's laser-degenerate corridor (resources/worlds/corridor.yaml), as
 // docs/benchmarks.md measures it: both end walls beyond the laser's 12 m.
 // Before the degeneracy check the matcher held the robot near where it
-// entered (ATE 8.7 m); the camera's links then hold the corridor's length
-// better than the wheels alone over the four legs.
+// entered (ATE 8.7 m). Along the corridor the wheels and the camera's links
+// decide; the degenerate scans' own loop closures, which moved it along the
+// corridor (6 cm ATE here), are not searched.
 TEST(SlamCommand, TheBareCorridorIsMeasuredAlongItByOdometryAndTheCamerasLinks) {
   const std::string session = Temp("corridor.cms"), trajectory = Temp("corridor.txt");
   const std::string world = std::string(CLASSMATE_RESOURCES_DIR) + "/worlds/corridor.yaml";
@@ -111,9 +112,22 @@ TEST(SlamCommand, TheBareCorridorIsMeasuredAlongItByOdometryAndTheCamerasLinks) 
   ASSERT_EQ(laser.exit_code, 0) << laser.err;
   const nlohmann::json l = nlohmann::json::parse(laser.LastLine());
   EXPECT_GT(l.at("degenerate_matches").get<int>(), l.at("scans").get<int>() / 2);
+  EXPECT_GT(l.at("degenerate_nodes_unsearched").get<int>(), l.at("nodes").get<int>() / 2);
   EXPECT_FALSE(l.contains("camera_links"));
   const auto [laser_ate, laser_aligned] = Ate(trajectory, session);
-  EXPECT_LT(laser_ate, 0.15);
+  EXPECT_LT(laser_ate, 0.045);
+  EXPECT_LT(laser_aligned, 0.02);
+  // With the degenerate scans' loop closures the trajectory slides along the corridor.
+  const std::string with_loops = Temp("loops.yaml");
+  std::ofstream(with_loops) << "loop_from_degenerate_scans: true\n";
+  const auto looped = RunClassmate("slam --input " + session + " --camera off --config " + with_loops +
+                                   " --trajectory " + trajectory);
+  ASSERT_EQ(looped.exit_code, 0) << looped.err;
+  const nlohmann::json lj = nlohmann::json::parse(looped.LastLine());
+  EXPECT_EQ(lj.at("degenerate_nodes_unsearched").get<int>(), 0);
+  EXPECT_GT(lj.at("loop_closures").get<int>(), 50);
+  EXPECT_GT(Ate(trajectory, session).first, 1.5 * laser_ate);
+  std::remove(with_loops.c_str());
 
   const auto camera = RunClassmate("slam --input " + session + " --trajectory " + trajectory);
   ASSERT_EQ(camera.exit_code, 0) << camera.err;
@@ -122,9 +136,11 @@ TEST(SlamCommand, TheBareCorridorIsMeasuredAlongItByOdometryAndTheCamerasLinks) 
   EXPECT_LE(c.at("camera_links").get<int>() + c.at("camera_failures").get<int>(),
             c.at("camera_keyframes").get<int>());
   EXPECT_GT(c.at("camera_links_in_graph").get<int>(), c.at("camera_links").get<int>() * 9 / 10);
+  // The links' bias (-0.3 %, docs/benchmarks.md) is above the simulated
+  // wheels' here: they hold the corridor about as well, not better.
   const auto [camera_ate, camera_aligned] = Ate(trajectory, session);
-  EXPECT_LT(camera_ate, laser_ate);
-  EXPECT_LT(camera_aligned, 0.8 * laser_aligned);
+  EXPECT_LT(camera_ate, 0.05);
+  EXPECT_LT(camera_aligned, 0.025);
 
   EXPECT_EQ(RunClassmate("slam --input " + session + " --camera maybe --trajectory " + trajectory).exit_code, 2);
 
@@ -134,6 +150,8 @@ TEST(SlamCommand, TheBareCorridorIsMeasuredAlongItByOdometryAndTheCamerasLinks) 
   ASSERT_EQ(online_laser.exit_code, 0) << online_laser.err;
   EXPECT_FALSE(nlohmann::json::parse(online_laser.LastLine()).contains("camera_links"));
   const auto [online_laser_ate, online_laser_aligned] = Ate(trajectory, session);
+  EXPECT_LT(online_laser_ate, 0.045);
+  EXPECT_LT(online_laser_aligned, 0.02);
   const auto online = RunClassmate("slam --online --input " + session + " --trajectory " + trajectory);
   ASSERT_EQ(online.exit_code, 0) << online.err;
   const nlohmann::json o = nlohmann::json::parse(online.LastLine());
@@ -142,8 +160,8 @@ TEST(SlamCommand, TheBareCorridorIsMeasuredAlongItByOdometryAndTheCamerasLinks) 
   EXPECT_GT(o.at("camera_links_in_graph").get<int>(), 100);
   EXPECT_LE(o.at("camera_links_in_graph").get<int>(), o.at("camera_links").get<int>());
   const auto [online_ate, online_aligned] = Ate(trajectory, session);
-  EXPECT_LT(online_ate, 0.8 * online_laser_ate);
-  EXPECT_LT(online_aligned, online_laser_aligned);
+  EXPECT_LT(online_ate, 0.05);
+  EXPECT_LT(online_aligned, 0.025);
   std::remove(session.c_str());
   std::remove(trajectory.c_str());
 }
