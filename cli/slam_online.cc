@@ -117,6 +117,8 @@ class FrameFeed {
         engine_->AddRgbd(frame, base_from_camera_);
       }
       if (mapper_ != nullptr) {
+        // The engine's first snapshot places the frames after the first scan.
+        if (lossless && scan_fed_ && !have_snapshot_) have_snapshot_ = mapper_->WaitForSnapshot(std::chrono::seconds(10));
         if (lossless) mapper_->WaitForRoom();
         mapper_->AddFrame(frame, laser_from_camera_);
       }
@@ -124,6 +126,8 @@ class FrameFeed {
       Read();
     }
   }
+  /// The replay handed the engine a scan.
+  void ScanFed() { scan_fed_ = true; }
   std::uint64_t frames() const { return frames_; }
   const std::string& warning() const { return warning_; }
 
@@ -150,6 +154,7 @@ class FrameFeed {
   Eigen::Isometry3d laser_from_camera_, base_from_camera_;
   std::shared_ptr<RgbdFrame> pending_;
   std::uint64_t frames_ = 0;
+  bool scan_fed_ = false, have_snapshot_ = false;
   std::string warning_;
 };
 
@@ -234,6 +239,7 @@ OnlineRunResult RunOnline(const io::LogData& log, const slam::SlamConfig& config
         wait_for(scan.stamp);
         engine->AddScan(scan, base_from_laser);
         if (mapper) mapper->AddScan(scan, base_from_laser);
+        if (frames) frames->ScanFed();
         sample(scan.stamp);
         return true;
       });

@@ -112,6 +112,7 @@ void CloudMapper::OnSnapshot(std::shared_ptr<const slam::SlamSnapshot> snapshot)
     snapshot_ = std::move(snapshot);
   }
   wake_.notify_one();
+  flushed_.notify_all();  // WaitForSnapshot()
 }
 
 void CloudMapper::Reset() {
@@ -144,6 +145,11 @@ void CloudMapper::Flush() {
 void CloudMapper::WaitForRoom() {
   std::unique_lock<std::mutex> lock(mutex_);
   flushed_.wait(lock, [&] { return pending_frames_ == 0 || stop_; });
+}
+
+bool CloudMapper::WaitForSnapshot(std::chrono::milliseconds limit) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return flushed_.wait_for(lock, limit, [&] { return snapshot_ != nullptr || stop_; });
 }
 
 std::shared_ptr<const CloudSnapshot> CloudMapper::Latest() const {

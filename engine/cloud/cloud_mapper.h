@@ -15,6 +15,7 @@
 // When frames come faster than they are placed, the newest wait and the
 // older are dropped (counted), never the sensor path slowed.
 
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -79,6 +80,10 @@ class CloudMapper {
   /// frame calls it before AddFrame (live, the newest wait and the older are
   /// dropped instead).
   void WaitForRoom();
+  /// Blocks until a snapshot has come (at most `limit`; false if none did):
+  /// a replay that has handed the engine a scan waits for it before the
+  /// frames after, which would otherwise find nothing to be placed by.
+  bool WaitForSnapshot(std::chrono::milliseconds limit);
 
   std::shared_ptr<const CloudSnapshot> Latest() const;
   /// The landmarks' keyframes kept in this map frame so far (thread-safe;

@@ -466,7 +466,10 @@ void OnlineSlam::AddRgbd(const std::shared_ptr<const RgbdFrame>& frame, const Ei
 }
 
 void OnlineSlam::WaitForCamera() {
-  if (impl_->visual) impl_->visual->Drain();
+  // Frames a lagging local SLAM cannot place yet wait in the worker's queue;
+  // a replay waits for room rather than drop them (10 s: a laser gone silent
+  // would leave them waiting for ever).
+  if (impl_->visual) impl_->visual->WaitForRoom(std::chrono::seconds(10));
 }
 
 void OnlineSlam::Flush() {

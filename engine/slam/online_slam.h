@@ -58,9 +58,10 @@ class OnlineSlam : public SlamRuntime {
   void AddOdometry(const OdometryReading& reading) override;
   void AddScan(const LaserScan& scan, const Rigid2& base_from_laser) override;
   void AddRgbd(const std::shared_ptr<const RgbdFrame>& frame, const Eigen::Isometry3d& base_from_camera) override;
-  /// Blocks until the frames local SLAM can already place are registered: a
-  /// replay as fast as it can calls it before AddRgbd, so that none is
-  /// dropped (live, the oldest waiting frame makes room for the newest).
+  /// Blocks until the frames local SLAM can already place are registered and
+  /// the next frame has room (at most 10 s): a replay as fast as it can calls
+  /// it before AddRgbd, so that none is dropped when local SLAM lags (live,
+  /// the oldest waiting frame makes room for the newest).
   void WaitForCamera();
   void Flush() override;
   std::shared_ptr<const SlamSnapshot> LatestSnapshot() const override;

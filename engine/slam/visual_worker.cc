@@ -57,6 +57,13 @@ void VisualWorker::Drain() {
   idle_.wait(lock, [this] { return stop_ || (!busy_ && !Ready()); });
 }
 
+bool VisualWorker::WaitForRoom(std::chrono::milliseconds limit) {
+  Drain();
+  std::unique_lock<std::mutex> lock(mutex_);
+  // The worker notifies idle_ each time it takes a frame; ScanProcessed wakes it.
+  return idle_.wait_for(lock, limit, [this] { return stop_ || static_cast<int>(queue_.size()) < max_pending_; });
+}
+
 VisualWorkerStats VisualWorker::stats() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return stats_;

@@ -14,6 +14,7 @@
 // than one streamed live. Internal to engine/slam.
 
 #include <Eigen/Geometry>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -56,6 +57,11 @@ class VisualWorker {
   /// Blocks until every frame stamped at or before the newest processed scan
   /// is registered (its link handed on) or dropped.
   void Drain();
+  /// Drain(), then blocks until a frame can be added without dropping one:
+  /// frames waiting for local SLAM fill the queue when it falls behind a
+  /// replay. Gives up after `limit` (frames that no scan will ever place: the
+  /// laser fell silent) and returns false.
+  bool WaitForRoom(std::chrono::milliseconds limit);
   VisualWorkerStats stats() const;
 
  private:

@@ -5,10 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "engine/sim/rgbd_camera.h"
@@ -150,6 +152,29 @@ TEST_F(VisualLinker320, TheEnginesWorkerDropsTheOldestFrameWhenBehindAndSurvives
   worker.Drain();
   EXPECT_EQ(worker.stats().malformed, 1u);
   EXPECT_GE(linked, 1) << "the frames after the corrupt one still link";
+}
+
+// A replay as fast as it can (OnlineSlam::WaitForCamera): when local SLAM
+// lags, the frames waiting for it fill the queue; the replay waits for room
+// instead of dropping one, and gives up when no scan ever comes.
+TEST_F(VisualLinker320, TheEnginesWorkerMakesAReplayWaitForRoomWhileLocalSlamLags) {
+  slam::VisualWorker worker(
+      VisualLinkConfig{}, [](double stamp) -> std::optional<Rigid2> { return Drive(stamp); },
+      [](const VisualLink&) {}, false, 3);
+  for (int k = 0; k < 3; ++k) worker.AddFrame(Render(k / 15.0, Drive(k / 15.0)), base_from_camera_);
+  EXPECT_FALSE(worker.WaitForRoom(std::chrono::milliseconds(200))) << "no scan processed: no room";
+  // Local SLAM catches up on another thread while the replay waits.
+  std::thread local([&worker] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    worker.ScanProcessed(0.1);
+  });
+  EXPECT_TRUE(worker.WaitForRoom(std::chrono::seconds(30)));
+  local.join();
+  worker.AddFrame(Render(0.2, Drive(0.2)), base_from_camera_);
+  EXPECT_EQ(worker.stats().dropped, 0u);
+  worker.ScanProcessed(1.0);
+  worker.Drain();
+  EXPECT_EQ(worker.stats().linker.frames, 4);
 }
 
 }  // namespace
