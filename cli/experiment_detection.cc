@@ -37,6 +37,7 @@ const char kUsage[] =
     "                 --names its class names (default M with .names); a YOLOv5/v8 export needs\n"
     "                 --input WxH (e.g. 640x640)\n"
     "  --no-detector  geometry only (fused_detector is then fused)\n"
+    "  --no-map       do not map the empty room with SLAM first: tracking gets no static map\n"
     "  --track-process-noise A, --track-measurement-noise M\n"
     "                 the tracker's white acceleration (m/s^2, default 2) and box-centre error\n"
     "                 (m, default 0.15)\n"
@@ -73,6 +74,8 @@ int RunDetectionExperiment(int argc, char** argv) {
       input = argv[++i];
     else if (a == "--no-detector")
       no_detector = true;
+    else if (a == "--no-map")
+      options.static_map = false;
     else if (a == "--runs" && has_value)
       ok = ParseNumber(argv[++i], &runs) && runs >= 1 && runs <= 10000 && runs == std::floor(runs);
     else if (a == "--seed" && has_value)
@@ -166,6 +169,14 @@ int RunDetectionExperiment(int argc, char** argv) {
     out["runs"] = r.runs;
     out["frames"] = r.frames;
     out["detector"] = no_detector ? "" : model;
+    out["static_map"] = r.static_map;
+    out["map_alignment_rms_m"] = r.map_alignment_rms;
+    out["mapping_seconds"] = r.mapping_seconds;
+    out["mapped_dropped"] = r.mapped_dropped;
+    if (r.static_map)
+      std::printf("static map: SLAM's of the empty room (%.0f s, %.3f m from the world); %ld "
+                  "obstacles left out of tracking as mapped\n",
+                  r.mapping_seconds, r.map_alignment_rms, r.mapped_dropped);
     std::printf(
         "mAP@0.5 %.4f; child recall within 4 m %.4f (%d boxes); %d id switches in %.0f track-s "
         "(%.2f per 100 s)\n",

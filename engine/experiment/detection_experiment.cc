@@ -132,6 +132,7 @@ class Scorer : public sim::SensorSink {
     if (frame_counter_++ % options_.frame_every != 0) return;
     const perception::PerceptionStep step = pipeline_->AddFrame(truth.map_from_camera, frame);
     ++report_->frames;
+    report_->mapped_dropped += step.mapped_dropped;
     step_ms.push_back(step.total_ms);
     if (pipeline_->has_detector()) detector_ms.push_back(step.detector_ms);
     const double dt = step_seconds_;
@@ -319,6 +320,15 @@ DetectionReport RunDetectionExperiment(const world::World& world, const sim::Sim
   if (!options.detector.model_path.empty())
     detector = std::make_unique<perception::YoloDetector>(options.detector);
   perception::PerceptionPipeline pipeline(options.pipeline, std::move(detector));
+  if (options.static_map) {
+    const auto tm = std::chrono::steady_clock::now();
+    const MappingResult mapping = MapWorld(world, sim_config, options.slam, options.mapping);
+    pipeline.SetMap(mapping.grid);
+    report.static_map = true;
+    report.map_alignment_rms = mapping.alignment_rms;
+    report.mapping_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - tm).count();
+  }
   perception::ApAccumulator ap(perception::kNumClasses);
   Scorer scorer(world, options, sim_config.camera.rate_hz, &pipeline, &ap, &report);
   for (int run = 0; run < options.runs; ++run) {

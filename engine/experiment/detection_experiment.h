@@ -21,6 +21,12 @@
 //  - tracking: each child in view within 4 m is matched to the nearest
 //    confirmed track (<= 0.4 m); a change of track is an identity switch;
 //    velocity error of walking children (>= 0.2 m/s).
+// With `static_map` (the default), the room is first mapped empty by SLAM
+// (MapWorld, as the navigation experiment does) and perception is given
+// that map, as the console gives it SLAM's: what the map holds is left out
+// of tracking. The map frame is taken for the world's (the map is anchored
+// at the world's start pose); SLAM's residual error, `map_alignment_rms`,
+// is left in between the map and the true poses.
 
 #include <array>
 #include <cstdint>
@@ -28,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/experiment/mapping_run.h"
 #include "engine/perception/pipeline.h"
 #include "engine/perception/yolo_detector.h"
 #include "engine/sim/simulator.h"
@@ -48,6 +55,10 @@ struct DetectionOptions {
   double child_range = 4.0;   ///< m
   perception::PipelineConfig pipeline;
   perception::DetectorConfig detector;  ///< empty model_path: no recognition
+  bool static_map = true;  ///< map the empty room with SLAM first and give perception the map
+  MappingOptions mapping;  ///< camera off by default: the map is the laser's
+  slam::SlamConfig slam;
+  DetectionOptions() { mapping.camera = false; }
 };
 
 struct ModalityScore {
@@ -72,6 +83,10 @@ struct DetectionReport {
   double step_ms_median = 0.0, step_ms_p95 = 0.0;
   int frames = 0, runs = 0;
   double wall_seconds = 0.0;
+  bool static_map = false;
+  double map_alignment_rms = 0.0;  ///< m: SLAM's map against the world (MappingResult)
+  double mapping_seconds = 0.0;    ///< s of wall time the mapping drive took
+  long mapped_dropped = 0;         ///< obstacles left out of tracking as mapped structure
 };
 
 /// @throws std::invalid_argument for bad options, perception::DetectorError for a bad model.

@@ -13,6 +13,7 @@ classmate_library(classmate_perception
     geometric_detector.cc
     recognition_fusion.cc
     tracker.cc
+    mapped_structure.cc
     pipeline.cc
     recognition_score.cc
     live_perception.cc

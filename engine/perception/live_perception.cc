@@ -13,34 +13,10 @@ namespace classmate::perception {
 
 namespace {
 
-constexpr std::int8_t kMappedOccupied = 65;  // map_server's occupied threshold (percent)
-constexpr double kMappedFraction = 0.6;
-
 std::string Lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
-}
-
-// Whether most of an obstacle's footprint lies on what the SLAM map already
-// holds as occupied (within a cell): a piece of wall the clustering cut
-// off, not news. Chairs and tables stand on a few mapped legs and stay.
-bool OnMappedStructure(const Obstacle& o, const OccupancyGrid& map) {
-  const double step = map.limits.resolution;
-  if (step <= 0.0) return false;
-  int samples = 0, occupied = 0;
-  for (double x = o.min.x(); x <= o.max.x() + 1e-9; x += step) {
-    for (double y = o.min.y(); y <= o.max.y() + 1e-9; y += step) {
-      const Eigen::Array2i c = map.limits.CellOf({x, y});
-      bool hit = false;
-      for (int dy = -1; dy <= 1 && !hit; ++dy)
-        for (int dx = -1; dx <= 1 && !hit; ++dx)
-          hit = map.at({c.x() + dx, c.y() + dy}) >= kMappedOccupied;
-      ++samples;
-      occupied += hit;
-    }
-  }
-  return samples > 0 && occupied >= kMappedFraction * samples;
 }
 
 }  // namespace
@@ -249,6 +225,7 @@ void LivePerception::Process(const Item& item) {
   const Eigen::Isometry3d map_from_camera =
       Lift(map_from_base) *
       CameraOnBase(st.base_from_laser, item.laser_from_camera, options_.laser_height);
+  st.pipeline.SetMap(map);
   PerceptionStep step = st.pipeline.AddFrame(map_from_camera, frame);
   ++st.frames_perceived;
 
@@ -256,13 +233,8 @@ void LivePerception::Process(const Item& item) {
   out->stamp = frame.stamp;
   out->frame = item.frame;
   out->boxes = std::move(step.boxes);
-  for (Obstacle& o : step.tracks) {
-    if (o.cls < 0 && map && OnMappedStructure(o, *map)) {
-      ++st.mapped_dropped;
-      continue;
-    }
-    out->obstacles.push_back(std::move(o));
-  }
+  st.mapped_dropped += static_cast<std::uint64_t>(step.mapped_dropped);
+  out->obstacles = std::move(step.tracks);
   out->mapped_dropped = st.mapped_dropped;
   out->class_names = class_names_;
   out->person_class = person_class_;

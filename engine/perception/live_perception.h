@@ -46,7 +46,7 @@ struct PerceptionSnapshot {
   std::uint64_t frames_perceived = 0;
   std::uint64_t frames_skipped = 0;   ///< dropped waiting, or within min_period of the last
   std::uint64_t frames_unplaced = 0;  ///< before SLAM's first snapshot, odometry or scan (the mount)
-  std::uint64_t mapped_dropped = 0;   ///< tracks left out as mapped structure, so far
+  std::uint64_t mapped_dropped = 0;   ///< obstacles left out of tracking as mapped structure, so far
   std::string detector_error;  ///< why there is no detector (empty: none asked for, or it runs)
 
   /// The obstacle's class name ("" when not recognised).

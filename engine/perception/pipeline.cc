@@ -43,7 +43,19 @@ PerceptionStep PerceptionPipeline::AddFrame(const Eigen::Isometry3d& map_from_ca
   } else {
     step.recognised = step.fused;
   }
-  step.tracks = tracker_.Update(frame.stamp, step.recognised);
+  if (map_) {
+    std::vector<Obstacle> news;
+    news.reserve(step.recognised.size());
+    for (const Obstacle& o : step.recognised) {
+      if (o.cls < 0 && OnMappedStructure(o, *map_, config_.mapped))
+        ++step.mapped_dropped;
+      else
+        news.push_back(o);
+    }
+    step.tracks = tracker_.Update(frame.stamp, news);
+  } else {
+    step.tracks = tracker_.Update(frame.stamp, step.recognised);
+  }
   step.total_ms = MsSince(t0);
   return step;
 }

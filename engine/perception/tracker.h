@@ -2,14 +2,22 @@
 // Identities and velocities for obstacles across frames: one constant-
 // velocity Kalman filter per track (state x, y, vx, vy in the map), greedy
 // association of detections to predicted tracks by Mahalanobis distance
-// within a gate plus a footprint-size term, cheapest first, confirmed
-// tracks before new ones (Deep SORT's matching cascade, by hits: a child's
-// track is not lost to a track born from noise beside it). A track is
-// confirmed after `confirm_hits` updates and dropped after `max_unseen`
-// seconds without one. Its class is
-// the detector's vote summed over the track's life (scores), so one bad
-// frame does not turn a child into a chair; its box is the last one seen.
-// Static obstacles (furniture) are tracked too: their velocity stays near 0.
+// within a gate plus a footprint-size term, cheapest first, in Deep SORT's
+// matching cascade: confirmed tracks before new ones (a child's track is
+// not lost to a track born from noise beside it), then the most recently
+// seen first. A body seen in pieces (a child half hidden by a post or a
+// chair leg) is one track: a piece left over beside a track's matched
+// detection joins it when together they stay body-sized, and leftover
+// pieces of one new body start one track. A track is confirmed after
+// `confirm_hits` updates and leaves the output after `max_unseen` seconds
+// without one; a confirmed one is then kept aside for `reacquire_seconds`
+// and taken back, with its identity, by a new body where it could have
+// walked to meanwhile (a child that reappears from behind another). Its
+// class is the detector's vote summed over the track's life (scores), so
+// one bad frame does not turn a child into a chair; its box is the last
+// one seen. Static obstacles (furniture) are tracked too: their velocity
+// stays near 0. What the static map holds is left out before tracking
+// (PerceptionPipeline, mapped_structure.h).
 
 #include <vector>
 
@@ -30,6 +38,18 @@ struct TrackerConfig {
   int confirm_hits = 2;
   double max_unseen = 1.0;  ///< s
   double max_speed = 3.0;   ///< m/s, velocities are clamped to this
+  /// m: a detection left over this close to a track's matched one is
+  /// another piece of the same body, if together they stay within
+  /// `max_body` (m: a child's footprint, 0.3..0.5 m, with margin)
+  double absorb_radius = 0.35;
+  double max_body = 0.6;
+  /// s a lost confirmed track can be taken back; a new body takes it when
+  /// it lies within reacquire_radius + reacquire_speed x (time lost) of
+  /// where the track was last seen (m, m/s: a child walks on slowly behind
+  /// what hides it, or stands)
+  double reacquire_seconds = 3.0;
+  double reacquire_radius = 0.3;
+  double reacquire_speed = 0.5;
 };
 
 struct Track {
@@ -39,6 +59,7 @@ struct Track {
   Eigen::Matrix4d covariance = Eigen::Matrix4d::Identity();
   double first_seen = 0.0, last_seen = 0.0;
   int hits = 0;
+  int misses = 0;  ///< updates in a row without a detection
   std::vector<float> class_votes;  ///< summed detector scores per class
 };
 
@@ -51,12 +72,21 @@ class Tracker {
   /// the voted class).
   std::vector<Obstacle> Update(double stamp, const std::vector<Obstacle>& detections);
   const std::vector<Track>& tracks() const { return tracks_; }
-  void Clear() { tracks_.clear(); }
+  void Clear() {
+    tracks_.clear();
+    lost_.clear();
+  }
 
  private:
   void Predict(Track& t, double dt) const;
+  void Correct(Track& t, const Obstacle& d, double stamp) const;
+  /// The detection index per track (-1: none).
+  std::vector<int> Associate(const std::vector<Obstacle>& detections) const;
+  /// A new track for `body`, or a lost one taken back.
+  void StartTrack(const Obstacle& body, double stamp);
   TrackerConfig config_;
   std::vector<Track> tracks_;
+  std::vector<Track> lost_;  ///< confirmed, unseen longer than max_unseen
   double last_stamp_ = -1.0;
   int next_id_ = 0;
 };

@@ -36,6 +36,9 @@ TEST(DetectionExperiment, ScoresEveryModalityOnAShortDrive) {
   }
   EXPECT_GT(r.map50, 0.5);
   EXPECT_GT(r.frames, 50);
+  EXPECT_TRUE(r.static_map) << "tracking is given SLAM's map of the empty room";
+  EXPECT_LT(r.map_alignment_rms, 0.05);
+  EXPECT_GT(r.mapped_dropped, r.frames) << "walls' pieces and mapped legs are not tracked";
 }
 
 TEST(DetectionExperiment, RefusesBadOptionsAndBadModels) {

@@ -19,6 +19,7 @@ classmate_test(perception_test
     yolo_detector_test.cc
     geometric_detector_test.cc
     tracker_test.cc
+    pipeline_test.cc
     recognition_test.cc
     live_perception_test.cc
   DEPS classmate_perception classmate_experiment classmate_sim classmate_world)

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "engine/sim/random.h"
+#include "tests/perception/disc_scan.h"
 #include "engine/sim/rgbd_camera.h"
 #include "engine/sim/simulator.h"
 #include "engine/world/world_loader.h"
@@ -29,41 +30,13 @@ robot:
   start: [0.5, 2.0, 0]
 )";
 
-// A scan of circles (obstacles) inside a square room, from `origin`.
-LaserScan Scan(const Eigen::Vector2d& origin,
-               const std::vector<std::pair<Eigen::Vector2d, double>>& discs, double room = 6.0) {
-  LaserScan s;
-  s.angle_min = static_cast<float>(-M_PI);
-  s.angle_increment = static_cast<float>(M_PI / 360.0);
-  s.angle_max = static_cast<float>(M_PI - M_PI / 360.0);
-  s.range_min = 0.1f;
-  s.range_max = 12.0f;
-  for (int i = 0; i < 720; ++i) {
-    const double a = s.angle_min + i * s.angle_increment;
-    const Eigen::Vector2d d(std::cos(a), std::sin(a));
-    double r = 1e9;  // the room's walls at 0 and `room`
-    for (int k = 0; k < 2; ++k) {
-      if (std::abs(d[k]) > 1e-9) {
-        const double t0 = (0.0 - origin[k]) / d[k], t1 = (room - origin[k]) / d[k];
-        r = std::min(r, t0 > 0 ? t0 : 1e9);
-        r = std::min(r, t1 > 0 ? t1 : 1e9);
-      }
-    }
-    for (const auto& [c, radius] : discs) {
-      const Eigen::Vector2d oc = origin - c;
-      const double b = oc.dot(d), q = oc.squaredNorm() - radius * radius, disc = b * b - q;
-      if (disc >= 0 && -b - std::sqrt(disc) > 0) r = std::min(r, -b - std::sqrt(disc));
-    }
-    s.ranges.push_back(static_cast<float>(r));
-  }
-  return s;
-}
+using testing::DiscScan;
 
 TEST(GeometricDetector, LaserClustersLeaveTheWallsOut) {
   GeometricDetector g;
   const std::vector<std::pair<Eigen::Vector2d, double>> discs = {{{2.0, 3.0}, 0.2},
                                                                  {{4.5, 1.5}, 0.05}};
-  const auto obstacles = g.FromScan(Rigid2(3.0, 3.0, 0.0), Scan({3.0, 3.0}, discs));
+  const auto obstacles = g.FromScan(Rigid2(3.0, 3.0, 0.0), DiscScan({3.0, 3.0}, discs));
   ASSERT_EQ(obstacles.size(), 2u);
   for (const auto& [c, radius] : discs) {
     const bool found = std::any_of(obstacles.begin(), obstacles.end(), [&](const Obstacle& o) {
@@ -161,7 +134,7 @@ TEST_F(DepthRoom, FusionJoinsTheTableLegsIntoTheTable) {
   for (double sx : {-1.0, 1.0}) {
     for (double sy : {-1.0, 1.0}) legs.push_back({{3.2 + sx * 0.465, 1.2 + sy * 0.265}, 0.025});
   }
-  const auto laser = g.FromScan(Rigid2(1.6, 1.2, 0.0), Scan({1.6, 1.2}, legs));
+  const auto laser = g.FromScan(Rigid2(1.6, 1.2, 0.0), DiscScan({1.6, 1.2}, legs));
   const auto fused = g.Fuse(laser, depth);
   // Seen at a grazing angle the top comes in strips (rows of pixels 10-20 cm
   // apart on it): the legs join the strips and leg clusters they fall in.
