@@ -44,9 +44,9 @@ struct TrackerConfig {
   double absorb_radius = 0.35;
   double max_body = 0.6;
   /// s a lost confirmed track can be taken back; a new body takes it when
-  /// it lies within reacquire_radius + reacquire_speed x (time lost) of
-  /// where the track was last seen (m, m/s: a child walks on slowly behind
-  /// what hides it, or stands)
+  /// it lies within reacquire_radius + reacquire_speed x (time since the
+  /// track was last seen) of its predicted position when it was dropped
+  /// (m, m/s: a child walks on slowly behind what hides it, or stands)
   double reacquire_seconds = 3.0;
   double reacquire_radius = 0.3;
   double reacquire_speed = 0.5;
