@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 namespace classmate::perception {
@@ -90,7 +91,7 @@ TEST(Tracker, AChildHiddenForAWhileIsTakenBackWhereItCouldHaveWalked) {
   ASSERT_EQ(out.size(), 2u);
   std::sort(out.begin(), out.end(),
             [](const Obstacle& a, const Obstacle& b) { return a.centre2d().x() < b.centre2d().x(); });
-  EXPECT_EQ(out[0].track_id, id) << "0.7 m from where it was lost, 2 s later";
+  EXPECT_EQ(out[0].track_id, id) << "0.7 m from where it was last seen, 2.2 s later";
   EXPECT_NE(out[1].track_id, id);
   Tracker later;
   for (int k = 0; k < 10; ++k) out = later.Update(0.2 * k, {At({1.0, 2.0})});
