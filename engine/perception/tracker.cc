@@ -66,7 +66,6 @@ void Tracker::Correct(Track& t, const Obstacle& d, double stamp) const {
   if (speed > config_.max_speed) t.state.tail<2>() *= config_.max_speed / speed;
   t.obstacle = d;
   t.last_seen = stamp;
-  t.misses = 0;
   ++t.hits;
   Vote(&t, d);
 }
@@ -102,7 +101,7 @@ std::vector<int> Tracker::Associate(const std::vector<Obstacle>& detections) con
     const Track &ta = tracks_[a.track], &tb = tracks_[b.track];
     const bool ca = ta.hits >= config_.confirm_hits, cb = tb.hits >= config_.confirm_hits;
     if (ca != cb) return ca;
-    if (ta.misses != tb.misses) return ta.misses < tb.misses;
+    if (ta.last_seen != tb.last_seen) return ta.last_seen > tb.last_seen;
     return a.d < b.d;
   });
   std::vector<int> assigned(tracks_.size(), -1);
@@ -143,7 +142,6 @@ void Tracker::StartTrack(const Obstacle& body, double stamp) {
   t.covariance =
       Eigen::Vector4d(r2, r2, 1.0, 1.0).asDiagonal();  // a new track may move at ~1 m/s
   t.last_seen = stamp;
-  t.misses = 0;
   ++t.hits;
   Vote(&t, body);
   tracks_.push_back(std::move(t));
@@ -184,10 +182,7 @@ std::vector<Obstacle> Tracker::Update(double stamp, const std::vector<Obstacle>&
     det_used[j] = true;
   }
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
-    if (assigned[i] >= 0)
-      Correct(tracks_[i], measured[i], stamp);
-    else
-      ++tracks_[i].misses;
+    if (assigned[i] >= 0) Correct(tracks_[i], measured[i], stamp);
   }
   // What is left starts tracks; the pieces of one new body start one.
   for (std::size_t j = 0; j < detections.size(); ++j) {

@@ -59,7 +59,6 @@ struct Track {
   Eigen::Matrix4d covariance = Eigen::Matrix4d::Identity();
   double first_seen = 0.0, last_seen = 0.0;
   int hits = 0;
-  int misses = 0;  ///< updates in a row without a detection
   std::vector<float> class_votes;  ///< summed detector scores per class
 };
 
