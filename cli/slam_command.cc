@@ -111,13 +111,14 @@ void PrintSummary(const Summary& s) {
       "\"loop_searches\": %d, \"loop_closures\": %d, \"global_searches\": %d, \"global_closures\": %d, "
       "\"rejected_closures\": %d, \"tracking_breaks\": %d, "
       "\"correlative_searches\": %d, \"rejected_matches\": %d, \"degenerate_matches\": %d, "
-      "\"degenerate_nodes_unsearched\": %d, "
+      "\"degenerate_nodes_unsearched\": %d, \"recoveries_held_along_weak_axis\": %d, "
       "\"optimizations\": %d, \"trimmed_submaps\": %d, "
       "\"dropped_readings\": %llu, \"skipped_records\": %zu, \"data_seconds\": %.3f, \"wall_seconds\": %.3f, "
       "\"realtime_factor\": %.2f",
       s.input.c_str(), s.mode.c_str(), t.scans, t.nodes, t.submaps, t.loop_searches, t.loop_closures,
       t.global_searches, t.global_closures, t.rejected_closures, t.tracking_breaks, t.correlative_searches,
-      t.rejected_matches, t.degenerate_matches, t.degenerate_nodes_unsearched, t.optimizations, t.trimmed_submaps,
+      t.rejected_matches, t.degenerate_matches, t.degenerate_nodes_unsearched, t.recoveries_held_along_weak_axis,
+      t.optimizations, t.trimmed_submaps,
       static_cast<unsigned long long>(t.dropped_readings), s.skipped, s.data, s.wall,
       s.wall > 0 ? s.data / s.wall : 0.0);
   if (s.online != nullptr) {
@@ -157,6 +158,7 @@ slam::SlamStats FromSnapshot(const slam::SnapshotStats& s) {
   t.correlative_searches = s.correlative_searches;
   t.rejected_matches = s.rejected_matches;
   t.degenerate_matches = s.degenerate_matches;
+  t.recoveries_held_along_weak_axis = s.recoveries_held_along_weak_axis;
   t.degenerate_nodes_unsearched = s.degenerate_nodes_unsearched;
   t.loop_searches = s.loop_searches;
   t.loop_closures = s.loop_closures;

@@ -14,6 +14,9 @@ namespace classmate::slam {
 namespace {
 
 constexpr double kDegree = M_PI / 180.0;
+// Normals a scan needs before its least-constrained direction means anything
+// (ScanLocalizability's default).
+constexpr int kMinNormals = 20;
 
 }  // namespace
 
@@ -149,10 +152,17 @@ Rigid2 LocalSlam::MatchLocal(const PointCloud& filtered, const PointCloud& spars
   // Recovery seeds: the odometry prediction, constant velocity (wheels
   // slip, odometry stalls or jumps on real robots) and no motion.
   bool searched = false;
-  const MatchResult result =
+  MatchResult result =
       MatchWithRecovery(submap, filtered, {predicted, last_local_ * last_motion_, last_local_}, options, window,
                         config_.correlative_min_score, large_motion, &searched, &sparse);
-  if (searched) ++stats_.correlative_searches;
+  if (searched) {
+    ++stats_.correlative_searches;
+    bool held = false;
+    result = HoldWeakAxisToPrior(submap.grids().front(), filtered, result, predicted,
+                                 config_.recovery_weak_axis_weight, config_.localizability_radius, config_.resolution,
+                                 &held);
+    if (held) ++stats_.recoveries_held_along_weak_axis;
+  }
   *score = result.score;
   // No hypothesis explains the scan (garbled or stale data, a view into
   // unmapped space): trust the odometry rather than a meaningless match.
@@ -170,6 +180,22 @@ Rigid2 LocalSlam::MatchLocal(const PointCloud& filtered, const PointCloud& spars
   if (weak_axis->squaredNorm() > 0.0) ++stats_.degenerate_matches;
   tracking_jump_ = std::max(tracking_jump_, (pose.translation() - predicted.translation()).norm());
   return pose;
+}
+
+MatchResult HoldWeakAxisToPrior(const ProbabilityGrid& grid, const PointCloud& points, const MatchResult& matched,
+                                const Rigid2& prior, double weight, double normal_radius, double min_move,
+                                bool* held) {
+  if (held != nullptr) *held = false;
+  if (!(weight > 0.0)) return matched;
+  const Localizability l = ScanLocalizability(points, normal_radius, kMinNormals);
+  if (l.normals < kMinNormals) return matched;  // clutter: no axis to speak of
+  const Rigid2 along = KeepPriorAlong(matched.pose, prior, l.weak_axis);
+  const double moved2 = (matched.pose.translation() - along.translation()).squaredNorm();
+  if (!(moved2 > min_move * min_move)) return matched;  // the refinement's, not a seed's
+  const double score = ScorePose(grid, points, along);
+  if (score < matched.score * std::exp(-weight * moved2)) return matched;
+  if (held != nullptr) *held = true;
+  return {along, score};
 }
 
 MatchOptions ScanMatchOptions(const SlamConfig& config, const Rigid2& prior) {

@@ -99,6 +99,7 @@ struct LocalStats {
   int rejected_matches = 0;      ///< scans placed by odometry because no match was good enough
   int tracking_breaks = 0;       ///< fresh submaps started after a long unmatched stretch
   int degenerate_matches = 0;    ///< matches whose translation along a degenerate axis came from the prediction
+  int recoveries_held_along_weak_axis = 0;  ///< recoveries whose jump along the scan's weak axis was undone
 };
 
 class LocalSlam {
@@ -169,5 +170,21 @@ PointCloud VoxelFilter(const PointCloud& points, double voxel_size);
 MatchOptions ScanMatchOptions(const SlamConfig& config, const Rigid2& prior);
 SearchWindow RecoveryWindow(const SlamConfig& config);
 bool IsLargeMotion(const SlamConfig& config, const Rigid2& motion);
+
+/// Judges a recovery's match only along what the scan can tell. The match
+/// `matched` is compared with the same pose moved back to `prior` (the
+/// odometry's prediction) along the direction the scan's normals constrain
+/// least (ScanLocalizability). The scan's evidence for the move is the ratio
+/// of the two scores; the prediction's, a Gaussian exp(-weight d^2) in the
+/// distance d moved (weight in 1/m^2). The pose kept is the one they favour
+/// together: along a corridor seen without its ends the grid's few percent
+/// do not outweigh a metre of odometry; where the scan pins the position
+/// down (a real wheel stall), moving it back costs most of the score, and
+/// the match stands. A move of `min_move` or less (local SLAM: one cell) is
+/// the refinement's sub-cell placement, not a seed's jump, and is left alone.
+/// weight 0: off. `held` says whether the prior's pose won.
+MatchResult HoldWeakAxisToPrior(const ProbabilityGrid& grid, const PointCloud& points, const MatchResult& matched,
+                                const Rigid2& prior, double weight, double normal_radius, double min_move,
+                                bool* held = nullptr);
 
 }  // namespace classmate::slam

@@ -265,6 +265,7 @@ struct OnlineSlam::Impl {
     st.correlative_searches = l.correlative_searches;
     st.rejected_matches = l.rejected_matches;
     st.degenerate_matches = l.degenerate_matches;
+    st.recoveries_held_along_weak_axis = l.recoveries_held_along_weak_axis;
     st.degenerate_nodes_unsearched = g.stats.degenerate_nodes_unsearched;
     st.loop_searches = g.stats.loop_searches;
     st.loop_closures = g.stats.loop_closures;

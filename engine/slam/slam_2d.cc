@@ -191,6 +191,7 @@ SlamStats Slam2D::stats() const {
   s.correlative_searches = l.correlative_searches;
   s.rejected_matches = l.rejected_matches;
   s.degenerate_matches = l.degenerate_matches;
+  s.recoveries_held_along_weak_axis = l.recoveries_held_along_weak_axis;
   s.loop_searches = g.loop_searches;
   s.loop_closures = g.loop_closures;
   s.degenerate_nodes_unsearched = g.degenerate_nodes_unsearched;

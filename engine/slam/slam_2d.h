@@ -31,6 +31,7 @@ struct SlamStats {
   int correlative_searches = 0;   ///< local matches that fell back to the correlative search
   int rejected_matches = 0;       ///< scans placed by odometry because no match was good enough
   int degenerate_matches = 0;     ///< matches whose translation along a degenerate axis came from odometry
+  int recoveries_held_along_weak_axis = 0;  ///< recoveries whose jump along the scan's weak axis was undone
   int loop_searches = 0;          ///< windowed branch-and-bound searches run
   int loop_closures = 0;          ///< accepted loop-closure constraints
   int degenerate_nodes_unsearched = 0;  ///< degenerate scans' nodes that searched for no loop closure

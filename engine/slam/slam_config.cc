@@ -53,6 +53,7 @@ const ConfigField kFields[] = {
     {"correlative_angular_step_deg", &C::correlative_angular_step_deg, 0.05, 10.0, "degrees between searched headings"},
     {"correlative_translation_cost_weight", &C::correlative_translation_cost_weight, 0.0, 1e3, "1/m^2; prefers candidates near the prediction"},
     {"correlative_rotation_cost_weight", &C::correlative_rotation_cost_weight, 0.0, 1e3, "1/rad^2; prefers headings near the prediction"},
+    {"recovery_weak_axis_weight", &C::recovery_weak_axis_weight, 0.0, 1e3, "1/m^2; a recovery's move from the prediction along the scan's weak axis pays exp(-w d^2) in score (0: off)"},
     {"break_unmatched_distance", &C::break_unmatched_distance, 0.1, 1000.0, "metres odometry alone may carry the robot (no scan matched) before local tracking starts a fresh submap"},
     // Loop closure (branch and bound).
     {"loop_max_distance", &C::loop_max_distance, 0.0, 1000.0, "metres; submaps whose centre is nearer to the node are tried"},

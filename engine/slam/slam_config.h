@@ -61,6 +61,9 @@ struct SlamConfig {
   double correlative_angular_step_deg = 0.5;
   double correlative_translation_cost_weight = 0.1;  ///< see SearchWindow
   double correlative_rotation_cost_weight = 0.1;
+  /// 1/m^2: a recovery's move away from the prediction along the scan's
+  /// weak axis must pay exp(-weight d^2) in score (HoldWeakAxisToPrior). 0: off.
+  double recovery_weak_axis_weight = 1.0;
 
   /// Metres odometry alone may carry the robot (no scan matched: the laser
   /// dark or seeing too little) before local tracking breaks: the next node

@@ -47,6 +47,7 @@ struct SnapshotStats {
   int correlative_searches = 0;
   int rejected_matches = 0;        ///< scans placed by odometry
   int degenerate_matches = 0;      ///< matches that took odometry's motion along a degenerate axis
+  int recoveries_held_along_weak_axis = 0;  ///< recoveries whose jump along the weak axis was undone
   int degenerate_nodes_unsearched = 0;  ///< their nodes that searched for no loop closure
   int loop_searches = 0;
   int loop_closures = 0;

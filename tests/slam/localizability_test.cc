@@ -1,6 +1,7 @@
 // Degeneracy in a bare corridor (engine/slam/localizability.h): the scan's
 // normals find the free axis, local SLAM takes the motion along it from
-// odometry, and the pose graph weighs the node's match as knowing nothing
+// odometry, a recovery's jump along it must be worth the odometry it
+// overrules, and the pose graph weighs the node's match as knowing nothing
 // along it.
 
 #include "engine/slam/localizability.h"
@@ -8,12 +9,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "engine/common/scan_points.h"
 #include "engine/slam/global_slam.h"
 #include "engine/slam/local_slam.h"
 #include "engine/slam/pose_graph.h"
+#include "engine/slam/scan_matcher.h"
+#include "engine/slam/submap.h"
 #include "tests/slam/synthetic_loop.h"
 
 namespace classmate::slam {
@@ -88,6 +92,72 @@ TEST(Localizability, LocalSlamTakesTheCorridorsLengthFromOdometry) {
   const CorridorRun plain = DriveCorridor(off);
   EXPECT_EQ(plain.stats.degenerate_matches, 0);
   EXPECT_EQ(plain.nodes.back()->weak_axis.squaredNorm(), 0.0);
+}
+
+// A submap of `walls` seen `times` from each of `poses` (the truth), and a scan from `at`.
+struct Seen {
+  std::unique_ptr<Submap> submap;
+  PointCloud scan;
+};
+
+Seen SeeFrom(const std::vector<Segment>& walls, const std::vector<Rigid2>& poses, const Rigid2& at, int times) {
+  const SlamConfig c;
+  Seen seen{std::make_unique<Submap>(Rigid2(), std::vector<double>{c.resolution, 2 * c.resolution},
+                                     static_cast<float>(c.hit_probability), static_cast<float>(c.miss_probability)),
+            PointsOf(CastScan(walls, at, 0.0))};
+  for (const Rigid2& pose : poses) {
+    RangeData data;
+    data.origin = pose.translation();
+    for (const Eigen::Vector2d& p : PointsOf(CastScan(walls, pose, 0.0))) data.returns.push_back(pose * p);
+    for (int k = 0; k < times; ++k) seen.submap->Insert(data);
+  }
+  return seen;
+}
+
+TEST(HoldWeakAxisToPrior, AFewPercentAlongACorridorDoNotOutweighAMetreOfOdometry) {
+  std::vector<Rigid2> driven;
+  for (double x = 0.0; x <= 4.0; x += 0.2) driven.emplace_back(x, 1.1, 0.0);
+  const Rigid2 truth(2.0, 1.1, 0.0);
+  const Seen seen = SeeFrom(BareCorridor(), driven, truth, 4);
+  // The recovery jumped a metre down the corridor (and 2 cm across it), and
+  // the grid's texture scores it 5 % above where odometry put the robot.
+  MatchResult jumped{Rigid2(3.0, 1.12, 0.0), 0.0};
+  jumped.score = 1.05 * ScorePose(seen.submap->grid(), seen.scan, jumped.pose);
+  bool held = false;
+  const MatchResult kept =
+      HoldWeakAxisToPrior(seen.submap->grid(), seen.scan, jumped, truth, SlamConfig().recovery_weak_axis_weight,
+                          SlamConfig().localizability_radius, SlamConfig().resolution, &held);
+  EXPECT_TRUE(held);
+  EXPECT_NEAR(kept.pose.x, 2.0, 0.01) << "along the corridor the odometry decides";
+  EXPECT_NEAR(kept.pose.y, 1.12, 1e-6) << "across it the match stands";
+
+  const MatchResult off = HoldWeakAxisToPrior(seen.submap->grid(), seen.scan, jumped, truth, 0.0, 0.25, 0.05, &held);
+  EXPECT_FALSE(held);
+  EXPECT_EQ(off.pose.x, jumped.pose.x);
+  // A sub-cell move is the refinement's placement, not a seed's jump.
+  MatchResult nudged{Rigid2(2.03, 1.1, 0.0), 0.0};
+  nudged.score = 1.001 * ScorePose(seen.submap->grid(), seen.scan, nudged.pose);
+  const MatchResult kept_nudge =
+      HoldWeakAxisToPrior(seen.submap->grid(), seen.scan, nudged, truth, 1.0, 0.25, 0.05, &held);
+  EXPECT_FALSE(held);
+  EXPECT_EQ(kept_nudge.pose.x, 2.03);
+}
+
+TEST(HoldWeakAxisToPrior, WhereTheScanPinsThePoseDownTheMatchStands) {
+  // The wheels spun: odometry says 0.6 m further than the robot went. The
+  // room's walls see it, and the recovery's match is the truth.
+  const Rigid2 truth(3.0, 1.5, 0.3);
+  const Seen seen = SeeFrom(Room(), {Rigid2(2.5, 1.5, 0.3), truth, Rigid2(3.5, 2.0, 0.3)}, truth, 30);
+  const MatchResult matched{truth, ScorePose(seen.submap->grid(), seen.scan, truth)};
+  for (const Rigid2& wrong : {Rigid2(3.6, 1.5, 0.3), Rigid2(3.0, 2.1, 0.3)}) {
+    const MatchResult kept =
+        HoldWeakAxisToPrior(seen.submap->grid(), seen.scan, matched, wrong, SlamConfig().recovery_weak_axis_weight,
+                            SlamConfig().localizability_radius, SlamConfig().resolution);
+    // Only the offset's share along the room's weakest direction is
+    // weighed, and the walls across that direction refuse it too.
+    EXPECT_LT((kept.pose.translation() - truth.translation()).norm(), 0.01)
+        << "odometry at " << wrong.x << ", " << wrong.y;
+  }
 }
 
 TEST(PoseGraph, AWeakAxisLetsAnotherConstraintDecideAlongIt) {
