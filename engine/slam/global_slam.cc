@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 #include "engine/slam/consistency_check.h"
@@ -24,7 +25,6 @@ struct GlobalSlam::Impl {
     Eigen::Vector2d weak_axis = Eigen::Vector2d::Zero();  // base frame (NodeData::weak_axis)
     int vertex = -1;
     std::vector<int> submaps;
-    bool present = false;
   };
   struct SubmapEntry {
     int vertex = -1;
@@ -38,10 +38,9 @@ struct GlobalSlam::Impl {
   Impl(const SlamConfig& c, const Rigid2& initial) : config(c), initial_map_from_local(initial), loops(c) {}
 
   Node& node(int id) {
-    if (id < 0 || static_cast<std::size_t>(id) >= nodes.size() || !nodes[static_cast<std::size_t>(id)].present) {
-      throw std::out_of_range("GlobalSlam: no node " + std::to_string(id));
-    }
-    return nodes[static_cast<std::size_t>(id)];
+    const auto it = nodes.find(id);
+    if (it == nodes.end()) throw std::out_of_range("GlobalSlam: no node " + std::to_string(id));
+    return it->second;
   }
   const Node& node(int id) const { return const_cast<Impl*>(this)->node(id); }
 
@@ -240,15 +239,15 @@ struct GlobalSlam::Impl {
       ++stats.trimmed_submaps;
       --stats.submaps;
       for (int n : e.nodes) {
-        Node& node = nodes[static_cast<std::size_t>(n)];
-        if (!node.present) continue;
+        const auto it = nodes.find(n);
+        if (it == nodes.end()) continue;
+        Node& node = it->second;
         node.submaps.erase(std::remove(node.submaps.begin(), node.submaps.end(), id), node.submaps.end());
         if (!node.submaps.empty()) continue;
         frozen->push_back({n, node.stamp, graph.pose(node.vertex)});
         graph.RemoveVertex(node.vertex);
         loops.ForgetNode(n);
-        node.present = false;
-        node.data.reset();
+        nodes.erase(it);  // its frozen pose is all the trajectory keeps of it
         ++stats.trimmed_nodes;
         --stats.nodes;
       }
@@ -269,7 +268,11 @@ struct GlobalSlam::Impl {
   Rigid2 initial_map_from_local;
   PoseGraph graph;
   LoopClosureSearch loops;
-  std::vector<Node> nodes;          // by node id
+  // By node id: the nodes in the graph. Trimmed ones leave (revisits must
+  // not grow the graph's memory), so ids have gaps; node_id_end is one past
+  // the largest id ever held.
+  std::map<int, Node> nodes;
+  int node_id_end = 0;
   std::vector<SubmapEntry> submaps; // by submap id
   int newest_submap = -1;  // of the current trajectory
   int previous_node = -1;
@@ -317,8 +320,8 @@ void GlobalSlam::AddInsertion(const InsertionResult& insertion) {
     m.segment_parent.push_back(m.current_segment);
   }
   for (const SubmapRef& ref : insertion.submaps) m.AddSubmapIfNew(ref);
-  if (data.id >= static_cast<int>(m.nodes.size())) m.nodes.resize(static_cast<std::size_t>(data.id) + 1);
-  Impl::Node& n = m.nodes[static_cast<std::size_t>(data.id)];
+  Impl::Node& n = m.nodes[data.id];
+  m.node_id_end = std::max(m.node_id_end, data.id + 1);
   n.data = insertion.node;
   n.stamp = data.stamp;
   n.local_from_base = data.local_from_base;
@@ -328,7 +331,6 @@ void GlobalSlam::AddInsertion(const InsertionResult& insertion) {
   n.odom_path = data.odom_path;
   n.weak_axis = data.weak_axis;
   n.vertex = m.graph.AddVertex(m.MapFromLocal() * data.local_from_base);
-  n.present = true;
   ++m.stats.nodes;
   m.AddLocalConstraints(data.id, insertion);
   m.previous_node = data.id;
@@ -372,8 +374,7 @@ void GlobalSlam::Optimize(int max_iterations) {
 }
 
 bool GlobalSlam::HasNode(int node) const {
-  return node >= 0 && static_cast<std::size_t>(node) < impl_->nodes.size() &&
-         impl_->nodes[static_cast<std::size_t>(node)].present;
+  return impl_->nodes.count(node) > 0;
 }
 
 Rigid2 GlobalSlam::NodePose(int node) const { return impl_->graph.pose(impl_->node(node).vertex); }
@@ -408,13 +409,13 @@ void GlobalSlam::Restore(const MapArchive& archive) {
   }
   for (const ArchivedNode& a : archive.nodes) {
     if (a.id < 0 || a.id > 100000000) throw std::invalid_argument("saved map: bad node id " + std::to_string(a.id));
-    if (a.id >= static_cast<int>(m.nodes.size())) m.nodes.resize(static_cast<std::size_t>(a.id) + 1);
-    Impl::Node& n = m.nodes[static_cast<std::size_t>(a.id)];
-    if (n.present) throw std::invalid_argument("saved map: node " + std::to_string(a.id) + " twice");
+    const auto [at, fresh] = m.nodes.try_emplace(a.id);
+    if (!fresh) throw std::invalid_argument("saved map: node " + std::to_string(a.id) + " twice");
+    m.node_id_end = std::max(m.node_id_end, a.id + 1);
+    Impl::Node& n = at->second;
     n.stamp = a.stamp;
     n.local_from_base = a.local_from_base;
     n.vertex = m.graph.AddVertex(a.map_from_base);
-    n.present = true;
     for (int s : a.submaps) {
       if (s < 0 || s >= static_cast<int>(m.submaps.size()) || !m.submaps[static_cast<std::size_t>(s)].present) {
         throw std::invalid_argument("saved map: node " + std::to_string(a.id) + " names a missing submap");
@@ -455,7 +456,7 @@ void GlobalSlam::Restore(const MapArchive& archive) {
   }
 }
 
-int GlobalSlam::next_node_id() const { return std::max(impl_->first_new_node, static_cast<int>(impl_->nodes.size())); }
+int GlobalSlam::next_node_id() const { return std::max(impl_->first_new_node, impl_->node_id_end); }
 int GlobalSlam::next_submap_id() const {
   return std::max(impl_->first_new_submap, static_cast<int>(impl_->submaps.size()));
 }
@@ -485,12 +486,10 @@ MapArchive GlobalSlam::Export() const {
     }
     a.submaps.push_back(std::move(s));
   }
-  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
-    const Impl::Node& n = m.nodes[i];
-    if (!n.present) continue;
-    own(n.vertex, false, static_cast<int>(i));
+  for (const auto& [id, n] : m.nodes) {
+    own(n.vertex, false, id);
     ArchivedNode node;
-    node.id = static_cast<int>(i);
+    node.id = id;
     node.stamp = n.stamp;
     node.map_from_base = m.graph.pose(n.vertex);
     node.local_from_base = n.local_from_base;
@@ -512,10 +511,7 @@ GlobalState GlobalSlam::State() const {
   s.last_node = m.previous_node;
   s.map_from_local = m.MapFromLocal();
   s.nodes.reserve(m.nodes.size());
-  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
-    const Impl::Node& n = m.nodes[i];
-    if (n.present) s.nodes.push_back({static_cast<int>(i), n.stamp, m.graph.pose(n.vertex)});
-  }
+  for (const auto& [id, n] : m.nodes) s.nodes.push_back({id, n.stamp, m.graph.pose(n.vertex)});
   for (std::size_t i = 0; i < m.submaps.size(); ++i) {
     const Impl::SubmapEntry& e = m.submaps[i];
     if (e.present) s.submaps.emplace_back(static_cast<int>(i), m.graph.pose(e.vertex));
