@@ -6,12 +6,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <mutex>
+#include <vector>
 
 #include "engine/io/log_replay.h"
 #include "engine/slam/map_compositor.h"
 #include "engine/slam/slam_2d.h"
+#include "tests/slam/synthetic_loop.h"
 #include "tests/slam/test_data.h"
 
 namespace classmate::slam {
@@ -100,6 +104,57 @@ TEST(OnlineSlam, SnapshotsShowTheScanOnTheMappedWalls) {
   EXPECT_EQ(s->map_from_laser.x, s->map_from_base.x);
   // The map worker has composed a map by now.
   EXPECT_TRUE(s->map != nullptr);
+}
+
+// Round and round one ring corridor: submaps newer ones cover are trimmed,
+// and the nodes only they held leave the graph for good; the trajectory
+// still has every scan where the robot was, and no node id is reused.
+TEST(OnlineSlam, RevisitsTrimTheGraphAndKeepTheWholeTrajectory) {
+  const testing::Drive d = testing::DriveRing(5.0, [](double) { return false; }, 0.0);
+  SlamConfig config;
+  config.scans_per_submap = 30;  // small submaps, so that five laps cover them often
+  config.trim_fresh_submaps = 2;
+  OnlineSlamOptions options;
+  options.map_from_base_at_start = d.truth.front();  // the map frame is the ring's
+  OnlineSlam online(config, nullptr, options);
+  std::size_t next_scan = 0;
+  for (const OdometryReading& o : d.odometry) {
+    online.AddOdometry(o);
+    for (; next_scan < d.scans.size() && d.scans[next_scan].stamp <= o.stamp; ++next_scan) {
+      online.AddScan(d.scans[next_scan], Rigid2());
+    }
+  }
+  online.FinishTrajectory();
+  const std::shared_ptr<const SlamSnapshot> s = online.LatestSnapshot();
+  ASSERT_TRUE(s && s->global && s->global->trimmed_nodes);
+  const GlobalState& g = *s->global;
+  std::printf("nodes: %zu in the graph, %zu trimmed; %d submaps trimmed\n", g.nodes.size(),
+              g.trimmed_nodes->size(), g.stats.trimmed_submaps);
+  EXPECT_GT(g.stats.trimmed_submaps, 5);
+  EXPECT_GT(g.trimmed_nodes->size(), g.nodes.size() / 4) << "revisited places hold fewer nodes";
+  EXPECT_EQ(static_cast<int>(g.nodes.size()), g.stats.nodes);
+  // Each node is either in the graph or trimmed, never both, and ids are
+  // those local SLAM gave (0 .. newest, no gap but none reused).
+  std::vector<int> ids;
+  for (const NodePose& n : g.nodes) ids.push_back(n.id);
+  EXPECT_TRUE(std::is_sorted(ids.begin(), ids.end()));
+  for (const NodePose& n : *g.trimmed_nodes) ids.push_back(n.id);
+  std::sort(ids.begin(), ids.end());
+  ASSERT_FALSE(ids.empty());
+  EXPECT_TRUE(std::adjacent_find(ids.begin(), ids.end()) == ids.end()) << "a node both kept and trimmed";
+  EXPECT_EQ(ids.front(), 0);
+  EXPECT_EQ(ids.back(), static_cast<int>(ids.size()) - 1);
+  EXPECT_EQ(ids.back(), g.last_node);
+  // A saved map holds the graph's nodes, not the trimmed ones.
+  EXPECT_EQ(online.ExportMap().nodes.size(), g.nodes.size());
+  // The trajectory: one pose per scan, on the truth.
+  const std::vector<TrajectoryPose> trajectory = online.Trajectory();
+  ASSERT_EQ(trajectory.size(), d.scans.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    worst = std::max(worst, (trajectory[i].map_from_base.translation() - d.truth[i].translation()).norm());
+  }
+  EXPECT_LT(worst, 0.1);
 }
 
 TEST(OnlineSlam, StopsCleanlyWithWorkStillQueued) {
