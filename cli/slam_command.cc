@@ -135,8 +135,11 @@ void PrintSummary(const Summary& s) {
     }
     if (const auto& c = s.online->cloud) {
       std::printf(", \"cloud_frames\": %llu, \"cloud_points\": %zu, \"cloud_keyframes\": %d, "
+                  "\"cloud_keyframes_replaced\": %llu, \"cloud_frames_no_room\": %llu, "
                   "\"cloud_frames_dropped\": %llu, \"cloud_frames_unplaced\": %llu, \"landmark_keyframes\": %d",
                   static_cast<unsigned long long>(s.online->frames), c->stats.points, c->stats.keyframes,
+                  static_cast<unsigned long long>(c->stats.keyframes_replaced),
+                  static_cast<unsigned long long>(c->stats.frames_no_room),
                   static_cast<unsigned long long>(c->frames_dropped),
                   static_cast<unsigned long long>(c->frames_unplaced), c->landmarks.keyframes);
     }

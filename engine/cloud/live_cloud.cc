@@ -55,15 +55,59 @@ bool LiveCloud::Offer(const RgbdFrame& frame, const Eigen::Isometry3d& base_from
     ++stats_.frames_nothing_new;
     return false;
   }
-  if (stats_.keyframe_points + k.points.size() > config_.max_keyframe_points) {
+  // The older views of the same things: the new one also sees what they did not.
+  std::vector<bool> replaced(keyframes_.size(), false);
+  std::size_t replaced_points = 0;
+  std::optional<rgbd::VoxelCloud> view;  // built only if an older keyframe is near
+  for (std::size_t i = 0; i < keyframes_.size(); ++i) {
+    if (!SamePlace(keyframes_[i], map_from_base)) continue;
+    if (!view) {
+      rgbd::VoxelCloudConfig coarse = KeyframeFilter(config_.voxel);
+      coarse.voxel = config_.replace_overlap_voxel;
+      view.emplace(coarse);
+      view->AddPoints(k.points, map_from_camera);
+    }
+    replaced[i] = SeenAgain(*view, keyframes_[i]);
+    if (replaced[i]) replaced_points += keyframes_[i].points.size();
+  }
+  if (stats_.keyframe_points - replaced_points + k.points.size() > config_.max_keyframe_points) {
     ++stats_.frames_no_room;
     return false;
   }
-  composed_.AddPoints(k.points, map_from_camera);
-  stats_.keyframe_points += k.points.size();
+  // What only the replaced views held leaves the cloud: taken back where
+  // each was added (exact unless the composed cloud once ran out of room).
+  const bool exact = composed_.dropped() == 0;
+  const std::size_t before = keyframes_.size();
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < before; ++i) {
+    if (replaced[i]) {
+      if (exact) composed_.RemovePoints(keyframes_[i].points, keyframes_[i].composed_from);
+      continue;
+    }
+    if (kept != i) keyframes_[kept] = std::move(keyframes_[i]);  // never onto itself: that empties it
+    ++kept;
+  }
+  keyframes_.resize(kept);
+  stats_.keyframes_replaced += before - kept;
+  stats_.keyframe_points += k.points.size() - replaced_points;
+  k.composed_from = map_from_camera;
   keyframes_.push_back(std::move(k));
+  if (exact || kept == before) {
+    composed_.AddPoints(keyframes_.back().points, map_from_camera);
+  } else {
+    Compose();
+  }
   ++version_;
   return true;
+}
+
+bool LiveCloud::SamePlace(const Keyframe& old, const Rigid2& map_from_base) const {
+  return !Moved(old.map_from_base, map_from_base, config_.replace_distance, config_.replace_angle_deg * M_PI / 180.0);
+}
+
+bool LiveCloud::SeenAgain(const rgbd::VoxelCloud& view, const Keyframe& old) const {
+  const auto unseen = static_cast<double>(view.CountNew(old.points, MapFromCamera(old)));
+  return unseen <= (1.0 - config_.replace_min_overlap) * static_cast<double>(old.points.size());
 }
 
 bool LiveCloud::Reposition(const NodeLookup& lookup) {
@@ -77,15 +121,20 @@ bool LiveCloud::Reposition(const NodeLookup& lookup) {
     if (Moved(k.map_from_base, now, config_.reposition_tolerance, angle_tolerance)) moved = true;
     k.map_from_base = now;
   }
-  if (moved) Compose();
+  if (moved) {
+    Compose();
+    ++stats_.recompositions;
+    ++version_;
+  }
   return moved;
 }
 
 void LiveCloud::Compose() {
   composed_.Clear();
-  for (const Keyframe& k : keyframes_) composed_.AddPoints(k.points, MapFromCamera(k));
-  ++stats_.recompositions;
-  ++version_;
+  for (Keyframe& k : keyframes_) {
+    k.composed_from = MapFromCamera(k);
+    composed_.AddPoints(k.points, k.composed_from);
+  }
 }
 
 void LiveCloud::Detach() {

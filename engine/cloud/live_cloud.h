@@ -12,6 +12,13 @@
 // a robot driving round the same room for hours adds almost nothing; and
 // the keyframes' points together never exceed `max_keyframe_points`, nor
 // the composed cloud `voxel.max_voxels`. What does not fit is counted.
+//
+// A room changes: a chair is moved, a toy box put away. A keyframe taken
+// from about where older ones were (within `replace_distance` and
+// `replace_angle_deg`), that sees again most of what one of them saw
+// (`replace_min_overlap`), has been accepted because it sees something that
+// one did not: it replaces it. The map shows each place as it was last
+// seen, and a full budget still takes the newer view of a known place.
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -34,6 +41,15 @@ struct LiveCloudConfig {
   double min_new_share = 0.05;                  ///< of a keyframe's voxels that the map lacks
   std::size_t max_keyframe_points = 4'000'000;  ///< 16 bytes each: 64 MB
   double reposition_tolerance = 0.01;  ///< m (and 0.5 deg): a node moved more: compose again
+  /// A new keyframe replaces the older ones whose robot pose is within this
+  /// distance and heading of its own (they looked at the same place).
+  double replace_distance = 0.5;       ///< m
+  double replace_angle_deg = 30.0;
+  /// ... and only those of whose points at least this share fall where the
+  /// new one has points too (on voxels `replace_overlap_voxel` wide): a view
+  /// of the same things, not one that also saw what the new one does not.
+  double replace_min_overlap = 0.8;
+  double replace_overlap_voxel = 0.06;  ///< m
 };
 
 /// Where a keyframe's node is now (map_from_base), if it still is.
@@ -44,7 +60,8 @@ struct LiveCloudStats {
   std::uint64_t frames_offered = 0;
   std::uint64_t frames_too_close = 0;    ///< the robot had not moved enough
   std::uint64_t frames_nothing_new = 0;  ///< it had, but the frame added too little
-  std::uint64_t frames_no_room = 0;      ///< max_keyframe_points reached
+  std::uint64_t frames_no_room = 0;      ///< max_keyframe_points reached, even with the older views replaced
+  std::uint64_t keyframes_replaced = 0;  ///< older views of a place a newer keyframe replaced
   std::uint64_t recompositions = 0;      ///< the graph moved the keyframes
   std::size_t keyframe_points = 0;
   std::size_t points = 0;            ///< in the composed cloud
@@ -85,8 +102,15 @@ class LiveCloud {
     Rigid2 map_from_base;     // where it is placed now
     Eigen::Isometry3d base_from_camera = Eigen::Isometry3d::Identity();
     std::vector<ColouredPoint> points;  // camera frame, voxel-filtered
+    // Where its points were placed when added to the composed cloud (the
+    // graph may have moved it since, by less than the tolerance).
+    Eigen::Isometry3d composed_from = Eigen::Isometry3d::Identity();
   };
   Eigen::Isometry3d MapFromCamera(const Keyframe& k) const;
+  /// Whether `old` was taken from about `map_from_base` (the same place)...
+  bool SamePlace(const Keyframe& old, const Rigid2& map_from_base) const;
+  /// ... and most of its points fall where the new keyframe's, in `view`, do.
+  bool SeenAgain(const rgbd::VoxelCloud& view, const Keyframe& old) const;
   void Compose();
 
   LiveCloudConfig config_;

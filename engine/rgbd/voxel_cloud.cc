@@ -73,6 +73,25 @@ void VoxelCloud::AddPoints(const std::vector<ColouredPoint>& points, const Eigen
   for (const ColouredPoint& q : points) Accumulate(map_from_points * q.xyz.cast<double>(), q.r, q.g, q.b);
 }
 
+void VoxelCloud::RemovePoints(const std::vector<ColouredPoint>& points, const Eigen::Isometry3d& map_from_points) {
+  for (const ColouredPoint& q : points) {
+    const Eigen::Vector3d p = map_from_points * q.xyz.cast<double>();
+    std::uint64_t key = 0;
+    if (!Key(p, config_.voxel, &key)) continue;
+    const auto it = voxels_.find(key);
+    if (it == voxels_.end()) continue;
+    Sum& s = it->second;
+    if (s.n <= 1) {
+      voxels_.erase(it);
+      continue;
+    }
+    s.x -= static_cast<float>(p.x()), s.y -= static_cast<float>(p.y()), s.z -= static_cast<float>(p.z());
+    s.r -= std::min(s.r, static_cast<std::uint32_t>(q.r)), s.g -= std::min(s.g, static_cast<std::uint32_t>(q.g));
+    s.b -= std::min(s.b, static_cast<std::uint32_t>(q.b));
+    --s.n;
+  }
+}
+
 std::size_t VoxelCloud::CountNew(const std::vector<ColouredPoint>& points,
                                  const Eigen::Isometry3d& map_from_points) const {
   std::size_t n = 0;

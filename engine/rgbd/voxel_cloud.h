@@ -44,6 +44,9 @@ class VoxelCloud {
 
   /// Adds points (already filtered) placed by `map_from_points`.
   void AddPoints(const std::vector<ColouredPoint>& points, const Eigen::Isometry3d& map_from_points);
+  /// Takes back points added by AddPoints with the same placement (a voxel
+  /// they alone filled is gone). Only exact when none of them was dropped.
+  void RemovePoints(const std::vector<ColouredPoint>& points, const Eigen::Isometry3d& map_from_points);
   /// How many of `points`, placed by `map_from_points`, fall in no voxel held yet.
   std::size_t CountNew(const std::vector<ColouredPoint>& points, const Eigen::Isometry3d& map_from_points) const;
   void Clear() {

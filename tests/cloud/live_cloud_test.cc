@@ -1,5 +1,6 @@
 // The live 3D map: keyframes only where the robot moved and saw something
-// new, memory bounded, keyframes moving with their graph nodes; the mapper
+// new, memory bounded, a newer view of a place replacing the older, keyframes
+// moving with their graph nodes; the mapper
 // thread places frames where SLAM has the robot at the frame's stamp.
 
 #include "engine/cloud/live_cloud.h"
@@ -7,6 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "engine/cloud/cloud_mapper.h"
 
@@ -123,6 +127,63 @@ TEST(LiveCloud, MemoryIsBoundedAndWhatDoesNotFitIsCounted) {
   small.Clear();
   EXPECT_EQ(small.stats().points, 0u);
   EXPECT_EQ(small.stats().keyframes, 0);
+}
+
+// A wall `wall_depth_mm` ahead with a box `box_depth_mm` ahead in front of
+// image columns [from, to).
+RgbdFrame WallWithBox(int from, int to, std::uint16_t box_depth_mm, std::uint16_t wall_depth_mm) {
+  RgbdFrame f = Wall();
+  for (int v = 0; v < 30; ++v) {
+    for (int u = 0; u < 40; ++u) {
+      f.depth[static_cast<std::size_t>(v * 40 + u)] = u >= from && u < to ? box_depth_mm : wall_depth_mm;
+    }
+  }
+  return f;
+}
+
+// Points 1.6 m ahead (the box's front) to the robot's left (+y) and right.
+std::pair<int, int> BoxPoints(const std::vector<ColouredPoint>& points) {
+  int left = 0, right = 0;
+  for (const ColouredPoint& p : points) {
+    if (std::abs(p.xyz.x() - 1.6f) > 0.06f) continue;
+    left += p.xyz.y() > 0.1f;
+    right += p.xyz.y() < -0.1f;
+  }
+  return {left, right};
+}
+
+TEST(LiveCloud, ANewerViewOfAPlaceReplacesTheOlderOne) {
+  LiveCloudConfig c = TestConfig();
+  c.min_new_share = 0.05;
+  c.max_keyframe_points = 1500;  // one view, not two
+  LiveCloud cloud(c);
+  // From the origin: a box 1.5 m ahead at the left edge of the image (+y).
+  ASSERT_TRUE(cloud.Offer(WallWithBox(0, 4, 1500, 2000), ForwardCamera(), Rigid2(), -1, Rigid2()));
+  EXPECT_GT(BoxPoints(cloud.Points()).first, 10);
+  EXPECT_EQ(BoxPoints(cloud.Points()).second, 0);
+  // Turned round, another place: the budget is full.
+  EXPECT_FALSE(cloud.Offer(Wall(), ForwardCamera(), Rigid2(0.0, 0.0, M_PI), -1, Rigid2()));
+  EXPECT_EQ(cloud.stats().frames_no_room, 1u);
+  // Back: the box was moved to the right edge; the wall shows where it stood.
+  ASSERT_TRUE(cloud.Offer(WallWithBox(36, 40, 1500, 2000), ForwardCamera(), Rigid2(), -1, Rigid2()));
+  LiveCloudStats s = cloud.stats();
+  EXPECT_EQ(s.keyframes, 1);
+  EXPECT_EQ(s.keyframes_replaced, 1u);
+  EXPECT_EQ(s.frames_no_room, 1u) << "the newer view of a known place fits";
+  EXPECT_LE(s.keyframe_points, 1500u);
+  const auto [left, right] = BoxPoints(cloud.Points());
+  EXPECT_EQ(left, 0) << "where the box was, the map shows the wall";
+  EXPECT_GT(right, 10) << "and the box where it is now";
+  // Seen from the same place, a view that shares too little with the last
+  // one (the wall 0.5 m nearer, half the image a box) does not replace it.
+  c.max_keyframe_points = 1'000'000;
+  LiveCloud roomy(c);
+  ASSERT_TRUE(roomy.Offer(Wall(), ForwardCamera(), Rigid2(), -1, Rigid2()));
+  ASSERT_TRUE(roomy.Offer(Wall(), ForwardCamera(), Rigid2(0.0, 0.0, M_PI), -1, Rigid2()));
+  ASSERT_TRUE(roomy.Offer(WallWithBox(0, 20, 1000, 1500), ForwardCamera(), Rigid2(), -1, Rigid2()));
+  s = roomy.stats();
+  EXPECT_EQ(s.keyframes, 3);
+  EXPECT_EQ(s.keyframes_replaced, 0u);
 }
 
 std::shared_ptr<slam::SlamSnapshot> Snapshot(const Rigid2& map_from_odom, const Rigid2& node_pose) {

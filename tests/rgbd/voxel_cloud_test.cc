@@ -47,6 +47,32 @@ TEST(VoxelCloud, OneMeanPointPerVoxelAndTheSameFrameTwiceAddsNone) {
   }
 }
 
+TEST(VoxelCloud, PointsTakenBackLeaveWhatTheOthersHold) {
+  VoxelCloudConfig c;
+  c.stride = 1;
+  c.voxel = 0.1;
+  VoxelCloud red(c), both(c);
+  red.AddFrame(Wall(200), Eigen::Isometry3d::Identity());
+  const std::vector<ColouredPoint> red_points = red.Points();
+  // A blue wall 1 m to the side, overlapping the red one's right part.
+  VoxelCloud blue_only(c);
+  RgbdFrame blue = Wall(0);
+  Eigen::Isometry3d aside = Eigen::Isometry3d::Identity();
+  aside.translation() = Eigen::Vector3d(1.0, 0.0, 0.0);
+  blue_only.AddFrame(blue, aside);
+  const std::vector<ColouredPoint> blue_points = blue_only.Points();
+  both.AddPoints(red_points, Eigen::Isometry3d::Identity());
+  both.AddPoints(blue_points, Eigen::Isometry3d::Identity());
+  EXPECT_GT(both.size(), red.size());
+  both.RemovePoints(red_points, Eigen::Isometry3d::Identity());
+  ASSERT_EQ(both.size(), blue_only.size()) << "the red wall's own voxels are gone, the shared ones stay";
+  const std::vector<ColouredPoint> left = both.Points();
+  for (std::size_t i = 0; i < left.size(); ++i) {
+    EXPECT_EQ(left[i].r, 0) << "what is left is the blue wall's colour";
+    EXPECT_NEAR(left[i].xyz.x(), blue_points[i].xyz.x(), 1e-4);
+  }
+}
+
 TEST(VoxelCloud, MemoryIsBoundedAndWhatDoesNotFitIsCounted) {
   VoxelCloudConfig c;
   c.stride = 1;
