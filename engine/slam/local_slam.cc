@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <unordered_set>
 
 #include "engine/common/scan_points.h"
@@ -155,12 +156,17 @@ Rigid2 LocalSlam::MatchLocal(const PointCloud& filtered, const PointCloud& spars
   MatchResult result =
       MatchWithRecovery(submap, filtered, {predicted, last_local_ * last_motion_, last_local_}, options, window,
                         config_.correlative_min_score, large_motion, &searched, &sparse);
-  if (searched) {
-    ++stats_.correlative_searches;
+  // The scan's normals, computed once for the checks below that need them.
+  std::optional<Localizability> localizability;
+  const auto scan_localizability = [&]() -> const Localizability& {
+    if (!localizability) localizability = ScanLocalizability(filtered, config_.localizability_radius, kMinNormals);
+    return *localizability;
+  };
+  if (searched) ++stats_.correlative_searches;
+  if (searched && config_.recovery_weak_axis_weight > 0.0) {
     bool held = false;
-    result = HoldWeakAxisToPrior(submap.grids().front(), filtered, result, predicted,
-                                 config_.recovery_weak_axis_weight, config_.localizability_radius, config_.resolution,
-                                 &held);
+    result = HoldWeakAxisToPrior(submap.grids().front(), filtered, result, predicted, scan_localizability(),
+                                 config_.recovery_weak_axis_weight, config_.resolution, &held);
     if (held) ++stats_.recoveries_held_along_weak_axis;
   }
   *score = result.score;
@@ -175,7 +181,8 @@ Rigid2 LocalSlam::MatchLocal(const PointCloud& filtered, const PointCloud& spars
   // A bare corridor: the walls say where the robot is across it and how it
   // is turned, not how far along it; the grid's cell texture gives the
   // matcher false minima along it. Take that component from the prediction.
-  *weak_axis = DegenerateAxis(filtered, config_.degenerate_weak_share, config_.localizability_radius);
+  *weak_axis = config_.degenerate_weak_share > 0.0 ? DegenerateAxis(scan_localizability(), config_.degenerate_weak_share)
+                                                    : Eigen::Vector2d::Zero();
   const Rigid2 pose = KeepPriorAlong(result.pose, predicted, *weak_axis);
   if (weak_axis->squaredNorm() > 0.0) ++stats_.degenerate_matches;
   tracking_jump_ = std::max(tracking_jump_, (pose.translation() - predicted.translation()).norm());
@@ -183,11 +190,10 @@ Rigid2 LocalSlam::MatchLocal(const PointCloud& filtered, const PointCloud& spars
 }
 
 MatchResult HoldWeakAxisToPrior(const ProbabilityGrid& grid, const PointCloud& points, const MatchResult& matched,
-                                const Rigid2& prior, double weight, double normal_radius, double min_move,
+                                const Rigid2& prior, const Localizability& l, double weight, double min_move,
                                 bool* held) {
   if (held != nullptr) *held = false;
   if (!(weight > 0.0)) return matched;
-  const Localizability l = ScanLocalizability(points, normal_radius, kMinNormals);
   if (l.normals < kMinNormals) return matched;  // clutter: no axis to speak of
   const Rigid2 along = KeepPriorAlong(matched.pose, prior, l.weak_axis);
   const double moved2 = (matched.pose.translation() - along.translation()).squaredNorm();

@@ -20,6 +20,7 @@
 
 #include "engine/common/rigid2.h"
 #include "engine/common/sensor_data.h"
+#include "engine/slam/localizability.h"
 #include "engine/slam/odometry_model.h"
 #include "engine/slam/scan_matcher.h"
 #include "engine/slam/slam_config.h"
@@ -174,7 +175,7 @@ bool IsLargeMotion(const SlamConfig& config, const Rigid2& motion);
 /// Judges a recovery's match only along what the scan can tell. The match
 /// `matched` is compared with the same pose moved back to `prior` (the
 /// odometry's prediction) along the direction the scan's normals constrain
-/// least (ScanLocalizability). The scan's evidence for the move is the ratio
+/// least (`l`, ScanLocalizability of `points`). The scan's evidence for the move is the ratio
 /// of the two scores; the prediction's, a Gaussian exp(-weight d^2) in the
 /// distance d moved (weight in 1/m^2). The pose kept is the one they favour
 /// together: along a corridor seen without its ends the grid's few percent
@@ -184,7 +185,7 @@ bool IsLargeMotion(const SlamConfig& config, const Rigid2& motion);
 /// the refinement's sub-cell placement, not a seed's jump, and is left alone.
 /// weight 0: off. `held` says whether the prior's pose won.
 MatchResult HoldWeakAxisToPrior(const ProbabilityGrid& grid, const PointCloud& points, const MatchResult& matched,
-                                const Rigid2& prior, double weight, double normal_radius, double min_move,
+                                const Rigid2& prior, const Localizability& l, double weight, double min_move,
                                 bool* held = nullptr);
 
 }  // namespace classmate::slam

@@ -58,8 +58,11 @@ Localizability ScanLocalizability(const PointCloud& points, double radius, int m
 
 Eigen::Vector2d DegenerateAxis(const PointCloud& points, double max_weak_share, double radius) {
   if (!(max_weak_share > 0.0)) return Eigen::Vector2d::Zero();
-  const Localizability l = ScanLocalizability(points, radius);
-  return l.weak_share < max_weak_share ? l.weak_axis : Eigen::Vector2d::Zero();
+  return DegenerateAxis(ScanLocalizability(points, radius), max_weak_share);
+}
+
+Eigen::Vector2d DegenerateAxis(const Localizability& l, double max_weak_share) {
+  return max_weak_share > 0.0 && l.weak_share < max_weak_share ? l.weak_axis : Eigen::Vector2d::Zero();
 }
 
 Rigid2 KeepPriorAlong(const Rigid2& matched, const Rigid2& prior,

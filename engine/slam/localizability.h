@@ -38,6 +38,8 @@ Localizability ScanLocalizability(const PointCloud& points, double radius = 0.25
 /// `max_weak_share` of their scatter along it; zero when none does (or
 /// max_weak_share is 0: the check is off).
 Eigen::Vector2d DegenerateAxis(const PointCloud& points, double max_weak_share, double radius);
+/// The same from a scan's localizability already computed.
+Eigen::Vector2d DegenerateAxis(const Localizability& l, double max_weak_share);
 
 /// A scan match `matched` (frame_from_base) with its translation along
 /// `weak_axis` (base frame) taken from `prior`: Zhang et al.'s solution

@@ -125,20 +125,21 @@ TEST(HoldWeakAxisToPrior, AFewPercentAlongACorridorDoNotOutweighAMetreOfOdometry
   jumped.score = 1.05 * ScorePose(seen.submap->grid(), seen.scan, jumped.pose);
   bool held = false;
   const MatchResult kept =
-      HoldWeakAxisToPrior(seen.submap->grid(), seen.scan, jumped, truth, SlamConfig().recovery_weak_axis_weight,
-                          SlamConfig().localizability_radius, SlamConfig().resolution, &held);
+      HoldWeakAxisToPrior(seen.submap->grid(), seen.scan, jumped, truth, ScanLocalizability(seen.scan),
+                          SlamConfig().recovery_weak_axis_weight, SlamConfig().resolution, &held);
   EXPECT_TRUE(held);
   EXPECT_NEAR(kept.pose.x, 2.0, 0.01) << "along the corridor the odometry decides";
   EXPECT_NEAR(kept.pose.y, 1.12, 1e-6) << "across it the match stands";
 
-  const MatchResult off = HoldWeakAxisToPrior(seen.submap->grid(), seen.scan, jumped, truth, 0.0, 0.25, 0.05, &held);
+  const Localizability l = ScanLocalizability(seen.scan);
+  const MatchResult off = HoldWeakAxisToPrior(seen.submap->grid(), seen.scan, jumped, truth, l, 0.0, 0.05, &held);
   EXPECT_FALSE(held);
   EXPECT_EQ(off.pose.x, jumped.pose.x);
   // A sub-cell move is the refinement's placement, not a seed's jump.
   MatchResult nudged{Rigid2(2.03, 1.1, 0.0), 0.0};
   nudged.score = 1.001 * ScorePose(seen.submap->grid(), seen.scan, nudged.pose);
   const MatchResult kept_nudge =
-      HoldWeakAxisToPrior(seen.submap->grid(), seen.scan, nudged, truth, 1.0, 0.25, 0.05, &held);
+      HoldWeakAxisToPrior(seen.submap->grid(), seen.scan, nudged, truth, l, 1.0, 0.05, &held);
   EXPECT_FALSE(held);
   EXPECT_EQ(kept_nudge.pose.x, 2.03);
 }
@@ -151,8 +152,8 @@ TEST(HoldWeakAxisToPrior, WhereTheScanPinsThePoseDownTheMatchStands) {
   const MatchResult matched{truth, ScorePose(seen.submap->grid(), seen.scan, truth)};
   for (const Rigid2& wrong : {Rigid2(3.6, 1.5, 0.3), Rigid2(3.0, 2.1, 0.3)}) {
     const MatchResult kept =
-        HoldWeakAxisToPrior(seen.submap->grid(), seen.scan, matched, wrong, SlamConfig().recovery_weak_axis_weight,
-                            SlamConfig().localizability_radius, SlamConfig().resolution);
+        HoldWeakAxisToPrior(seen.submap->grid(), seen.scan, matched, wrong, ScanLocalizability(seen.scan),
+                            SlamConfig().recovery_weak_axis_weight, SlamConfig().resolution);
     // Only the offset's share along the room's weakest direction is
     // weighed, and the walls across that direction refuse it too.
     EXPECT_LT((kept.pose.translation() - truth.translation()).norm(), 0.01)

@@ -20,16 +20,12 @@ namespace {
 using testing::Drive;
 using testing::DriveRing;
 
-// Feeds a drive to local SLAM the way the collator does: odometry up to the
-// first reading after each scan, then the scan.
+// Feeds a drive to local SLAM the way the collator does.
 std::vector<LocalResult> RunLocal(LocalSlam* local, const Drive& d) {
   std::vector<LocalResult> out;
-  std::size_t o = 0;
-  for (const LaserScan& scan : d.scans) {
-    while (o < d.odometry.size() && d.odometry[o].stamp <= scan.stamp) local->AddOdometry(d.odometry[o++]);
-    if (o < d.odometry.size()) local->AddOdometry(d.odometry[o]);
-    out.push_back(local->AddScan(scan, Rigid2()));
-  }
+  testing::FeedDrive(
+      d, [&](const OdometryReading& o) { local->AddOdometry(o); },
+      [&](const LaserScan& scan) { out.push_back(local->AddScan(scan, Rigid2())); });
   return out;
 }
 
@@ -139,12 +135,8 @@ LoopRun RunTwoLapsWithBlackout(const SlamConfig& config) {
   const double gap_from = path.length() + 20.0, gap_to = gap_from + 10.0;
   const Drive d = DriveRing(1.6, [&](double s) { return s >= gap_from && s < gap_to; }, 2.0);
   Slam2D slam(config, d.truth.front());
-  std::size_t o = 0;
-  for (const LaserScan& scan : d.scans) {
-    while (o < d.odometry.size() && d.odometry[o].stamp <= scan.stamp) slam.AddOdometry(d.odometry[o++]);
-    if (o < d.odometry.size()) slam.AddOdometry(d.odometry[o]);
-    slam.AddScan(scan);
-  }
+  testing::FeedDrive(
+      d, [&](const OdometryReading& o) { slam.AddOdometry(o); }, [&](const LaserScan& scan) { slam.AddScan(scan); });
   slam.Finish();
   const std::vector<TrajectoryPose> poses = slam.Trajectory();
   EXPECT_EQ(poses.size(), d.truth.size());

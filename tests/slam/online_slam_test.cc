@@ -117,13 +117,9 @@ TEST(OnlineSlam, RevisitsTrimTheGraphAndKeepTheWholeTrajectory) {
   OnlineSlamOptions options;
   options.map_from_base_at_start = d.truth.front();  // the map frame is the ring's
   OnlineSlam online(config, nullptr, options);
-  std::size_t next_scan = 0;
-  for (const OdometryReading& o : d.odometry) {
-    online.AddOdometry(o);
-    for (; next_scan < d.scans.size() && d.scans[next_scan].stamp <= o.stamp; ++next_scan) {
-      online.AddScan(d.scans[next_scan], Rigid2());
-    }
-  }
+  testing::FeedDrive(
+      d, [&](const OdometryReading& o) { online.AddOdometry(o); },
+      [&](const LaserScan& scan) { online.AddScan(scan, Rigid2()); });
   online.FinishTrajectory();
   const std::shared_ptr<const SlamSnapshot> s = online.LatestSnapshot();
   ASSERT_TRUE(s && s->global && s->global->trimmed_nodes);

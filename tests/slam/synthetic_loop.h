@@ -159,4 +159,16 @@ inline Drive DriveRing(double laps, const std::function<bool(double)>& dark, dou
   return d;
 }
 
+/// Feeds a drive the way the collator orders it: the odometry up to the
+/// first reading after each scan, then the scan.
+inline void FeedDrive(const Drive& d, const std::function<void(const OdometryReading&)>& add_odometry,
+                      const std::function<void(const LaserScan&)>& add_scan) {
+  std::size_t o = 0;
+  for (const LaserScan& scan : d.scans) {
+    while (o < d.odometry.size() && d.odometry[o].stamp <= scan.stamp) add_odometry(d.odometry[o++]);
+    if (o < d.odometry.size()) add_odometry(d.odometry[o]);
+    add_scan(scan);
+  }
+}
+
 }  // namespace classmate::slam::testing
